@@ -1,0 +1,54 @@
+#include "core/common/AtomicFileSet.h"
+
+#include <fstream>
+#include <stdexcept>
+#include <system_error>
+
+#include <unistd.h>
+
+namespace qnav {
+
+AtomicFileSet::~AtomicFileSet() {
+    std::error_code ignored;
+    for (const auto& file : staged_) std::filesystem::remove(file.temporary, ignored);
+}
+
+void AtomicFileSet::stage(const std::filesystem::path& destination, const std::string& contents) {
+    const auto directory = destination.has_parent_path() ? destination.parent_path()
+                                                         : std::filesystem::path(".");
+    const auto temporary =
+        directory / ("." + destination.filename().string() + ".tmp-" + std::to_string(::getpid()) +
+                     "-" + std::to_string(staged_.size()));
+    {
+        std::ofstream stream(temporary, std::ios::binary | std::ios::trunc);
+        if (!stream) throw std::runtime_error(destination.string() + ": cannot create file");
+        stream.write(contents.data(), static_cast<std::streamsize>(contents.size()));
+        stream.flush();
+        if (!stream) {
+            std::error_code ignored;
+            std::filesystem::remove(temporary, ignored);
+            throw std::runtime_error(destination.string() + ": write failed");
+        }
+    }
+    staged_.push_back({temporary, destination});
+}
+
+void AtomicFileSet::commit() {
+    while (!staged_.empty()) {
+        const Staged file = staged_.front();
+        std::error_code error;
+        std::filesystem::rename(file.temporary, file.destination, error);
+        if (error)
+            throw std::runtime_error(file.destination.string() + ": cannot rename into place: " +
+                                     error.message());
+        staged_.erase(staged_.begin());
+    }
+}
+
+void writeFileAtomically(const std::filesystem::path& destination, const std::string& contents) {
+    AtomicFileSet files;
+    files.stage(destination, contents);
+    files.commit();
+}
+
+}  // namespace qnav

@@ -1,0 +1,38 @@
+#pragma once
+// Writes a group of output files so that they appear whole or not at all: each is written to a
+// hidden temporary beside its destination and renamed into place only when every file of the set
+// has been written and flushed. On any failure (or destruction before commit) the temporaries are
+// removed and nothing at the destinations changes.
+
+#include <filesystem>
+#include <string>
+#include <vector>
+
+namespace qnav {
+
+class AtomicFileSet {
+public:
+    AtomicFileSet() = default;
+    AtomicFileSet(const AtomicFileSet&) = delete;
+    AtomicFileSet& operator=(const AtomicFileSet&) = delete;
+    ~AtomicFileSet();
+
+    /// Stages `contents` for `destination`. Throws std::runtime_error naming the file on failure.
+    void stage(const std::filesystem::path& destination, const std::string& contents);
+
+    /// Renames every staged file into place. Throws std::runtime_error naming the file on
+    /// failure (files already renamed stay; the rest are removed).
+    void commit();
+
+private:
+    struct Staged {
+        std::filesystem::path temporary;
+        std::filesystem::path destination;
+    };
+    std::vector<Staged> staged_;
+};
+
+/// Convenience: writes one file atomically.
+void writeFileAtomically(const std::filesystem::path& destination, const std::string& contents);
+
+}  // namespace qnav

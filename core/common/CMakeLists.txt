@@ -1,0 +1,9 @@
+add_library(qnav_common STATIC
+  Rng.h Rng.cpp
+  NumberFormat.h NumberFormat.cpp
+  AtomicFileSet.h AtomicFileSet.cpp
+  Geometry.h
+  GroupedDistances.h
+)
+target_include_directories(qnav_common PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(qnav_common PUBLIC Eigen3::Eigen PRIVATE qnav_warnings)

@@ -1,0 +1,69 @@
+#pragma once
+// Small planar geometry helpers shared by the maze model, the validator and the sonar model.
+// Eigen supplies the vector type; these are the few predicates it does not have.
+
+#include <Eigen/Core>
+
+#include <algorithm>
+#include <cmath>
+
+#include <numbers>
+
+namespace qnav {
+
+/// A point or vector in the plane, in metres unless a name says otherwise.
+using Vec2 = Eigen::Vector2d;
+
+/// A robot pose in the world frame: position in metres, heading in radians counter-clockwise
+/// from +x.
+struct Pose2 {
+    Vec2 positionM{0.0, 0.0};
+    double headingRad = 0.0;
+};
+
+inline double degToRad(double deg) { return deg * std::numbers::pi / 180.0; }
+inline double radToDeg(double rad) { return rad * 180.0 / std::numbers::pi; }
+
+/// Unit vector at angle `rad` counter-clockwise from +x.
+inline Vec2 unitVector(double rad) { return {std::cos(rad), std::sin(rad)}; }
+
+/// z component of the 2-D cross product.
+inline double cross2(const Vec2& a, const Vec2& b) { return a.x() * b.y() - a.y() * b.x(); }
+
+/// Point `local` (robot frame: x forward, y left) expressed in the world frame of `pose`.
+inline Vec2 toWorld(const Pose2& pose, const Vec2& local) {
+    const double c = std::cos(pose.headingRad), s = std::sin(pose.headingRad);
+    return pose.positionM + Vec2{c * local.x() - s * local.y(), s * local.x() + c * local.y()};
+}
+
+/// Distance from point p to segment [a, b].
+inline double pointSegmentDistance(const Vec2& p, const Vec2& a, const Vec2& b) {
+    const Vec2 ab = b - a;
+    const double len2 = ab.squaredNorm();
+    double t = len2 > 0.0 ? (p - a).dot(ab) / len2 : 0.0;
+    t = t < 0.0 ? 0.0 : (t > 1.0 ? 1.0 : t);
+    return (p - (a + t * ab)).norm();
+}
+
+/// True when the closed segments [a, b] and [c, d] intersect.
+inline bool segmentsIntersect(const Vec2& a, const Vec2& b, const Vec2& c, const Vec2& d) {
+    const double d1 = cross2(b - a, c - a), d2 = cross2(b - a, d - a);
+    const double d3 = cross2(d - c, a - c), d4 = cross2(d - c, b - c);
+    if (((d1 > 0 && d2 < 0) || (d1 < 0 && d2 > 0)) && ((d3 > 0 && d4 < 0) || (d3 < 0 && d4 > 0)))
+        return true;
+    auto onSegment = [](const Vec2& p, const Vec2& q, const Vec2& r) {
+        return std::min(p.x(), q.x()) <= r.x() && r.x() <= std::max(p.x(), q.x()) &&
+               std::min(p.y(), q.y()) <= r.y() && r.y() <= std::max(p.y(), q.y());
+    };
+    return (d1 == 0 && onSegment(a, b, c)) || (d2 == 0 && onSegment(a, b, d)) ||
+           (d3 == 0 && onSegment(c, d, a)) || (d4 == 0 && onSegment(c, d, b));
+}
+
+/// Distance between the closed segments [a, b] and [c, d] (0 when they cross).
+inline double segmentSegmentDistance(const Vec2& a, const Vec2& b, const Vec2& c, const Vec2& d) {
+    if (segmentsIntersect(a, b, c, d)) return 0.0;
+    return std::min(std::min(pointSegmentDistance(a, c, d), pointSegmentDistance(b, c, d)),
+                    std::min(pointSegmentDistance(c, a, b), pointSegmentDistance(d, a, b)));
+}
+
+}  // namespace qnav

@@ -1,0 +1,39 @@
+#include "core/common/Rng.h"
+
+#include <cmath>
+
+namespace qnav {
+
+double Rng::standardNormal() {
+    if (hasSpareNormal_) {
+        hasSpareNormal_ = false;
+        return spareNormal_;
+    }
+    double u = 0.0, v = 0.0, s = 0.0;
+    do {
+        u = 2.0 * uniform01() - 1.0;
+        v = 2.0 * uniform01() - 1.0;
+        s = u * u + v * v;
+    } while (s >= 1.0 || s == 0.0);
+    const double factor = std::sqrt(-2.0 * std::log(s) / s);
+    spareNormal_ = v * factor;
+    hasSpareNormal_ = true;
+    return u * factor;
+}
+
+std::size_t Rng::categorical(std::span<const double> probabilities) {
+    double total = 0.0;
+    for (double p : probabilities) total += p;
+    const double u = uniform01() * total;
+    double cumulative = 0.0;
+    std::size_t lastPositive = 0;
+    for (std::size_t i = 0; i < probabilities.size(); ++i) {
+        if (probabilities[i] <= 0.0) continue;
+        lastPositive = i;
+        cumulative += probabilities[i];
+        if (u < cumulative) return i;
+    }
+    return lastPositive;
+}
+
+}  // namespace qnav

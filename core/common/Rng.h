@@ -1,0 +1,47 @@
+#pragma once
+// The one random source of a run. Every draw is derived from std::mt19937_64's raw 64-bit output
+// by our own code, because the standard distributions (uniform_real_distribution,
+// normal_distribution, ...) are allowed to differ between library implementations, and QNav
+// promises the same bytes for the same seed.
+
+#include <cstdint>
+#include <random>
+#include <span>
+
+namespace qnav {
+
+class Rng {
+public:
+    explicit Rng(std::uint64_t seed = 1) : engine_(seed) {}
+
+    void reseed(std::uint64_t seed) {
+        engine_.seed(seed);
+        hasSpareNormal_ = false;
+    }
+
+    /// Raw 64 bits.
+    std::uint64_t next() { return engine_(); }
+
+    /// Uniform in [0, 1) with 53 random bits.
+    double uniform01() { return static_cast<double>(next() >> 11) * 0x1.0p-53; }
+
+    /// Uniform integer in [0, n) for 0 < n <= 2^53 (scaled from 53 random bits; the bias is
+    /// below 2^-40 for the small n used here).
+    std::uint64_t uniformIndex(std::uint64_t n) {
+        return static_cast<std::uint64_t>(uniform01() * static_cast<double>(n));
+    }
+
+    /// Standard normal variate (Marsaglia polar method; spare value kept).
+    double standardNormal();
+
+    /// Index drawn with the given probabilities (they need not sum exactly to 1; the last
+    /// index with a positive weight absorbs rounding).
+    std::size_t categorical(std::span<const double> probabilities);
+
+private:
+    std::mt19937_64 engine_;
+    bool hasSpareNormal_ = false;
+    double spareNormal_ = 0.0;
+};
+
+}  // namespace qnav

@@ -1,0 +1,47 @@
+#pragma once
+// How an action is picked among L, R, F. Every policy is expressed as a probability for each
+// action, then one categorical draw: so the GUI can show P(a | s) for any of them, and a run draws
+// exactly one random number per decision whatever the policy.
+
+#include "core/common/GroupedDistances.h"
+#include "core/common/Rng.h"
+#include "core/learning/Action.h"
+
+#include <array>
+#include <optional>
+#include <span>
+#include <string_view>
+
+namespace qnav {
+
+using ActionProbabilities = std::array<double, kLearnedActionCount>;
+
+/// P(a) = exp(Q(s,a)/tau) / sum_l exp(Q(s,l)/tau), computed with the row maximum subtracted so it
+/// never overflows. As tau goes to 0 it becomes greedy; tau <= 0 is greedy outright. Ties at the
+/// maximum share the probability equally, so the draw breaks them at random (a first-max rule
+/// would send every tie of a zero table to L).
+ActionProbabilities boltzmannProbabilities(std::span<const double, kLearnedActionCount> q, double tau);
+
+/// Greedy with probability 1 - epsilon (shared among tied maxima), uniform otherwise.
+ActionProbabilities epsilonGreedyProbabilities(std::span<const double, kLearnedActionCount> q,
+                                               double epsilon);
+
+/// The behaviour-based rule the paper contrasts: head toward the largest distance (F when the
+/// front is largest, else turn toward the larger side). Ties prefer F, then L.
+ActionProbabilities largestDistanceProbabilities(const GroupedDistances& d);
+
+inline constexpr ActionProbabilities kUniformProbabilities{1.0 / 3, 1.0 / 3, 1.0 / 3};
+
+/// One draw from the probabilities.
+Action drawAction(const ActionProbabilities& p, Rng& rng);
+
+/// learned: exploration over the Q-table. random and largest_distance: fixed baselines that do
+/// not learn.
+enum class PolicyKind { Learned, Random, LargestDistance };
+enum class ExplorationKind { Boltzmann, EpsilonGreedy };
+std::string_view policyName(PolicyKind k);
+std::optional<PolicyKind> policyFromName(std::string_view name);
+std::string_view explorationName(ExplorationKind k);
+std::optional<ExplorationKind> explorationFromName(std::string_view name);
+
+}  // namespace qnav

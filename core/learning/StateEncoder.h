@@ -1,0 +1,58 @@
+#pragma once
+// Turns the three grouped distances into a discrete state.
+//
+// rank (the paper): s = [left right front] as ranks, 1 = smallest distance, 3 = largest. The six
+// states are indexed in the canonical order 123, 132, 213, 231, 312, 321. Ties: equal distances
+// are ranked in the order left, right, front (the earlier direction gets the smaller rank), so
+// (500, 500, 900) is [1 2 3] and (700, 700, 700) is [1 2 3].
+//
+// rank_health: the rank state and whether the observation is sub-health (12 states: the six
+// health states 123h..321h, then the six sub-health ones 123s..321s).
+//
+// binned: each distance on its own in three absolute levels (n)ear < subhealth_mm <= (m)id <
+// far_mm <= (f)ar, 27 states labelled left, right, front ("nmf").
+
+#include "core/common/GroupedDistances.h"
+
+#include <array>
+#include <optional>
+#include <string>
+#include <string_view>
+
+namespace qnav {
+
+inline constexpr int kRankStateCount = 6;
+/// The canonical labels, in row order.
+inline constexpr std::array<std::string_view, kRankStateCount> kRankStateLabels{"123", "132", "213",
+                                                                              "231", "312", "321"};
+
+/// The rank vector [left right front] for the distances.
+std::array<int, 3> rankVector(const GroupedDistances& d);
+/// Canonical index (0..5) of the rank state of the distances.
+int rankStateIndex(const GroupedDistances& d);
+/// Canonical index of a label such as "132", or nothing.
+std::optional<int> rankStateFromLabel(std::string_view label);
+
+enum class StateEncoding { Rank, RankHealth, Binned };
+std::string_view encodingName(StateEncoding e);
+std::optional<StateEncoding> encodingFromName(std::string_view name);
+
+class StateEncoder {
+public:
+    StateEncoder(StateEncoding encoding, double subHealthMm, double farMm);
+    StateEncoding encoding() const { return encoding_; }
+    int stateCount() const;
+    int encode(const GroupedDistances& d) const;
+    /// The label of state `index`: "132", "132h", "nmf".
+    std::string label(int index) const;
+    /// The rank state (0..5) that a state of this encoding refines (binned states: -1).
+    int rankPart(int index) const;
+
+private:
+    int level(double distanceMm) const;
+    StateEncoding encoding_;
+    double subHealthMm_;
+    double farMm_;
+};
+
+}  // namespace qnav

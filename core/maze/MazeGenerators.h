@@ -1,0 +1,40 @@
+#pragma once
+// Maze generators: the bundled mazes are made by these (and the editor's templates will be), so a
+// spiral of any width, loop count, handedness or rotation can be produced and tested.
+
+#include "core/maze/Maze.h"
+
+#include <cstdint>
+
+namespace qnav {
+
+struct SpiralSpec {
+    /// Wall segments of the square spiral; lengths run 1, 1, 2, 2, 3, 3, ... corridor widths, so
+    /// 8 segments make two turns around the centre. At least 5.
+    int segments = 8;
+    double corridorWidthM = 1.1;  ///< centre-to-centre distance of neighbouring walls
+    bool clockwise = false;       ///< false: the robot turns left to follow it outwards
+    double rotationDeg = 0.0;     ///< the whole maze rotated about the start
+    /// Walls: thin segments. ConesAndBoxes: the field test of Fig. 7, inner wall of plastic
+    /// cones and outer loop of cardboard boxes.
+    enum class Style { Walls, ConesAndBoxes } style = Style::Walls;
+    double coneRadiusM = 0.12;
+    double coneSpacingM = 0.30;  ///< centre to centre; leaves 6 cm gaps that the robot cannot pass
+    double boxThicknessM = 0.30;
+    double boxLengthM = 0.45;
+};
+
+/// A square spiral with the robot at its centre heading north (before rotation), and the exit
+/// region at the mouth of the outermost corridor.
+Maze makeSpiral(const SpiralSpec& spec);
+
+/// A corridor of `widthM` along the polyline `pathM` (at least 2 points), closed behind the first
+/// point, open past the last one, where the exit region is. The robot starts at the first point
+/// facing along the first leg.
+Maze makeCorridor(const std::vector<Vec2>& pathM, double widthM, const std::string& name);
+
+/// A rectangular room of `sizeM` (lower-left at the origin) with a doorway in its right wall,
+/// a few boxes and cones inside placed from `seed`, start near the left wall.
+Maze makeOpenRoom(const Vec2& sizeM, double doorWidthM, std::uint64_t seed);
+
+}  // namespace qnav

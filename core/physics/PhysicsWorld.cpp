@@ -1,0 +1,191 @@
+#include "core/physics/PhysicsWorld.h"
+
+#include "core/robot/AmigoBot.h"
+
+#include <box2d/box2d.h>
+
+#include <cmath>
+#include <algorithm>
+#include <array>
+
+namespace qnav {
+
+namespace {
+
+b2Vec2 toB2(const Vec2& v) { return {static_cast<float>(v.x()), static_cast<float>(v.y())}; }
+
+/// Closest-hit ray callback that ignores the robot's own fixtures and sensors: Box2D reports
+/// every fixture the ray crosses, and returning the fraction clips the ray to the closest so far.
+class ClosestObstacleCallback final : public b2RayCastCallback {
+public:
+    explicit ClosestObstacleCallback(const b2Body* robot) : robot_(robot) {}
+    float ReportFixture(b2Fixture* fixture, const b2Vec2&, const b2Vec2&, float fraction) override {
+        if (fixture->GetBody() == robot_ || fixture->IsSensor()) return -1.0f;  // ignore, go on
+        closestFraction = fraction;
+        return fraction;
+    }
+    float closestFraction = 1.0f;
+
+private:
+    const b2Body* robot_;
+};
+
+}  // namespace
+
+struct PhysicsWorld::Impl {
+    b2World world{b2Vec2(0.0f, 0.0f)};
+    b2Body* walls = nullptr;
+    b2Body* robot = nullptr;
+
+    /// The fixtures the robot touches now. A fixed-size set: this runs after every sub-step and
+    /// must not allocate; a body touches at most a handful of fixtures at once.
+    struct FixtureSet {
+        std::array<const b2Fixture*, 16> items{};
+        std::size_t count = 0;
+        void insert(const b2Fixture* f) {
+            if (count < items.size() && !contains(f)) items[count++] = f;
+        }
+        bool contains(const b2Fixture* f) const {
+            return std::find(items.begin(), items.begin() + static_cast<std::ptrdiff_t>(count), f) !=
+                   items.begin() + static_cast<std::ptrdiff_t>(count);
+        }
+        bool empty() const { return count == 0; }
+    };
+    FixtureSet touchingFixtures() const {
+        FixtureSet touching;
+        for (const b2ContactEdge* edge = robot->GetContactList(); edge; edge = edge->next) {
+            const b2Contact* contact = edge->contact;
+            if (!contact->IsTouching()) continue;
+            const b2Fixture* other =
+                contact->GetFixtureA()->GetBody() == robot ? contact->GetFixtureB() : contact->GetFixtureA();
+            touching.insert(other);
+        }
+        return touching;
+    }
+};
+
+PhysicsWorld::PhysicsWorld(const Maze& maze, const PhysicsSettings& settings)
+    : settings_(settings), impl_(std::make_unique<Impl>()) {
+    b2World& world = impl_->world;
+    b2BodyDef staticDef;
+    impl_->walls = world.CreateBody(&staticDef);
+    for (const auto& wall : maze.walls) {
+        b2EdgeShape edge;
+        edge.SetTwoSided(toB2(wall.fromM), toB2(wall.toM));
+        impl_->walls->CreateFixture(&edge, 0.0f);
+    }
+    for (const auto& box : maze.boxes) {
+        b2PolygonShape polygon;
+        polygon.SetAsBox(static_cast<float>(box.sizeM.x() / 2), static_cast<float>(box.sizeM.y() / 2),
+                         toB2(box.centerM), static_cast<float>(degToRad(box.angleDeg)));
+        impl_->walls->CreateFixture(&polygon, 0.0f);
+    }
+    for (const auto& cone : maze.cones) {
+        b2CircleShape circle;
+        circle.m_p = toB2(cone.centerM);
+        circle.m_radius = static_cast<float>(cone.radiusM);
+        impl_->walls->CreateFixture(&circle, 0.0f);
+    }
+
+    b2BodyDef robotDef;
+    robotDef.type = b2_dynamicBody;
+    robotDef.position = toB2(maze.start.positionM);
+    robotDef.angle = static_cast<float>(degToRad(maze.start.headingDeg));
+    robotDef.bullet = false;
+    robotDef.allowSleep = false;
+    impl_->robot = world.CreateBody(&robotDef);
+    const auto outline = amigo::bodyOutline();
+    b2Vec2 points[8];
+    for (std::size_t i = 0; i < outline.size(); ++i) points[i] = toB2(outline[i]);
+    b2PolygonShape body;
+    body.Set(points, 8);
+    b2FixtureDef fixture;
+    fixture.shape = &body;
+    fixture.density = 30.0f;  // ~3.6 kg over the 0.1 m^2 shell, the AmigoBot's weight
+    fixture.friction = 0.3f;
+    fixture.restitution = 0.0f;
+    impl_->robot->CreateFixture(&fixture);
+}
+
+PhysicsWorld::~PhysicsWorld() = default;
+
+Pose2 PhysicsWorld::robotPose() const {
+    const b2Vec2 p = impl_->robot->GetPosition();
+    return {{p.x, p.y}, impl_->robot->GetAngle()};
+}
+
+bool PhysicsWorld::robotTouching() const { return !impl_->touchingFixtures().empty(); }
+
+MotionResult PhysicsWorld::drive(double distanceM, const std::function<void(const Pose2&)>& onSubstep) {
+    return move(distanceM, 0.0, onSubstep);
+}
+
+MotionResult PhysicsWorld::turn(double angleRad, const std::function<void(const Pose2&)>& onSubstep) {
+    return move(0.0, angleRad, onSubstep);
+}
+
+MotionResult PhysicsWorld::move(double linearM, double angularRad,
+                                const std::function<void(const Pose2&)>& onSubstep) {
+    MotionResult result;
+    const double dt = stepSeconds();
+    const bool turning = angularRad != 0.0;
+    const double amount = turning ? std::abs(angularRad) : std::abs(linearM);
+    const double speed = turning ? settings_.turnSpeedRadps : settings_.driveSpeedMps;
+    if (amount == 0.0 || !(speed > 0.0)) return result;
+    // A whole number of sub-steps at a speed just under the nominal one, so the commanded
+    // distance is covered exactly when nothing is in the way.
+    const int substeps = std::max(1, static_cast<int>(std::ceil(amount / (speed * dt) - 1e-9)));
+    const double perStep = amount / substeps;  // metres or radians per sub-step
+    const double sign = (turning ? angularRad : linearM) < 0.0 ? -1.0 : 1.0;
+
+    b2Body* robot = impl_->robot;
+    const auto touchingBefore = impl_->touchingFixtures();
+    const Pose2 startPose = robotPose();
+    const Vec2 forward = unitVector(startPose.headingRad);
+    double previousAchieved = 0.0;
+    for (int i = 0; i < substeps; ++i) {
+        const float angleNow = robot->GetAngle();
+        if (turning) {
+            robot->SetLinearVelocity(b2Vec2(0.0f, 0.0f));
+            robot->SetAngularVelocity(static_cast<float>(sign * perStep / dt));
+        } else {
+            const b2Vec2 heading(std::cos(angleNow), std::sin(angleNow));
+            robot->SetLinearVelocity(static_cast<float>(sign * perStep / dt) * heading);
+            robot->SetAngularVelocity(0.0f);
+        }
+        impl_->world.Step(static_cast<float>(dt), settings_.velocityIterations,
+                          settings_.positionIterations);
+        ++counters_.worldSteps;
+        ++result.substeps;
+        const Pose2 pose = robotPose();
+        result.achieved = turning ? sign * (pose.headingRad - startPose.headingRad)
+                                  : sign * (pose.positionM - startPose.positionM).dot(forward);
+        if (onSubstep) onSubstep(pose);
+        // A collision: a new touching contact, or the body stalled (moved less than half of
+        // what this sub-step commanded) against something it was already touching.
+        bool newContact = false;
+        const auto touchingNow = impl_->touchingFixtures();
+        for (std::size_t k = 0; k < touchingNow.count; ++k)
+            newContact = newContact || !touchingBefore.contains(touchingNow.items[k]);
+        const bool stalled = result.achieved - previousAchieved < 0.5 * perStep;
+        previousAchieved = result.achieved;
+        if (newContact || stalled) {
+            result.collided = true;
+            break;
+        }
+    }
+    robot->SetLinearVelocity(b2Vec2(0.0f, 0.0f));
+    robot->SetAngularVelocity(0.0f);
+    return result;
+}
+
+double PhysicsWorld::castRay(const Vec2& originM, const Vec2& direction, double maxRangeM) const {
+    ++counters_.rayCasts;
+    ClosestObstacleCallback callback(impl_->robot);
+    const b2Vec2 p1 = toB2(originM);
+    const b2Vec2 p2 = toB2(originM + direction * maxRangeM);
+    impl_->world.RayCast(&callback, p1, p2);
+    return callback.closestFraction * maxRangeM;
+}
+
+}  // namespace qnav

@@ -1,0 +1,72 @@
+#pragma once
+// The Box2D world of one episode: the maze's walls, boxes and cones as static fixtures, and the
+// AmigoBot as a dynamic octagon driven by velocity over fixed sub-steps. Box2D reproduces a run
+// only from a fresh world, so build a new PhysicsWorld for every episode. SI units: metres,
+// radians, seconds. No Box2D type appears in this header.
+
+#include "core/maze/Maze.h"
+#include "core/robot/RayCaster.h"
+
+#include <cstdint>
+#include <functional>
+#include <memory>
+
+namespace qnav {
+
+struct PhysicsSettings {
+    double stepHz = 60.0;            ///< fixed physics sub-step rate; never varies during a run
+    double driveSpeedMps = 0.5;      ///< forward/backward speed (MobileSim's AmigoBot: 0.5 m/s)
+    double turnSpeedRadps = 1.745;   ///< turn-in-place rate (100 deg/s)
+    int velocityIterations = 6;
+    int positionIterations = 2;
+};
+
+/// What one commanded motion did.
+struct MotionResult {
+    bool collided = false;  ///< the body touched an obstacle it was not touching before, or stalled
+    int substeps = 0;       ///< physics steps taken
+    double achieved = 0.0;  ///< metres along the commanded direction, or radians turned
+};
+
+/// Counts of the Box2D work done, for benchmarks.
+struct PhysicsCounters {
+    std::uint64_t worldSteps = 0;
+    std::uint64_t rayCasts = 0;
+};
+
+class PhysicsWorld final : public RayCaster {
+public:
+    PhysicsWorld(const Maze& maze, const PhysicsSettings& settings);
+    ~PhysicsWorld() override;
+    PhysicsWorld(const PhysicsWorld&) = delete;
+    PhysicsWorld& operator=(const PhysicsWorld&) = delete;
+
+    const PhysicsSettings& settings() const { return settings_; }
+    double stepSeconds() const { return 1.0 / settings_.stepHz; }
+
+    /// The robot's pose now (Box2D keeps it in single precision).
+    Pose2 robotPose() const;
+
+    /// Drives straight for `distanceM` (negative: backward) at the drive speed; stops early on a
+    /// collision. `onSubstep`, if set, sees the pose after each sub-step (for smooth drawing).
+    MotionResult drive(double distanceM, const std::function<void(const Pose2&)>& onSubstep = {});
+    /// Turns in place by `angleRad` (positive: counter-clockwise, left).
+    MotionResult turn(double angleRad, const std::function<void(const Pose2&)>& onSubstep = {});
+
+    double castRay(const Vec2& originM, const Vec2& direction, double maxRangeM) const override;
+
+    /// True while the robot's body touches an obstacle.
+    bool robotTouching() const;
+
+    const PhysicsCounters& counters() const { return counters_; }
+
+private:
+    struct Impl;
+    MotionResult move(double linearM, double angularRad,
+                      const std::function<void(const Pose2&)>& onSubstep);
+    PhysicsSettings settings_;
+    std::unique_ptr<Impl> impl_;
+    mutable PhysicsCounters counters_;
+};
+
+}  // namespace qnav

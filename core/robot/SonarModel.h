@@ -1,0 +1,62 @@
+#pragma once
+// The AmigoBot's sonar ring as the learner sees it: each unit casts several rays over its 30 degree
+// cone into a RayCaster, keeps the closest echo, adds optional Gaussian noise, clips to the
+// sensor's range and rounds to whole millimetres as ARIA reports it. Per-ray ranges are kept so the
+// GUI can draw the cones.
+
+#include "core/common/GroupedDistances.h"
+#include "core/common/Rng.h"
+#include "core/robot/AmigoBot.h"
+#include "core/robot/RayCaster.h"
+
+#include <array>
+
+namespace qnav {
+
+inline constexpr int kMaxRaysPerCone = 15;
+
+struct SonarSettings {
+    int raysPerCone = 5;             ///< rays spread evenly across the cone, edges included
+    double noiseSigmaMm = 0.0;       ///< Gaussian noise added to each unit's range
+    double minRangeMm = 100.0;       ///< readings are clipped to [minRangeMm, maxRangeMm]
+    double maxRangeMm = amigo::kSonarMaxRangeMm;
+    double fieldOfViewDeg = amigo::kSonarFieldOfViewDeg;
+};
+
+/// One unit's reading.
+struct SonarUnitReading {
+    double rangeMm = 0.0;     ///< what the robot reads: closest ray + noise, clipped, whole mm
+    double echoRangeMm = 0.0; ///< closest ray before noise and clipping
+    int rayCount = 0;
+    std::array<float, kMaxRaysPerCone> rayRangeMm{};  ///< per-ray distances, for drawing
+};
+
+struct SonarScan {
+    std::array<SonarUnitReading, amigo::kSonarUnitCount> units{};
+    bool rearScanned = false;  ///< units 6 and 7 are cast only on request (they cost rays)
+    /// left = min(s0, s1), front = min(s2, s3), right = min(s4, s5).
+    GroupedDistances grouped() const;
+};
+
+class SonarModel {
+public:
+    explicit SonarModel(SonarSettings settings = {});
+    const SonarSettings& settings() const { return settings_; }
+
+    /// Reads every front unit (and the rear ones when `includeRear`) from `pose`. Noise draws come
+    /// from `rng` in unit order, one per front unit, and only when the noise sigma is positive;
+    /// the rear units are never noisy, so reading them does not change the random sequence.
+    SonarScan scan(const RayCaster& world, const Pose2& pose, Rng& rng,
+                   bool includeRear = false) const;
+
+    /// The direction, in the robot frame, of ray `ray` of `rayCount` across a cone centred on
+    /// `unitHeadingDeg`.
+    double rayAngleDeg(double unitHeadingDeg, int ray, int rayCount) const;
+
+private:
+    SonarUnitReading readUnit(const RayCaster& world, const Pose2& pose,
+                              const amigo::SonarUnit& unit, Rng& rng) const;
+    SonarSettings settings_;
+};
+
+}  // namespace qnav

@@ -1,0 +1,55 @@
+#pragma once
+// Everything a run has done: a compact record per step and a record per episode. Owned by the
+// Simulation; readers (CSV writer, GUI charts and timeline) take a const reference.
+
+#include "core/common/Geometry.h"
+#include "core/sim/StepRecord.h"
+
+#include <cstddef>
+#include <functional>
+#include <vector>
+
+namespace qnav {
+
+struct EpisodeRecord {
+    int episode = 1;              ///< 1-based
+    std::size_t firstStep = 0;    ///< index into History::steps()
+    std::size_t stepCount = 0;
+    bool escaped = false;
+    bool finished = false;        ///< escaped or truncated
+    int collisions = 0;
+    int backwardMoves = 0;
+    std::vector<double> initialQ; ///< the Q-table (row-major) when the episode began
+    Pose2 finalPose;              ///< pose after its last step
+};
+
+class History {
+public:
+    const std::vector<StepRecord>& steps() const { return steps_; }
+    const std::vector<EpisodeRecord>& episodes() const { return episodes_; }
+    std::size_t size() const { return steps_.size(); }
+
+    void clear();
+    void beginEpisode(int episode, const std::vector<double>& initialQ);
+    void append(const StepRecord& step);
+    EpisodeRecord& currentEpisode() { return episodes_.back(); }
+
+    /// Bytes held, for the memory budget.
+    std::size_t memoryBytes() const;
+
+    /// Walks the steps in order, calling `visit(step, episode, stepInEpisode, qBefore, qTable)`
+    /// with the Q-table as it was after that step (row-major) and Q(s,a) before it.
+    void replay(const std::function<void(const StepRecord&, const EpisodeRecord&, std::size_t,
+                                         double, const std::vector<double>&)>& visit) const;
+
+    /// The Q-table after step `index` (row-major), rebuilt from the episode's starting table.
+    std::vector<double> qTableAfter(std::size_t index) const;
+    /// Index of the episode holding step `index`.
+    std::size_t episodeOfStep(std::size_t index) const;
+
+private:
+    std::vector<StepRecord> steps_;
+    std::vector<EpisodeRecord> episodes_;
+};
+
+}  // namespace qnav

@@ -1,0 +1,10 @@
+qnav_core_test(test_core_common common/RngTest.cpp common/NumberFormatTest.cpp common/AtomicFileSetTest.cpp)
+qnav_core_test(test_core_robot robot/SonarModelTest.cpp)
+qnav_core_test(test_core_maze maze/MazeJsonTest.cpp maze/MazeValidatorTest.cpp maze/MazeGeneratorsTest.cpp)
+qnav_core_test(test_core_physics physics/PhysicsWorldTest.cpp)
+qnav_core_test(test_core_learning learning/StateEncoderTest.cpp learning/RewardTablesTest.cpp
+               learning/ActionPolicyTest.cpp learning/TemporalDifferenceTest.cpp)
+qnav_core_test(test_core_sim sim/SimulationTest.cpp sim/ParamRegistryTest.cpp sim/ReplayTest.cpp
+               sim/BatchRunnerTest.cpp sim/CliTest.cpp)
+target_link_libraries(test_core_physics PRIVATE qnav_physics)
+add_dependencies(test_core_sim qnav-cli)
