@@ -10,6 +10,8 @@ add_library(qnav_sim STATIC
   RunSummary.h RunSummary.cpp
   BatchRunner.h BatchRunner.cpp
   ExperimentConfig.h ExperimentConfig.cpp
+  QTableIo.h QTableIo.cpp
+  ExperimentFile.h ExperimentFile.cpp
 )
 target_link_libraries(qnav_sim PUBLIC qnav_learning qnav_physics qnav_maze Threads::Threads
                       PRIVATE qnav_warnings)

@@ -114,6 +114,15 @@ PhysicsCounters Simulation::physicsCounters() const {
     return total;
 }
 
+SonarScan Simulation::idealScanAt(const Pose2& pose) const {
+    SonarSettings settings = sonarSettingsOf(params_);
+    settings.noiseSigmaMm = 0.0;
+    Rng unused(0);
+    if (world_) return SonarModel(settings).scan(*world_, pose, unused, true);
+    const PhysicsWorld world(maze_, physicsSettingsOf(params_));
+    return SonarModel(settings).scan(world, pose, unused, true);
+}
+
 void Simulation::beginEpisode() {
     if (world_) {
         retiredCounters_.worldSteps += world_->counters().worldSteps;

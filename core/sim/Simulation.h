@@ -80,6 +80,9 @@ public:
     PhysicsCounters physicsCounters() const;
     /// Scan the rear units too (for drawing; does not change the random sequence).
     void setScanRear(bool on) { scanRear_ = on; }
+    /// A noise-free scan of all eight units from any pose in this maze, for drawing a past step
+    /// (the timeline). Uses no random numbers and changes nothing.
+    SonarScan idealScanAt(const Pose2& pose) const;
 
 private:
     void beginEpisode();

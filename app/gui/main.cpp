@@ -1,0 +1,4 @@
+// qnav: the QNav desktop application.
+#include "widgets/GuiApp.h"
+
+int main(int argc, char** argv) { return qnav::runGui(argc, argv); }

@@ -1,0 +1,1 @@
+# Qt Test tests of the widgets, run on the offscreen platform.

@@ -1,0 +1,139 @@
+#include "widgets/GuiApp.h"
+
+#include "core/sim/ExperimentConfig.h"
+#include "core/sim/Presets.h"
+#include "widgets/LiveView.h"
+#include "widgets/MainWindow.h"
+#include "widgets/ParametersPanel.h"
+#include "widgets/RewardTableModel.h"
+#include "widgets/SessionFiles.h"
+#include "widgets/SimulationController.h"
+
+#include <QApplication>
+#include <QCommandLineParser>
+#include <QDir>
+#include <QFileInfo>
+#include <QScreen>
+#include <QSettings>
+#include <QTimer>
+
+#include <iostream>
+
+// Q_INIT_RESOURCE must be used outside any namespace; this wraps it.
+static void initQnavResources() { Q_INIT_RESOURCE(qnav); }
+
+namespace qnav {
+
+namespace {
+
+QString defaultMaze() {
+    const QStringList candidates{QStringLiteral(QNAV_DEFAULT_MAZE),
+                                 QCoreApplication::applicationDirPath() + "/../../mazes/spiral.json",
+                                 QCoreApplication::applicationDirPath() + "/../share/qnav/mazes/spiral.json"};
+    for (const QString& c : candidates)
+        if (QFileInfo::exists(c)) return QFileInfo(c).absoluteFilePath();
+    return {};
+}
+
+int usageError(const QString& message) {
+    std::cerr << "qnav: error: " << message.toStdString() << "\n(see qnav --help)\n";
+    return 2;
+}
+
+}  // namespace
+
+int runGui(int argc, char** argv) {
+    QApplication app(argc, argv);
+    initQnavResources();  // the icon lives in the static widgets library
+    QApplication::setOrganizationName("QNav");
+    QApplication::setApplicationName("QNav");
+    QApplication::setApplicationVersion(QNAV_VERSION);
+    QApplication::setWindowIcon(QIcon(":/qnav/qnav.svg"));
+
+    QCommandLineParser parser;
+    parser.setApplicationDescription(
+        "QNav: watch an AmigoBot learn by Q-learning to drive out of a spiral maze "
+        "(\"A Reinforcement Learning Based Robotic Navigation System\").");
+    parser.addHelpOption();
+    parser.addVersionOption();
+    parser.addPositionalArgument("maze", "Maze file to open (default: the paper's spiral).", "[MAZE]");
+    QCommandLineOption steps("steps", "Run N decisions at start (no animation).", "N");
+    QCommandLineOption screenshot("screenshot", "Save the whole window to FILE (PNG) after --steps, then exit.", "FILE");
+    QCommandLineOption set("set", "Set a parameter, key=value (repeatable; see qnav-cli params).", "key=value");
+    QCommandLineOption preset("preset", "Start from a named parameter set (see qnav-cli presets).", "NAME");
+    QCommandLineOption seed("seed", "Seed of the run.", "N");
+    QCommandLineOption size("size", "Window size for --screenshot, WIDTHxHEIGHT (default 1600x1000).", "WxH", "1600x1000");
+    for (const auto* o : {&steps, &screenshot, &set, &preset, &seed, &size}) parser.addOption(*o);
+    if (!parser.parse(QCoreApplication::arguments())) return usageError(parser.errorText());
+    if (parser.isSet("help")) {
+        std::cout << parser.helpText().toStdString();
+        return 0;
+    }
+    if (parser.isSet("version")) {
+        std::cout << "qnav " << QNAV_VERSION << "\n";
+        return 0;
+    }
+
+    SimulationParams params;
+    if (parser.isSet(preset))
+        if (auto problem = applyPreset(params, parser.value(preset).toStdString())) return usageError(QString::fromStdString(*problem));
+    for (const QString& assignment : parser.values(set))
+        if (auto problem = applySetting(params, assignment.toStdString())) return usageError("--set " + QString::fromStdString(*problem));
+    if (parser.isSet(seed))
+        if (auto problem = applySetting(params, "seed=" + parser.value(seed).toStdString())) return usageError("--seed: " + QString::fromStdString(*problem));
+    if (auto problem = checkParamsConsistent(params)) return usageError(QString::fromStdString(*problem));
+    int stepCount = 0;
+    if (parser.isSet(steps)) {
+        bool ok = false;
+        stepCount = parser.value(steps).toInt(&ok);
+        if (!ok || stepCount < 0 || stepCount > 10'000'000) return usageError("--steps: expected a whole number from 0 to 10000000");
+    }
+    const bool takeScreenshot = parser.isSet(screenshot);
+    QSize windowSize(1600, 1000);
+    {
+        const QStringList parts = parser.value(size).split('x');
+        bool okW = false, okH = false;
+        if (parts.size() == 2) windowSize = QSize(parts[0].toInt(&okW), parts[1].toInt(&okH));
+        if (!okW || !okH || windowSize.width() < 400 || windowSize.height() < 300 || windowSize.width() > 8000 || windowSize.height() > 8000)
+            return usageError("--size: expected WIDTHxHEIGHT, e.g. 1600x1000");
+    }
+
+    QString mazePath = parser.positionalArguments().value(0);
+    if (mazePath.isEmpty()) mazePath = defaultMaze();
+    if (takeScreenshot) QSettings().clear();  // a screenshot shows the default layout, not the user's
+
+    MainWindow window;
+    window.controller()->setParams(params);
+    window.parametersPanel()->setParams(params);
+    window.rewardModel(0)->setTables(params.rewards);
+    window.rewardModel(1)->setTables(params.rewards);
+    if (!mazePath.isEmpty()) {
+        QString error;
+        if (!window.files()->openMaze(mazePath, &error, /*quiet=*/true)) {
+            std::cerr << "qnav: error: " << error.toStdString() << '\n';
+            return 2;
+        }
+    }
+    window.controller()->resetLearning();
+    if (takeScreenshot) window.resize(windowSize);
+    window.show();
+    if (stepCount > 0) window.controller()->runSteps(stepCount);
+
+    if (takeScreenshot) {
+        const QString file = parser.value(screenshot);
+        // Let the layout settle (docks, chart views) before grabbing.
+        for (int i = 0; i < 5; ++i) QApplication::processEvents();
+        window.prepareForScreenshot();
+        for (int i = 0; i < 5; ++i) QApplication::processEvents();
+        const QPixmap pixmap = window.grab();
+        if (!pixmap.save(file)) {
+            std::cerr << "qnav: error: " << file.toStdString() << ": cannot write the screenshot\n";
+            return 1;
+        }
+        std::cout << "qnav: wrote " << file.toStdString() << " (" << pixmap.width() << " x " << pixmap.height() << ")\n";
+        return 0;
+    }
+    return QApplication::exec();
+}
+
+}  // namespace qnav

@@ -1,0 +1,352 @@
+#include "widgets/HistoryCharts.h"
+
+#include "core/learning/Action.h"
+#include "widgets/QTableModel.h"
+
+#include <QCategoryAxis>
+#include <QLegendMarker>
+#include <QPen>
+
+#include <algorithm>
+#include <cmath>
+
+namespace qnav {
+
+namespace {
+
+QValueAxis* valueAxis(const QString& title) {
+    auto* axis = new QValueAxis;
+    axis->setTitleText(title);
+    axis->setLabelFormat("%g");
+    return axis;
+}
+
+QChart* makeChart(const QString& title) {
+    auto* chart = new QChart;
+    chart->setTitle(title);
+    chart->setAnimationOptions(QChart::NoAnimation);
+    chart->legend()->setAlignment(Qt::AlignRight);
+    chart->setMargins(QMargins(4, 4, 4, 4));
+    return chart;
+}
+
+void attach(QChart* chart, QAbstractSeries* series, QAbstractAxis* x, QAbstractAxis* y) {
+    chart->addSeries(series);
+    series->attachAxis(x);
+    series->attachAxis(y);
+}
+
+/// Sets an axis to [lo, hi] with a little headroom; a flat range gets +-1.
+void setRange(QValueAxis* axis, double lo, double hi, bool pad = true) {
+    if (!(hi > lo)) {
+        lo -= 1.0;
+        hi += 1.0;
+    }
+    const double margin = pad ? 0.05 * (hi - lo) : 0.0;
+    axis->setRange(lo - margin, hi + margin);
+}
+
+QValueAxis* axisOf(QChart* chart, Qt::Orientation orientation, int which = 0) {
+    const auto axes = chart->axes(orientation);
+    return axes.size() > which ? qobject_cast<QValueAxis*>(axes[which]) : nullptr;
+}
+
+}  // namespace
+
+void makeLegendToggleable(QChart* chart) {
+    for (QLegendMarker* marker : chart->legend()->markers()) {
+        QObject::disconnect(marker, &QLegendMarker::clicked, nullptr, nullptr);
+        QObject::connect(marker, &QLegendMarker::clicked, chart, [marker] {
+            QAbstractSeries* series = marker->series();
+            series->setVisible(!series->isVisible());
+            marker->setVisible(true);
+            QColor label = marker->labelBrush().color();
+            label.setAlphaF(series->isVisible() ? 1.0f : 0.35f);
+            marker->setLabelBrush(label);
+            QBrush brush = marker->brush();
+            QColor c = brush.color();
+            c.setAlphaF(series->isVisible() ? 1.0f : 0.25f);
+            brush.setColor(c);
+            marker->setBrush(brush);
+        });
+    }
+}
+
+HistoryCharts::HistoryCharts(QObject* parent) : QObject(parent) {
+    for (int f = 0; f < kFigureCount; ++f) charts_[static_cast<std::size_t>(f)] = makeChart(figureTitle(static_cast<Figure>(f)));
+
+    // Fig. 10 and 11 axes; their series are built when the state count is known.
+    for (Figure f : {Figure::AllQValues, Figure::StateQValues}) {
+        QChart* c = chart(f);
+        c->addAxis(valueAxis(tr("step")), Qt::AlignBottom);
+        c->addAxis(valueAxis(tr("Q value")), Qt::AlignLeft);
+    }
+
+    // Fig. 9: the action code over steps, drawn as a step plot.
+    {
+        QChart* c = chart(Figure::Actions);
+        auto* x = valueAxis(tr("step"));
+        auto* y = new QCategoryAxis;
+        y->setTitleText(tr("action"));
+        y->setLabelsPosition(QCategoryAxis::AxisLabelsPositionOnValue);
+        y->append(tr("0 L"), 0);
+        y->append(tr("1 R"), 1);
+        y->append(tr("2 F"), 2);
+        y->append(tr("3 Back"), 3);
+        y->setRange(-0.3, 3.3);
+        c->addAxis(x, Qt::AlignBottom);
+        c->addAxis(y, Qt::AlignLeft);
+        actionSeries_ = new QLineSeries;
+        actionSeries_->setName(tr("action"));
+        actionSeries_->setPen(QPen(QColor(40, 80, 160), 1.2));
+        attach(c, actionSeries_, x, y);
+        c->legend()->hide();
+    }
+
+    // Learning curve.
+    {
+        QChart* c = chart(Figure::LearningCurve);
+        auto* x = valueAxis(tr("episode"));
+        auto* y = valueAxis(tr("steps in the episode"));
+        c->addAxis(x, Qt::AlignBottom);
+        c->addAxis(y, Qt::AlignLeft);
+        curveSeries_ = new QLineSeries;
+        curveSeries_->setName(tr("steps"));
+        curveSeries_->setPen(QPen(QColor(90, 90, 90), 1.5));
+        escapedSeries_ = new QScatterSeries;
+        escapedSeries_->setName(tr("escaped"));
+        escapedSeries_->setColor(QColor(40, 170, 80));
+        escapedSeries_->setMarkerSize(9);
+        failedSeries_ = new QScatterSeries;
+        failedSeries_->setName(tr("step limit"));
+        failedSeries_->setColor(QColor(210, 50, 40));
+        failedSeries_->setMarkerSize(9);
+        for (QAbstractSeries* s : std::initializer_list<QAbstractSeries*>{curveSeries_, escapedSeries_, failedSeries_})
+            attach(c, s, x, y);
+        x->setTickType(QValueAxis::TicksDynamic);
+        x->setTickInterval(1);
+    }
+
+    // tau and reward.
+    {
+        QChart* c = chart(Figure::TauReward);
+        auto* x = valueAxis(tr("step"));
+        auto* yTau = valueAxis(tr("tau"));
+        auto* yReward = valueAxis(tr("reward"));
+        c->addAxis(x, Qt::AlignBottom);
+        c->addAxis(yTau, Qt::AlignLeft);
+        c->addAxis(yReward, Qt::AlignRight);
+        tauSeries_ = new QLineSeries;
+        tauSeries_->setName(tr("tau (temperature)"));
+        tauSeries_->setPen(QPen(QColor(150, 60, 170), 2));
+        rewardSeries_ = new QLineSeries;
+        rewardSeries_->setName(tr("reward"));
+        rewardSeries_->setPen(QPen(QColor(30, 140, 120, 180), 1));
+        attach(c, tauSeries_, x, yTau);
+        attach(c, rewardSeries_, x, yReward);
+    }
+    for (QChart* c : charts_) makeLegendToggleable(c);
+    chosenStates_ = {*rankStateFromLabel("231"), *rankStateFromLabel("213")};
+}
+
+HistoryCharts::~HistoryCharts() {
+    for (QChart* c : charts_) delete c;
+}
+
+QChart* HistoryCharts::chart(Figure figure) const { return charts_[static_cast<std::size_t>(figure)]; }
+
+QString HistoryCharts::figureTitle(Figure figure) {
+    switch (figure) {
+        case Figure::AllQValues: return tr("All Q-values over steps (paper Fig. 10)");
+        case Figure::StateQValues: return tr("Q-values of chosen states (paper Fig. 11)");
+        case Figure::Actions: return tr("Action switching history (paper Fig. 9)");
+        case Figure::LearningCurve: return tr("Learning curve: steps per episode");
+        case Figure::TauReward: return tr("Temperature tau and reward over steps");
+    }
+    return {};
+}
+
+QString HistoryCharts::figureFileName(Figure figure) {
+    switch (figure) {
+        case Figure::AllQValues: return QStringLiteral("fig10_q_history");
+        case Figure::StateQValues: return QStringLiteral("fig11_q_states");
+        case Figure::Actions: return QStringLiteral("fig9_actions");
+        case Figure::LearningCurve: return QStringLiteral("learning_curve");
+        case Figure::TauReward: return QStringLiteral("tau_reward");
+    }
+    return {};
+}
+
+QColor HistoryCharts::stateColor(int state, int stateCount) {
+    static const QColor palette[] = {QColor(31, 119, 180), QColor(255, 127, 14), QColor(44, 160, 44),
+                                     QColor(214, 39, 40),  QColor(148, 103, 189), QColor(140, 86, 75)};
+    if (stateCount <= 6) return palette[state % 6];
+    return QColor::fromHsvF(static_cast<float>(state) / static_cast<float>(stateCount), 0.75f, 0.8f);
+}
+
+Qt::PenStyle HistoryCharts::actionPenStyle(int action) {
+    return action == 0 ? Qt::SolidLine : (action == 1 ? Qt::DashLine : Qt::DotLine);
+}
+
+void HistoryCharts::setChosenStates(std::vector<int> states) {
+    chosenStates_ = std::move(states);
+}
+
+void HistoryCharts::setPresentationScale(double scale) {
+    scale_ = scale;
+    for (QChart* c : charts_) {
+        QFont title = c->titleFont();
+        title.setPointSizeF(11.0 * scale);
+        title.setBold(true);
+        c->setTitleFont(title);
+        QFont legend = c->legend()->font();
+        legend.setPointSizeF(8.5 * scale);
+        c->legend()->setFont(legend);
+        for (QAbstractAxis* axis : c->axes()) {
+            QFont f = axis->labelsFont();
+            f.setPointSizeF(8.5 * scale);
+            axis->setLabelsFont(f);
+            QFont t = axis->titleFont();
+            t.setPointSizeF(9.0 * scale);
+            axis->setTitleFont(t);
+        }
+    }
+    builtStateCount_ = -1;  // pens are rebuilt with the new width
+    builtChosenStates_.clear();
+}
+
+void HistoryCharts::rebuildQSeries(const StateEncoder& encoder, int stateCount) {
+    QChart* c = chart(Figure::AllQValues);
+    for (QLineSeries* s : qSeries_) {
+        c->removeSeries(s);
+        delete s;
+    }
+    qSeries_.clear();
+    for (int s = 0; s < stateCount; ++s)
+        for (int a = 0; a < 3; ++a) {
+            auto* series = new QLineSeries;
+            series->setName(QStringLiteral("Q(%1, %2)").arg(stateVectorLabel(encoder.label(s)), QString("LRF")[a]));
+            QPen pen(stateColor(s, stateCount), 1.6 * scale_);
+            pen.setStyle(actionPenStyle(a));
+            series->setPen(pen);
+            attach(c, series, axisOf(c, Qt::Horizontal), axisOf(c, Qt::Vertical));
+            qSeries_.push_back(series);
+        }
+    // 54 legend entries for the binned encoding would swamp the chart.
+    c->legend()->setVisible(stateCount <= 12);
+    makeLegendToggleable(c);
+    builtStateCount_ = stateCount;
+}
+
+void HistoryCharts::rebuildChosenSeries(const StateEncoder& encoder) {
+    QChart* c = chart(Figure::StateQValues);
+    for (QLineSeries* s : chosenSeries_) {
+        c->removeSeries(s);
+        delete s;
+    }
+    chosenSeries_.clear();
+    for (int state : chosenStates_)
+        for (int a = 0; a < 3; ++a) {
+            auto* series = new QLineSeries;
+            series->setName(QStringLiteral("%1 %2").arg(stateVectorLabel(encoder.label(state)), QString("LRF")[a]));
+            static const QColor actionColors[] = {QColor(31, 119, 180), QColor(214, 39, 40), QColor(44, 160, 44)};
+            QPen pen(actionColors[a], 2.0 * scale_);
+            pen.setStyle(state == chosenStates_.front() ? Qt::SolidLine : Qt::DashLine);
+            series->setPen(pen);
+            attach(c, series, axisOf(c, Qt::Horizontal), axisOf(c, Qt::Vertical));
+            chosenSeries_.push_back(series);
+        }
+    makeLegendToggleable(c);
+    builtChosenStates_ = chosenStates_;
+}
+
+void HistoryCharts::update(const HistorySeries& series, const StateEncoder& encoder) {
+    const int stateCount = series.stateCount() > 0 ? series.stateCount() : encoder.stateCount();
+    if (stateCount != builtStateCount_) {
+        rebuildQSeries(encoder, stateCount);
+        builtChosenStates_.clear();
+    }
+    std::vector<int> valid;
+    for (int s : chosenStates_)
+        if (s >= 0 && s < stateCount) valid.push_back(s);
+    chosenStates_ = valid;
+    if (builtChosenStates_ != chosenStates_) rebuildChosenSeries(encoder);
+
+    const double steps = std::max<double>(1.0, static_cast<double>(series.stepCount()));
+    const bool haveData = series.stepCount() > 0 && series.stateCount() == stateCount;
+    // Fig. 10
+    double lo = 0, hi = 0;
+    for (int s = 0; s < stateCount; ++s)
+        for (int a = 0; a < 3; ++a) {
+            QLineSeries* line = qSeries_[static_cast<std::size_t>(s * 3 + a)];
+            if (!haveData) {
+                line->clear();
+                continue;
+            }
+            const auto& data = series.q(s, a);
+            line->replace(data.points());
+            lo = std::min(lo, data.minimum());
+            hi = std::max(hi, data.maximum());
+        }
+    setRange(axisOf(chart(Figure::AllQValues), Qt::Horizontal), 1, steps, false);
+    setRange(axisOf(chart(Figure::AllQValues), Qt::Vertical), lo, hi);
+    // Fig. 11
+    lo = 0;
+    hi = 0;
+    for (std::size_t i = 0; i < chosenSeries_.size(); ++i) {
+        const int state = chosenStates_[i / 3];
+        const int action = static_cast<int>(i % 3);
+        if (!haveData) {
+            chosenSeries_[i]->clear();
+            continue;
+        }
+        const auto& data = series.q(state, action);
+        chosenSeries_[i]->replace(data.points());
+        lo = std::min(lo, data.minimum());
+        hi = std::max(hi, data.maximum());
+    }
+    setRange(axisOf(chart(Figure::StateQValues), Qt::Horizontal), 1, steps, false);
+    setRange(axisOf(chart(Figure::StateQValues), Qt::Vertical), lo, hi);
+    // Fig. 9: a step plot; each sample becomes a horizontal run to the next.
+    {
+        const QList<QPointF> points = series.actions().points();
+        QList<QPointF> stepped;
+        stepped.reserve(points.size() * 2);
+        for (qsizetype i = 0; i < points.size(); ++i) {
+            if (i > 0) stepped.append({points[i].x(), points[i - 1].y()});
+            stepped.append(points[i]);
+        }
+        actionSeries_->replace(stepped);
+        setRange(axisOf(chart(Figure::Actions), Qt::Horizontal), 1, steps, false);
+    }
+    // Learning curve.
+    {
+        QList<QPointF> all, escaped, failed;
+        double most = 1;
+        for (const auto& e : series.episodes()) {
+            const QPointF p(e.episode, e.steps);
+            all.append(p);
+            (e.escaped ? escaped : failed).append(p);
+            most = std::max<double>(most, e.steps);
+        }
+        curveSeries_->replace(all);
+        escapedSeries_->replace(escaped);
+        failedSeries_->replace(failed);
+        const double episodes = std::max<double>(1.0, static_cast<double>(series.episodes().size()));
+        auto* x = axisOf(chart(Figure::LearningCurve), Qt::Horizontal);
+        x->setRange(0.5, episodes + 0.5);
+        x->setTickInterval(std::max(1.0, std::ceil(episodes / 10.0)));
+        setRange(axisOf(chart(Figure::LearningCurve), Qt::Vertical), 0, most);
+    }
+    // tau and reward.
+    {
+        tauSeries_->replace(series.tau().points());
+        rewardSeries_->replace(series.reward().points());
+        setRange(axisOf(chart(Figure::TauReward), Qt::Horizontal), 1, steps, false);
+        setRange(axisOf(chart(Figure::TauReward), Qt::Vertical, 0), 0, std::max(1e-3, series.tau().maximum()));
+        setRange(axisOf(chart(Figure::TauReward), Qt::Vertical, 1), std::min(0.0, series.reward().minimum()),
+                 std::max(0.0, series.reward().maximum()));
+    }
+}
+
+}  // namespace qnav

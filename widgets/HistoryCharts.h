@@ -1,0 +1,67 @@
+#pragma once
+// The paper's figures as live Qt Charts, fed from HistorySeries: all 18 Q-values (Fig. 10), the
+// Q-values of chosen states (Fig. 11, [2 3 1] and [2 1 3] by default), the action switching
+// history (Fig. 9, y = 0 L, 1 R, 2 F, 3 Back), the learning curve (steps per episode), and tau with
+// the reward. The same objects render in the GUI and headless (figure export).
+
+#include "core/learning/StateEncoder.h"
+#include "widgets/HistorySeries.h"
+
+#include <QChart>
+#include <QLineSeries>
+#include <QScatterSeries>
+#include <QValueAxis>
+
+#include <array>
+#include <vector>
+
+namespace qnav {
+
+class HistoryCharts : public QObject {
+    Q_OBJECT
+public:
+    enum class Figure { AllQValues, StateQValues, Actions, LearningCurve, TauReward };
+    static constexpr int kFigureCount = 5;
+
+    explicit HistoryCharts(QObject* parent = nullptr);
+    ~HistoryCharts() override;
+
+    QChart* chart(Figure figure) const;
+    static QString figureTitle(Figure figure);
+    /// A file-friendly name: "fig10_q_history" ...
+    static QString figureFileName(Figure figure);
+
+    /// Re-reads the series (cheap: at most two points per bucket per series).
+    void update(const HistorySeries& series, const StateEncoder& encoder);
+    /// Which states Fig. 11 shows (encoder state indices).
+    void setChosenStates(std::vector<int> states);
+    const std::vector<int>& chosenStates() const { return chosenStates_; }
+    /// Larger fonts and lines for presentation mode.
+    void setPresentationScale(double scale);
+
+    static QColor stateColor(int state, int stateCount);
+    static Qt::PenStyle actionPenStyle(int action);
+
+private:
+    void rebuildQSeries(const StateEncoder& encoder, int stateCount);
+    void rebuildChosenSeries(const StateEncoder& encoder);
+
+    std::array<QChart*, kFigureCount> charts_{};
+    std::vector<QLineSeries*> qSeries_;
+    std::vector<QLineSeries*> chosenSeries_;
+    std::vector<int> chosenStates_;
+    std::vector<int> builtChosenStates_;
+    QLineSeries* actionSeries_ = nullptr;
+    QLineSeries* curveSeries_ = nullptr;
+    QScatterSeries* escapedSeries_ = nullptr;
+    QScatterSeries* failedSeries_ = nullptr;
+    QLineSeries* tauSeries_ = nullptr;
+    QLineSeries* rewardSeries_ = nullptr;
+    int builtStateCount_ = -1;
+    double scale_ = 1.0;
+};
+
+/// Lets a click on a legend entry hide or show its series (the entry stays, greyed).
+void makeLegendToggleable(QChart* chart);
+
+}  // namespace qnav

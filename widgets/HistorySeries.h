@@ -1,0 +1,52 @@
+#pragma once
+// The plotted histories of a run, accumulated incrementally from the core History: every Q(s,a)
+// over steps (Fig. 10/11), the action codes (Fig. 9), tau and reward, and per-episode outcomes
+// (learning curve). Each series is a MinMaxDownsampler, so 10^6 steps cost the same to draw as 10^3.
+
+#include "core/learning/StateEncoder.h"
+#include "core/sim/History.h"
+#include "widgets/MinMaxDownsampler.h"
+
+#include <vector>
+
+namespace qnav {
+
+struct EpisodePoint {
+    int episode = 0;
+    int steps = 0;
+    bool escaped = false;
+};
+
+class HistorySeries {
+public:
+    explicit HistorySeries(std::size_t maxBuckets = 1024);
+
+    /// Takes the steps added since the last call (restarting if the history was cleared).
+    void consume(const History& history, int stateCount);
+    void clear();
+
+    std::size_t stepCount() const { return processed_; }
+    int stateCount() const { return stateCount_; }
+    const MinMaxDownsampler& q(int state, int action) const {
+        return q_[static_cast<std::size_t>(state * 3 + action)];
+    }
+    const MinMaxDownsampler& actions() const { return actions_; }
+    const MinMaxDownsampler& tau() const { return tau_; }
+    const MinMaxDownsampler& reward() const { return reward_; }
+    const std::vector<EpisodePoint>& episodes() const { return episodes_; }
+    /// Increments on every change, so views can skip redrawing when nothing changed.
+    std::uint64_t revision() const { return revision_; }
+
+private:
+    std::size_t maxBuckets_;
+    int stateCount_ = 0;
+    std::size_t processed_ = 0;
+    std::size_t episodeIndex_ = 0;  ///< episode of the next step to process
+    std::vector<double> table_;     ///< the Q-table after the last processed step
+    std::vector<MinMaxDownsampler> q_;
+    MinMaxDownsampler actions_, tau_, reward_;
+    std::vector<EpisodePoint> episodes_;
+    std::uint64_t revision_ = 0;
+};
+
+}  // namespace qnav

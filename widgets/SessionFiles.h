@@ -1,0 +1,51 @@
+#pragma once
+// The File menu's work: open a maze (dialog, recent files, drag and drop), save and open a whole
+// experiment, export steps.csv (the same bytes as qnav-cli for the same maze, parameters and
+// seed), export and import the Q-table, export figures. Every failure shows a dialog that names
+// the file and the place, and leaves the current state as it was.
+
+#include <QObject>
+#include <QStringList>
+
+class QWidget;
+
+namespace qnav {
+
+class SimulationController;
+
+class SessionFiles : public QObject {
+    Q_OBJECT
+public:
+    SessionFiles(SimulationController* controller, QWidget* dialogParent);
+
+    /// Loads a maze file; on failure shows a dialog (unless `quiet`) and returns false, changing nothing.
+    bool openMaze(const QString& path, QString* error = nullptr, bool quiet = false);
+    bool openExperiment(const QString& path, QString* error = nullptr, bool quiet = false);
+    bool saveExperiment(const QString& path, QString* error = nullptr);
+    bool exportStepsCsv(const QString& path, QString* error = nullptr);
+    /// .csv or .json by suffix.
+    bool exportQTable(const QString& path, QString* error = nullptr);
+    bool importQTable(const QString& path, QString* error = nullptr, bool quiet = false);
+
+    QStringList recentMazes() const;
+
+public slots:
+    void chooseAndOpenMaze();
+    void chooseAndOpenExperiment();
+    void chooseAndSaveExperiment();
+    void chooseAndExportStepsCsv();
+    void chooseAndExportQTable();
+    void chooseAndImportQTable();
+
+signals:
+    void recentMazesChanged();
+    void statusMessage(const QString& text);
+
+private:
+    void rememberMaze(const QString& path);
+    bool fail(const QString& title, const QString& message, QString* error, bool quiet);
+    SimulationController* controller_;
+    QWidget* dialogParent_;
+};
+
+}  // namespace qnav

@@ -1,0 +1,129 @@
+#pragma once
+// Runs a core Simulation for the GUI on a fixed frame clock. Each frame (16 ms) it advances the
+// simulation by wall time x speed, in whole physics sub-steps, and never spends more than
+// kFrameBudgetMs of the frame on simulating, so the window stays responsive at every speed; at
+// "as fast as possible" it runs as many decisions as fit in that budget. The simulation runs on
+// the GUI thread on purpose: a run stays one deterministic sequence, and the views read it without
+// locks or copies.
+
+#include "core/maze/Maze.h"
+#include "core/sim/Simulation.h"
+
+#include <QElapsedTimer>
+#include <QObject>
+#include <QString>
+#include <QTimer>
+
+#include <memory>
+#include <vector>
+
+namespace qnav {
+
+class SimulationController : public QObject {
+    Q_OBJECT
+public:
+    /// Playback speeds as multiples of real time; the last is "as fast as possible".
+    static const std::vector<double>& speeds();
+    static QString speedLabel(int index);
+    static constexpr int kFrameIntervalMs = 16;
+    static constexpr int kFrameBudgetMs = 8;
+
+    explicit SimulationController(QObject* parent = nullptr);
+    ~SimulationController() override;
+
+    // --- the experiment -------------------------------------------------------------------
+    /// Replaces the maze (and restarts learning). The previous maze stays if this throws.
+    void setMaze(const Maze& maze, const QString& path);
+    const Maze& maze() const { return maze_; }
+    QString mazePath() const { return mazePath_; }
+    /// New parameters. Those that need a reset are kept pending until resetLearning().
+    void setParams(const SimulationParams& params);
+    const SimulationParams& params() const { return params_; }
+    bool resetPending() const { return resetPending_; }
+    Simulation& simulation() { return *simulation_; }
+    const Simulation& simulation() const { return *simulation_; }
+
+    // --- running ----------------------------------------------------------------------------
+    bool isRunning() const { return running_; }
+    int speedIndex() const { return speedIndex_; }
+    bool pauseAtEpisodeEnd() const { return pauseAtEpisodeEnd_; }
+    /// Set a reason that blocks running (e.g. an invalid maze in the editor); empty clears it.
+    void setRunBlocker(const QString& reason);
+    QString runBlocker() const { return runBlocker_; }
+
+    /// Runs `count` decisions at once (no animation), e.g. for --steps and tests.
+    void runSteps(int count);
+
+    // --- what to draw -----------------------------------------------------------------------
+    /// The robot pose to draw now: mid-motion while a move is being animated.
+    Pose2 displayPose() const;
+    /// The scan that goes with displayPose() (the last one taken).
+    const SonarScan& displayScan() const { return simulation_->currentScan(); }
+    bool hasDecision() const { return hasDecision_; }
+    const DecisionDetail& lastDecision() const { return lastDecision_; }
+    /// The scan the last decision was taken from (before its move).
+    const SonarScan& lastDecisionScan() const { return lastDecisionScan_; }
+    int escapes() const { return escapes_; }
+    /// Decisions per second over the last second of running (0 when paused).
+    double decisionsPerSecond() const { return decisionsPerSecond_; }
+    /// Wall time the last frame spent simulating, milliseconds.
+    double lastFrameWorkMs() const { return lastFrameWorkMs_; }
+
+public slots:
+    void run();
+    void pause();
+    void toggleRun();
+    void stepOnce();
+    void resetEpisode();
+    void resetLearning();
+    void setSpeedIndex(int index);
+    void setPauseAtEpisodeEnd(bool on) { pauseAtEpisodeEnd_ = on; }
+    /// One frame's worth of work; called by the frame timer (public for tests and benchmarks).
+    void advanceFrame(double wallSeconds);
+
+signals:
+    void mazeChanged();
+    void learningReset();
+    /// One or more decisions were made since the last signal.
+    void stepped();
+    /// The drawn pose moved (animation or step).
+    void frameAdvanced();
+    void runningChanged(bool running);
+    void paramsChanged();
+    void speedChanged(int index);
+    void episodeFinished(int episode, bool escaped, int steps);
+    void message(const QString& text);
+
+private slots:
+    void onFrameTimer();
+
+private:
+    void rebuildSimulation();
+    /// One decision; records its sub-step poses when `animate`. Returns false at a pause point.
+    bool decide(bool animate);
+
+    Maze maze_;
+    QString mazePath_;
+    SimulationParams params_;
+    bool resetPending_ = false;
+    std::unique_ptr<Simulation> simulation_;
+    QTimer frameTimer_;
+    QElapsedTimer frameClock_;
+    bool running_ = false;
+    int speedIndex_ = 2;
+    bool pauseAtEpisodeEnd_ = true;
+    QString runBlocker_;
+    double pendingSimSeconds_ = 0.0;   ///< simulated time owed to the animation
+    std::vector<Pose2> substepPoses_;  ///< the move being animated
+    std::size_t substepCursor_ = 0;    ///< poses of substepPoses_ already shown
+    bool hasDecision_ = false;
+    DecisionDetail lastDecision_;
+    SonarScan lastDecisionScan_;
+    int escapes_ = 0;
+    double decisionsPerSecond_ = 0.0;
+    double lastFrameWorkMs_ = 0.0;
+    int decisionsThisSecond_ = 0;
+    QElapsedTimer rateClock_;
+};
+
+}  // namespace qnav
