@@ -10,6 +10,7 @@ add_library(qnav_widgets STATIC
   MinMaxDownsampler.h MinMaxDownsampler.cpp
   HistorySeries.h HistorySeries.cpp
   HistoryCharts.h HistoryCharts.cpp
+  QSeriesToggles.h QSeriesToggles.cpp
   ParametersPanel.h ParametersPanel.cpp
   DecisionText.h DecisionText.cpp
   FigureExport.h FigureExport.cpp

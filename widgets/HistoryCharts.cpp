@@ -44,6 +44,7 @@ void setRange(QValueAxis* axis, double lo, double hi, bool pad = true) {
     }
     const double margin = pad ? 0.05 * (hi - lo) : 0.0;
     axis->setRange(lo - margin, hi + margin);
+    axis->applyNiceNumbers();
 }
 
 QValueAxis* axisOf(QChart* chart, Qt::Orientation orientation, int which = 0) {
@@ -225,17 +226,27 @@ void HistoryCharts::rebuildQSeries(const StateEncoder& encoder, int stateCount) 
     for (int s = 0; s < stateCount; ++s)
         for (int a = 0; a < 3; ++a) {
             auto* series = new QLineSeries;
-            series->setName(QStringLiteral("Q(%1, %2)").arg(stateVectorLabel(encoder.label(s)), QString("LRF")[a]));
+            series->setName(QStringLiteral("%1 %2").arg(stateVectorLabel(encoder.label(s)), QString("LRF")[a]));
             QPen pen(stateColor(s, stateCount), 1.6 * scale_);
             pen.setStyle(actionPenStyle(a));
             series->setPen(pen);
             attach(c, series, axisOf(c, Qt::Horizontal), axisOf(c, Qt::Vertical));
             qSeries_.push_back(series);
         }
-    // 54 legend entries for the binned encoding would swamp the chart.
-    c->legend()->setVisible(stateCount <= 12);
+    c->legend()->setVisible(qLegendVisible_ && stateCount <= 12);
     makeLegendToggleable(c);
     builtStateCount_ = stateCount;
+    emit qSeriesRebuilt();
+}
+
+QLineSeries* HistoryCharts::qSeries(int state, int action) const {
+    const auto i = static_cast<std::size_t>(state * 3 + action);
+    return i < qSeries_.size() ? qSeries_[i] : nullptr;
+}
+
+void HistoryCharts::setQLegendVisible(bool on) {
+    qLegendVisible_ = on;
+    chart(Figure::AllQValues)->legend()->setVisible(on && builtStateCount_ <= 12);
 }
 
 void HistoryCharts::rebuildChosenSeries(const StateEncoder& encoder) {

@@ -39,8 +39,19 @@ public:
     /// Larger fonts and lines for presentation mode.
     void setPresentationScale(double scale);
 
+    /// The Fig. 10 line of Q(state, action), or null.
+    QLineSeries* qSeries(int state, int action) const;
+    int qStateCount() const { return builtStateCount_; }
+    /// Shows the Fig. 10 legend inside the chart (for exported figures); the GUI uses its own
+    /// grid of check boxes instead, since 18 entries do not fit beside a short chart.
+    void setQLegendVisible(bool on);
+
     static QColor stateColor(int state, int stateCount);
     static Qt::PenStyle actionPenStyle(int action);
+
+signals:
+    /// The Fig. 10 series were rebuilt (new state count).
+    void qSeriesRebuilt();
 
 private:
     void rebuildQSeries(const StateEncoder& encoder, int stateCount);
@@ -59,6 +70,7 @@ private:
     QLineSeries* rewardSeries_ = nullptr;
     int builtStateCount_ = -1;
     double scale_ = 1.0;
+    bool qLegendVisible_ = false;
 };
 
 /// Lets a click on a legend entry hide or show its series (the entry stays, greyed).

@@ -7,6 +7,7 @@
 #include "widgets/MazeScene.h"
 #include "widgets/MazeView.h"
 #include "widgets/ParametersPanel.h"
+#include "widgets/QSeriesToggles.h"
 #include "widgets/QTableModel.h"
 #include "widgets/RewardTableModel.h"
 #include "widgets/SessionFiles.h"
@@ -186,11 +187,28 @@ void MainWindow::buildDocks() {
         auto* chartView = new QChartView(charts_->chart(static_cast<HistoryCharts::Figure>(f)));
         chartView->setRenderHint(QPainter::Antialiasing);
         chartViews_[static_cast<std::size_t>(f)] = chartView;
+        if (f == 0) {
+            // Fig. 10 with its legend as a grid of check boxes beside it.
+            auto* page = new QWidget;
+            auto* row = new QHBoxLayout(page);
+            row->setContentsMargins(0, 0, 0, 0);
+            auto* toggles = new QSeriesToggles(charts_);
+            row->addWidget(chartView, 1);
+            row->addWidget(toggles);
+            connect(charts_, &HistoryCharts::qSeriesRebuilt, toggles,
+                    [this, toggles] { toggles->rebuild(controller_->simulation().encoder()); });
+            chartTabs_->addTab(page, tabNames[0]);
+            continue;
+        }
         chartTabs_->addTab(chartView, tabNames[static_cast<std::size_t>(f)]);
     }
     auto* chartsDock = dock(tr("Charts"), "chartsDock", chartTabs_, Qt::BottomDockWidgetArea);
     chartsDock->setMinimumHeight(220);
-    (void)paramsDock;
+    // The charts span the window's width under the view and the left dock.
+    setCorner(Qt::BottomRightCorner, Qt::RightDockWidgetArea);
+    resizeDocks({chartsDock}, {300}, Qt::Vertical);
+    resizeDocks({paramsDock, qDock}, {330, 470}, Qt::Horizontal);
+    resizeDocks({qDock, rewardsDock, decisionDock}, {200, 190, 260}, Qt::Vertical);
 }
 
 void MainWindow::buildActions() {
