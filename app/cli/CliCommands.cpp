@@ -33,7 +33,9 @@ struct BadInput : std::runtime_error {
 
 struct RunOptions {
     std::string maze;
-    std::optional<std::uint64_t> seed;
+    /// Kept as text and parsed by the parameter registry: CLI11 would read "-3" into an unsigned
+    /// seed as 2^64 - 3 instead of refusing it.
+    std::optional<std::string> seed;
     std::optional<int> steps;
     std::optional<int> episodes;
     std::string config;
@@ -90,7 +92,7 @@ SimulationParams resolveParams(const RunOptions& o) {
     if (!o.config.empty())
         if (auto problem = applyConfigFile(params, o.config)) throw BadInput(*problem);
     for (const auto& setting : o.settings)
-        if (auto problem = applySetting(params, setting)) throw BadInput("--set " + *problem);
+        if (auto problem = applySetting(params, setting)) throw BadInput("--set: " + *problem);
     auto setInt = [&](const char* key, const std::optional<long long>& value, const char* flag) {
         if (!value) return;
         if (auto problem = setParameter(params, key, std::to_string(*value)))
@@ -98,7 +100,9 @@ SimulationParams resolveParams(const RunOptions& o) {
     };
     setInt("max_steps", o.steps ? std::optional<long long>(*o.steps) : std::nullopt, "--steps");
     setInt("episodes", o.episodes ? std::optional<long long>(*o.episodes) : std::nullopt, "--episodes");
-    if (o.seed) params.seed = *o.seed;
+    if (o.seed)
+        if (auto problem = setParameter(params, "seed", *o.seed))
+            throw BadInput("--seed: " + *problem);
     if (auto problem = checkParamsConsistent(params)) throw BadInput(*problem);
     return params;
 }

@@ -34,10 +34,11 @@ std::string lineColumn(std::string_view text, std::size_t offset) {
 /// Problems that make the text unreadable as JSON before any parser sees it.
 std::optional<MazeIssue> checkEncoding(std::string_view text) {
     auto byteAt = [&](std::size_t i) { return static_cast<unsigned char>(text[i]); };
-    if (text.empty()) return MazeIssue{MazeIssue::Severity::Error, "", "the file is empty"};
+    if (text.empty())
+        return MazeIssue{MazeIssue::Severity::Error, lineColumn(text, 0), "the file is empty"};
     if (text.size() >= 2 && ((byteAt(0) == 0xFF && byteAt(1) == 0xFE) ||
                              (byteAt(0) == 0xFE && byteAt(1) == 0xFF)))
-        return MazeIssue{MazeIssue::Severity::Error, "",
+        return MazeIssue{MazeIssue::Severity::Error, lineColumn(text, 0),
                          "the file is UTF-16 encoded; maze files are UTF-8 (re-save it as UTF-8)"};
     for (std::size_t i = 0; i < text.size(); ++i) {
         if (byteAt(i) == 0) {
@@ -136,7 +137,9 @@ public:
                        bool required) {
         const auto it = object.find(key);
         if (it == object.end()) {
-            if (required) error(place, std::string("missing \"") + key + "\"");
+            // Named by the pointer the member would have ("/start", "/walls/3/to"), so that a
+            // missing top-level key has a place too.
+            if (required) error(place + "/" + key, std::string("missing \"") + key + "\"");
             return nullptr;
         }
         return &*it;
@@ -193,6 +196,41 @@ void checkFormat(FieldReader& reader, const json& root) {
             reader.error("/version", "version " + version->dump() +
                                          " is not one this QNav reads (it reads version 1)");
     }
+}
+
+/// nlohmann's DOM builder, except that a parse error is recorded with its byte position instead
+/// of thrown: the stock builder throws a number overflow ("1e400") as an out_of_range exception,
+/// which carries no position, so the error could not say where it is.
+class PositionedDomParser : public nlohmann::detail::json_sax_dom_parser<json> {
+public:
+    explicit PositionedDomParser(json& result) : json_sax_dom_parser(result, false) {}
+
+    template <class Exception>
+    bool parse_error(std::size_t position, const std::string& token, const Exception& ex) {
+        failed = true;
+        errorPosition = position;
+        errorToken = token;
+        errorMessage = ex.what();
+        return false;
+    }
+
+    bool failed = false;
+    std::size_t errorPosition = 0;  ///< bytes read when the error was found
+    std::string errorToken;         ///< the token being read
+    std::string errorMessage;
+};
+
+/// The parser's message without its "[json.exception.parse_error.101] parse error at line L,
+/// column C: " prefix (the place is reported separately).
+std::string plainParseMessage(std::string message) {
+    if (const auto bracket = message.find("] ");
+        message.starts_with("[json.exception.") && bracket != std::string::npos)
+        message = message.substr(bracket + 2);
+    if (message.starts_with("parse error"))
+        if (const auto colon = message.find(": ", message.find("column"));
+            colon != std::string::npos)
+            message = message.substr(colon + 2);
+    return message;
 }
 
 }  // namespace
@@ -288,21 +326,24 @@ MazeLoadResult parseMazeJson(std::string_view text) {
         return result;
     }
     json root;
+    PositionedDomParser parser(root);
     try {
-        root = json::parse(text.begin(), text.end(), nullptr, /*allow_exceptions=*/true,
-                           /*ignore_comments=*/false);
-    } catch (const json::parse_error& e) {
-        std::string message = e.what();
-        // nlohmann's text is "[json.exception.parse_error.101] parse error at line L, column C:
-        // syntax error while parsing ..."; keep only what follows the position.
-        if (const auto colon = message.find(": ", message.find("column")); colon != std::string::npos)
-            message = message.substr(colon + 2);
-        const std::size_t offset = e.byte > 0 ? e.byte - 1 : 0;
-        result.issues.push_back(
-            {MazeIssue::Severity::Error, lineColumn(text, offset), "invalid JSON: " + message});
-        return result;
+        json::sax_parse(text.begin(), text.end(), &parser, json::input_format_t::json,
+                        /*strict=*/true, /*ignore_comments=*/false);
     } catch (const std::exception& e) {
-        result.issues.push_back({MazeIssue::Severity::Error, "", std::string("invalid JSON: ") + e.what()});
+        result.issues.push_back(
+            {MazeIssue::Severity::Error, "", "invalid JSON: " + plainParseMessage(e.what())});
+        return result;
+    }
+    if (parser.failed) {
+        // The position is just past the offending token: point at the token's first byte when
+        // the whole token is known (a number), else at the last byte read.
+        std::size_t offset = parser.errorPosition > 0 ? parser.errorPosition - 1 : 0;
+        if (parser.errorMessage.find("number overflow") != std::string::npos &&
+            parser.errorToken.size() <= parser.errorPosition)
+            offset = parser.errorPosition - parser.errorToken.size();
+        result.issues.push_back({MazeIssue::Severity::Error, lineColumn(text, offset),
+                                 "invalid JSON: " + plainParseMessage(parser.errorMessage)});
         return result;
     }
     return mazeFromJsonValue(root);

@@ -105,6 +105,14 @@ PhysicsWorld::PhysicsWorld(const Maze& maze, const PhysicsSettings& settings)
     fixture.friction = 0.3f;
     fixture.restitution = 0.0f;
     impl_->robot->CreateFixture(&fixture);
+    // The AmigoBot turns about its wheel axle, the origin of the robot frame and of the sonar
+    // positions. Box2D turns a body about its centre of mass, which for the shell alone lies 5 mm
+    // behind the axle (160 mm ahead, 170 mm behind), so every 15 degree turn would also shift the
+    // robot by 1.3 mm. Put the centre of mass on the axle (where the drive and battery sit).
+    b2MassData mass;
+    impl_->robot->GetMassData(&mass);  // inertia about the body origin
+    mass.center.SetZero();
+    impl_->robot->SetMassData(&mass);
 }
 
 PhysicsWorld::~PhysicsWorld() = default;

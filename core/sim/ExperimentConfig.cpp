@@ -47,7 +47,7 @@ std::optional<std::string> applyConfigFile(SimulationParams& params, const std::
 std::optional<std::string> applySetting(SimulationParams& params, const std::string& assignment) {
     const auto equals = assignment.find('=');
     if (equals == std::string::npos || equals == 0)
-        return "--set expects key=value, got \"" + assignment + "\"";
+        return "expected key=value, got \"" + assignment + "\"";
     return setParameter(params, assignment.substr(0, equals), assignment.substr(equals + 1));
 }
 

@@ -26,6 +26,10 @@ void History::beginEpisode(int episode, const std::vector<double>& initialQ) {
 }
 
 void History::append(const StepRecord& step) {
+    // Grow by an eighth instead of the library's doubling: doubling can leave half the capacity
+    // unused, which would take the history past its budget of 64 bytes a step (StepRecord.h).
+    if (steps_.size() == steps_.capacity())
+        steps_.reserve(steps_.size() + std::max<std::size_t>(steps_.size() / 8, 4096));
     steps_.push_back(step);
     ++episodes_.back().stepCount;
 }
