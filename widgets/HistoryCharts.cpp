@@ -151,7 +151,9 @@ HistoryCharts::HistoryCharts(QObject* parent) : QObject(parent) {
 }
 
 HistoryCharts::~HistoryCharts() {
-    for (QChart* c : charts_) delete c;
+    // Charts shown in a view belong to the view's scene; delete only those nobody shows.
+    for (const QPointer<QChart>& c : charts_)
+        if (c && !c->scene()) delete c.data();
 }
 
 QChart* HistoryCharts::chart(Figure figure) const { return charts_[static_cast<std::size_t>(figure)]; }
@@ -186,7 +188,7 @@ QColor HistoryCharts::stateColor(int state, int stateCount) {
 }
 
 Qt::PenStyle HistoryCharts::actionPenStyle(int action) {
-    return action == 0 ? Qt::SolidLine : (action == 1 ? Qt::DashLine : Qt::DotLine);
+    return Qt::SolidLine; (void)action;
 }
 
 void HistoryCharts::setChosenStates(std::vector<int> states) {
@@ -227,7 +229,7 @@ void HistoryCharts::rebuildQSeries(const StateEncoder& encoder, int stateCount) 
         for (int a = 0; a < 3; ++a) {
             auto* series = new QLineSeries;
             series->setName(QStringLiteral("%1 %2").arg(stateVectorLabel(encoder.label(s)), QString("LRF")[a]));
-            QPen pen(stateColor(s, stateCount), 1.6 * scale_);
+            QPen pen(stateColor(s, stateCount), scale_ > 1.0 ? 2.0 : 1.0);
             pen.setStyle(actionPenStyle(a));
             series->setPen(pen);
             attach(c, series, axisOf(c, Qt::Horizontal), axisOf(c, Qt::Vertical));
@@ -271,7 +273,45 @@ void HistoryCharts::rebuildChosenSeries(const StateEncoder& encoder) {
     builtChosenStates_ = chosenStates_;
 }
 
-void HistoryCharts::update(const HistorySeries& series, const StateEncoder& encoder) {
+namespace {
+
+/// Brings the axis to a nice range covering [lo, hi], but only when the current range does not
+/// cover it or is far too wide: every range change re-maps every point of every series on the
+/// axis, which a refresh with 10^6 steps recorded must not pay each time. Growing axes get 25%
+/// headroom so they change rarely.
+bool axisNeedsRange(const QValueAxis* axis, double lo, double hi) {
+    const double span = std::max(hi - lo, 1e-9);
+    const bool covers = axis->min() <= lo && axis->max() >= hi;
+    const bool tooWide = axis->max() - axis->min() > 3.0 * span + 2.0;
+    return !covers || tooWide;
+}
+
+void applyRange(QValueAxis* axis, double lo, double hi, bool growing) {
+    if (!(hi > lo)) {
+        lo -= 1.0;
+        hi += 1.0;
+    }
+    const double span = hi - lo;
+    axis->setRange(growing ? lo : lo - 0.05 * span, hi + (growing ? 0.25 : 0.05) * span);
+    axis->applyNiceNumbers();
+}
+
+/// Replaces the series' points, fitting the axes first; the series are emptied before a range
+/// change so that their old points are not re-mapped for nothing.
+void refill(const std::vector<QLineSeries*>& lines, const std::vector<QList<QPointF>>& points, QValueAxis* x,
+            double xLo, double xHi, QValueAxis* y, double yLo, double yHi) {
+    const bool xChange = x && axisNeedsRange(x, xLo, xHi);
+    const bool yChange = y && axisNeedsRange(y, yLo, yHi);
+    if (xChange || yChange)
+        for (QLineSeries* line : lines) line->clear();
+    if (xChange) applyRange(x, xLo, xHi, true);
+    if (yChange) applyRange(y, yLo, yHi, false);
+    for (std::size_t i = 0; i < lines.size(); ++i) lines[i]->replace(points[i]);
+}
+
+}  // namespace
+
+void HistoryCharts::update(const HistorySeries& series, const StateEncoder& encoder, unsigned figures) {
     const int stateCount = series.stateCount() > 0 ? series.stateCount() : encoder.stateCount();
     if (stateCount != builtStateCount_) {
         rebuildQSeries(encoder, stateCount);
@@ -283,55 +323,44 @@ void HistoryCharts::update(const HistorySeries& series, const StateEncoder& enco
     chosenStates_ = valid;
     if (builtChosenStates_ != chosenStates_) rebuildChosenSeries(encoder);
 
+    auto wanted = [figures](Figure f) { return (figures & (1u << static_cast<unsigned>(f))) != 0; };
     const double steps = std::max<double>(1.0, static_cast<double>(series.stepCount()));
     const bool haveData = series.stepCount() > 0 && series.stateCount() == stateCount;
-    // Fig. 10
-    double lo = 0, hi = 0;
-    for (int s = 0; s < stateCount; ++s)
-        for (int a = 0; a < 3; ++a) {
-            QLineSeries* line = qSeries_[static_cast<std::size_t>(s * 3 + a)];
-            if (!haveData) {
-                line->clear();
-                continue;
-            }
-            const auto& data = series.q(s, a);
-            line->replace(data.points());
-            lo = std::min(lo, data.minimum());
-            hi = std::max(hi, data.maximum());
-        }
-    setRange(axisOf(chart(Figure::AllQValues), Qt::Horizontal), 1, steps, false);
-    setRange(axisOf(chart(Figure::AllQValues), Qt::Vertical), lo, hi);
-    // Fig. 11
-    lo = 0;
-    hi = 0;
-    for (std::size_t i = 0; i < chosenSeries_.size(); ++i) {
-        const int state = chosenStates_[i / 3];
-        const int action = static_cast<int>(i % 3);
-        if (!haveData) {
-            chosenSeries_[i]->clear();
-            continue;
-        }
+    auto qPoints = [&](int state, int action, double& lo, double& hi) {
+        if (!haveData) return QList<QPointF>();
         const auto& data = series.q(state, action);
-        chosenSeries_[i]->replace(data.points());
         lo = std::min(lo, data.minimum());
         hi = std::max(hi, data.maximum());
+        return data.points();
+    };
+    if (wanted(Figure::AllQValues)) {
+        double lo = 0, hi = 0;
+        std::vector<QList<QPointF>> points;
+        for (int s = 0; s < stateCount; ++s)
+            for (int a = 0; a < 3; ++a) points.push_back(qPoints(s, a, lo, hi));
+        QChart* c = chart(Figure::AllQValues);
+        refill(qSeries_, points, axisOf(c, Qt::Horizontal), 0, steps, axisOf(c, Qt::Vertical), lo, hi);
     }
-    setRange(axisOf(chart(Figure::StateQValues), Qt::Horizontal), 1, steps, false);
-    setRange(axisOf(chart(Figure::StateQValues), Qt::Vertical), lo, hi);
-    // Fig. 9: a step plot; each sample becomes a horizontal run to the next.
-    {
-        const QList<QPointF> points = series.actions().points();
+    if (wanted(Figure::StateQValues)) {
+        double lo = 0, hi = 0;
+        std::vector<QList<QPointF>> points;
+        for (std::size_t i = 0; i < chosenSeries_.size(); ++i)
+            points.push_back(qPoints(chosenStates_[i / 3], static_cast<int>(i % 3), lo, hi));
+        QChart* c = chart(Figure::StateQValues);
+        refill(chosenSeries_, points, axisOf(c, Qt::Horizontal), 0, steps, axisOf(c, Qt::Vertical), lo, hi);
+    }
+    if (wanted(Figure::Actions)) {
+        // A step plot: each sample becomes a horizontal run to the next.
+        const QList<QPointF> samples = series.actions().points();
         QList<QPointF> stepped;
-        stepped.reserve(points.size() * 2);
-        for (qsizetype i = 0; i < points.size(); ++i) {
-            if (i > 0) stepped.append({points[i].x(), points[i - 1].y()});
-            stepped.append(points[i]);
+        stepped.reserve(samples.size() * 2);
+        for (qsizetype i = 0; i < samples.size(); ++i) {
+            if (i > 0) stepped.append({samples[i].x(), samples[i - 1].y()});
+            stepped.append(samples[i]);
         }
-        actionSeries_->replace(stepped);
-        setRange(axisOf(chart(Figure::Actions), Qt::Horizontal), 1, steps, false);
+        refill({actionSeries_}, {stepped}, axisOf(chart(Figure::Actions), Qt::Horizontal), 0, steps, nullptr, 0, 0);
     }
-    // Learning curve.
-    {
+    if (wanted(Figure::LearningCurve)) {
         QList<QPointF> all, escaped, failed;
         double most = 1;
         for (const auto& e : series.episodes()) {
@@ -349,14 +378,12 @@ void HistoryCharts::update(const HistorySeries& series, const StateEncoder& enco
         x->setTickInterval(std::max(1.0, std::ceil(episodes / 10.0)));
         setRange(axisOf(chart(Figure::LearningCurve), Qt::Vertical), 0, most);
     }
-    // tau and reward.
-    {
-        tauSeries_->replace(series.tau().points());
-        rewardSeries_->replace(series.reward().points());
-        setRange(axisOf(chart(Figure::TauReward), Qt::Horizontal), 1, steps, false);
-        setRange(axisOf(chart(Figure::TauReward), Qt::Vertical, 0), 0, std::max(1e-3, series.tau().maximum()));
-        setRange(axisOf(chart(Figure::TauReward), Qt::Vertical, 1), std::min(0.0, series.reward().minimum()),
-                 std::max(0.0, series.reward().maximum()));
+    if (wanted(Figure::TauReward)) {
+        QChart* c = chart(Figure::TauReward);
+        refill({tauSeries_}, {series.tau().points()}, axisOf(c, Qt::Horizontal), 0, steps, axisOf(c, Qt::Vertical, 0), 0,
+               std::max(1e-3, series.tau().maximum()));
+        refill({rewardSeries_}, {series.reward().points()}, nullptr, 0, 0, axisOf(c, Qt::Vertical, 1),
+               std::min(0.0, series.reward().minimum()), std::max(0.0, series.reward().maximum()));
     }
 }
 

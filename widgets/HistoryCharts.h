@@ -8,6 +8,7 @@
 #include "widgets/HistorySeries.h"
 
 #include <QChart>
+#include <QPointer>
 #include <QLineSeries>
 #include <QScatterSeries>
 #include <QValueAxis>
@@ -31,8 +32,11 @@ public:
     /// A file-friendly name: "fig10_q_history" ...
     static QString figureFileName(Figure figure);
 
-    /// Re-reads the series (cheap: at most two points per bucket per series).
-    void update(const HistorySeries& series, const StateEncoder& encoder);
+    static constexpr unsigned kAllFigures = (1u << kFigureCount) - 1;
+    static constexpr unsigned figureBit(Figure f) { return 1u << static_cast<unsigned>(f); }
+    /// Re-reads the series into the charts selected by `figures` (bits of figureBit): at most
+    /// two points per bucket per series. Hidden charts need not be updated.
+    void update(const HistorySeries& series, const StateEncoder& encoder, unsigned figures = kAllFigures);
     /// Which states Fig. 11 shows (encoder state indices).
     void setChosenStates(std::vector<int> states);
     const std::vector<int>& chosenStates() const { return chosenStates_; }
@@ -57,7 +61,8 @@ private:
     void rebuildQSeries(const StateEncoder& encoder, int stateCount);
     void rebuildChosenSeries(const StateEncoder& encoder);
 
-    std::array<QChart*, kFigureCount> charts_{};
+    /// Guarded: a QChartView that shows a chart owns it and may delete it first.
+    std::array<QPointer<QChart>, kFigureCount> charts_{};
     std::vector<QLineSeries*> qSeries_;
     std::vector<QLineSeries*> chosenSeries_;
     std::vector<int> chosenStates_;

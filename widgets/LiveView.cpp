@@ -36,6 +36,14 @@ LiveView::LiveView(const Parts& parts, QObject* parent) : QObject(parent), parts
     }
     if (parts_.liveButton) connect(parts_.liveButton, &QPushButton::clicked, this, &LiveView::goLive);
     chartClock_.start();
+    // Charts refresh at a bounded rate on their own timer, not inside a simulation frame, so a
+    // refresh and a frame never add up in one event.
+    chartTimer_ = new QTimer(this);
+    chartTimer_->setInterval(kChartRefreshMs);
+    connect(chartTimer_, &QTimer::timeout, this, [this] {
+        if (series_.stepCount() != parts_.controller->simulation().history().size()) refreshCharts(true);
+    });
+    chartTimer_->start();
     parts_.scene->setMaze(c->maze());
     onReset();
 }
@@ -86,7 +94,8 @@ void LiveView::onStepped() {
     updateTables();
     updateStatus();
     updateTimeline();
-    refreshCharts(false);
+    // Single steps by hand refresh at once; running leaves it to the chart timer.
+    if (!parts_.controller->isRunning()) refreshCharts(true);
 }
 
 void LiveView::updateRobot() {
@@ -195,7 +204,8 @@ void LiveView::refreshCharts(bool force) {
     timer.start();
     const auto& sim = parts_.controller->simulation();
     series_.consume(sim.history(), sim.encoder().stateCount());
-    parts_.charts->update(series_, sim.encoder());
+    const unsigned figures = parts_.visibleFigures ? parts_.visibleFigures() : HistoryCharts::kAllFigures;
+    parts_.charts->update(series_, sim.encoder(), figures);
     lastChartRefreshMs_ = static_cast<double>(timer.nsecsElapsed()) / 1e6;
     chartClock_.restart();
 }

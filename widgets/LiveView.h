@@ -8,8 +8,11 @@
 #include "widgets/HistorySeries.h"
 
 #include <QElapsedTimer>
+
+#include <functional>
 #include <QObject>
 #include <QPointer>
+#include <QTimer>
 
 class QLabel;
 class QPushButton;
@@ -35,6 +38,8 @@ public:
         QPushButton* liveButton = nullptr;
         QLabel* timelineLabel = nullptr;
         QLabel* status = nullptr;
+        /// Which charts are on screen (bits of HistoryCharts::figureBit); only those refresh.
+        std::function<unsigned()> visibleFigures;
     };
     static constexpr int kChartRefreshMs = 250;
 
@@ -45,6 +50,8 @@ public:
     void setShowTrail(bool on);
     /// Redraws everything now (charts included), e.g. before a screenshot.
     void refreshAll();
+    /// Refreshes the charts now (e.g. when another chart tab comes into view).
+    void refreshChartsNow() { refreshCharts(true); }
     /// Time the last chart refresh took, milliseconds.
     double lastChartRefreshMs() const { return lastChartRefreshMs_; }
 
@@ -69,6 +76,7 @@ private:
     Parts parts_;
     HistorySeries series_;
     QElapsedTimer chartClock_;
+    QTimer* chartTimer_ = nullptr;  ///< refreshes the charts as an event of its own
     double lastChartRefreshMs_ = 0.0;
     int scrubIndex_ = -1;
     std::size_t trailEpisode_ = static_cast<std::size_t>(-1);

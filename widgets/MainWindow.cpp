@@ -71,7 +71,11 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
     parts.liveButton = findChild<QPushButton*>("liveButton");
     parts.timelineLabel = findChild<QLabel*>("timelineLabel");
     parts.status = statusLabel_;
+    parts.visibleFigures = [this] {
+        return chartTabs_->isVisible() ? HistoryCharts::figureBit(static_cast<HistoryCharts::Figure>(chartTabs_->currentIndex())) : 0u;
+    };
     liveView_ = new LiveView(parts, this);
+    connect(chartTabs_, &QTabWidget::currentChanged, liveView_, &LiveView::refreshChartsNow);
 
     buildActions();
     connect(files_, &SessionFiles::statusMessage, this, [this](const QString& m) { statusBar()->showMessage(m, 5000); });
@@ -353,6 +357,7 @@ void MainWindow::exportFigure(QWidget* source, const QString& baseName) {
 void MainWindow::prepareForScreenshot() {
     for (QDockWidget* d : findChildren<QDockWidget*>()) d->show();
     liveView_->refreshAll();
+    charts_->update(liveView_->series(), controller_->simulation().encoder());  // every tab
     view_->fitToMaze();
 }
 

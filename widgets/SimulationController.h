@@ -26,7 +26,10 @@ public:
     static const std::vector<double>& speeds();
     static QString speedLabel(int index);
     static constexpr int kFrameIntervalMs = 16;
-    static constexpr int kFrameBudgetMs = 8;
+    /// The simulation's share of a frame. The rest is left for the views to update and the maze
+    /// view to repaint (about 1 and 5 ms measured), so that no event holds the GUI thread for a
+    /// whole frame; chart refreshes run as events of their own (LiveView).
+    static constexpr int kFrameBudgetMs = 6;
 
     explicit SimulationController(QObject* parent = nullptr);
     ~SimulationController() override;

@@ -1,0 +1,184 @@
+// GUI costs that must stay well under a 16 ms frame: one frame at "as fast as possible" (the
+// simulation's share, the views' update and the maze view's repaint), and one chart refresh with
+// 10^6 steps recorded (new steps folded in, series replaced, the chart repainted).
+//
+// Run with QT_QPA_PLATFORM=offscreen build/bin/qnav-gui-bench (scripts/bench.sh does).
+
+#include "core/maze/MazeJson.h"
+#include "core/sim/Simulation.h"
+#include "core/sim/History.h"
+#include "widgets/HistoryCharts.h"
+#include "widgets/HistorySeries.h"
+#include "widgets/LiveView.h"
+#include "widgets/MainWindow.h"
+#include "widgets/MazeView.h"
+#include "widgets/SessionFiles.h"
+#include "widgets/SimulationController.h"
+
+#include <QApplication>
+#include <QChartView>
+#include <QImage>
+#include <QPainter>
+#include <benchmark/benchmark.h>
+
+#include <QElapsedTimer>
+#include <memory>
+#include <random>
+
+namespace {
+
+using namespace qnav;
+
+void BM_FrameAtFastestSpeed(benchmark::State& state) {
+    MainWindow window;
+    window.resize(1600, 1000);
+    window.files()->openMaze(QString(QNAV_MAZE_DIR) + "/spiral.json", nullptr, true);
+    window.show();
+    QCoreApplication::processEvents();
+    auto* controller = window.controller();
+    controller->setSpeedIndex(static_cast<int>(SimulationController::speeds().size()) - 1);
+    controller->setPauseAtEpisodeEnd(false);
+    controller->run();  // running: charts refresh on their own timer, not in the frame
+    QWidget* viewport = window.mazeView()->viewport();
+    QImage canvas(viewport->size(), QImage::Format_ARGB32_Premultiplied);
+    double simulatingMs = 0, advanceMs = 0, renderMs = 0;
+    std::size_t decisions = 0;
+    for (auto _ : state) {
+        const std::size_t before = controller->simulation().history().size();
+        QElapsedTimer t; t.start();
+        controller->advanceFrame(0.016);  // simulate within the budget; views update on its signals
+        const auto a = t.nsecsElapsed();
+        QPainter painter(&canvas);
+        viewport->render(&painter);  // what the frame would paint
+        painter.end();
+        advanceMs += static_cast<double>(a) / 1e6;
+        renderMs += static_cast<double>(t.nsecsElapsed() - a) / 1e6;
+        simulatingMs += controller->lastFrameWorkMs();
+        decisions += controller->simulation().history().size() - before;
+    }
+    state.counters["simulating_ms_per_frame"] = simulatingMs / static_cast<double>(state.iterations());
+    state.counters["sim_and_views_ms"] = advanceMs / static_cast<double>(state.iterations());
+    state.counters["maze_repaint_ms"] = renderMs / static_cast<double>(state.iterations());
+    state.counters["decisions_per_frame"] = static_cast<double>(decisions) / static_cast<double>(state.iterations());
+}
+BENCHMARK(BM_FrameAtFastestSpeed)->Unit(benchmark::kMillisecond)->MinTime(3.0);
+
+/// A history of `count` steps with the Q-table changing as a learner's would.
+History syntheticHistory(std::size_t count) {
+    History history;
+    history.beginEpisode(1, std::vector<double>(18, 0.0));
+    std::mt19937_64 rng(5);
+    std::vector<double> q(18, 0.0);
+    for (std::size_t i = 0; i < count; ++i) {
+        StepRecord r;
+        r.state = static_cast<std::uint8_t>(rng() % 6);
+        r.action = static_cast<Action>(rng() % 4);
+        r.tau = 0.6;
+        r.reward = static_cast<double>(static_cast<int>(rng() % 9) - 3);
+        if (r.action != Action::Backward) {
+            double& cell = q[r.state * 3u + static_cast<unsigned>(r.action)];
+            cell = 0.5 * cell + 0.5 * r.reward;
+            r.qAfter = cell;
+            r.flags = StepRecord::kLearned;
+        }
+        history.append(r);
+    }
+    return history;
+}
+
+/// A real run of `count` decisions on the spiral with the default parameters (episodes restart,
+/// the Q-table carries over), as the GUI would have recorded it.
+const History& realHistory(std::size_t count) {
+    static std::unique_ptr<Simulation> simulation;
+    if (!simulation) {
+        auto loaded = loadMazeFile(std::string(QNAV_MAZE_DIR) + "/spiral.json");
+        SimulationParams params;
+        params.episodes = 1'000'000;
+        simulation = std::make_unique<Simulation>(*loaded.maze, params);
+        while (simulation->history().size() < count) simulation->step();
+    }
+    return simulation->history();
+}
+
+/// Copies the steps [0, count) of `source` into a fresh history with the same episodes.
+void copyPrefix(const History& source, std::size_t count, History& target) {
+    target.clear();
+    for (const auto& e : source.episodes()) {
+        if (e.firstStep >= count) break;
+        target.beginEpisode(e.episode, e.initialQ);
+        for (std::size_t i = e.firstStep; i < std::min(count, e.firstStep + e.stepCount); ++i) target.append(source.steps()[i]);
+    }
+}
+
+/// One chart refresh with ~10^6 steps recorded: fold in the ~300 steps a frame-rate run adds
+/// between refreshes, replace the visible chart's series, repaint the chart view.
+void chartRefresh(benchmark::State& state, const History& source, HistoryCharts::Figure figure) {
+    constexpr std::size_t kSteps = 1'000'000;
+    History growing;
+    copyPrefix(source, kSteps, growing);
+    HistorySeries series;
+    const StateEncoder encoder(StateEncoding::Rank, 300, 1000);
+    series.consume(growing, 6);
+    HistoryCharts charts;
+    QChartView view(charts.chart(figure));
+    view.resize(1100, 300);  // the charts dock of a 1600 x 1000 window
+    view.show();
+    QImage canvas(view.size(), QImage::Format_ARGB32_Premultiplied);
+    std::size_t next = kSteps;
+    double updateMs = 0, renderMs = 0;
+    for (auto _ : state) {
+        QElapsedTimer t;
+        t.start();
+        for (int k = 0; k < 300 && next < source.size(); ++k) {
+            if (growing.episodes().size() < source.episodes().size() &&
+                next == source.episodes()[growing.episodes().size()].firstStep) {
+                const auto& e = source.episodes()[growing.episodes().size()];
+                growing.beginEpisode(e.episode, e.initialQ);
+            }
+            growing.append(source.steps()[next++]);
+        }
+        series.consume(growing, 6);
+        charts.update(series, encoder, HistoryCharts::figureBit(figure));
+        const auto updated = t.nsecsElapsed();
+        QPainter painter(&canvas);
+        view.render(&painter);
+        painter.end();
+        updateMs += static_cast<double>(updated) / 1e6;
+        renderMs += static_cast<double>(t.nsecsElapsed() - updated) / 1e6;
+    }
+    const double n = static_cast<double>(state.iterations());
+    state.counters["update_ms"] = updateMs / n;
+    state.counters["render_ms"] = renderMs / n;
+    state.counters["steps_recorded"] = static_cast<double>(growing.size());
+    state.counters["points_per_series"] = static_cast<double>(series.q(0, 0).points().size());
+}
+
+void BM_ChartRefresh_RealRun_1e6Steps_AllQValues(benchmark::State& state) {
+    chartRefresh(state, realHistory(1'100'000), HistoryCharts::Figure::AllQValues);
+}
+BENCHMARK(BM_ChartRefresh_RealRun_1e6Steps_AllQValues)->Unit(benchmark::kMillisecond)->MinTime(2.0);
+
+void BM_ChartRefresh_RealRun_1e6Steps_Actions(benchmark::State& state) {
+    chartRefresh(state, realHistory(1'100'000), HistoryCharts::Figure::Actions);
+}
+BENCHMARK(BM_ChartRefresh_RealRun_1e6Steps_Actions)->Unit(benchmark::kMillisecond)->MinTime(2.0);
+
+/// Worst case: every Q-value jumps across its whole range in every bucket (random rewards).
+void BM_ChartRefresh_WorstCase_1e6Steps_AllQValues(benchmark::State& state) {
+    static const History synthetic = syntheticHistory(1'100'000);
+    chartRefresh(state, synthetic, HistoryCharts::Figure::AllQValues);
+}
+BENCHMARK(BM_ChartRefresh_WorstCase_1e6Steps_AllQValues)->Unit(benchmark::kMillisecond)->MinTime(2.0);
+
+}  // namespace
+
+int main(int argc, char** argv) {
+    qputenv("QT_QPA_PLATFORM", qgetenv("QT_QPA_PLATFORM").isEmpty() ? "offscreen" : qgetenv("QT_QPA_PLATFORM"));
+    QApplication app(argc, argv);
+    QApplication::setOrganizationName("QNav-bench");  // keep the user's settings out of it
+    benchmark::Initialize(&argc, argv);
+    if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 1;
+    benchmark::RunSpecifiedBenchmarks();
+    benchmark::Shutdown();
+    return 0;
+}
