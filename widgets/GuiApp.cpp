@@ -18,6 +18,7 @@
 #include <QTimer>
 
 #include <iostream>
+#include <string_view>
 
 // Q_INIT_RESOURCE must be used outside any namespace; this wraps it.
 static void initQnavResources() { Q_INIT_RESOURCE(qnav); }
@@ -43,6 +44,13 @@ int usageError(const QString& message) {
 }  // namespace
 
 int runGui(int argc, char** argv) {
+    // A screenshot needs no screen: with no display and no platform chosen, render offscreen
+    // rather than fail to connect to X.
+    bool screenshotRequested = false;
+    for (int i = 1; i < argc; ++i) screenshotRequested = screenshotRequested || std::string_view(argv[i]).starts_with("--screenshot");
+    if (screenshotRequested && qEnvironmentVariableIsEmpty("DISPLAY") && qEnvironmentVariableIsEmpty("WAYLAND_DISPLAY") &&
+        qEnvironmentVariableIsEmpty("QT_QPA_PLATFORM"))
+        qputenv("QT_QPA_PLATFORM", "offscreen");
     QApplication app(argc, argv);
     initQnavResources();  // the icon lives in the static widgets library
     QApplication::setOrganizationName("QNav");
@@ -78,7 +86,7 @@ int runGui(int argc, char** argv) {
     if (parser.isSet(preset))
         if (auto problem = applyPreset(params, parser.value(preset).toStdString())) return usageError(QString::fromStdString(*problem));
     for (const QString& assignment : parser.values(set))
-        if (auto problem = applySetting(params, assignment.toStdString())) return usageError("--set " + QString::fromStdString(*problem));
+        if (auto problem = applySetting(params, assignment.toStdString())) return usageError("--set: " + QString::fromStdString(*problem));
     if (parser.isSet(seed))
         if (auto problem = applySetting(params, "seed=" + parser.value(seed).toStdString())) return usageError("--seed: " + QString::fromStdString(*problem));
     if (auto problem = checkParamsConsistent(params)) return usageError(QString::fromStdString(*problem));

@@ -100,7 +100,8 @@ void SimulationController::stepOnce() {
 void SimulationController::runSteps(int count) {
     substepPoses_.clear();
     substepCursor_ = 0;
-    for (int i = 0; i < count; ++i) decide(false);
+    for (int i = 0; i < count; ++i)
+        if (!decide(false)) break;  // the episodes are done (see pauseAtEpisodeEnd)
     emit stepped();
     emit frameAdvanced();
 }

@@ -54,7 +54,8 @@ public:
     void setRunBlocker(const QString& reason);
     QString runBlocker() const { return runBlocker_; }
 
-    /// Runs `count` decisions at once (no animation), e.g. for --steps and tests.
+    /// Runs `count` decisions at once (no animation), e.g. for --steps and tests; stops early
+    /// when the episodes are done and pauseAtEpisodeEnd() is on, as running does.
     void runSteps(int count);
 
     // --- what to draw -----------------------------------------------------------------------

@@ -18,7 +18,7 @@ struct SimulationParams {
     double beta = 0.2;        ///< discount factor, 0 <= beta <= 1 (the paper leaves it open)
     double tau0 = 0.9;        ///< initial Boltzmann temperature (paper: 0.9)
     double tauDecay = 0.9;    ///< tau <- tau * tau_decay after each learning step (paper: 0.9)
-    double tauMin = 0.6;      ///< temperature floor; 0 is the paper taken literally
+    double tauMin = 0.8;      ///< temperature floor; 0 is the paper taken literally
     double epsilon = 0.1;     ///< for exploration = epsilon_greedy
     ExplorationKind exploration = ExplorationKind::Boltzmann;
     LearnerKind learner = LearnerKind::QLearning;

@@ -76,7 +76,7 @@ private slots:
         c.setParams(p);
         SessionFiles files(&c, nullptr);
         QVERIFY(files.openMaze(maze, nullptr, true));
-        c.runSteps(300);
+        c.runSteps(300);  // stops early if the episode ends, as the CLI's single episode does
         QString error;
         QVERIFY2(files.exportStepsCsv(dir.filePath("gui.csv"), &error), qPrintable(error));
         const QByteArray gui = readAll(dir.filePath("gui.csv"));

@@ -329,9 +329,9 @@ TEST(Simulation, TemperatureDecaysOnLearningStepsToItsFloor) {
     for (const auto& r : records) {
         EXPECT_EQ(r.tau, tau);
         if (!r.has(StepRecord::kProtection))
-            tau = std::max(0.6, tau * 0.9);
+            tau = std::max(SimulationParams{}.tauMin, tau * 0.9);
     }
-    EXPECT_EQ(simulation.tau(), 0.6);
+    EXPECT_EQ(simulation.tau(), SimulationParams{}.tauMin);
     // The literal paper: no floor, tau reaches 0 after enough steps and stays finite.
     SimulationParams literal;
     literal.tauMin = 0.0;
