@@ -3,6 +3,7 @@
 #include "app/cli/ProgressBar.h"
 #include "core/common/AtomicFileSet.h"
 #include "core/maze/MazeGenerators.h"
+#include "core/maze/MazeImporters.h"
 #include "core/maze/MazeJson.h"
 #include "core/maze/MazeValidator.h"
 #include "core/sim/BatchRunner.h"
@@ -15,6 +16,7 @@
 #include <CLI/CLI.hpp>
 
 #include <charconv>
+#include <cmath>
 #include <filesystem>
 #include <iostream>
 #include <sstream>
@@ -69,8 +71,8 @@ std::string formatIssueLines(const std::string& file, const std::vector<MazeIssu
     return out;
 }
 
-Maze loadMazeOrThrow(const std::string& file) {
-    const auto result = loadMazeFile(file);
+/// The maze of `result`, read from `file`: warnings go to stderr, errors are thrown as BadInput.
+Maze mazeOrThrow(const std::string& file, const MazeLoadResult& result) {
     const std::string warnings = formatIssueLines(file, result.issues, MazeIssue::Severity::Warning);
     if (!warnings.empty()) std::cerr << warnings << '\n';
     if (!result.ok()) {
@@ -84,6 +86,8 @@ Maze loadMazeOrThrow(const std::string& file) {
     }
     return *result.maze;
 }
+
+Maze loadMazeOrThrow(const std::string& file) { return mazeOrThrow(file, loadMazeFile(file)); }
 
 SimulationParams resolveParams(const RunOptions& o) {
     SimulationParams params;
@@ -243,6 +247,60 @@ int commandGenerate(const GenerateOptions& g) {
     return kExitSuccess;
 }
 
+struct ConvertOptions {
+    std::string in;
+    std::string out;
+    std::optional<double> cellMm;
+    std::optional<double> scale;
+    std::string format;  ///< empty: from the extension of `in`
+};
+
+int commandConvert(const ConvertOptions& c) {
+    auto text = [](double value) {
+        std::ostringstream out;
+        out << value;
+        return out.str();
+    };
+    MazeImportOptions options;
+    options.format = c.format.empty() ? mazeFileFormatFromExtension(c.in)
+                                      : mazeFileFormatFromName(c.format);
+    if (!options.format && !c.format.empty())
+        throw BadInput("--format: expected micromouse, maz, aria or json, got \"" + c.format +
+                       "\"");
+    if (!options.format)
+        throw BadInput(c.in + ": cannot tell the format from the extension \"" +
+                       fs::path(c.in).extension().string() +
+                       "\" (.txt micromouse, .maz, .map ARIA, .json); name it with --format");
+    const MazeFileFormat format = *options.format;
+    const std::string formatName(mazeFileFormatName(format));
+    if (c.cellMm) {
+        if (format != MazeFileFormat::MicromouseText && format != MazeFileFormat::MazBinary)
+            throw BadInput("--cell-mm: applies to micromouse and maz mazes, not to " + formatName);
+        if (!(std::isfinite(*c.cellMm) && *c.cellMm > 0.0 && *c.cellMm <= kMaxImportCellMm))
+            throw BadInput("--cell-mm: expected a cell size above 0 and at most " +
+                           text(kMaxImportCellMm) + " mm, got " + text(*c.cellMm));
+        options.cellMm = *c.cellMm;
+    }
+    if (c.scale) {
+        if (format != MazeFileFormat::AriaMap)
+            throw BadInput("--scale: applies to aria maps, not to " + formatName);
+        if (!(std::isfinite(*c.scale) && *c.scale > 0.0 && *c.scale <= 1000.0))
+            throw BadInput("--scale: expected a factor above 0 and at most 1000, got " +
+                           text(*c.scale));
+        options.scale = *c.scale;
+    }
+    // Only a QNav file may be re-saved in place; any other source would be lost.
+    std::error_code error;
+    if (format != MazeFileFormat::QnavJson && fs::exists(c.out, error) &&
+        fs::equivalent(c.in, c.out, error))
+        throw BadInput(c.out + ": is the input file; writing the maze there would destroy it");
+    const Maze maze = mazeOrThrow(c.in, importMazeFile(c.in, options));
+    saveMazeFile(maze, c.out);
+    std::cout << "qnav-cli convert: wrote " << c.out << " (" << formatName << " maze \""
+              << maze.name << "\", " << maze.walls.size() << " walls)\n";
+    return kExitSuccess;
+}
+
 int commandParams(bool markdown) {
     if (markdown) {
         std::cout << "| key | default | unit | range | meaning |\n|---|---|---|---|---|\n";
@@ -308,6 +366,18 @@ int runCli(int argc, char** argv) {
     generate->add_option("--name", generateOptions.name, "Maze name");
     generate->add_option("--description", generateOptions.description, "Maze description");
 
+    ConvertOptions convertOptions;
+    CLI::App* convert = app.add_subcommand(
+        "convert", "Imports a micromouse text (.txt), .maz or ARIA .map maze as a QNav maze file");
+    convert->add_option("in", convertOptions.in, "Maze file to import")->required();
+    convert->add_option("out", convertOptions.out, "QNav maze file to write")->required();
+    convert->add_option("--cell-mm", convertOptions.cellMm,
+                        "Side of one grid cell, mm (micromouse and maz; default 900)");
+    convert->add_option("--scale", convertOptions.scale,
+                        "Multiplies an ARIA map's millimetres (default 1)");
+    convert->add_option("--format", convertOptions.format,
+                        "micromouse, maz, aria or json (default: from IN's extension)");
+
     bool markdown = false;
     CLI::App* params = app.add_subcommand("params", "Lists every parameter key with its default, unit and meaning");
     params->add_flag("--markdown", markdown, "As a Markdown table");
@@ -325,6 +395,7 @@ int runCli(int argc, char** argv) {
         if (batch->parsed()) return commandBatch(batchOptions);
         if (validate->parsed()) return commandValidate(validateFiles);
         if (generate->parsed()) return commandGenerate(generateOptions);
+        if (convert->parsed()) return commandConvert(convertOptions);
         if (params->parsed()) return commandParams(markdown);
         if (presetList->parsed()) return commandPresets();
     } catch (const BadInput& e) {

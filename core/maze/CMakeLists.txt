@@ -5,6 +5,7 @@ add_library(qnav_maze STATIC
   MazeValidator.h MazeValidator.cpp
   ReachabilityGrid.h ReachabilityGrid.cpp
   MazeGenerators.h MazeGenerators.cpp
+  MazeImporters.h MazeImporters.cpp
 )
 target_link_libraries(qnav_maze PUBLIC qnav_common qnav_robot nlohmann_json::nlohmann_json
                       PRIVATE qnav_warnings)

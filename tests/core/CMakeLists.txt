@@ -1,6 +1,7 @@
 qnav_core_test(test_core_common common/RngTest.cpp common/NumberFormatTest.cpp common/AtomicFileSetTest.cpp)
 qnav_core_test(test_core_robot robot/SonarModelTest.cpp)
-qnav_core_test(test_core_maze maze/MazeJsonTest.cpp maze/MazeValidatorTest.cpp maze/MazeGeneratorsTest.cpp)
+qnav_core_test(test_core_maze maze/MazeJsonTest.cpp maze/MazeValidatorTest.cpp maze/MazeGeneratorsTest.cpp
+               maze/MazeImportersTest.cpp)
 qnav_core_test(test_core_physics physics/PhysicsWorldTest.cpp)
 qnav_core_test(test_core_learning learning/StateEncoderTest.cpp learning/RewardTablesTest.cpp
                learning/ActionPolicyTest.cpp learning/TemporalDifferenceTest.cpp)

@@ -1,6 +1,7 @@
 // qnav-cli as a user runs it: the output files of DESIGN.md section 6, byte-identical reruns,
 // thread-independent batches, and exit status 2 with a located message for every bad input.
 #include "core/common/Rng.h"
+#include "core/maze/MazeImporters.h"
 #include "core/maze/MazeJson.h"
 #include "core/sim/Simulation.h"
 #include "core/sim/StepsCsvWriter.h"
@@ -379,6 +380,135 @@ TEST_F(CliTest, ValidateAcceptsEveryBundledMaze) {
     const auto r = cli("validate" + files);
     EXPECT_EQ(r.status, 0) << r.err;
     EXPECT_NE(r.out.find("spiral.json: ok"), std::string::npos) << r.out;
+}
+
+// ---- convert ---------------------------------------------------------------------------------
+
+const fs::path kMicromouseSamples = fs::path(QNAV_SHARED_DATA_DIR) / "micromouse";
+
+/// A small ARIA map: a 6 x 4 m room, the robot at its left, the goal at its right.
+const std::string kAriaRoom =
+    "2D-Map\n"
+    "NumLines: 4\n"
+    "Cairn: RobotHome 500 1000 0 \"\" ICON \"home\"\n"
+    "Cairn: Goal 5000 2000 0 \"\" ICON \"exit\"\n"
+    "LINES\n"
+    "0 0 6000 0\n"
+    "6000 0 6000 4000\n"
+    "6000 4000 0 4000\n"
+    "0 4000 0 0\n"
+    "DATA\n";
+
+TEST_F(CliTest, ConvertsEveryMicromouseSampleToAMazeThatValidates) {
+    int converted = 0;
+    for (const auto& entry : fs::directory_iterator(kMicromouseSamples)) {
+        if (entry.path().extension() != ".txt")
+            continue;
+        SCOPED_TRACE(entry.path().filename().string());
+        const fs::path out = fresh(entry.path().stem().string()).replace_extension(".json");
+        const auto c = cli("convert " + quoted(entry.path().string()) + " " + quoted(out.string()));
+        ASSERT_EQ(c.status, 0) << c.err;
+        EXPECT_TRUE(startsWith(c.out, "qnav-cli convert: wrote " + out.string())) << c.out;
+        const auto v = cli("validate " + quoted(out.string()));
+        EXPECT_EQ(v.status, 0) << v.err;
+        EXPECT_NE(v.out.find(out.string() + ": ok ("), std::string::npos) << v.out;
+        // The file holds the maze the importer gives in this process (whose walls the importer
+        // tests compare edge by edge with the source).
+        const auto saved = loadMazeFile(out);
+        const auto direct = importMazeFile(entry.path(), {});
+        ASSERT_TRUE(saved.ok());
+        ASSERT_TRUE(direct.ok());
+        EXPECT_EQ(*saved.maze, *direct.maze);
+        ++converted;
+    }
+    EXPECT_EQ(converted, 4);
+}
+
+TEST_F(CliTest, ConvertReadsMazAndAriaWithTheirSizeOptions) {
+    // A .maz of one wall east of the start cell, both sides recorded, 1 m cells.
+    std::string maz(256, '\0');
+    maz[0] = 2;   // cell (0, 0): east
+    maz[16] = 8;  // cell (1, 0): west
+    const fs::path mazFile = root_ / "one-wall.maz";
+    writeFile(mazFile, maz);
+    const fs::path mazOut = fresh("maz").replace_extension(".json");
+    const auto m = cli("convert " + quoted(mazFile.string()) + " " + quoted(mazOut.string()) +
+                       " --cell-mm 1000");
+    ASSERT_EQ(m.status, 0) << m.err;
+    EXPECT_EQ(cli("validate " + quoted(mazOut.string())).status, 0);
+    const auto mazMaze = loadMazeFile(mazOut);
+    ASSERT_TRUE(mazMaze.ok());
+    ASSERT_EQ(mazMaze.maze->walls.size(), 1u);
+    EXPECT_EQ(mazMaze.maze->walls[0], (Wall{{1.0, 0.0}, {1.0, 1.0}}));
+    EXPECT_EQ(mazMaze.maze->start.positionM, Vec2(0.5, 0.5));
+
+    const fs::path mapFile = root_ / "room.map";
+    writeFile(mapFile, kAriaRoom);
+    const fs::path mapOut = fresh("aria").replace_extension(".json");
+    const auto a =
+        cli("convert " + quoted(mapFile.string()) + " " + quoted(mapOut.string()) + " --scale 2");
+    ASSERT_EQ(a.status, 0) << a.err;
+    EXPECT_EQ(cli("validate " + quoted(mapOut.string())).status, 0);
+    const auto ariaMaze = loadMazeFile(mapOut);
+    ASSERT_TRUE(ariaMaze.ok());
+    EXPECT_EQ(ariaMaze.maze->walls[0], (Wall{{0.0, 0.0}, {12.0, 0.0}}));
+    EXPECT_EQ(ariaMaze.maze->start.positionM, Vec2(1.0, 2.0));
+
+    // --format overrides the extension; a QNav file is re-saved as it is.
+    const fs::path odd = root_ / "alljapan.dat";
+    writeFile(odd, readFile(kMicromouseSamples / "alljapan-001-1980.txt"));
+    const fs::path oddOut = fresh("odd").replace_extension(".json");
+    EXPECT_EQ(cli("convert " + quoted(odd.string()) + " " + quoted(oddOut.string()) +
+                  " --format micromouse")
+                  .status,
+              0);
+    const fs::path resaved = fresh("resaved").replace_extension(".json");
+    ASSERT_EQ(cli("convert " + quoted(kSpiral) + " " + quoted(resaved.string())).status, 0);
+    EXPECT_EQ(*loadMazeFile(resaved).maze, *loadMazeFile(kSpiral).maze);
+}
+
+TEST_F(CliTest, ConvertBadInputExitsTwoNamingFileAndPlace) {
+    const fs::path junkText = root_ / "junk.txt";
+    writeFile(junkText, "o---o\n| x |\no---o\n");
+    const fs::path shortMaz = root_ / "short.maz";
+    writeFile(shortMaz, std::string(100, '\x0F'));
+    const fs::path noGoal = root_ / "no-goal.map";
+    writeFile(noGoal, "2D-Map\nLINES\n0 0 1000 0\n");
+    const fs::path badMap = root_ / "bad.map";
+    writeFile(badMap, "2D-Map\nCairn: Goal 0 0 0\nLINES\n0 0 1e400 0\n");
+    const fs::path unknown = root_ / "maze.png";
+    writeFile(unknown, "png");
+    const std::string sample = (kMicromouseSamples / "alljapan-001-1980.txt").string();
+    const struct {
+        std::string args;
+        std::string stderrStart;
+    } cases[] = {
+        {quoted(junkText.string()), junkText.string() + ": line 2, column 3: "},
+        {quoted(shortMaz.string()), shortMaz.string() + ": byte offset 100: "},
+        {quoted(noGoal.string()), noGoal.string() + ": the map has no goal"},
+        {quoted(badMap.string()), badMap.string() + ": line 4, column 5: "},
+        {quoted(unknown.string()), unknown.string() + ": cannot tell the format"},
+        {quoted(sample) + " --cell-mm 180", sample + ": /start/position: "},
+        {quoted(sample) + " --cell-mm 0", "--cell-mm"},
+        {quoted(sample) + " --scale 2", "--scale"},
+        {quoted(sample) + " --format png", "--format"},
+        {"/no/such/maze.txt", "/no/such/maze.txt: no such file"},
+    };
+    for (const auto& c : cases) {
+        SCOPED_TRACE(c.args);
+        const fs::path out = fresh("convert-bad").replace_extension(".json");
+        const auto r = cli("convert " + c.args + " " + quoted(out.string()));
+        EXPECT_EQ(r.status, 2);
+        EXPECT_TRUE(startsWith(r.err, "qnav-cli: error: " + c.stderrStart)) << r.err;
+        EXPECT_FALSE(fs::exists(out));
+    }
+    // A missing OUT is a usage error; converting a text maze onto itself would destroy it.
+    EXPECT_EQ(cli("convert " + quoted(sample)).status, 2);
+    const fs::path source = root_ / "keep.txt";
+    writeFile(source, readFile(sample));
+    const auto onto = cli("convert " + quoted(source.string()) + " " + quoted(source.string()));
+    EXPECT_EQ(onto.status, 2);
+    EXPECT_EQ(readFile(source), readFile(sample));
 }
 
 }  // namespace
