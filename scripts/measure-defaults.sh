@@ -22,9 +22,9 @@ PY
 spiral="$root/mazes/spiral.json"
 echo "| configuration (spiral unless named; seeds $seeds; max_steps 1000) | escape rate | median steps to exit | mean collisions | mean backward moves |"
 echo "|---|---|---|---|---|"
-row "**defaults** (eta 0.5, beta 0.2, tau_min 0.6, noise 50 mm)" "$spiral"
+row "**defaults** (eta 0.5, beta 0.2, tau_min 0.8, noise 50 mm)" "$spiral"
 row "preset paper-literal (tau_min 0, noise 0)" "$spiral" --preset paper-literal
-for t in 0 0.3 0.8; do row "tau_min $t" "$spiral" --set tau_min=$t; done
+for t in 0 0.3 0.6; do row "tau_min $t" "$spiral" --set tau_min=$t; done
 for b in 0 0.5 0.8; do row "beta $b" "$spiral" --set beta=$b; done
 for n in 0 20; do row "sonar_noise_mm $n" "$spiral" --set sonar_noise_mm=$n; done
 for e in 0.2 0.8; do row "eta $e" "$spiral" --set eta=$e; done

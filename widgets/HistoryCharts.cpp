@@ -187,8 +187,9 @@ QColor HistoryCharts::stateColor(int state, int stateCount) {
     return QColor::fromHsvF(static_cast<float>(state) / static_cast<float>(stateCount), 0.75f, 0.8f);
 }
 
-Qt::PenStyle HistoryCharts::actionPenStyle(int action) {
-    return Qt::SolidLine; (void)action;
+QColor HistoryCharts::qLineColor(int state, int action, int stateCount) {
+    const QColor base = stateColor(state, stateCount);
+    return action == 0 ? base.lighter(150) : (action == 1 ? base : base.darker(170));
 }
 
 void HistoryCharts::setChosenStates(std::vector<int> states) {
@@ -229,8 +230,7 @@ void HistoryCharts::rebuildQSeries(const StateEncoder& encoder, int stateCount) 
         for (int a = 0; a < 3; ++a) {
             auto* series = new QLineSeries;
             series->setName(QStringLiteral("%1 %2").arg(stateVectorLabel(encoder.label(s)), QString("LRF")[a]));
-            QPen pen(stateColor(s, stateCount), scale_ > 1.0 ? 2.0 : 1.0);
-            pen.setStyle(actionPenStyle(a));
+            QPen pen(qLineColor(s, a, stateCount), scale_ > 1.0 ? 2.0 : 1.0);
             series->setPen(pen);
             attach(c, series, axisOf(c, Qt::Horizontal), axisOf(c, Qt::Vertical));
             qSeries_.push_back(series);
@@ -263,8 +263,8 @@ void HistoryCharts::rebuildChosenSeries(const StateEncoder& encoder) {
             auto* series = new QLineSeries;
             series->setName(QStringLiteral("%1 %2").arg(stateVectorLabel(encoder.label(state)), QString("LRF")[a]));
             static const QColor actionColors[] = {QColor(31, 119, 180), QColor(214, 39, 40), QColor(44, 160, 44)};
-            QPen pen(actionColors[a], 2.0 * scale_);
-            pen.setStyle(state == chosenStates_.front() ? Qt::SolidLine : Qt::DashLine);
+            // The second state in darker shades (not dashes: see qLineColor()).
+            QPen pen(state == chosenStates_.front() ? actionColors[a] : actionColors[a].darker(170), 2.0 * scale_);
             series->setPen(pen);
             attach(c, series, axisOf(c, Qt::Horizontal), axisOf(c, Qt::Vertical));
             chosenSeries_.push_back(series);

@@ -51,7 +51,10 @@ public:
     void setQLegendVisible(bool on);
 
     static QColor stateColor(int state, int stateCount);
-    static Qt::PenStyle actionPenStyle(int action);
+    /// The colour of the Fig. 10 line Q(state, action): the state's hue, lighter for L, as is
+    /// for R, darker for F. (Dashed pens would tell the actions apart too, but Qt's raster engine
+    /// strokes a dashed 2000-point line some 50 times slower, which a live chart cannot afford.)
+    static QColor qLineColor(int state, int action, int stateCount);
 
 signals:
     /// The Fig. 10 series were rebuilt (new state count).

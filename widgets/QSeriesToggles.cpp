@@ -14,12 +14,11 @@
 namespace qnav {
 
 namespace {
-QIcon lineIcon(const QColor& color, Qt::PenStyle style) {
+QIcon lineIcon(const QColor& color) {
     QPixmap pixmap(28, 10);
     pixmap.fill(Qt::transparent);
     QPainter painter(&pixmap);
-    QPen pen(color, 2.5);
-    pen.setStyle(style);
+    QPen pen(color, 3.0);
     painter.setPen(pen);
     painter.drawLine(1, 5, 27, 5);
     return QIcon(pixmap);
@@ -63,7 +62,7 @@ void QSeriesToggles::rebuild(const StateEncoder& encoder) {
         grid_->addWidget(header, s + 1, 0);
         for (int a = 0; a < 3; ++a) {
             auto* box = new QCheckBox;
-            box->setIcon(lineIcon(HistoryCharts::stateColor(s, states), HistoryCharts::actionPenStyle(a)));
+            box->setIcon(lineIcon(HistoryCharts::qLineColor(s, a, states)));
             box->setToolTip(tr("Q(%1, %2)").arg(stateVectorLabel(encoder.label(s)), QString("LRF")[a]));
             QLineSeries* series = charts_->qSeries(s, a);
             box->setChecked(series && series->isVisible());
