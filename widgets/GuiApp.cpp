@@ -107,6 +107,11 @@ int runGui(int argc, char** argv) {
     }
 
     QString mazePath = parser.positionalArguments().value(0);
+    if (mazePath.isEmpty() && !takeScreenshot) {
+        // Where the user left off, if that file is still there.
+        const QString last = QSettings().value("lastMaze").toString();
+        if (!last.isEmpty() && QFileInfo::exists(last)) mazePath = last;
+    }
     if (mazePath.isEmpty()) mazePath = defaultMaze();
     if (takeScreenshot) QSettings().clear();  // a screenshot shows the default layout, not the user's
 

@@ -17,6 +17,7 @@
 #include <QApplication>
 #include <QChartView>
 #include <QCloseEvent>
+#include <QComboBox>
 #include <QDockWidget>
 #include <QFileDialog>
 #include <QFileInfo>
@@ -202,6 +203,41 @@ void MainWindow::buildDocks() {
             connect(charts_, &HistoryCharts::qSeriesRebuilt, toggles,
                     [this, toggles] { toggles->rebuild(controller_->simulation().encoder()); });
             chartTabs_->addTab(page, tabNames[0]);
+            continue;
+        }
+        if (f == 1) {
+            // Fig. 11 with a choice of the two states it follows.
+            auto* page = new QWidget;
+            auto* column = new QVBoxLayout(page);
+            column->setContentsMargins(0, 0, 0, 0);
+            auto* pickers = new QHBoxLayout;
+            pickers->addWidget(new QLabel(tr("States:")));
+            std::array<QComboBox*, 2> boxes{new QComboBox, new QComboBox};
+            for (QComboBox* box : boxes) {
+                box->setObjectName("chosenStateBox");
+                pickers->addWidget(box);
+            }
+            pickers->addStretch(1);
+            column->addLayout(pickers);
+            column->addWidget(chartView, 1);
+            auto fill = [this, boxes] {
+                const auto& encoder = controller_->simulation().encoder();
+                const auto chosen = charts_->chosenStates();
+                for (std::size_t k = 0; k < boxes.size(); ++k) {
+                    const QSignalBlocker block(boxes[k]);
+                    boxes[k]->clear();
+                    for (int s = 0; s < encoder.stateCount(); ++s) boxes[k]->addItem(stateVectorLabel(encoder.label(s)), s);
+                    if (k < chosen.size()) boxes[k]->setCurrentIndex(chosen[k]);
+                }
+            };
+            fill();
+            connect(charts_, &HistoryCharts::qSeriesRebuilt, this, fill);
+            for (QComboBox* box : boxes)
+                connect(box, &QComboBox::currentIndexChanged, this, [this, boxes] {
+                    charts_->setChosenStates({boxes[0]->currentData().toInt(), boxes[1]->currentData().toInt()});
+                    liveView_->refreshChartsNow();
+                });
+            chartTabs_->addTab(page, tabNames[1]);
             continue;
         }
         chartTabs_->addTab(chartView, tabNames[static_cast<std::size_t>(f)]);

@@ -1,5 +1,6 @@
 // The parameter panel, the "This step" text and the whole window.
 #include "widgets/DecisionText.h"
+#include "widgets/HistoryCharts.h"
 #include "widgets/LiveView.h"
 #include "widgets/MainWindow.h"
 #include "widgets/ParametersPanel.h"
@@ -77,6 +78,13 @@ private slots:
         QVERIFY(window.findChild<QWidget*>("qTableView")->isVisible());
         QVERIFY(window.findChild<QWidget*>("chartTabs")->isVisible());
         QCOMPARE(window.liveView()->series().stepCount(), std::size_t(120));
+        // Fig. 11 follows the states picked above it ([2 3 1] and [2 1 3] by default).
+        const auto boxes = window.findChildren<QComboBox*>("chosenStateBox");
+        QCOMPARE(boxes.size(), 2);
+        QCOMPARE(boxes[0]->currentText(), QString("[2 3 1]"));
+        QCOMPARE(boxes[1]->currentText(), QString("[2 1 3]"));
+        boxes[1]->setCurrentIndex(0);
+        QCOMPARE(window.charts()->chosenStates(), (std::vector<int>{3, 0}));
         // Scrubbing back shows an earlier step; Live returns.
         window.liveView()->showStep(10);
         QVERIFY(window.liveView()->scrubbing());
