@@ -14,3 +14,23 @@ if(QNAV_BUILD_GUI)
   add_executable(qnav gui/main.cpp)
   target_link_libraries(qnav PRIVATE qnav_widgets qnav_warnings)
 endif()
+
+# The classroom commands: reproduce, compare and scenarios. reproduce and compare draw their
+# figures with the widgets library (DESIGN.md lets the CLI link it and run Qt offscreen), so they
+# exist only in a GUI build; without it they say so.
+target_sources(qnav_cli_commands PRIVATE
+  cli/ClassroomCommands.h cli/ClassroomCommands.cpp
+  cli/ClassroomSupport.h cli/ClassroomSupport.cpp
+  cli/FigureCommands.h
+)
+target_compile_definitions(qnav_cli_commands PRIVATE QNAV_MAZE_DIR="${QNAV_MAZE_DIR}")
+if(QNAV_BUILD_GUI)
+  target_sources(qnav_cli_commands PRIVATE
+    cli/HeadlessQt.h cli/HeadlessQt.cpp
+    cli/ReproduceCommand.cpp
+    cli/CompareCommand.cpp
+  )
+  target_link_libraries(qnav_cli_commands PRIVATE qnav_widgets)
+else()
+  target_sources(qnav_cli_commands PRIVATE cli/FigureCommandsUnavailable.cpp)
+endif()

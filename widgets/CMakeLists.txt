@@ -14,6 +14,9 @@ add_library(qnav_widgets STATIC
   ParametersPanel.h ParametersPanel.cpp
   DecisionText.h DecisionText.cpp
   FigureExport.h FigureExport.cpp
+  TrajectoryFigure.h TrajectoryFigure.cpp
+  ReproduceFigures.h ReproduceFigures.cpp
+  ComparisonFigure.h ComparisonFigure.cpp
   LiveView.h LiveView.cpp
   SessionFiles.h SessionFiles.cpp
   MainWindow.h MainWindow.cpp

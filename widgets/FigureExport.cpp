@@ -82,4 +82,9 @@ bool saveChartFigure(QChart* chart, const QSize& size, const QString& path, QStr
     return ok;
 }
 
+bool savePaintedFigure(const QSize& size, const std::function<void(QPainter&)>& paint,
+                       const QString& path, QString* error) {
+    return saveRendered(path, size, paint, error);
+}
+
 }  // namespace qnav

@@ -5,6 +5,9 @@
 #include <QSize>
 #include <QString>
 
+#include <functional>
+
+class QPainter;
 class QWidget;
 class QChart;
 
@@ -14,5 +17,8 @@ namespace qnav {
 bool saveWidgetFigure(QWidget* widget, const QString& path, QString* error);
 /// Renders `chart` at `size` through an offscreen QChartView (works with no display).
 bool saveChartFigure(QChart* chart, const QSize& size, const QString& path, QString* error);
+/// Saves whatever `paint` draws on a `size` canvas (logical pixels; PNG at 2x on white).
+bool savePaintedFigure(const QSize& size, const std::function<void(QPainter&)>& paint,
+                       const QString& path, QString* error);
 
 }  // namespace qnav

@@ -1,5 +1,6 @@
 #include "app/cli/CliCommands.h"
 
+#include "app/cli/ClassroomCommands.h"
 #include "app/cli/ProgressBar.h"
 #include "core/common/AtomicFileSet.h"
 #include "core/maze/MazeGenerators.h"
@@ -11,6 +12,7 @@
 #include "core/sim/ParamRegistry.h"
 #include "core/sim/Presets.h"
 #include "core/sim/RunSummary.h"
+#include "core/sim/Scenarios.h"
 #include "core/sim/StepsCsvWriter.h"
 
 #include <CLI/CLI.hpp>
@@ -53,7 +55,7 @@ void addSimulationOptions(CLI::App* command, RunOptions& o) {
     command->add_option("--steps", o.steps, "Step limit of each episode (max_steps)");
     command->add_option("--episodes", o.episodes, "Episodes per run, the Q-table kept between them");
     command->add_option("--config", o.config, "JSON file of parameters (and \"preset\", \"rewards\")");
-    command->add_option("--preset", o.preset, "Named parameter set (see qnav-cli presets)");
+    command->add_option("--preset", o.preset, "Named parameter set or scenario (see qnav-cli presets, qnav-cli scenarios)");
     command->add_option("--set", o.settings, "key=value, repeatable (see qnav-cli params)")
         ->allow_extra_args(false);
     command->add_option("--out", o.out, "Output directory (created if missing)")->required();
@@ -92,7 +94,7 @@ Maze loadMazeOrThrow(const std::string& file) { return mazeOrThrow(file, loadMaz
 SimulationParams resolveParams(const RunOptions& o) {
     SimulationParams params;
     if (!o.preset.empty())
-        if (auto problem = applyPreset(params, o.preset)) throw BadInput("--preset: " + *problem);
+        if (auto problem = applyPresetOrScenario(params, o.preset)) throw BadInput("--preset: " + *problem);
     if (!o.config.empty())
         if (auto problem = applyConfigFile(params, o.config)) throw BadInput(*problem);
     for (const auto& setting : o.settings)
@@ -382,6 +384,7 @@ int runCli(int argc, char** argv) {
     CLI::App* params = app.add_subcommand("params", "Lists every parameter key with its default, unit and meaning");
     params->add_flag("--markdown", markdown, "As a Markdown table");
     CLI::App* presetList = app.add_subcommand("presets", "Lists the named parameter sets");
+    ClassroomCommands classroom(app);  // reproduce, compare, scenarios
 
     try {
         app.parse(argc, argv);
@@ -398,6 +401,7 @@ int runCli(int argc, char** argv) {
         if (convert->parsed()) return commandConvert(convertOptions);
         if (params->parsed()) return commandParams(markdown);
         if (presetList->parsed()) return commandPresets();
+        if (auto status = classroom.runParsed()) return *status;
     } catch (const BadInput& e) {
         std::cerr << "qnav-cli: error: " << e.what() << '\n';
         return kExitBadInput;

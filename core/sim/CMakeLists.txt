@@ -12,6 +12,11 @@ add_library(qnav_sim STATIC
   ExperimentConfig.h ExperimentConfig.cpp
   QTableIo.h QTableIo.cpp
   ExperimentFile.h ExperimentFile.cpp
+  Statistics.h Statistics.cpp
+  RunAnalysis.h RunAnalysis.cpp
+  Scenarios.h Scenarios.cpp
+  PaperReport.h PaperReport.cpp
+  Comparison.h Comparison.cpp
 )
 target_link_libraries(qnav_sim PUBLIC qnav_learning qnav_physics qnav_maze Threads::Threads
                       PRIVATE qnav_warnings)

@@ -1,0 +1,121 @@
+#include "app/cli/ClassroomCommands.h"
+
+#include "app/cli/ClassroomSupport.h"
+#include "app/cli/CliCommands.h"
+#include "core/sim/Presets.h"
+#include "core/sim/Scenarios.h"
+
+#include <iostream>
+#include <sstream>
+
+namespace qnav::cli {
+
+namespace {
+/// `text` wrapped at `width` columns, each line indented by `indent` spaces.
+std::string wrapped(const std::string& text, std::size_t indent, std::size_t width = 96) {
+    std::string out, line;
+    std::istringstream words(text);
+    for (std::string word; words >> word;) {
+        if (!line.empty() && indent + line.size() + 1 + word.size() > width) {
+            out += std::string(indent, ' ') + line + '\n';
+            line.clear();
+        }
+        line += (line.empty() ? "" : " ") + word;
+    }
+    if (!line.empty())
+        out += std::string(indent, ' ') + line + '\n';
+    return out;
+}
+}  // namespace
+
+ClassroomCommands::ClassroomCommands(CLI::App& app) {
+    ReproduceOptions& r = reproduceOptions_;
+    reproduce_ = app.add_subcommand(
+        "reproduce",
+        "The paper's experiment: one run drawn as Figs. 8 to 11 (.png, .svg, .csv) with report.md "
+        "setting it beside the paper's claims");
+    reproduce_->add_option("--maze", r.maze, "Maze file (default: the bundled mazes/spiral.json)");
+    reproduce_->add_option("--preset", r.preset, "Preset or scenario (default: paper)");
+    reproduce_->add_option("--seed", r.seed,
+                           "Seed of the run (default: the median run of --context-seeds, a typical "
+                           "run rather than a lucky one)");
+    reproduce_->add_option("--steps", r.steps, "Step limit of the episode (max_steps)");
+    reproduce_->add_option("--set", r.settings, "key=value, repeatable (see qnav-cli params)")
+        ->allow_extra_args(false);
+    reproduce_->add_option("--context-seeds", r.contextSeeds,
+                           "Seeds A..B run too, to place this run among them, or \"none\" "
+                           "(default 1..100)");
+    reproduce_->add_option("--settle-window", r.settleWindowSteps,
+                           "Steps of the window in which Q-values must stay put (default 50)");
+    reproduce_->add_option("--settle-threshold", r.settleThresholdQ,
+                           "Largest change of a Q-value in that window that counts as settled "
+                           "(default 0.5)");
+    reproduce_->add_option("--threads", r.threads, "Worker threads for the context seeds");
+    reproduce_->add_option("--out", r.out, "Output directory (default: paper-figures)");
+
+    CompareOptions& c = compareOptions_;
+    compare_ = app.add_subcommand("compare",
+                                  "Parameter sets over the same seeds: comparison.csv, "
+                                  "comparison.md and comparison.png/.svg");
+    compare_->add_option("--maze", c.maze, "Maze file (qnav-maze JSON)")->required();
+    compare_->add_option("--presets", c.presets, "Presets or scenarios, comma-separated: A,B,...")
+        ->required()
+        ->delimiter(',');
+    compare_->add_option("--seeds", c.seeds, "Seeds A..B (inclusive), the same for every set")
+        ->required();
+    compare_->add_option("--episodes", c.episodes,
+                         "Episodes per run, the Q-table kept between them (learning curve)");
+    compare_->add_option("--steps", c.steps, "Step limit of each episode (max_steps)");
+    compare_->add_option("--set", c.settings, "key=value over every set, repeatable")
+        ->allow_extra_args(false);
+    compare_->add_option("--threads", c.threads, "Worker threads (default: all cores)");
+    compare_->add_option("--out", c.out, "Output directory (created if missing)")->required();
+
+    scenarios_ = app.add_subcommand(
+        "scenarios",
+        "Lists the classroom scenarios (use one with --preset NAME, or the GUI's Scenarios menu)");
+    scenarios_->add_flag("--markdown", scenariosMarkdown_, "As a Markdown list");
+}
+
+std::optional<int> ClassroomCommands::runParsed() {
+    try {
+        if (reproduce_->parsed())
+            return runReproduceCommand(reproduceOptions_);
+        if (compare_->parsed())
+            return runCompareCommand(compareOptions_);
+        if (scenarios_->parsed())
+            return runScenarios();
+    } catch (const ClassroomBadInput& e) {
+        std::cerr << "qnav-cli: error: " << e.what() << '\n';
+        return kExitBadInput;
+    } catch (const std::exception& e) {
+        std::cerr << "qnav-cli: error: " << e.what() << '\n';
+        return kExitFailure;
+    }
+    return std::nullopt;
+}
+
+int ClassroomCommands::runScenarios() const {
+    for (const auto& s : scenarios()) {
+        std::string sets = "--preset " + s.preset;
+        for (const auto& [key, value] : s.settings)
+            sets += " --set " + key + "=" + value;
+        std::string edits;
+        for (const auto& edit : s.rewardEdits)
+            edits += (edits.empty() ? "" : ", ") + rewardEditText(edit);
+        if (scenariosMarkdown_) {
+            std::cout << "- **" << s.name << "**: " << s.title << " (maze `mazes/" << s.mazeFile
+                      << "`, " << sets << (edits.empty() ? "" : "; rewards: " + edits) << "). "
+                      << s.description << "\n";
+            continue;
+        }
+        std::cout << s.name << ": " << s.title << "\n    maze: mazes/" << s.mazeFile
+                  << "\n    parameters: " << sets << '\n';
+        if (!edits.empty())
+            std::cout << "    rewards: " << edits << '\n';
+        std::cout << wrapped(s.description, 4);
+    }
+    return kExitSuccess;
+}
+
+}  // namespace qnav::cli

@@ -1,0 +1,41 @@
+#pragma once
+// The sub-commands that draw figures (they link the widgets library and run Qt offscreen):
+// `reproduce` (the paper's Figs. 8 to 11 and report.md for one run) and `compare` (parameter sets
+// over the same seeds). Both throw ClassroomBadInput for bad input.
+
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace qnav::cli {
+
+struct ReproduceOptions {
+    std::string maze;  ///< empty: the bundled spiral
+    std::string preset = "paper";
+    std::optional<std::string> seed;  ///< empty: the median run of the context seeds
+    std::optional<int> steps;
+    std::vector<std::string> settings;
+    std::string contextSeeds = "1..100";  ///< "none" for no context
+    int settleWindowSteps = 50;
+    double settleThresholdQ = 0.5;
+    unsigned threads = 0;
+    std::string out = "paper-figures";
+};
+
+struct CompareOptions {
+    std::string maze;
+    std::vector<std::string> presets;
+    std::string seeds;
+    std::optional<int> episodes;
+    std::optional<int> steps;
+    std::vector<std::string> settings;
+    unsigned threads = 0;
+    std::string out;
+};
+
+/// True when this qnav-cli was built with the figure commands (Qt available).
+bool figureCommandsAvailable();
+int runReproduceCommand(const ReproduceOptions& options);
+int runCompareCommand(const CompareOptions& options);
+
+}  // namespace qnav::cli

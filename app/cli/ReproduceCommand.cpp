@@ -1,0 +1,106 @@
+// qnav-cli reproduce: one run of the paper's experiment drawn as its Figs. 8 to 11, with the CSV
+// behind each figure and report.md setting the run beside the paper's claims.
+#include "app/cli/ClassroomSupport.h"
+#include "app/cli/FigureCommands.h"
+#include "app/cli/HeadlessQt.h"
+#include "core/sim/BatchRunner.h"
+#include "core/sim/PaperReport.h"
+#include "core/sim/ParamRegistry.h"
+#include "widgets/ReproduceFigures.h"
+
+#include <QString>
+
+#include <iostream>
+
+namespace qnav::cli {
+
+namespace {
+
+/// The command that makes the same files again, with the seed spelled out.
+std::string rerunCommand(const ReproduceOptions& o, std::uint64_t seed) {
+    std::string command = "qnav-cli reproduce";
+    if (!o.maze.empty())
+        command += " --maze " + o.maze;
+    command += " --preset " + o.preset + " --seed " + std::to_string(seed);
+    if (o.steps)
+        command += " --steps " + std::to_string(*o.steps);
+    for (const auto& setting : o.settings)
+        command += " --set " + setting;
+    return "`" + command + "`";
+}
+
+}  // namespace
+
+bool figureCommandsAvailable() {
+    return true;
+}
+
+int runReproduceCommand(const ReproduceOptions& o) {
+    const std::string mazeFile = o.maze.empty() ? bundledMazeFile("spiral.json").string() : o.maze;
+    const Maze maze = loadMazeForCommand(mazeFile);
+    SimulationParams params = resolveCommandParams(o.preset, o.settings, o.steps, std::nullopt);
+    if (o.settleWindowSteps < 1)
+        throw ClassroomBadInput("--settle-window: expected at least 1 step");
+    if (!(o.settleThresholdQ > 0.0))
+        throw ClassroomBadInput("--settle-threshold: expected a positive number");
+
+    PaperFigureOptions figures;
+    PaperReportOptions& report = figures.report;
+    report.settle = {o.settleWindowSteps, o.settleThresholdQ};
+    report.mazeFile = o.maze.empty() ? "mazes/spiral.json" : o.maze;
+
+    std::optional<BatchResult> context;
+    std::string contextRange;
+    if (o.contextSeeds != "none") {
+        const auto [first, last] = parseSeedRangeText(o.contextSeeds, "--context-seeds");
+        context = runBatch(maze, params, first, last, o.threads);
+        contextRange = std::to_string(first) + ".." + std::to_string(last);
+    }
+    if (o.seed) {
+        if (auto problem = setParameter(params, "seed", *o.seed))
+            throw ClassroomBadInput("--seed: " + *problem);
+        report.seedNote = "given with --seed";
+    } else if (context) {
+        params.seed = medianRunSeed(*context);
+        report.seedNote = "the run of seeds " + contextRange +
+                          " whose steps to exit are closest to their median (the smallest such "
+                          "seed on ties): a typical run, not a lucky one";
+    } else {
+        params.seed = 1;
+        report.seedNote = "the default seed";
+    }
+    const auto dir = prepareOutputDir(o.out);
+
+    Simulation simulation(maze, params);
+    simulation.runAll();
+    const auto& history = simulation.history();
+    if (context)
+        report.context = paperRunContext(
+            *context, history.episodes().empty() ? 0 : history.episodes()[0].stepCount);
+    report.madeBy = rerunCommand(o, params.seed);
+
+    HeadlessQt qt;
+    QString error;
+    QStringList written;
+    if (!writePaperFigures(simulation, QString::fromStdString(dir.string()), figures, &error,
+                           &written))
+        throw std::runtime_error(error.toStdString());
+
+    const PaperFindings findings = analysePaperRun(simulation, report);
+    std::cout << "qnav-cli reproduce: seed " << params.seed << ", "
+              << (findings.escape.firstEscapeStepInEpisode
+                      ? "got out after " +
+                            std::to_string(*findings.escape.firstEscapeStepInEpisode) + " steps"
+                      : "did not get out in " + std::to_string(findings.steps) + " steps")
+              << "; backward moves " << findings.backward.before << " in steps 1 to "
+              << report.backwardSplitStep << ", " << findings.backward.after << " after; Q-values "
+              << (findings.qSettleStep
+                      ? "settle after step " + std::to_string(*findings.qSettleStep)
+                      : std::string("do not settle"))
+              << ", greedy policy after step " << findings.greedySettleStep << "; wrote "
+              << (dir / kPaperReportName).string() << " and " << written.size() - 1
+              << " more files\n";
+    return 0;
+}
+
+}  // namespace qnav::cli

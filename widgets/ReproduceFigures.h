@@ -1,0 +1,31 @@
+#pragma once
+// The paper's Figs. 8 to 11 for one run, with the CSV behind each and report.md: what
+// `qnav-cli reproduce` writes and what the GUI's File > Export figures writes for the current run.
+// The charts are HistoryCharts, the trajectory the GUI's MazeScene, so the files look like the
+// window. Needs a QApplication (the offscreen platform will do).
+
+#include "core/sim/PaperReport.h"
+
+#include <QSize>
+#include <QString>
+#include <QStringList>
+
+namespace qnav {
+
+struct PaperFigureOptions {
+    PaperReportOptions report;
+    QSize chartSize{960, 560};       ///< Figs. 9 to 11, logical pixels (PNG at 2x)
+    QSize trajectorySize{960, 760};  ///< Fig. 8
+};
+
+/// Writes into `dir` (created if missing): fig8_trajectory, fig9_actions, fig10_q_history and
+/// fig11_q_states, each as .png, .svg and .csv, and report.md. The CSV files and the report
+/// appear whole or not at all. Returns false and sets `error` on failure; `written` receives the
+/// file names.
+bool writePaperFigures(const Simulation& simulation, const QString& dir,
+                       const PaperFigureOptions& options, QString* error,
+                       QStringList* written = nullptr);
+/// The same with default options (the GUI's export).
+bool writePaperFigures(const Simulation& simulation, const QString& dir, QString* error);
+
+}  // namespace qnav
