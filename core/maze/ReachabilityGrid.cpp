@@ -61,10 +61,19 @@ void ReachabilityGrid::markObstacles(const Maze& maze, double clearanceM) {
             for (int column = c0; column <= c1; ++column)
                 if (isBlocked(cellCentre(column, row))) blocked_[index(column, row)] = 1;
     };
-    for (const auto& wall : maze.walls)
-        markWithin(wall.fromM.cwiseMin(wall.toM), wall.fromM.cwiseMax(wall.toM), [&](const Vec2& p) {
-            return pointSegmentDistance(p, wall.fromM, wall.toM) < clearanceM;
-        });
+    // Walls: visit only the cells near the segment, sampled along it every half cell, so that a
+    // long diagonal wall costs its length, not the area of its bounding box.
+    for (const auto& wall : maze.walls) {
+        const double length = (wall.toM - wall.fromM).norm();
+        const int samples = std::max(1, static_cast<int>(std::ceil(length / (0.5 * cellM_))));
+        const Vec2 halfCell{0.5 * cellM_, 0.5 * cellM_};  // markWithin adds the clearance
+        for (int k = 0; k <= samples; ++k) {
+            const Vec2 p = wall.fromM + (wall.toM - wall.fromM) * (static_cast<double>(k) / samples);
+            markWithin(p - halfCell, p + halfCell, [&](const Vec2& c) {
+                return pointSegmentDistance(c, wall.fromM, wall.toM) < clearanceM;
+            });
+        }
+    }
     for (const auto& box : maze.boxes) {
         const auto corners = box.corners();
         Vec2 lo = corners[0], hi = corners[0];
