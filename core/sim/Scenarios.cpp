@@ -31,10 +31,10 @@ std::vector<Scenario> buildScenarios() {
          {},
          "The spiral of Fig. 1 with the paper's numbers (tau0 0.9 decaying by 0.9 a step, 170 mm "
          "protection, 300 mm sub-health, 100 mm and 15 degree actions) and QNav's defaults for "
-         "what the paper leaves open. Watch the action history (Fig. 9): the protective backward "
-         "moves (code 3) come mostly in the first 150 steps and seldom after, as the paper "
-         "reports. Nearly every run gets out, the median run in a few hundred steps, like the "
-         "paper's 300."},
+         "what the paper leaves open. Nearly every run gets out, the median run in about 230 "
+         "steps (the paper's maze allowed about 300). Watch the action history (Fig. 9): in most "
+         "runs the robot backs up (code 3) less often after step 150 than before it, and in most "
+         "it never backs up after step 150 at all, as the paper reports."},
         {"tau-to-zero",
          "The paper taken literally: tau decays to 0",
          "spiral.json",
@@ -76,8 +76,9 @@ std::vector<Scenario> buildScenarios() {
          {},
          "The protective backward move is off: nothing stops the robot at 170 mm, so it drives "
          "into walls (each blocked move counts as a collision) and learns to keep off them from "
-         "the sub-health punishments of Fig. 6 alone. Watch the collision count: about three "
-         "times as many as with protection. Yet it gets out just as often and no slower, since "
+         "the sub-health punishments of Fig. 6 alone. Watch the collisions: more than twice as "
+         "many as with protection, and more than half the runs hit a wall at least once (about a "
+         "quarter with protection). Yet it gets out just as often and a little sooner, since "
          "backing up costs steps too."},
         {"field-test-cones",
          "The field test: a maze of cones and boxes",
@@ -87,8 +88,8 @@ std::vector<Scenario> buildScenarios() {
          {},
          "The maze of the paper's field test (Fig. 7): the inner wall of the spiral is a line of "
          "plastic cones, the outer loop a row of boxes, and sonar rays can slip between the "
-         "cones. With the paper's numbers the robot gets out of nearly every run, in about 200 "
-         "to 250 steps, with only a few backward moves."},
+         "cones. With the paper's numbers nearly every run gets out, the median run in about 220 "
+         "steps, with only a few backward moves."},
         {"wrong-habit",
          "Teaching a wrong habit: F rewarded in sub-health",
          "spiral.json",
@@ -98,7 +99,7 @@ std::vector<Scenario> buildScenarios() {
          "The sub-health table (Fig. 6) is edited so that F earns +5 in every state instead of a "
          "punishment. The robot learns to drive at the walls: F into sub-health, the protection "
          "move backs it off, F again. Watch the backward moves (code 3 in Fig. 9) pile up into "
-         "the hundreds and the collisions grow; only about a third of the runs get out within "
+         "the hundreds and the collisions multiply; only about one run in three gets out within "
          "1000 steps. \"Restore the paper's values\" in the Reward tables dock undoes it."},
     };
 }

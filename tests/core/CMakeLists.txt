@@ -9,3 +9,7 @@ qnav_core_test(test_core_sim sim/SimulationTest.cpp sim/ParamRegistryTest.cpp si
                sim/BatchRunnerTest.cpp sim/CliTest.cpp)
 target_link_libraries(test_core_physics PRIVATE qnav_physics)
 add_dependencies(test_core_sim qnav-cli)
+# Issue 5: reproducing the paper, comparisons and classroom scenarios.
+qnav_core_test(test_core_classroom sim/StatisticsTest.cpp sim/RunAnalysisTest.cpp sim/ScenariosTest.cpp
+               sim/PaperReportTest.cpp sim/ComparisonTest.cpp sim/ClassroomCliTest.cpp)
+add_dependencies(test_core_classroom qnav-cli)
