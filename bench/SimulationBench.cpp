@@ -158,7 +158,9 @@ public:
         for (const auto& run : runs) {
             if (run.run_type != Run::RT_Iteration && run.aggregate_name != "median") continue;
             const std::string name = run.benchmark_name();
-            const double perItem = run.GetAdjustedRealTime();  // microseconds per decision
+            // CPU time: both are single-threaded, and on a shared, noisy machine the CPU time of
+            // the benchmark thread is the steadier measure of the work done.
+            const double perItem = run.GetAdjustedCPUTime();  // microseconds per decision
             if (name.find("BM_SimulationDecisions") == 0) full_.push_back(perItem);
             if (name.find("BM_BareBox2DSameScenario") == 0) bare_.push_back(perItem);
         }
