@@ -17,6 +17,7 @@ add_library(qnav_widgets STATIC
   TrajectoryFigure.h TrajectoryFigure.cpp
   ReproduceFigures.h ReproduceFigures.cpp
   ComparisonFigure.h ComparisonFigure.cpp
+  ClassroomMenus.h ClassroomMenus.cpp
   LiveView.h LiveView.cpp
   SessionFiles.h SessionFiles.cpp
   MainWindow.h MainWindow.cpp

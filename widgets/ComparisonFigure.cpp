@@ -50,6 +50,10 @@ QBarCategoryAxis* setAxis(const Comparison& c) {
     for (const auto& row : c.rows)
         axis->append(QString::fromStdString(row.name));
     axis->setTitleText(QObject::tr("parameter set"));
+    // Whole names (e.g. "largest-distance"), slanted when many sets share the width.
+    axis->setTruncateLabels(false);
+    if (c.rows.size() > 4)
+        axis->setLabelsAngle(-30);
     return axis;
 }
 
@@ -73,9 +77,10 @@ QChart* escapePanel(const Comparison& c) {
         *set << 100.0 * row.escape.estimate;
     bars->append(set);
     bars->setBarWidth(0.6);
+    set->setLabelColor(QColor(20, 40, 70));
     bars->setLabelsVisible(true);
     bars->setLabelsFormat("@value%");
-    bars->setLabelsPosition(QAbstractBarSeries::LabelsInsideEnd);
+    bars->setLabelsPosition(QAbstractBarSeries::LabelsInsideBase);  // clear of the error bars
     chart->addSeries(bars);
     auto* x = setAxis(c);
     auto* y = valueAxis(QObject::tr("runs that got out (%)"), 0, 100);
@@ -104,7 +109,8 @@ QChart* escapePanel(const Comparison& c) {
     return chart;
 }
 
-/// Box plots (minimum, quartiles, maximum) of one per-run quantity.
+/// Box plots of one per-run quantity: the box spans the quartiles around the median, the
+/// whiskers the 10th to 90th percentiles (a few extreme runs would squash min-max whiskers).
 QChart* boxPanel(const Comparison& c, const QString& title, const QString& yTitle,
                  const Quartiles ComparisonRow::*member, std::optional<double> limit) {
     QChart* chart = makePanel(title);
@@ -112,16 +118,16 @@ QChart* boxPanel(const Comparison& c, const QString& title, const QString& yTitl
     double hi = 1.0;
     for (std::size_t i = 0; i < c.rows.size(); ++i) {
         const Quartiles& q = c.rows[i].*member;
-        auto* box = new QBoxSet(q.minimum, q.lower, q.median, q.upper, q.maximum,
+        auto* box = new QBoxSet(q.lowDecile, q.lower, q.median, q.upper, q.highDecile,
                                 QString::fromStdString(c.rows[i].name));
         QColor fill = setColor(i);
         fill.setAlpha(150);
         box->setBrush(fill);
         box->setPen(QPen(setColor(i).darker(150), 1.4));
         boxes->append(box);
-        hi = std::max(hi, q.maximum);
+        hi = std::max(hi, q.highDecile);
     }
-    boxes->setName(QObject::tr("min, quartiles, median, max"));
+    boxes->setName(QObject::tr("box: quartiles and median; whiskers: 10th to 90th percentile"));
     boxes->setBoxWidth(0.55);
     chart->addSeries(boxes);
     auto* x = setAxis(c);

@@ -1,6 +1,7 @@
 #include "widgets/MainWindow.h"
 
 #include "core/learning/RewardTables.h"
+#include "widgets/ClassroomMenus.h"
 #include "widgets/FigureExport.h"
 #include "widgets/HistoryCharts.h"
 #include "widgets/LiveView.h"
@@ -87,6 +88,7 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
         view_->fitToMaze();
     });
     restoreSettings();
+    installClassroomMenus(this);  // Scenarios menu, File > Export figures
 }
 
 MainWindow::~MainWindow() = default;

@@ -4,6 +4,7 @@
 #include "widgets/FigureExport.h"
 #include "widgets/HistoryCharts.h"
 #include "widgets/HistorySeries.h"
+#include "widgets/QTableModel.h"
 #include "widgets/TrajectoryFigure.h"
 
 #include <QDir>
@@ -79,6 +80,16 @@ bool writePaperFigures(const Simulation& simulation, const QString& dir,
     const History& history = simulation.history();
     const StateEncoder& encoder = simulation.encoder();
     const PaperFindings findings = analysePaperRun(simulation, options.report);
+    HistoryCharts charts;
+    std::vector<int> chosen;
+    for (int state : options.chosenStates.empty() ? charts.chosenStates() : options.chosenStates)
+        if (state >= 0 && state < encoder.stateCount())
+            chosen.push_back(state);
+    charts.setChosenStates(chosen);
+    PaperReportOptions report = options.report;
+    report.fig11States.clear();
+    for (int state : chosen)
+        report.fig11States.push_back(encoder.label(state));
 
     // The CSV files and the report first: they are what the figures are checked against.
     try {
@@ -88,11 +99,10 @@ bool writePaperFigures(const Simulation& simulation, const QString& dir,
         files.stage(pathOf(dir, QString(kFig9ActionsName) + ".csv"), actionsCsv(history));
         files.stage(pathOf(dir, QString(kFig10QHistoryName) + ".csv"),
                     qHistoryCsv(history, encoder, options.report.settle.windowSteps));
-        HistoryCharts charts;
         files.stage(pathOf(dir, QString(kFig11QStatesName) + ".csv"),
-                    qStatesCsv(history, encoder, charts.chosenStates()));
+                    qStatesCsv(history, encoder, chosen));
         files.stage(pathOf(dir, kPaperReportName),
-                    paperReportMarkdown(simulation, findings, options.report));
+                    paperReportMarkdown(simulation, findings, report));
         files.commit();
     } catch (const std::exception& e) {
         if (error)
@@ -108,7 +118,6 @@ bool writePaperFigures(const Simulation& simulation, const QString& dir,
 
     HistorySeries series(kExportBuckets);
     series.consume(history, encoder.stateCount());
-    HistoryCharts charts;
     charts.setPresentationScale(1.25);  // print-sized titles, labels and lines
     charts.setQLegendVisible(true);
     charts.update(series, encoder);
@@ -117,6 +126,13 @@ bool writePaperFigures(const Simulation& simulation, const QString& dir,
                           charts.chart(HistoryCharts::Figure::AllQValues),
                           charts.chart(HistoryCharts::Figure::StateQValues)})
         fitStepAxis(chart, steps);
+    // Name the chosen states in Fig. 11's title, as the paper's caption does.
+    QStringList chosenLabels;
+    for (int state : chosen)
+        chosenLabels << stateVectorLabel(encoder.label(state));
+    charts.chart(HistoryCharts::Figure::StateQValues)
+        ->setTitle(QObject::tr("Q-values of states %1 (paper Fig. 11)")
+                       .arg(chosenLabels.join(QObject::tr(" and "))));
     const std::size_t split = options.report.backwardSplitStep;
     if (steps > static_cast<double>(split)) {
         QChart* actions = charts.chart(HistoryCharts::Figure::Actions);

@@ -10,12 +10,16 @@
 #include <QString>
 #include <QStringList>
 
+#include <vector>
+
 namespace qnav {
 
 struct PaperFigureOptions {
     PaperReportOptions report;
     QSize chartSize{960, 560};       ///< Figs. 9 to 11, logical pixels (PNG at 2x)
     QSize trajectorySize{960, 760};  ///< Fig. 8
+    /// Fig. 11's states (encoder indices); empty: the paper's [2 3 1] and [2 1 3].
+    std::vector<int> chosenStates;
 };
 
 /// Writes into `dir` (created if missing): fig8_trajectory, fig9_actions, fig10_q_history and

@@ -63,8 +63,8 @@ int runReproduceCommand(const ReproduceOptions& o) {
     } else if (context) {
         params.seed = medianRunSeed(*context);
         report.seedNote = "the run of seeds " + contextRange +
-                          " whose steps to exit are closest to their median (the smallest such "
-                          "seed on ties): a typical run, not a lucky one";
+                          " whose steps to exit are closest to their median, the smallest such "
+                          "seed on ties: a typical run, not a lucky one";
     } else {
         params.seed = 1;
         report.seedNote = "the default seed";

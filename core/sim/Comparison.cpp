@@ -19,7 +19,8 @@ std::string medianAndQuartiles(const Quartiles& q) {
 }
 
 void appendQuartiles(std::string& out, const Quartiles& q) {
-    for (double v : {q.minimum, q.lower, q.median, q.upper, q.maximum, q.mean}) {
+    for (double v :
+         {q.minimum, q.lowDecile, q.lower, q.median, q.upper, q.highDecile, q.maximum, q.mean}) {
         out += ',';
         appendNumber(out, v);
     }
@@ -27,7 +28,7 @@ void appendQuartiles(std::string& out, const Quartiles& q) {
 
 std::string quartileHeader(const std::string& prefix) {
     std::string out;
-    for (const char* part : {"min", "q1", "median", "q3", "max", "mean"})
+    for (const char* part : {"min", "p10", "q1", "median", "q3", "p90", "max", "mean"})
         out += "," + prefix + "_" + part;
     return out;
 }

@@ -56,8 +56,9 @@ Comparison runComparison(const Maze& maze, const std::string& mazeFile,
                          const std::function<void(std::size_t, std::size_t)>& onProgress = {});
 
 /// comparison.csv: one row per set. Columns: preset,title,runs,escaped,escape_rate,
-/// escape_ci95_low,escape_ci95_high, then min,q1,median,q3,max,mean of steps (steps_*), of the
-/// escaped runs' steps (escaped_steps_*), collisions_* and backward_moves_*, then max_steps.
+/// escape_ci95_low,escape_ci95_high, then min,p10,q1,median,q3,p90,max,mean of steps (steps_*),
+/// of the escaped runs' steps (escaped_steps_*), collisions_* and backward_moves_*, then
+/// max_steps. The figure's boxes are q1..q3 and its whiskers p10..p90.
 std::string comparisonCsv(const Comparison& comparison);
 /// learning_curve.csv: episode, then per set <name>_escape_rate,<name>_steps_q1,
 /// <name>_steps_median,<name>_steps_q3.

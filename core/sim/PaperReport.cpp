@@ -232,6 +232,16 @@ std::string paperReportMarkdown(const Simulation& simulation, const PaperFinding
     const std::string threshold = formatNumber(settle.thresholdQ);
     const std::string finalRange =
         f.trailingRange.empty() ? "0" : formatFixed(f.trailingRange.back(), 2);
+    std::string fig11Names;  // "[2 3 1] and [2 1 3]"
+    for (std::size_t i = 0; i < options.fig11States.size(); ++i) {
+        std::string vector = "[";
+        for (char digit : options.fig11States[i])
+            vector += (vector.size() > 1 ? " " : "") + std::string(1, digit);
+        fig11Names += (i == 0                                ? ""
+                       : i + 1 == options.fig11States.size() ? " and "
+                                                             : ", ") +
+                      vector + "]";
+    }
     std::ostringstream md;
 
     md << "# Reproducing the paper's experiment\n\n"
@@ -380,7 +390,7 @@ std::string paperReportMarkdown(const Simulation& simulation, const PaperFinding
        << "### Fig. 10: all Q-values\n\n![Fig. 10](" << kFig10QHistoryName
        << ".png)\n\nEvery Q(s, a) after every step. `" << kFig10QHistoryName
        << ".csv` also holds the largest " << window << "-step range.\n\n"
-       << "### Fig. 11: the Q-values of states [2 3 1] and [2 1 3]\n\n![Fig. 11]("
+       << "### Fig. 11: the Q-values of states " << fig11Names << "\n\n![Fig. 11]("
        << kFig11QStatesName << ".png)\n\n`" << kFig11QStatesName << ".csv`.\n\n";
 
     if (!(p.rewards == RewardTables::paper())) {

@@ -46,6 +46,8 @@ struct PaperReportOptions {
     std::string seedNote;                 ///< why this seed, e.g. "the median run of seeds 1..100"
     std::string madeBy;                   ///< the command or menu that made the report
     std::optional<PaperRunContext> context;
+    /// States of Fig. 11 as encoder labels; the paper's are [2 3 1] and [2 1 3].
+    std::vector<std::string> fig11States{"231", "213"};
 };
 
 /// The numbers the report states, each one recomputable from the CSV files.

@@ -48,6 +48,8 @@ Quartiles quartiles(std::vector<double> values) {
     q.lower = sortedQuantile(values, 0.25);
     q.median = sortedQuantile(values, 0.5);
     q.upper = sortedQuantile(values, 0.75);
+    q.lowDecile = sortedQuantile(values, 0.1);
+    q.highDecile = sortedQuantile(values, 0.9);
     q.mean =
         std::accumulate(values.begin(), values.end(), 0.0) / static_cast<double>(values.size());
     return q;

@@ -46,6 +46,8 @@ TEST(Quartiles, InterpolateLikeRAndNumPy) {
     EXPECT_DOUBLE_EQ(q.upper, 3.25);
     EXPECT_DOUBLE_EQ(q.maximum, 4);
     EXPECT_DOUBLE_EQ(q.mean, 2.5);
+    EXPECT_DOUBLE_EQ(q.lowDecile, 1.3);
+    EXPECT_DOUBLE_EQ(q.highDecile, 3.7);
     EXPECT_EQ(q.count, 4u);
     const Quartiles odd = quartiles({7, 1, 3});
     EXPECT_DOUBLE_EQ(odd.lower, 2);
