@@ -5,8 +5,8 @@
 // Run with QT_QPA_PLATFORM=offscreen build/bin/qnav-gui-bench (scripts/bench.sh does).
 
 #include "core/maze/MazeJson.h"
-#include "core/sim/Simulation.h"
 #include "core/sim/History.h"
+#include "core/sim/Simulation.h"
 #include "widgets/HistoryCharts.h"
 #include "widgets/HistorySeries.h"
 #include "widgets/LiveView.h"
@@ -15,11 +15,11 @@
 #include "widgets/SessionFiles.h"
 #include "widgets/SimulationController.h"
 
+#include <benchmark/benchmark.h>
 #include <QApplication>
 #include <QChartView>
 #include <QImage>
 #include <QPainter>
-#include <benchmark/benchmark.h>
 
 #include <QElapsedTimer>
 #include <memory>
@@ -45,7 +45,8 @@ void BM_FrameAtFastestSpeed(benchmark::State& state) {
     std::size_t decisions = 0;
     for (auto _ : state) {
         const std::size_t before = controller->simulation().history().size();
-        QElapsedTimer t; t.start();
+        QElapsedTimer t;
+        t.start();
         controller->advanceFrame(0.016);  // simulate within the budget; views update on its signals
         const auto a = t.nsecsElapsed();
         QPainter painter(&canvas);
@@ -56,10 +57,12 @@ void BM_FrameAtFastestSpeed(benchmark::State& state) {
         simulatingMs += controller->lastFrameWorkMs();
         decisions += controller->simulation().history().size() - before;
     }
-    state.counters["simulating_ms_per_frame"] = simulatingMs / static_cast<double>(state.iterations());
+    state.counters["simulating_ms_per_frame"] =
+        simulatingMs / static_cast<double>(state.iterations());
     state.counters["sim_and_views_ms"] = advanceMs / static_cast<double>(state.iterations());
     state.counters["maze_repaint_ms"] = renderMs / static_cast<double>(state.iterations());
-    state.counters["decisions_per_frame"] = static_cast<double>(decisions) / static_cast<double>(state.iterations());
+    state.counters["decisions_per_frame"] =
+        static_cast<double>(decisions) / static_cast<double>(state.iterations());
 }
 BENCHMARK(BM_FrameAtFastestSpeed)->Unit(benchmark::kMillisecond)->MinTime(3.0);
 
@@ -95,7 +98,8 @@ const History& realHistory(std::size_t count) {
         SimulationParams params;
         params.episodes = 1'000'000;
         simulation = std::make_unique<Simulation>(*loaded.maze, params);
-        while (simulation->history().size() < count) simulation->step();
+        while (simulation->history().size() < count)
+            simulation->step();
     }
     return simulation->history();
 }
@@ -104,9 +108,11 @@ const History& realHistory(std::size_t count) {
 void copyPrefix(const History& source, std::size_t count, History& target) {
     target.clear();
     for (const auto& e : source.episodes()) {
-        if (e.firstStep >= count) break;
+        if (e.firstStep >= count)
+            break;
         target.beginEpisode(e.episode, e.initialQ);
-        for (std::size_t i = e.firstStep; i < std::min(count, e.firstStep + e.stepCount); ++i) target.append(source.steps()[i]);
+        for (std::size_t i = e.firstStep; i < std::min(count, e.firstStep + e.stepCount); ++i)
+            target.append(source.steps()[i]);
     }
 }
 
@@ -168,16 +174,20 @@ void BM_ChartRefresh_WorstCase_1e6Steps_AllQValues(benchmark::State& state) {
     static const History synthetic = syntheticHistory(1'100'000);
     chartRefresh(state, synthetic, HistoryCharts::Figure::AllQValues);
 }
-BENCHMARK(BM_ChartRefresh_WorstCase_1e6Steps_AllQValues)->Unit(benchmark::kMillisecond)->MinTime(2.0);
+BENCHMARK(BM_ChartRefresh_WorstCase_1e6Steps_AllQValues)
+    ->Unit(benchmark::kMillisecond)
+    ->MinTime(2.0);
 
 }  // namespace
 
 int main(int argc, char** argv) {
-    qputenv("QT_QPA_PLATFORM", qgetenv("QT_QPA_PLATFORM").isEmpty() ? "offscreen" : qgetenv("QT_QPA_PLATFORM"));
+    qputenv("QT_QPA_PLATFORM",
+            qgetenv("QT_QPA_PLATFORM").isEmpty() ? "offscreen" : qgetenv("QT_QPA_PLATFORM"));
     QApplication app(argc, argv);
     QApplication::setOrganizationName("QNav-bench");  // keep the user's settings out of it
     benchmark::Initialize(&argc, argv);
-    if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 1;
+    if (benchmark::ReportUnrecognizedArguments(argc, argv))
+        return 1;
     benchmark::RunSpecifiedBenchmarks();
     benchmark::Shutdown();
     return 0;

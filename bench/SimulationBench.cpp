@@ -25,7 +25,8 @@ using namespace qnav;
 const Maze& spiral() {
     static const Maze maze = [] {
         auto loaded = loadMazeFile(std::string(QNAV_MAZE_DIR) + "/spiral.json");
-        if (!loaded.ok()) throw std::runtime_error("cannot load spiral.json");
+        if (!loaded.ok())
+            throw std::runtime_error("cannot load spiral.json");
         return *loaded.maze;
     }();
     return maze;
@@ -63,12 +64,14 @@ void BM_SimulationDecisions(benchmark::State& state) {
     params.maxSteps = 1000;
     params.episodes = 1000000;  // keep going: the Q-table carries over, episodes restart
     Simulation sim(spiral(), params);
-    for (auto _ : state) benchmark::DoNotOptimize(sim.step());
+    for (auto _ : state)
+        benchmark::DoNotOptimize(sim.step());
     state.SetItemsProcessed(state.iterations());
     state.counters["world_steps_per_decision"] =
-        static_cast<double>(sim.physicsCounters().worldSteps) / static_cast<double>(state.iterations());
-    state.counters["rays_per_decision"] =
-        static_cast<double>(sim.physicsCounters().rayCasts) / static_cast<double>(state.iterations());
+        static_cast<double>(sim.physicsCounters().worldSteps) /
+        static_cast<double>(state.iterations());
+    state.counters["rays_per_decision"] = static_cast<double>(sim.physicsCounters().rayCasts) /
+                                          static_cast<double>(state.iterations());
 }
 BENCHMARK(BM_SimulationDecisions)->Unit(benchmark::kMicrosecond)->MinTime(2.0);
 
@@ -81,8 +84,9 @@ struct BareWorld {
         b2Body* walls = world.CreateBody(&staticDef);
         for (const auto& w : maze.walls) {
             b2EdgeShape edge;
-            edge.SetTwoSided(b2Vec2(static_cast<float>(w.fromM.x()), static_cast<float>(w.fromM.y())),
-                             b2Vec2(static_cast<float>(w.toM.x()), static_cast<float>(w.toM.y())));
+            edge.SetTwoSided(
+                b2Vec2(static_cast<float>(w.fromM.x()), static_cast<float>(w.fromM.y())),
+                b2Vec2(static_cast<float>(w.toM.x()), static_cast<float>(w.toM.y())));
             walls->CreateFixture(&edge, 0.0f);
         }
         b2BodyDef def;
@@ -92,7 +96,8 @@ struct BareWorld {
         b2Vec2 points[8];
         const auto outline = amigo::bodyOutline();
         for (std::size_t i = 0; i < 8; ++i)
-            points[i] = b2Vec2(static_cast<float>(outline[i].x()), static_cast<float>(outline[i].y()));
+            points[i] =
+                b2Vec2(static_cast<float>(outline[i].x()), static_cast<float>(outline[i].y()));
         b2PolygonShape body;
         body.Set(points, 8);
         robot->CreateFixture(&body, 30.0f);
@@ -100,16 +105,17 @@ struct BareWorld {
 };
 
 class NearestCallback final : public b2RayCastCallback {
-public:
+  public:
     explicit NearestCallback(const b2Body* robot) : robot_(robot) {}
     float ReportFixture(b2Fixture* f, const b2Vec2&, const b2Vec2&, float fraction) override {
-        if (f->GetBody() == robot_) return -1.0f;
+        if (f->GetBody() == robot_)
+            return -1.0f;
         nearest = fraction;
         return fraction;
     }
     float nearest = 1.0f;
 
-private:
+  private:
     const b2Body* robot_;
 };
 
@@ -127,19 +133,23 @@ void BM_BareBox2DSameScenario(benchmark::State& state) {
         const Pose2& pose = rec.poses[k % rec.poses.size()];
         const int stepsPerDecision = share(rec.worldStepsPerDecision, k);
         const int rays = share(rec.raysPerDecision, k);
-        bare.robot->SetTransform(b2Vec2(static_cast<float>(pose.positionM.x()), static_cast<float>(pose.positionM.y())),
-                                 static_cast<float>(pose.headingRad));
+        bare.robot->SetTransform(
+            b2Vec2(static_cast<float>(pose.positionM.x()), static_cast<float>(pose.positionM.y())),
+            static_cast<float>(pose.headingRad));
         for (int s = 0; s < stepsPerDecision; ++s) {
-            bare.robot->SetLinearVelocity(b2Vec2(0.5f * std::cos(static_cast<float>(pose.headingRad)),
-                                                 0.5f * std::sin(static_cast<float>(pose.headingRad))));
+            bare.robot->SetLinearVelocity(
+                b2Vec2(0.5f * std::cos(static_cast<float>(pose.headingRad)),
+                       0.5f * std::sin(static_cast<float>(pose.headingRad))));
             bare.world.Step(1.0f / 60.0f, 6, 2);
         }
         float total = 0;
         for (int r = 0; r < rays; ++r) {
             const float angle = static_cast<float>(pose.headingRad) + 0.21f * static_cast<float>(r);
-            const b2Vec2 origin(static_cast<float>(pose.positionM.x()), static_cast<float>(pose.positionM.y()));
+            const b2Vec2 origin(static_cast<float>(pose.positionM.x()),
+                                static_cast<float>(pose.positionM.y()));
             NearestCallback callback(bare.robot);
-            bare.world.RayCast(&callback, origin, origin + 4.335f * b2Vec2(std::cos(angle), std::sin(angle)));
+            bare.world.RayCast(&callback, origin,
+                               origin + 4.335f * b2Vec2(std::cos(angle), std::sin(angle)));
             total += callback.nearest;
         }
         benchmark::DoNotOptimize(total);
@@ -152,29 +162,33 @@ BENCHMARK(BM_BareBox2DSameScenario)->Unit(benchmark::kMicrosecond)->MinTime(2.0)
 
 /// Collects the per-item times of both benchmarks to print the overhead ratio at the end.
 class RatioReporter : public benchmark::ConsoleReporter {
-public:
+  public:
     void ReportRuns(const std::vector<Run>& runs) override {
         ConsoleReporter::ReportRuns(runs);
         for (const auto& run : runs) {
-            if (run.run_type != Run::RT_Iteration && run.aggregate_name != "median") continue;
+            if (run.run_type != Run::RT_Iteration && run.aggregate_name != "median")
+                continue;
             const std::string name = run.benchmark_name();
             // CPU time: both are single-threaded, and on a shared, noisy machine the CPU time of
             // the benchmark thread is the steadier measure of the work done.
             const double perItem = run.GetAdjustedCPUTime();  // microseconds per decision
-            if (name.find("BM_SimulationDecisions") == 0) full_.push_back(perItem);
-            if (name.find("BM_BareBox2DSameScenario") == 0) bare_.push_back(perItem);
+            if (name.find("BM_SimulationDecisions") == 0)
+                full_.push_back(perItem);
+            if (name.find("BM_BareBox2DSameScenario") == 0)
+                bare_.push_back(perItem);
         }
     }
     void Finalize() override {
         ConsoleReporter::Finalize();
-        if (full_.empty() || bare_.empty()) return;
+        if (full_.empty() || bare_.empty())
+            return;
         const double full = full_.back(), bare = bare_.back();
         std::printf("\nQNav decisions per second (one core): %.0f\n", 1e6 / full);
         std::printf("Bare Box2D, same scenario:            %.0f per second\n", 1e6 / bare);
         std::printf("Overhead ratio (QNav / bare Box2D):   %.2f\n", full / bare);
     }
 
-private:
+  private:
     std::vector<double> full_, bare_;
 };
 
@@ -182,7 +196,8 @@ private:
 
 int main(int argc, char** argv) {
     benchmark::Initialize(&argc, argv);
-    if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 1;
+    if (benchmark::ReportUnrecognizedArguments(argc, argv))
+        return 1;
     recording();  // before timing starts
     RatioReporter reporter;
     benchmark::RunSpecifiedBenchmarks(&reporter);

@@ -13,10 +13,12 @@ namespace qnav {
 
 /// HTML for the decision `detail`, taken from `scanBefore` under `params`; `episode` and
 /// `stepInEpisode` (1-based) label it.
-QString decisionHtml(const DecisionDetail& detail, const SonarScan& scanBefore, const StateEncoder& encoder,
-                     const SimulationParams& params, int episode, int stepInEpisode);
+QString decisionHtml(const DecisionDetail& detail, const SonarScan& scanBefore,
+                     const StateEncoder& encoder, const SimulationParams& params, int episode,
+                     int stepInEpisode);
 
 /// The update line alone, e.g. "Q([1 3 2], R) <- (1 - 0.5) * 1.20 + 0.5 * (5 + 0.8 * 2.10) = 3.94".
-QString updateFormula(const DecisionDetail& detail, const StateEncoder& encoder, const SimulationParams& params);
+QString updateFormula(const DecisionDetail& detail, const StateEncoder& encoder,
+                      const SimulationParams& params);
 
 }  // namespace qnav

@@ -18,12 +18,14 @@ namespace {
 bool writeBytes(const QString& path, const QByteArray& bytes, QString* error) {
     QSaveFile file(path);
     if (!file.open(QIODevice::WriteOnly)) {
-        if (error) *error = QObject::tr("%1: cannot write: %2").arg(path, file.errorString());
+        if (error)
+            *error = QObject::tr("%1: cannot write: %2").arg(path, file.errorString());
         return false;
     }
     file.write(bytes);
     if (!file.commit()) {
-        if (error) *error = QObject::tr("%1: cannot write: %2").arg(path, file.errorString());
+        if (error)
+            *error = QObject::tr("%1: cannot write: %2").arg(path, file.errorString());
         return false;
     }
     return true;
@@ -55,7 +57,8 @@ bool saveRendered(const QString& path, const QSize& size, Render render, QString
         painter.end();
         image.save(&buffer, suffix == "png" ? "PNG" : "JPG");
     } else {
-        if (error) *error = QObject::tr("%1: unknown figure format (use .png or .svg)").arg(path);
+        if (error)
+            *error = QObject::tr("%1: unknown figure format (use .png or .svg)").arg(path);
         return false;
     }
     return writeBytes(path, bytes, error);
@@ -64,20 +67,30 @@ bool saveRendered(const QString& path, const QSize& size, Render render, QString
 }  // namespace
 
 bool saveWidgetFigure(QWidget* widget, const QString& path, QString* error) {
-    return saveRendered(path, widget->size(), [widget](QPainter& painter) { widget->render(&painter); }, error);
+    return saveRendered(
+        path, widget->size(), [widget](QPainter& painter) { widget->render(&painter); }, error);
 }
 
 bool saveChartFigure(QChart* chart, const QSize& size, const QString& path, QString* error) {
     // The chart may already live in a view; render it through its own scene when it has one.
     if (QGraphicsScene* scene = chart->scene()) {
         const QRectF source = chart->sceneBoundingRect();
-        return saveRendered(path, source.size().toSize(),
-                            [&](QPainter& painter) { scene->render(&painter, QRectF(QPointF(0, 0), source.size()), source); }, error);
+        return saveRendered(
+            path, source.size().toSize(),
+            [&](QPainter& painter) {
+                scene->render(&painter, QRectF(QPointF(0, 0), source.size()), source);
+            },
+            error);
     }
     QGraphicsScene scene;
     scene.addItem(chart);
     chart->resize(size);
-    const bool ok = saveRendered(path, size, [&](QPainter& painter) { scene.render(&painter, QRectF(QPointF(0, 0), size), QRectF(QPointF(0, 0), size)); }, error);
+    const bool ok = saveRendered(
+        path, size,
+        [&](QPainter& painter) {
+            scene.render(&painter, QRectF(QPointF(0, 0), size), QRectF(QPointF(0, 0), size));
+        },
+        error);
     scene.removeItem(chart);
     return ok;
 }

@@ -21,18 +21,22 @@
 #include <string_view>
 
 // Q_INIT_RESOURCE must be used outside any namespace; this wraps it.
-static void initQnavResources() { Q_INIT_RESOURCE(qnav); }
+static void initQnavResources() {
+    Q_INIT_RESOURCE(qnav);
+}
 
 namespace qnav {
 
 namespace {
 
 QString defaultMaze() {
-    const QStringList candidates{QStringLiteral(QNAV_DEFAULT_MAZE),
-                                 QCoreApplication::applicationDirPath() + "/../../mazes/spiral.json",
-                                 QCoreApplication::applicationDirPath() + "/../share/qnav/mazes/spiral.json"};
+    const QStringList candidates{
+        QStringLiteral(QNAV_DEFAULT_MAZE),
+        QCoreApplication::applicationDirPath() + "/../../mazes/spiral.json",
+        QCoreApplication::applicationDirPath() + "/../share/qnav/mazes/spiral.json"};
     for (const QString& c : candidates)
-        if (QFileInfo::exists(c)) return QFileInfo(c).absoluteFilePath();
+        if (QFileInfo::exists(c))
+            return QFileInfo(c).absoluteFilePath();
     return {};
 }
 
@@ -47,8 +51,11 @@ int runGui(int argc, char** argv) {
     // A screenshot needs no screen: with no display and no platform chosen, render offscreen
     // rather than fail to connect to X.
     bool screenshotRequested = false;
-    for (int i = 1; i < argc; ++i) screenshotRequested = screenshotRequested || std::string_view(argv[i]).starts_with("--screenshot");
-    if (screenshotRequested && qEnvironmentVariableIsEmpty("DISPLAY") && qEnvironmentVariableIsEmpty("WAYLAND_DISPLAY") &&
+    for (int i = 1; i < argc; ++i)
+        screenshotRequested =
+            screenshotRequested || std::string_view(argv[i]).starts_with("--screenshot");
+    if (screenshotRequested && qEnvironmentVariableIsEmpty("DISPLAY") &&
+        qEnvironmentVariableIsEmpty("WAYLAND_DISPLAY") &&
         qEnvironmentVariableIsEmpty("QT_QPA_PLATFORM"))
         qputenv("QT_QPA_PLATFORM", "offscreen");
     QApplication app(argc, argv);
@@ -64,15 +71,23 @@ int runGui(int argc, char** argv) {
         "(\"A Reinforcement Learning Based Robotic Navigation System\").");
     parser.addHelpOption();
     parser.addVersionOption();
-    parser.addPositionalArgument("maze", "Maze file to open (default: the paper's spiral).", "[MAZE]");
+    parser.addPositionalArgument("maze", "Maze file to open (default: the paper's spiral).",
+                                 "[MAZE]");
     QCommandLineOption steps("steps", "Run N decisions at start (no animation).", "N");
-    QCommandLineOption screenshot("screenshot", "Save the whole window to FILE (PNG) after --steps, then exit.", "FILE");
-    QCommandLineOption set("set", "Set a parameter, key=value (repeatable; see qnav-cli params).", "key=value");
-    QCommandLineOption preset("preset", "Start from a named parameter set (see qnav-cli presets).", "NAME");
+    QCommandLineOption screenshot(
+        "screenshot", "Save the whole window to FILE (PNG) after --steps, then exit.", "FILE");
+    QCommandLineOption set("set", "Set a parameter, key=value (repeatable; see qnav-cli params).",
+                           "key=value");
+    QCommandLineOption preset("preset", "Start from a named parameter set (see qnav-cli presets).",
+                              "NAME");
     QCommandLineOption seed("seed", "Seed of the run.", "N");
-    QCommandLineOption size("size", "Window size for --screenshot, WIDTHxHEIGHT (default 1600x1000).", "WxH", "1600x1000");
-    for (const auto* o : {&steps, &screenshot, &set, &preset, &seed, &size}) parser.addOption(*o);
-    if (!parser.parse(QCoreApplication::arguments())) return usageError(parser.errorText());
+    QCommandLineOption size("size",
+                            "Window size for --screenshot, WIDTHxHEIGHT (default 1600x1000).",
+                            "WxH", "1600x1000");
+    for (const auto* o : {&steps, &screenshot, &set, &preset, &seed, &size})
+        parser.addOption(*o);
+    if (!parser.parse(QCoreApplication::arguments()))
+        return usageError(parser.errorText());
     if (parser.isSet("help")) {
         std::cout << parser.helpText().toStdString();
         return 0;
@@ -84,25 +99,32 @@ int runGui(int argc, char** argv) {
 
     SimulationParams params;
     if (parser.isSet(preset))
-        if (auto problem = applyPreset(params, parser.value(preset).toStdString())) return usageError(QString::fromStdString(*problem));
+        if (auto problem = applyPreset(params, parser.value(preset).toStdString()))
+            return usageError(QString::fromStdString(*problem));
     for (const QString& assignment : parser.values(set))
-        if (auto problem = applySetting(params, assignment.toStdString())) return usageError("--set: " + QString::fromStdString(*problem));
+        if (auto problem = applySetting(params, assignment.toStdString()))
+            return usageError("--set: " + QString::fromStdString(*problem));
     if (parser.isSet(seed))
-        if (auto problem = applySetting(params, "seed=" + parser.value(seed).toStdString())) return usageError("--seed: " + QString::fromStdString(*problem));
-    if (auto problem = checkParamsConsistent(params)) return usageError(QString::fromStdString(*problem));
+        if (auto problem = applySetting(params, "seed=" + parser.value(seed).toStdString()))
+            return usageError("--seed: " + QString::fromStdString(*problem));
+    if (auto problem = checkParamsConsistent(params))
+        return usageError(QString::fromStdString(*problem));
     int stepCount = 0;
     if (parser.isSet(steps)) {
         bool ok = false;
         stepCount = parser.value(steps).toInt(&ok);
-        if (!ok || stepCount < 0 || stepCount > 10'000'000) return usageError("--steps: expected a whole number from 0 to 10000000");
+        if (!ok || stepCount < 0 || stepCount > 10'000'000)
+            return usageError("--steps: expected a whole number from 0 to 10000000");
     }
     const bool takeScreenshot = parser.isSet(screenshot);
     QSize windowSize(1600, 1000);
     {
         const QStringList parts = parser.value(size).split('x');
         bool okW = false, okH = false;
-        if (parts.size() == 2) windowSize = QSize(parts[0].toInt(&okW), parts[1].toInt(&okH));
-        if (!okW || !okH || windowSize.width() < 400 || windowSize.height() < 300 || windowSize.width() > 8000 || windowSize.height() > 8000)
+        if (parts.size() == 2)
+            windowSize = QSize(parts[0].toInt(&okW), parts[1].toInt(&okH));
+        if (!okW || !okH || windowSize.width() < 400 || windowSize.height() < 300 ||
+            windowSize.width() > 8000 || windowSize.height() > 8000)
             return usageError("--size: expected WIDTHxHEIGHT, e.g. 1600x1000");
     }
 
@@ -110,10 +132,13 @@ int runGui(int argc, char** argv) {
     if (mazePath.isEmpty() && !takeScreenshot) {
         // Where the user left off, if that file is still there.
         const QString last = QSettings().value("lastMaze").toString();
-        if (!last.isEmpty() && QFileInfo::exists(last)) mazePath = last;
+        if (!last.isEmpty() && QFileInfo::exists(last))
+            mazePath = last;
     }
-    if (mazePath.isEmpty()) mazePath = defaultMaze();
-    if (takeScreenshot) QSettings().clear();  // a screenshot shows the default layout, not the user's
+    if (mazePath.isEmpty())
+        mazePath = defaultMaze();
+    if (takeScreenshot)
+        QSettings().clear();  // a screenshot shows the default layout, not the user's
 
     MainWindow window;
     window.controller()->setParams(params);
@@ -128,22 +153,27 @@ int runGui(int argc, char** argv) {
         }
     }
     window.controller()->resetLearning();
-    if (takeScreenshot) window.resize(windowSize);
+    if (takeScreenshot)
+        window.resize(windowSize);
     window.show();
-    if (stepCount > 0) window.controller()->runSteps(stepCount);
+    if (stepCount > 0)
+        window.controller()->runSteps(stepCount);
 
     if (takeScreenshot) {
         const QString file = parser.value(screenshot);
         // Let the layout settle (docks, chart views) before grabbing.
-        for (int i = 0; i < 5; ++i) QApplication::processEvents();
+        for (int i = 0; i < 5; ++i)
+            QApplication::processEvents();
         window.prepareForScreenshot();
-        for (int i = 0; i < 5; ++i) QApplication::processEvents();
+        for (int i = 0; i < 5; ++i)
+            QApplication::processEvents();
         const QPixmap pixmap = window.grab();
         if (!pixmap.save(file)) {
             std::cerr << "qnav: error: " << file.toStdString() << ": cannot write the screenshot\n";
             return 1;
         }
-        std::cout << "qnav: wrote " << file.toStdString() << " (" << pixmap.width() << " x " << pixmap.height() << ")\n";
+        std::cout << "qnav: wrote " << file.toStdString() << " (" << pixmap.width() << " x "
+                  << pixmap.height() << ")\n";
         return 0;
     }
     return QApplication::exec();

@@ -74,7 +74,8 @@ void makeLegendToggleable(QChart* chart) {
 }
 
 HistoryCharts::HistoryCharts(QObject* parent) : QObject(parent) {
-    for (int f = 0; f < kFigureCount; ++f) charts_[static_cast<std::size_t>(f)] = makeChart(figureTitle(static_cast<Figure>(f)));
+    for (int f = 0; f < kFigureCount; ++f)
+        charts_[static_cast<std::size_t>(f)] = makeChart(figureTitle(static_cast<Figure>(f)));
 
     // Fig. 10 and 11 axes; their series are built when the state count is known.
     for (Figure f : {Figure::AllQValues, Figure::StateQValues}) {
@@ -122,7 +123,8 @@ HistoryCharts::HistoryCharts(QObject* parent) : QObject(parent) {
         failedSeries_->setName(tr("step limit"));
         failedSeries_->setColor(QColor(210, 50, 40));
         failedSeries_->setMarkerSize(9);
-        for (QAbstractSeries* s : std::initializer_list<QAbstractSeries*>{curveSeries_, escapedSeries_, failedSeries_})
+        for (QAbstractSeries* s :
+             std::initializer_list<QAbstractSeries*>{curveSeries_, escapedSeries_, failedSeries_})
             attach(c, s, x, y);
         x->setTickType(QValueAxis::TicksDynamic);
         x->setTickInterval(1);
@@ -146,45 +148,62 @@ HistoryCharts::HistoryCharts(QObject* parent) : QObject(parent) {
         attach(c, tauSeries_, x, yTau);
         attach(c, rewardSeries_, x, yReward);
     }
-    for (QChart* c : charts_) makeLegendToggleable(c);
+    for (QChart* c : charts_)
+        makeLegendToggleable(c);
     chosenStates_ = {*rankStateFromLabel("231"), *rankStateFromLabel("213")};
 }
 
 HistoryCharts::~HistoryCharts() {
     // Charts shown in a view belong to the view's scene; delete only those nobody shows.
     for (const QPointer<QChart>& c : charts_)
-        if (c && !c->scene()) delete c.data();
+        if (c && !c->scene())
+            delete c.data();
 }
 
-QChart* HistoryCharts::chart(Figure figure) const { return charts_[static_cast<std::size_t>(figure)]; }
+QChart* HistoryCharts::chart(Figure figure) const {
+    return charts_[static_cast<std::size_t>(figure)];
+}
 
 QString HistoryCharts::figureTitle(Figure figure) {
     switch (figure) {
-        case Figure::AllQValues: return tr("All Q-values over steps (paper Fig. 10)");
-        case Figure::StateQValues: return tr("Q-values of chosen states (paper Fig. 11)");
-        case Figure::Actions: return tr("Action switching history (paper Fig. 9)");
-        case Figure::LearningCurve: return tr("Learning curve: steps per episode");
-        case Figure::TauReward: return tr("Temperature tau and reward over steps");
+        case Figure::AllQValues:
+            return tr("All Q-values over steps (paper Fig. 10)");
+        case Figure::StateQValues:
+            return tr("Q-values of chosen states (paper Fig. 11)");
+        case Figure::Actions:
+            return tr("Action switching history (paper Fig. 9)");
+        case Figure::LearningCurve:
+            return tr("Learning curve: steps per episode");
+        case Figure::TauReward:
+            return tr("Temperature tau and reward over steps");
     }
     return {};
 }
 
 QString HistoryCharts::figureFileName(Figure figure) {
     switch (figure) {
-        case Figure::AllQValues: return QStringLiteral("fig10_q_history");
-        case Figure::StateQValues: return QStringLiteral("fig11_q_states");
-        case Figure::Actions: return QStringLiteral("fig9_actions");
-        case Figure::LearningCurve: return QStringLiteral("learning_curve");
-        case Figure::TauReward: return QStringLiteral("tau_reward");
+        case Figure::AllQValues:
+            return QStringLiteral("fig10_q_history");
+        case Figure::StateQValues:
+            return QStringLiteral("fig11_q_states");
+        case Figure::Actions:
+            return QStringLiteral("fig9_actions");
+        case Figure::LearningCurve:
+            return QStringLiteral("learning_curve");
+        case Figure::TauReward:
+            return QStringLiteral("tau_reward");
     }
     return {};
 }
 
 QColor HistoryCharts::stateColor(int state, int stateCount) {
-    static const QColor palette[] = {QColor(31, 119, 180), QColor(255, 127, 14), QColor(44, 160, 44),
-                                     QColor(214, 39, 40),  QColor(148, 103, 189), QColor(140, 86, 75)};
-    if (stateCount <= 6) return palette[state % 6];
-    return QColor::fromHsvF(static_cast<float>(state) / static_cast<float>(stateCount), 0.75f, 0.8f);
+    static const QColor palette[] = {QColor(31, 119, 180),  QColor(255, 127, 14),
+                                     QColor(44, 160, 44),   QColor(214, 39, 40),
+                                     QColor(148, 103, 189), QColor(140, 86, 75)};
+    if (stateCount <= 6)
+        return palette[state % 6];
+    return QColor::fromHsvF(static_cast<float>(state) / static_cast<float>(stateCount), 0.75f,
+                            0.8f);
 }
 
 QColor HistoryCharts::qLineColor(int state, int action, int stateCount) {
@@ -229,7 +248,8 @@ void HistoryCharts::rebuildQSeries(const StateEncoder& encoder, int stateCount) 
     for (int s = 0; s < stateCount; ++s)
         for (int a = 0; a < 3; ++a) {
             auto* series = new QLineSeries;
-            series->setName(QStringLiteral("%1 %2").arg(stateVectorLabel(encoder.label(s)), QString("LRF")[a]));
+            series->setName(
+                QStringLiteral("%1 %2").arg(stateVectorLabel(encoder.label(s)), QString("LRF")[a]));
             QPen pen(qLineColor(s, a, stateCount), scale_ > 1.0 ? 2.0 : 1.0);
             series->setPen(pen);
             attach(c, series, axisOf(c, Qt::Horizontal), axisOf(c, Qt::Vertical));
@@ -261,10 +281,13 @@ void HistoryCharts::rebuildChosenSeries(const StateEncoder& encoder) {
     for (int state : chosenStates_)
         for (int a = 0; a < 3; ++a) {
             auto* series = new QLineSeries;
-            series->setName(QStringLiteral("%1 %2").arg(stateVectorLabel(encoder.label(state)), QString("LRF")[a]));
-            static const QColor actionColors[] = {QColor(31, 119, 180), QColor(214, 39, 40), QColor(44, 160, 44)};
+            series->setName(QStringLiteral("%1 %2").arg(stateVectorLabel(encoder.label(state)),
+                                                        QString("LRF")[a]));
+            static const QColor actionColors[] = {QColor(31, 119, 180), QColor(214, 39, 40),
+                                                  QColor(44, 160, 44)};
             // The second state in darker shades (not dashes: see qLineColor()).
-            QPen pen(state == chosenStates_.front() ? actionColors[a] : actionColors[a].darker(170), 2.0 * scale_);
+            QPen pen(state == chosenStates_.front() ? actionColors[a] : actionColors[a].darker(170),
+                     2.0 * scale_);
             series->setPen(pen);
             attach(c, series, axisOf(c, Qt::Horizontal), axisOf(c, Qt::Vertical));
             chosenSeries_.push_back(series);
@@ -298,20 +321,25 @@ void applyRange(QValueAxis* axis, double lo, double hi, bool growing) {
 
 /// Replaces the series' points, fitting the axes first; the series are emptied before a range
 /// change so that their old points are not re-mapped for nothing.
-void refill(const std::vector<QLineSeries*>& lines, const std::vector<QList<QPointF>>& points, QValueAxis* x,
-            double xLo, double xHi, QValueAxis* y, double yLo, double yHi) {
+void refill(const std::vector<QLineSeries*>& lines, const std::vector<QList<QPointF>>& points,
+            QValueAxis* x, double xLo, double xHi, QValueAxis* y, double yLo, double yHi) {
     const bool xChange = x && axisNeedsRange(x, xLo, xHi);
     const bool yChange = y && axisNeedsRange(y, yLo, yHi);
     if (xChange || yChange)
-        for (QLineSeries* line : lines) line->clear();
-    if (xChange) applyRange(x, xLo, xHi, true);
-    if (yChange) applyRange(y, yLo, yHi, false);
-    for (std::size_t i = 0; i < lines.size(); ++i) lines[i]->replace(points[i]);
+        for (QLineSeries* line : lines)
+            line->clear();
+    if (xChange)
+        applyRange(x, xLo, xHi, true);
+    if (yChange)
+        applyRange(y, yLo, yHi, false);
+    for (std::size_t i = 0; i < lines.size(); ++i)
+        lines[i]->replace(points[i]);
 }
 
 }  // namespace
 
-void HistoryCharts::update(const HistorySeries& series, const StateEncoder& encoder, unsigned figures) {
+void HistoryCharts::update(const HistorySeries& series, const StateEncoder& encoder,
+                           unsigned figures) {
     const int stateCount = series.stateCount() > 0 ? series.stateCount() : encoder.stateCount();
     if (stateCount != builtStateCount_) {
         rebuildQSeries(encoder, stateCount);
@@ -319,15 +347,18 @@ void HistoryCharts::update(const HistorySeries& series, const StateEncoder& enco
     }
     std::vector<int> valid;
     for (int s : chosenStates_)
-        if (s >= 0 && s < stateCount) valid.push_back(s);
+        if (s >= 0 && s < stateCount)
+            valid.push_back(s);
     chosenStates_ = valid;
-    if (builtChosenStates_ != chosenStates_) rebuildChosenSeries(encoder);
+    if (builtChosenStates_ != chosenStates_)
+        rebuildChosenSeries(encoder);
 
     auto wanted = [figures](Figure f) { return (figures & (1u << static_cast<unsigned>(f))) != 0; };
     const double steps = std::max<double>(1.0, static_cast<double>(series.stepCount()));
     const bool haveData = series.stepCount() > 0 && series.stateCount() == stateCount;
     auto qPoints = [&](int state, int action, double& lo, double& hi) {
-        if (!haveData) return QList<QPointF>();
+        if (!haveData)
+            return QList<QPointF>();
         const auto& data = series.q(state, action);
         lo = std::min(lo, data.minimum());
         hi = std::max(hi, data.maximum());
@@ -337,9 +368,11 @@ void HistoryCharts::update(const HistorySeries& series, const StateEncoder& enco
         double lo = 0, hi = 0;
         std::vector<QList<QPointF>> points;
         for (int s = 0; s < stateCount; ++s)
-            for (int a = 0; a < 3; ++a) points.push_back(qPoints(s, a, lo, hi));
+            for (int a = 0; a < 3; ++a)
+                points.push_back(qPoints(s, a, lo, hi));
         QChart* c = chart(Figure::AllQValues);
-        refill(qSeries_, points, axisOf(c, Qt::Horizontal), 0, steps, axisOf(c, Qt::Vertical), lo, hi);
+        refill(qSeries_, points, axisOf(c, Qt::Horizontal), 0, steps, axisOf(c, Qt::Vertical), lo,
+               hi);
     }
     if (wanted(Figure::StateQValues)) {
         double lo = 0, hi = 0;
@@ -347,7 +380,8 @@ void HistoryCharts::update(const HistorySeries& series, const StateEncoder& enco
         for (std::size_t i = 0; i < chosenSeries_.size(); ++i)
             points.push_back(qPoints(chosenStates_[i / 3], static_cast<int>(i % 3), lo, hi));
         QChart* c = chart(Figure::StateQValues);
-        refill(chosenSeries_, points, axisOf(c, Qt::Horizontal), 0, steps, axisOf(c, Qt::Vertical), lo, hi);
+        refill(chosenSeries_, points, axisOf(c, Qt::Horizontal), 0, steps, axisOf(c, Qt::Vertical),
+               lo, hi);
     }
     if (wanted(Figure::Actions)) {
         // A step plot: each sample becomes a horizontal run to the next.
@@ -355,10 +389,12 @@ void HistoryCharts::update(const HistorySeries& series, const StateEncoder& enco
         QList<QPointF> stepped;
         stepped.reserve(samples.size() * 2);
         for (qsizetype i = 0; i < samples.size(); ++i) {
-            if (i > 0) stepped.append({samples[i].x(), samples[i - 1].y()});
+            if (i > 0)
+                stepped.append({samples[i].x(), samples[i - 1].y()});
             stepped.append(samples[i]);
         }
-        refill({actionSeries_}, {stepped}, axisOf(chart(Figure::Actions), Qt::Horizontal), 0, steps, nullptr, 0, 0);
+        refill({actionSeries_}, {stepped}, axisOf(chart(Figure::Actions), Qt::Horizontal), 0, steps,
+               nullptr, 0, 0);
     }
     if (wanted(Figure::LearningCurve)) {
         QList<QPointF> all, escaped, failed;
@@ -372,7 +408,8 @@ void HistoryCharts::update(const HistorySeries& series, const StateEncoder& enco
         curveSeries_->replace(all);
         escapedSeries_->replace(escaped);
         failedSeries_->replace(failed);
-        const double episodes = std::max<double>(1.0, static_cast<double>(series.episodes().size()));
+        const double episodes =
+            std::max<double>(1.0, static_cast<double>(series.episodes().size()));
         auto* x = axisOf(chart(Figure::LearningCurve), Qt::Horizontal);
         x->setRange(0.5, episodes + 0.5);
         x->setTickInterval(std::max(1.0, std::ceil(episodes / 10.0)));
@@ -380,10 +417,11 @@ void HistoryCharts::update(const HistorySeries& series, const StateEncoder& enco
     }
     if (wanted(Figure::TauReward)) {
         QChart* c = chart(Figure::TauReward);
-        refill({tauSeries_}, {series.tau().points()}, axisOf(c, Qt::Horizontal), 0, steps, axisOf(c, Qt::Vertical, 0), 0,
-               std::max(1e-3, series.tau().maximum()));
-        refill({rewardSeries_}, {series.reward().points()}, nullptr, 0, 0, axisOf(c, Qt::Vertical, 1),
-               std::min(0.0, series.reward().minimum()), std::max(0.0, series.reward().maximum()));
+        refill({tauSeries_}, {series.tau().points()}, axisOf(c, Qt::Horizontal), 0, steps,
+               axisOf(c, Qt::Vertical, 0), 0, std::max(1e-3, series.tau().maximum()));
+        refill({rewardSeries_}, {series.reward().points()}, nullptr, 0, 0,
+               axisOf(c, Qt::Vertical, 1), std::min(0.0, series.reward().minimum()),
+               std::max(0.0, series.reward().maximum()));
     }
 }
 

@@ -8,8 +8,8 @@
 #include "widgets/HistorySeries.h"
 
 #include <QChart>
-#include <QPointer>
 #include <QLineSeries>
+#include <QPointer>
 #include <QScatterSeries>
 #include <QValueAxis>
 
@@ -20,7 +20,7 @@ namespace qnav {
 
 class HistoryCharts : public QObject {
     Q_OBJECT
-public:
+  public:
     enum class Figure { AllQValues, StateQValues, Actions, LearningCurve, TauReward };
     static constexpr int kFigureCount = 5;
 
@@ -36,7 +36,8 @@ public:
     static constexpr unsigned figureBit(Figure f) { return 1u << static_cast<unsigned>(f); }
     /// Re-reads the series into the charts selected by `figures` (bits of figureBit): at most
     /// two points per bucket per series. Hidden charts need not be updated.
-    void update(const HistorySeries& series, const StateEncoder& encoder, unsigned figures = kAllFigures);
+    void update(const HistorySeries& series, const StateEncoder& encoder,
+                unsigned figures = kAllFigures);
     /// Which states Fig. 11 shows (encoder state indices).
     void setChosenStates(std::vector<int> states);
     const std::vector<int>& chosenStates() const { return chosenStates_; }
@@ -56,11 +57,11 @@ public:
     /// strokes a dashed 2000-point line some 50 times slower, which a live chart cannot afford.)
     static QColor qLineColor(int state, int action, int stateCount);
 
-signals:
+  signals:
     /// The Fig. 10 series were rebuilt (new state count).
     void qSeriesRebuilt();
 
-private:
+  private:
     void rebuildQSeries(const StateEncoder& encoder, int stateCount);
     void rebuildChosenSeries(const StateEncoder& encoder);
 

@@ -30,16 +30,19 @@ void HistorySeries::consume(const History& history, int stateCount) {
     while (processed_ < steps.size()) {
         // Entering a new episode: its table starts from the recorded initial Q.
         while (episodeIndex_ < episodeRecords.size() &&
-               processed_ >= episodeRecords[episodeIndex_].firstStep + episodeRecords[episodeIndex_].stepCount &&
+               processed_ >= episodeRecords[episodeIndex_].firstStep +
+                                 episodeRecords[episodeIndex_].stepCount &&
                episodeIndex_ + 1 < episodeRecords.size())
             ++episodeIndex_;
         const auto& episode = episodeRecords[episodeIndex_];
-        if (processed_ == episode.firstStep) table_ = episode.initialQ;
+        if (processed_ == episode.firstStep)
+            table_ = episode.initialQ;
         const StepRecord& step = steps[processed_];
         if (step.has(StepRecord::kLearned))
-            table_[static_cast<std::size_t>(step.state) * 3 + static_cast<std::size_t>(actionIndex(step.action))] =
-                step.qAfter;
-        for (std::size_t i = 0; i < q_.size() && i < table_.size(); ++i) q_[i].append(table_[i]);
+            table_[static_cast<std::size_t>(step.state) * 3 +
+                   static_cast<std::size_t>(actionIndex(step.action))] = step.qAfter;
+        for (std::size_t i = 0; i < q_.size() && i < table_.size(); ++i)
+            q_[i].append(table_[i]);
         actions_.append(actionIndex(step.action));
         tau_.append(step.tau);
         reward_.append(step.reward);
@@ -49,10 +52,13 @@ void HistorySeries::consume(const History& history, int stateCount) {
     // Episode outcomes: finished episodes, plus the running one's progress.
     std::vector<EpisodePoint> points;
     for (const auto& e : episodeRecords)
-        if (e.finished) points.push_back({e.episode, static_cast<int>(e.stepCount), e.escaped});
-    if (points.size() != episodes_.size()) changed = true;
+        if (e.finished)
+            points.push_back({e.episode, static_cast<int>(e.stepCount), e.escaped});
+    if (points.size() != episodes_.size())
+        changed = true;
     episodes_ = std::move(points);
-    if (changed) ++revision_;
+    if (changed)
+        ++revision_;
 }
 
 }  // namespace qnav

@@ -1,7 +1,8 @@
 #pragma once
 // The plotted histories of a run, accumulated incrementally from the core History: every Q(s,a)
 // over steps (Fig. 10/11), the action codes (Fig. 9), tau and reward, and per-episode outcomes
-// (learning curve). Each series is a MinMaxDownsampler, so 10^6 steps cost the same to draw as 10^3.
+// (learning curve). Each series is a MinMaxDownsampler, so 10^6 steps cost the same to draw as
+// 10^3.
 
 #include "core/learning/StateEncoder.h"
 #include "core/sim/History.h"
@@ -18,7 +19,7 @@ struct EpisodePoint {
 };
 
 class HistorySeries {
-public:
+  public:
     explicit HistorySeries(std::size_t maxBuckets = 1024);
 
     /// Takes the steps added since the last call (restarting if the history was cleared).
@@ -37,7 +38,7 @@ public:
     /// Increments on every change, so views can skip redrawing when nothing changed.
     std::uint64_t revision() const { return revision_; }
 
-private:
+  private:
     std::size_t maxBuckets_;
     int stateCount_ = 0;
     std::size_t processed_ = 0;

@@ -9,10 +9,10 @@
 
 #include <QElapsedTimer>
 
-#include <functional>
 #include <QObject>
 #include <QPointer>
 #include <QTimer>
+#include <functional>
 
 class QLabel;
 class QPushButton;
@@ -27,7 +27,7 @@ class SimulationController;
 
 class LiveView : public QObject {
     Q_OBJECT
-public:
+  public:
     struct Parts {
         SimulationController* controller = nullptr;
         MazeScene* scene = nullptr;
@@ -55,17 +55,17 @@ public:
     /// Time the last chart refresh took, milliseconds.
     double lastChartRefreshMs() const { return lastChartRefreshMs_; }
 
-public slots:
+  public slots:
     /// Shows recorded step `index` (0-based) instead of the live robot.
     void showStep(int index);
     void goLive();
 
-private slots:
+  private slots:
     void onFrame();
     void onStepped();
     void onReset();
 
-private:
+  private:
     void updateRobot();
     void updateTrail();
     void updateTables();

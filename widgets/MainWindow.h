@@ -29,7 +29,7 @@ class SimulationController;
 
 class MainWindow : public QMainWindow {
     Q_OBJECT
-public:
+  public:
     explicit MainWindow(QWidget* parent = nullptr);
     ~MainWindow() override;
 
@@ -40,18 +40,20 @@ public:
     MazeView* mazeView() const { return view_; }
     ParametersPanel* parametersPanel() const { return parametersPanel_; }
     QTableModel* qTableModel() const { return qTableModel_; }
-    RewardTableModel* rewardModel(int which) const { return rewardModels_[static_cast<std::size_t>(which)]; }
+    RewardTableModel* rewardModel(int which) const {
+        return rewardModels_[static_cast<std::size_t>(which)];
+    }
 
     /// Puts every dock in view and refreshes all panels, for --screenshot.
     void prepareForScreenshot();
     void setPresentationMode(bool on);
 
-protected:
+  protected:
     void closeEvent(QCloseEvent* event) override;
     void dragEnterEvent(QDragEnterEvent* event) override;
     void dropEvent(QDropEvent* event) override;
 
-private:
+  private:
     void buildCentral();
     void buildDocks();
     void buildActions();

@@ -17,7 +17,9 @@ QPen cosmeticPen(const QColor& color, double width) {
     pen.setCapStyle(Qt::RoundCap);
     return pen;
 }
-QPointF toQt(const Vec2& v) { return {v.x(), v.y()}; }
+QPointF toQt(const Vec2& v) {
+    return {v.x(), v.y()};
+}
 }  // namespace
 
 MazeScene::MazeScene(QObject* parent) : QGraphicsScene(parent) {
@@ -68,7 +70,8 @@ void MazeScene::setMaze(const Maze& maze) {
     }
     for (const auto& box : maze.boxes) {
         QPolygonF polygon;
-        for (const auto& c : box.corners()) polygon << toQt(c);
+        for (const auto& c : box.corners())
+            polygon << toQt(c);
         auto* item = new QGraphicsPolygonItem(polygon);
         item->setPen(cosmeticPen(QColor(120, 80, 30), 1.5 * s));
         item->setBrush(QColor(205, 160, 100));
@@ -77,7 +80,8 @@ void MazeScene::setMaze(const Maze& maze) {
     }
     for (const auto& cone : maze.cones) {
         const double r = cone.radiusM;
-        auto* item = new QGraphicsEllipseItem(cone.centerM.x() - r, cone.centerM.y() - r, 2 * r, 2 * r);
+        auto* item =
+            new QGraphicsEllipseItem(cone.centerM.x() - r, cone.centerM.y() - r, 2 * r, 2 * r);
         item->setPen(cosmeticPen(QColor(200, 80, 0), 1.5 * s));
         item->setBrush(QColor(255, 140, 30));
         item->setZValue(1);
@@ -85,7 +89,8 @@ void MazeScene::setMaze(const Maze& maze) {
     }
     // Start pose: a ghost of the robot's outline and its heading.
     QPolygonF outline;
-    for (const auto& p : amigo::bodyOutline()) outline << QPointF(p.x(), p.y());
+    for (const auto& p : amigo::bodyOutline())
+        outline << QPointF(p.x(), p.y());
     auto* start = new QGraphicsPolygonItem(outline);
     QPen dashed = cosmeticPen(QColor(90, 90, 90), 1.2 * s);
     dashed.setStyle(Qt::DashLine);

@@ -13,7 +13,7 @@ namespace qnav {
 
 class MazeScene : public QGraphicsScene {
     Q_OBJECT
-public:
+  public:
     explicit MazeScene(QObject* parent = nullptr);
 
     void setMaze(const Maze& maze);
@@ -23,7 +23,7 @@ public:
     TrailItem* trail() { return trail_; }
     void setLineScale(double scale);
 
-private:
+  private:
     void clearMazeItems();
     std::vector<QGraphicsItem*> mazeItems_;
     RobotItem* robot_ = nullptr;

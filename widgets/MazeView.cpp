@@ -10,7 +10,8 @@
 
 namespace qnav {
 
-MazeView::MazeView(MazeScene* scene, QWidget* parent) : QGraphicsView(scene, parent), mazeScene_(scene) {
+MazeView::MazeView(MazeScene* scene, QWidget* parent)
+    : QGraphicsView(scene, parent), mazeScene_(scene) {
     setRenderHint(QPainter::Antialiasing);
     setDragMode(QGraphicsView::ScrollHandDrag);
     setTransformationAnchor(QGraphicsView::AnchorUnderMouse);
@@ -30,12 +31,17 @@ void MazeView::fitToMaze() {
     userZoomed_ = false;
 }
 
-void MazeView::zoomIn() { zoomBy(1.25); }
-void MazeView::zoomOut() { zoomBy(0.8); }
+void MazeView::zoomIn() {
+    zoomBy(1.25);
+}
+void MazeView::zoomOut() {
+    zoomBy(0.8);
+}
 
 void MazeView::zoomBy(double factor) {
     const double current = transform().m11();
-    if ((current > 2000 && factor > 1) || (current < 5 && factor < 1)) return;
+    if ((current > 2000 && factor > 1) || (current < 5 && factor < 1))
+        return;
     scale(factor, factor);
     userZoomed_ = true;
 }
@@ -52,12 +58,14 @@ void MazeView::mouseMoveEvent(QMouseEvent* event) {
 
 void MazeView::resizeEvent(QResizeEvent* event) {
     QGraphicsView::resizeEvent(event);
-    if (!userZoomed_) fitToMaze();
+    if (!userZoomed_)
+        fitToMaze();
 }
 
 void MazeView::drawBackground(QPainter* painter, const QRectF& rect) {
     QGraphicsView::drawBackground(painter, rect);
-    if (!showGrid_) return;
+    if (!showGrid_)
+        return;
     const double step = 0.5;
     QPen minor(QColor(225, 225, 218));
     minor.setCosmetic(true);

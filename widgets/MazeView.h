@@ -10,26 +10,26 @@ class MazeScene;
 
 class MazeView : public QGraphicsView {
     Q_OBJECT
-public:
+  public:
     explicit MazeView(MazeScene* scene, QWidget* parent = nullptr);
     void setShowGrid(bool on);
 
-public slots:
+  public slots:
     void fitToMaze();
     void zoomIn();
     void zoomOut();
 
-signals:
+  signals:
     /// The cursor is over this world point (metres).
     void cursorMoved(QPointF worldM);
 
-protected:
+  protected:
     void wheelEvent(QWheelEvent* event) override;
     void mouseMoveEvent(QMouseEvent* event) override;
     void drawBackground(QPainter* painter, const QRectF& rect) override;
     void resizeEvent(QResizeEvent* event) override;
 
-private:
+  private:
     void zoomBy(double factor);
     MazeScene* mazeScene_;
     bool showGrid_ = true;

@@ -4,7 +4,8 @@
 
 namespace qnav {
 
-MinMaxDownsampler::MinMaxDownsampler(std::size_t maxBuckets) : maxBuckets_(std::max<std::size_t>(2, maxBuckets)) {
+MinMaxDownsampler::MinMaxDownsampler(std::size_t maxBuckets)
+    : maxBuckets_(std::max<std::size_t>(2, maxBuckets)) {
     buckets_.reserve(maxBuckets_ + 1);
 }
 
@@ -17,11 +18,13 @@ void MinMaxDownsampler::clear() {
 
 void MinMaxDownsampler::append(double value) {
     const std::uint64_t index = count_;
-    if (count_ == 0) minimum_ = maximum_ = value;
+    if (count_ == 0)
+        minimum_ = maximum_ = value;
     minimum_ = std::min(minimum_, value);
     maximum_ = std::max(maximum_, value);
     if (count_ % samplesPerBucket_ == 0) {
-        if (buckets_.size() == maxBuckets_) mergePairs();
+        if (buckets_.size() == maxBuckets_)
+            mergePairs();
     }
     // After a merge the last bucket may have room again; start a new one only on a boundary.
     if (buckets_.empty() || index / samplesPerBucket_ >= buckets_.size()) {

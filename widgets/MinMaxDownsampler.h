@@ -14,7 +14,7 @@
 namespace qnav {
 
 class MinMaxDownsampler {
-public:
+  public:
     explicit MinMaxDownsampler(std::size_t maxBuckets = 1024);
 
     void append(double value);
@@ -28,7 +28,7 @@ public:
     /// The points to draw, x = 1-based sample index + `xOffset`, in increasing x.
     QList<QPointF> points(double xOffset = 0.0) const;
 
-private:
+  private:
     struct Bucket {
         double min;
         double max;

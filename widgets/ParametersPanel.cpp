@@ -23,7 +23,9 @@ namespace qnav {
 namespace {
 constexpr const char* kResetMark = " \u27F2";  // marks keys that act after "Reset learning"
 
-double boundFor(double v) { return std::isfinite(v) ? v : (v > 0 ? 1e9 : -1e9); }
+double boundFor(double v) {
+    return std::isfinite(v) ? v : (v > 0 ? 1e9 : -1e9);
+}
 }  // namespace
 
 ParametersPanel::ParametersPanel(QWidget* parent) : QWidget(parent) {
@@ -35,19 +37,23 @@ ParametersPanel::ParametersPanel(QWidget* parent) : QWidget(parent) {
     presetBox_ = new QComboBox;
     for (const auto& preset : presets()) {
         presetBox_->addItem(QString::fromStdString(preset.name));
-        presetBox_->setItemData(presetBox_->count() - 1, QString::fromStdString(preset.description), Qt::ToolTipRole);
+        presetBox_->setItemData(presetBox_->count() - 1, QString::fromStdString(preset.description),
+                                Qt::ToolTipRole);
     }
-    presetBox_->setToolTip(tr("Replace every parameter by a named set (defaults plus the preset's settings)"));
+    presetBox_->setToolTip(
+        tr("Replace every parameter by a named set (defaults plus the preset's settings)"));
     presetRow->addWidget(presetBox_, 1);
     auto* applyButton = new QPushButton(tr("Apply"));
     presetRow->addWidget(applyButton);
     outer->addLayout(presetRow);
-    connect(applyButton, &QPushButton::clicked, this, [this] { applyPreset(presetBox_->currentText()); });
+    connect(applyButton, &QPushButton::clicked, this,
+            [this] { applyPreset(presetBox_->currentText()); });
 
     resetBanner_ = new QWidget;
     auto* bannerLayout = new QHBoxLayout(resetBanner_);
     bannerLayout->setContentsMargins(6, 4, 6, 4);
-    auto* bannerText = new QLabel(tr("Changed parameters marked %1 act after Reset learning.").arg(QString::fromUtf8(kResetMark).trimmed()));
+    auto* bannerText = new QLabel(tr("Changed parameters marked %1 act after Reset learning.")
+                                      .arg(QString::fromUtf8(kResetMark).trimmed()));
     bannerText->setWordWrap(true);
     bannerLayout->addWidget(bannerText, 1);
     auto* resetButton = new QPushButton(tr("Reset learning"));
@@ -80,10 +86,13 @@ ParametersPanel::ParametersPanel(QWidget* parent) : QWidget(parent) {
             groups[spec.group] = form;
         }
         QString labelText = QString::fromStdString(spec.key);
-        if (!spec.unit.empty()) labelText += QStringLiteral(" (%1)").arg(QString::fromStdString(spec.unit));
-        if (spec.needsReset) labelText += QString::fromUtf8(kResetMark);
+        if (!spec.unit.empty())
+            labelText += QStringLiteral(" (%1)").arg(QString::fromStdString(spec.unit));
+        if (spec.needsReset)
+            labelText += QString::fromUtf8(kResetMark);
         auto* label = new QLabel(labelText);
-        const QString tip = QString::fromStdString(spec.description) + "\n" + tr("Allowed: %1").arg(QString::fromStdString(spec.boundsText())) +
+        const QString tip = QString::fromStdString(spec.description) + "\n" +
+                            tr("Allowed: %1").arg(QString::fromStdString(spec.boundsText())) +
                             (spec.needsReset ? "\n" + tr("Acts after Reset learning.") : QString());
         label->setToolTip(tip);
         QWidget* editor = nullptr;
@@ -103,27 +112,33 @@ ParametersPanel::ParametersPanel(QWidget* parent) : QWidget(parent) {
             case ParamSpec::Kind::Integer: {
                 if (key == "seed") {
                     auto* line = new QLineEdit;
-                    connect(line, &QLineEdit::editingFinished, this, [this, key, line] { applyText(key, line->text()); });
+                    connect(line, &QLineEdit::editingFinished, this,
+                            [this, key, line] { applyText(key, line->text()); });
                     editor = line;
                 } else {
                     auto* box = new QSpinBox;
-                    box->setRange(static_cast<int>(spec.minimum), static_cast<int>(std::min(spec.maximum, 2e9)));
+                    box->setRange(static_cast<int>(spec.minimum),
+                                  static_cast<int>(std::min(spec.maximum, 2e9)));
                     box->setKeyboardTracking(false);
-                    connect(box, &QSpinBox::valueChanged, this, [this, key](int v) { applyText(key, QString::number(v)); });
+                    connect(box, &QSpinBox::valueChanged, this,
+                            [this, key](int v) { applyText(key, QString::number(v)); });
                     editor = box;
                 }
                 break;
             }
             case ParamSpec::Kind::Choice: {
                 auto* box = new QComboBox;
-                for (const auto& c : spec.choices) box->addItem(QString::fromStdString(c));
-                connect(box, &QComboBox::currentTextChanged, this, [this, key](const QString& t) { applyText(key, t); });
+                for (const auto& c : spec.choices)
+                    box->addItem(QString::fromStdString(c));
+                connect(box, &QComboBox::currentTextChanged, this,
+                        [this, key](const QString& t) { applyText(key, t); });
                 editor = box;
                 break;
             }
             case ParamSpec::Kind::Boolean: {
                 auto* box = new QCheckBox;
-                connect(box, &QCheckBox::toggled, this, [this, key](bool on) { applyText(key, on ? "1" : "0"); });
+                connect(box, &QCheckBox::toggled, this,
+                        [this, key](bool on) { applyText(key, on ? "1" : "0"); });
                 editor = box;
                 break;
             }
@@ -149,25 +164,33 @@ void ParametersPanel::setParams(const SimulationParams& params) {
     refreshEditors();
 }
 
-void ParametersPanel::setResetPending(bool pending) { resetBanner_->setVisible(pending); }
+void ParametersPanel::setResetPending(bool pending) {
+    resetBanner_->setVisible(pending);
+}
 
 void ParametersPanel::refreshEditors() {
     refreshing_ = true;
     for (const auto& spec : parameterSpecs()) {
         QWidget* editor = editors_[spec.key];
         const QString value = QString::fromStdString(spec.get(params_));
-        if (auto* d = qobject_cast<QDoubleSpinBox*>(editor)) d->setValue(value.toDouble());
-        else if (auto* i = qobject_cast<QSpinBox*>(editor)) i->setValue(value.toInt());
-        else if (auto* c = qobject_cast<QComboBox*>(editor)) c->setCurrentText(value);
-        else if (auto* b = qobject_cast<QCheckBox*>(editor)) b->setChecked(value == "1");
-        else if (auto* l = qobject_cast<QLineEdit*>(editor)) l->setText(value);
+        if (auto* d = qobject_cast<QDoubleSpinBox*>(editor))
+            d->setValue(value.toDouble());
+        else if (auto* i = qobject_cast<QSpinBox*>(editor))
+            i->setValue(value.toInt());
+        else if (auto* c = qobject_cast<QComboBox*>(editor))
+            c->setCurrentText(value);
+        else if (auto* b = qobject_cast<QCheckBox*>(editor))
+            b->setChecked(value == "1");
+        else if (auto* l = qobject_cast<QLineEdit*>(editor))
+            l->setText(value);
         editor->setStyleSheet({});
     }
     refreshing_ = false;
 }
 
 void ParametersPanel::applyText(const std::string& key, const QString& text) {
-    if (refreshing_) return;
+    if (refreshing_)
+        return;
     SimulationParams next = params_;
     if (auto problem = setParameter(next, key, text.trimmed().toStdString())) {
         editors_[key]->setStyleSheet("background: #ffd6d6;");

@@ -17,7 +17,7 @@ namespace qnav {
 
 class ParametersPanel : public QWidget {
     Q_OBJECT
-public:
+  public:
     explicit ParametersPanel(QWidget* parent = nullptr);
 
     void setParams(const SimulationParams& params);
@@ -27,11 +27,11 @@ public:
     /// The editor of `key` (for tests).
     QWidget* editorFor(const std::string& key) const;
 
-signals:
+  signals:
     void paramsEdited(const qnav::SimulationParams& params);
     void resetLearningRequested();
 
-private:
+  private:
     void buildEditors();
     void applyText(const std::string& key, const QString& text);
     void refreshEditors();

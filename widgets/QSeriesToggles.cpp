@@ -39,7 +39,8 @@ void QSeriesToggles::rebuild(const StateEncoder& encoder) {
     }
     const int states = charts_->qStateCount();
     if (states <= 0 || states > 12) {
-        grid_->addWidget(new QLabel(tr("%1 states: use the chart's\\nlegend-free view").arg(states)), 0, 0);
+        grid_->addWidget(
+            new QLabel(tr("%1 states: use the chart's\\nlegend-free view").arg(states)), 0, 0);
         return;
     }
     std::vector<std::vector<QCheckBox*>> boxes(static_cast<std::size_t>(states));
@@ -51,7 +52,8 @@ void QSeriesToggles::rebuild(const StateEncoder& encoder) {
         grid_->addWidget(header, 0, a + 1, Qt::AlignCenter);
         connect(header, &QToolButton::clicked, this, [boxes, a]() mutable {
             for (auto& row : boxes)
-                for (int k = 0; k < 3; ++k) row[static_cast<std::size_t>(k)]->setChecked(k == a);
+                for (int k = 0; k < 3; ++k)
+                    row[static_cast<std::size_t>(k)]->setChecked(k == a);
         });
     }
     for (int s = 0; s < states; ++s) {
@@ -63,11 +65,13 @@ void QSeriesToggles::rebuild(const StateEncoder& encoder) {
         for (int a = 0; a < 3; ++a) {
             auto* box = new QCheckBox;
             box->setIcon(lineIcon(HistoryCharts::qLineColor(s, a, states)));
-            box->setToolTip(tr("Q(%1, %2)").arg(stateVectorLabel(encoder.label(s)), QString("LRF")[a]));
+            box->setToolTip(
+                tr("Q(%1, %2)").arg(stateVectorLabel(encoder.label(s)), QString("LRF")[a]));
             QLineSeries* series = charts_->qSeries(s, a);
             box->setChecked(series && series->isVisible());
             connect(box, &QCheckBox::toggled, this, [series](bool on) {
-                if (series) series->setVisible(on);
+                if (series)
+                    series->setVisible(on);
             });
             grid_->addWidget(box, s + 1, a + 1);
             boxes[static_cast<std::size_t>(s)].push_back(box);
@@ -77,7 +81,8 @@ void QSeriesToggles::rebuild(const StateEncoder& encoder) {
         auto* header = qobject_cast<QToolButton*>(grid_->itemAtPosition(s + 1, 0)->widget());
         connect(header, &QToolButton::clicked, this, [boxes, s]() mutable {
             for (std::size_t r = 0; r < boxes.size(); ++r)
-                for (auto* box : boxes[r]) box->setChecked(static_cast<int>(r) == s);
+                for (auto* box : boxes[r])
+                    box->setChecked(static_cast<int>(r) == s);
         });
     }
     auto* all = new QToolButton;
@@ -86,7 +91,8 @@ void QSeriesToggles::rebuild(const StateEncoder& encoder) {
     grid_->addWidget(all, states + 1, 0);
     connect(all, &QToolButton::clicked, this, [boxes]() mutable {
         for (auto& row : boxes)
-            for (auto* box : row) box->setChecked(true);
+            for (auto* box : row)
+                box->setChecked(true);
     });
     grid_->setRowStretch(states + 2, 1);
 }

@@ -14,12 +14,12 @@ class StateEncoder;
 
 class QSeriesToggles : public QWidget {
     Q_OBJECT
-public:
+  public:
     QSeriesToggles(HistoryCharts* charts, QWidget* parent = nullptr);
     /// Rebuilds the grid for the charts' current state labels.
     void rebuild(const StateEncoder& encoder);
 
-private:
+  private:
     HistoryCharts* charts_;
     QGridLayout* grid_;
 };

@@ -10,13 +10,16 @@
 namespace qnav {
 
 QString stateVectorLabel(const std::string& label) {
-    if (label.size() >= 3 && std::all_of(label.begin(), label.begin() + 3, [](char c) { return c >= '1' && c <= '3'; })) {
+    if (label.size() >= 3 && std::all_of(label.begin(), label.begin() + 3,
+                                         [](char c) { return c >= '1' && c <= '3'; })) {
         QString out = QStringLiteral("[%1 %2 %3]").arg(label[0]).arg(label[1]).arg(label[2]);
-        if (label.size() == 4) out += label[3] == 's' ? QStringLiteral(" sub") : QStringLiteral(" health");
+        if (label.size() == 4)
+            out += label[3] == 's' ? QStringLiteral(" sub") : QStringLiteral(" health");
         return out;
     }
     QString out;
-    for (char c : label) out += (out.isEmpty() ? "" : " ") + QString(QChar(c));
+    for (char c : label)
+        out += (out.isEmpty() ? "" : " ") + QString(QChar(c));
     return out;
 }
 
@@ -30,8 +33,12 @@ QTableSnapshot makeQTableSnapshot(const QTable& q, const StateEncoder& encoder,
         snapshot.stateLabels << stateVectorLabel(encoder.label(s));
         ActionProbabilities p{};
         switch (params.policy) {
-            case PolicyKind::Random: p = kUniformProbabilities; break;
-            case PolicyKind::LargestDistance: p = {0, 0, 0}; break;  // depends on distances, not s
+            case PolicyKind::Random:
+                p = kUniformProbabilities;
+                break;
+            case PolicyKind::LargestDistance:
+                p = {0, 0, 0};
+                break;  // depends on distances, not s
             case PolicyKind::Learned:
                 p = params.exploration == ExplorationKind::Boltzmann
                         ? boltzmannProbabilities(q.row(s), tau)
@@ -47,12 +54,16 @@ QTableModel::QTableModel(QObject* parent) : QAbstractTableModel(parent) {}
 
 void QTableModel::setSnapshot(const QTableSnapshot& snapshot) {
     const bool reshaped = snapshot.q.stateCount() != snapshot_.q.stateCount();
-    if (reshaped) beginResetModel();
+    if (reshaped)
+        beginResetModel();
     snapshot_ = snapshot;
     scale_ = 1e-9;
-    for (double v : snapshot_.q.values()) scale_ = std::max(scale_, std::abs(v));
-    if (reshaped) endResetModel();
-    else emit dataChanged(index(0, 0), index(rowCount() - 1, ColumnCount - 1));
+    for (double v : snapshot_.q.values())
+        scale_ = std::max(scale_, std::abs(v));
+    if (reshaped)
+        endResetModel();
+    else
+        emit dataChanged(index(0, 0), index(rowCount() - 1, ColumnCount - 1));
     emit headerDataChanged(Qt::Vertical, 0, rowCount() - 1);
 }
 
@@ -60,7 +71,9 @@ int QTableModel::rowCount(const QModelIndex& parent) const {
     return parent.isValid() ? 0 : snapshot_.q.stateCount();
 }
 
-int QTableModel::columnCount(const QModelIndex& parent) const { return parent.isValid() ? 0 : ColumnCount; }
+int QTableModel::columnCount(const QModelIndex& parent) const {
+    return parent.isValid() ? 0 : ColumnCount;
+}
 
 QColor QTableModel::heatColor(double value, double scale) {
     const double t = std::clamp(value / (scale > 0 ? scale : 1.0), -1.0, 1.0);
@@ -74,34 +87,42 @@ QColor QTableModel::heatColor(double value, double scale) {
 }
 
 bool QTableModel::isGreedy(int row, int column) const {
-    if (column < QLeft || column > QForward) return false;
+    if (column < QLeft || column > QForward)
+        return false;
     return snapshot_.q.value(row, static_cast<Action>(column)) == snapshot_.q.rowMax(row);
 }
 
 QVariant QTableModel::data(const QModelIndex& index, int role) const {
-    if (!index.isValid()) return {};
+    if (!index.isValid())
+        return {};
     const int row = index.row(), column = index.column();
     const bool isQ = column <= QForward;
     const auto probability = [&] {
-        return snapshot_.probabilities[static_cast<std::size_t>(row)][static_cast<std::size_t>(column - PLeft)];
+        return snapshot_
+            .probabilities[static_cast<std::size_t>(row)][static_cast<std::size_t>(column - PLeft)];
     };
     switch (role) {
         case Qt::DisplayRole:
             if (isQ) {
                 const double v = snapshot_.q.value(row, static_cast<Action>(column));
-                return QString::number(v, 'f', 2) + (isGreedy(row, column) ? QStringLiteral(" \u2605") : QString());
+                return QString::number(v, 'f', 2) +
+                       (isGreedy(row, column) ? QStringLiteral(" \u2605") : QString());
             }
             return QString::number(probability(), 'f', 3);
         case Qt::BackgroundRole:
-            if (isQ) return QBrush(heatColor(snapshot_.q.value(row, static_cast<Action>(column)), scale_));
-            if (row == snapshot_.currentState) return QBrush(QColor(255, 240, 170));
+            if (isQ)
+                return QBrush(
+                    heatColor(snapshot_.q.value(row, static_cast<Action>(column)), scale_));
+            if (row == snapshot_.currentState)
+                return QBrush(QColor(255, 240, 170));
             return {};
         case Qt::FontRole: {
             QFont font;
             font.setBold((isQ && isGreedy(row, column)) || row == snapshot_.currentState);
             return font;
         }
-        case Qt::TextAlignmentRole: return int(Qt::AlignRight | Qt::AlignVCenter);
+        case Qt::TextAlignmentRole:
+            return int(Qt::AlignRight | Qt::AlignVCenter);
         case Qt::ToolTipRole:
             if (isQ)
                 return tr("Q(%1, %2) = %3%4")
@@ -111,7 +132,8 @@ QVariant QTableModel::data(const QModelIndex& index, int role) const {
             return tr("Probability of choosing %1 in state %2 at tau = %3")
                 .arg(QString("LRF")[column - PLeft], snapshot_.stateLabels.value(row))
                 .arg(snapshot_.tau, 0, 'g', 4);
-        default: return {};
+        default:
+            return {};
     }
 }
 
@@ -124,7 +146,8 @@ QVariant QTableModel::headerData(int section, Qt::Orientation orientation, int r
         const QString label = snapshot_.stateLabels.value(section);
         return section == snapshot_.currentState ? QStringLiteral("\u25B6 ") + label : label;
     }
-    if (role == Qt::BackgroundRole && orientation == Qt::Vertical && section == snapshot_.currentState)
+    if (role == Qt::BackgroundRole && orientation == Qt::Vertical &&
+        section == snapshot_.currentState)
         return QBrush(QColor(255, 220, 120));
     if (role == Qt::ToolTipRole && orientation == Qt::Vertical)
         return tr("State [left right front]: ranks of the three distances, 1 = smallest");

@@ -16,7 +16,7 @@ namespace qnav {
 
 struct QTableSnapshot {
     QTable q{6};
-    QStringList stateLabels;  ///< "[1 3 2]" ...
+    QStringList stateLabels;                         ///< "[1 3 2]" ...
     std::vector<ActionProbabilities> probabilities;  ///< per state
     int currentState = -1;
     double tau = 0.0;
@@ -31,7 +31,7 @@ QTableSnapshot makeQTableSnapshot(const QTable& q, const StateEncoder& encoder,
 
 class QTableModel : public QAbstractTableModel {
     Q_OBJECT
-public:
+  public:
     enum Column { QLeft, QRight, QForward, PLeft, PRight, PForward, ColumnCount };
     explicit QTableModel(QObject* parent = nullptr);
 
@@ -48,7 +48,7 @@ public:
     /// Column of the greedy action of `row` (ties: every tied column is greedy).
     bool isGreedy(int row, int column) const;
 
-private:
+  private:
     QTableSnapshot snapshot_;
     double scale_ = 1.0;
 };

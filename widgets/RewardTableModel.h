@@ -11,7 +11,7 @@ namespace qnav {
 
 class RewardTableModel : public QAbstractTableModel {
     Q_OBJECT
-public:
+  public:
     enum class Kind { Health, SubHealth };
     explicit RewardTableModel(Kind kind, QObject* parent = nullptr);
 
@@ -26,12 +26,14 @@ public:
     Qt::ItemFlags flags(const QModelIndex& index) const override;
     QVariant headerData(int section, Qt::Orientation orientation, int role) const override;
 
-signals:
+  signals:
     void rewardsEdited(const qnav::RewardTables& tables);
 
-private:
+  private:
     RewardTable& table() { return kind_ == Kind::Health ? tables_.health : tables_.subHealth; }
-    const RewardTable& table() const { return kind_ == Kind::Health ? tables_.health : tables_.subHealth; }
+    const RewardTable& table() const {
+        return kind_ == Kind::Health ? tables_.health : tables_.subHealth;
+    }
     Kind kind_;
     RewardTables tables_ = RewardTables::paper();
 };

@@ -16,14 +16,20 @@ constexpr int kFlashMs = 350;
 constexpr double kTransducerRadiusM = 0.15;
 }  // namespace
 
-RobotItem::RobotItem() { setZValue(10); }
+RobotItem::RobotItem() {
+    setZValue(10);
+}
 
 QColor RobotItem::groupColor(int unitIndex) {
     switch (amigo::groupOfUnit(unitIndex)) {
-        case amigo::SonarGroup::Left: return QColor(40, 110, 220);
-        case amigo::SonarGroup::Front: return QColor(30, 160, 70);
-        case amigo::SonarGroup::Right: return QColor(225, 120, 20);
-        case amigo::SonarGroup::Rear: return QColor(150, 150, 150);
+        case amigo::SonarGroup::Left:
+            return QColor(40, 110, 220);
+        case amigo::SonarGroup::Front:
+            return QColor(30, 160, 70);
+        case amigo::SonarGroup::Right:
+            return QColor(225, 120, 20);
+        case amigo::SonarGroup::Rear:
+            return QColor(150, 150, 150);
     }
     return Qt::gray;
 }
@@ -47,11 +53,25 @@ void RobotItem::flash(const QColor& color) {
     update();
 }
 
-bool RobotItem::flashing() const { return flashClock_.isValid() && flashClock_.elapsed() < kFlashMs; }
-void RobotItem::setShowCones(bool on) { showCones_ = on; update(); }
-void RobotItem::setShowRays(bool on) { showRays_ = on; update(); }
-void RobotItem::setShowRings(bool on) { showRings_ = on; update(); }
-void RobotItem::setLineScale(double scale) { lineScale_ = scale; update(); }
+bool RobotItem::flashing() const {
+    return flashClock_.isValid() && flashClock_.elapsed() < kFlashMs;
+}
+void RobotItem::setShowCones(bool on) {
+    showCones_ = on;
+    update();
+}
+void RobotItem::setShowRays(bool on) {
+    showRays_ = on;
+    update();
+}
+void RobotItem::setShowRings(bool on) {
+    showRings_ = on;
+    update();
+}
+void RobotItem::setLineScale(double scale) {
+    lineScale_ = scale;
+    update();
+}
 
 void RobotItem::paint(QPainter* painter, const QStyleOptionGraphicsItem*, QWidget*) {
     painter->setRenderHint(QPainter::Antialiasing);
@@ -70,11 +90,14 @@ void RobotItem::paint(QPainter* painter, const QStyleOptionGraphicsItem*, QWidge
                                snapshot_.subHealth ? 2.5 : 1.0);
         subPen.setStyle(Qt::DashLine);
         painter->setPen(subPen);
-        painter->setBrush(snapshot_.subHealth ? QBrush(QColor(255, 200, 0, 35)) : QBrush(Qt::NoBrush));
+        painter->setBrush(snapshot_.subHealth ? QBrush(QColor(255, 200, 0, 35))
+                                              : QBrush(Qt::NoBrush));
         painter->drawEllipse(QPointF(0, 0), sub, sub);
-        painter->setPen(cosmetic(snapshot_.protection ? QColor(220, 30, 30) : QColor(220, 30, 30, 70),
-                                 snapshot_.protection ? 2.5 : 1.0));
-        painter->setBrush(snapshot_.protection ? QBrush(QColor(255, 0, 0, 40)) : QBrush(Qt::NoBrush));
+        painter->setPen(
+            cosmetic(snapshot_.protection ? QColor(220, 30, 30) : QColor(220, 30, 30, 70),
+                     snapshot_.protection ? 2.5 : 1.0));
+        painter->setBrush(snapshot_.protection ? QBrush(QColor(255, 0, 0, 40))
+                                               : QBrush(Qt::NoBrush));
         painter->drawEllipse(QPointF(0, 0), prot, prot);
     }
 
@@ -84,10 +107,12 @@ void RobotItem::paint(QPainter* painter, const QStyleOptionGraphicsItem*, QWidge
         for (const auto& unit : amigo::kSonarUnits) {
             const auto index = static_cast<std::size_t>(unit.index);
             const bool rear = unit.index >= amigo::kFrontSonarCount;
-            if (rear && !snapshot_.scan.rearScanned) continue;
+            if (rear && !snapshot_.scan.rearScanned)
+                continue;
             const auto& reading = snapshot_.scan.units[index];
             const double range = (rear ? reading.echoRangeMm : reading.rangeMm) / 1000.0;
-            if (range <= 0.0) continue;
+            if (range <= 0.0)
+                continue;
             const QPointF origin(unit.xMm / 1000.0, unit.yMm / 1000.0);
             QColor color = groupColor(unit.index);
             QPainterPath wedge(origin);
@@ -125,7 +150,8 @@ void RobotItem::paint(QPainter* painter, const QStyleOptionGraphicsItem*, QWidge
 
     // Body.
     QPolygonF body;
-    for (const auto& p : amigo::bodyOutline()) body << QPointF(p.x(), p.y());
+    for (const auto& p : amigo::bodyOutline())
+        body << QPointF(p.x(), p.y());
     QColor fill(200, 40, 40);
     if (flashing()) {
         const double t = flashClock_.elapsed() / static_cast<double>(kFlashMs);

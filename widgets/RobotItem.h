@@ -24,7 +24,7 @@ struct RobotSnapshot {
 };
 
 class RobotItem : public QGraphicsItem {
-public:
+  public:
     RobotItem();
     QRectF boundingRect() const override;
     void paint(QPainter* painter, const QStyleOptionGraphicsItem* option, QWidget* widget) override;
@@ -42,7 +42,7 @@ public:
 
     static QColor groupColor(int unitIndex);
 
-private:
+  private:
     RobotSnapshot snapshot_;
     QColor flashColor_;
     QElapsedTimer flashClock_;

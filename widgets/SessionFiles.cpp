@@ -54,19 +54,24 @@ SessionFiles::SessionFiles(SimulationController* controller, QWidget* dialogPare
     : QObject(dialogParent), controller_(controller), dialogParent_(dialogParent) {}
 
 bool SessionFiles::fail(const QString& title, const QString& message, QString* error, bool quiet) {
-    if (error) *error = message;
-    if (!quiet) QMessageBox::warning(dialogParent_, title, message);
+    if (error)
+        *error = message;
+    if (!quiet)
+        QMessageBox::warning(dialogParent_, title, message);
     return false;
 }
 
-QStringList SessionFiles::recentMazes() const { return QSettings().value("recentMazes").toStringList(); }
+QStringList SessionFiles::recentMazes() const {
+    return QSettings().value("recentMazes").toStringList();
+}
 
 void SessionFiles::rememberMaze(const QString& path) {
     QStringList recent = recentMazes();
     const QString absolute = QFileInfo(path).absoluteFilePath();
     recent.removeAll(absolute);
     recent.prepend(absolute);
-    while (recent.size() > kMaxRecent) recent.removeLast();
+    while (recent.size() > kMaxRecent)
+        recent.removeLast();
     QSettings settings;
     settings.setValue("recentMazes", recent);
     settings.setValue("lastMaze", absolute);
@@ -76,12 +81,15 @@ void SessionFiles::rememberMaze(const QString& path) {
 bool SessionFiles::openMaze(const QString& path, QString* error, bool quiet) {
     const auto result = loadMazeFile(path.toStdString());
     if (!result.ok())
-        return fail(tr("Cannot open the maze"),
-                    QString::fromStdString(formatIssues(path.toStdString(), result.issues)).trimmed(), error, quiet);
+        return fail(
+            tr("Cannot open the maze"),
+            QString::fromStdString(formatIssues(path.toStdString(), result.issues)).trimmed(),
+            error, quiet);
     try {
         controller_->setMaze(*result.maze, path);
     } catch (const std::exception& e) {
-        return fail(tr("Cannot open the maze"), path + ": " + QString::fromUtf8(e.what()), error, quiet);
+        return fail(tr("Cannot open the maze"), path + ": " + QString::fromUtf8(e.what()), error,
+                    quiet);
     }
     rememberMaze(path);
     emit statusMessage(tr("Opened %1").arg(QFileInfo(path).fileName()));
@@ -91,10 +99,12 @@ bool SessionFiles::openMaze(const QString& path, QString* error, bool quiet) {
 bool SessionFiles::openExperiment(const QString& path, QString* error, bool quiet) {
     std::string text;
     QString problem;
-    if (!readText(path, text, &problem)) return fail(tr("Cannot open the experiment"), problem, error, quiet);
+    if (!readText(path, text, &problem))
+        return fail(tr("Cannot open the experiment"), problem, error, quiet);
     auto loaded = experimentFromJson(text);
     if (auto* message = std::get_if<std::string>(&loaded))
-        return fail(tr("Cannot open the experiment"), path + ": " + QString::fromStdString(*message), error, quiet);
+        return fail(tr("Cannot open the experiment"),
+                    path + ": " + QString::fromStdString(*message), error, quiet);
     const Experiment& experiment = std::get<Experiment>(loaded);
     try {
         const SimulationParams previous = controller_->params();
@@ -105,9 +115,11 @@ bool SessionFiles::openExperiment(const QString& path, QString* error, bool quie
             controller_->setParams(previous);
             throw;
         }
-        if (experiment.qTable) controller_->simulation().setQTable(*experiment.qTable);
+        if (experiment.qTable)
+            controller_->simulation().setQTable(*experiment.qTable);
     } catch (const std::exception& e) {
-        return fail(tr("Cannot open the experiment"), path + ": " + QString::fromUtf8(e.what()), error, quiet);
+        return fail(tr("Cannot open the experiment"), path + ": " + QString::fromUtf8(e.what()),
+                    error, quiet);
     }
     controller_->resetEpisode();
     emit statusMessage(tr("Opened experiment %1").arg(QFileInfo(path).fileName()));
@@ -115,9 +127,11 @@ bool SessionFiles::openExperiment(const QString& path, QString* error, bool quie
 }
 
 bool SessionFiles::saveExperiment(const QString& path, QString* error) {
-    Experiment experiment{controller_->maze(), controller_->params(), controller_->simulation().qTable()};
+    Experiment experiment{controller_->maze(), controller_->params(),
+                          controller_->simulation().qTable()};
     QString problem;
-    if (!writeText(path, experimentToJson(experiment), &problem)) return fail(tr("Cannot save"), problem, error, error != nullptr);
+    if (!writeText(path, experimentToJson(experiment), &problem))
+        return fail(tr("Cannot save"), problem, error, error != nullptr);
     emit statusMessage(tr("Saved experiment %1").arg(QFileInfo(path).fileName()));
     return true;
 }
@@ -125,17 +139,21 @@ bool SessionFiles::saveExperiment(const QString& path, QString* error) {
 bool SessionFiles::exportStepsCsv(const QString& path, QString* error) {
     const auto& sim = controller_->simulation();
     QString problem;
-    if (!writeText(path, stepsCsv(sim.history(), sim.encoder()), &problem)) return fail(tr("Cannot export"), problem, error, error != nullptr);
-    emit statusMessage(tr("Wrote %1 steps to %2").arg(sim.history().size()).arg(QFileInfo(path).fileName()));
+    if (!writeText(path, stepsCsv(sim.history(), sim.encoder()), &problem))
+        return fail(tr("Cannot export"), problem, error, error != nullptr);
+    emit statusMessage(
+        tr("Wrote %1 steps to %2").arg(sim.history().size()).arg(QFileInfo(path).fileName()));
     return true;
 }
 
 bool SessionFiles::exportQTable(const QString& path, QString* error) {
     const auto& sim = controller_->simulation();
     const bool json = QFileInfo(path).suffix().toLower() == "json";
-    const std::string text = json ? qTableToJson(sim.qTable(), sim.encoder()).dump(2) + "\n" : qTableCsv(sim.qTable(), sim.encoder());
+    const std::string text = json ? qTableToJson(sim.qTable(), sim.encoder()).dump(2) + "\n"
+                                  : qTableCsv(sim.qTable(), sim.encoder());
     QString problem;
-    if (!writeText(path, text, &problem)) return fail(tr("Cannot export"), problem, error, error != nullptr);
+    if (!writeText(path, text, &problem))
+        return fail(tr("Cannot export"), problem, error, error != nullptr);
     emit statusMessage(tr("Wrote the Q-table to %1").arg(QFileInfo(path).fileName()));
     return true;
 }
@@ -143,7 +161,8 @@ bool SessionFiles::exportQTable(const QString& path, QString* error) {
 bool SessionFiles::importQTable(const QString& path, QString* error, bool quiet) {
     std::string text;
     QString problem;
-    if (!readText(path, text, &problem, 1 << 20)) return fail(tr("Cannot import the Q-table"), problem, error, quiet);
+    if (!readText(path, text, &problem, 1 << 20))
+        return fail(tr("Cannot import the Q-table"), problem, error, quiet);
     auto& sim = controller_->simulation();
     std::variant<QTable, std::string> table = std::string();
     if (QFileInfo(path).suffix().toLower() == "json") {
@@ -156,42 +175,56 @@ bool SessionFiles::importQTable(const QString& path, QString* error, bool quiet)
         table = qTableFromCsv(text, sim.encoder());
     }
     if (auto* message = std::get_if<std::string>(&table))
-        return fail(tr("Cannot import the Q-table"), path + ": " + QString::fromStdString(*message), error, quiet);
+        return fail(tr("Cannot import the Q-table"), path + ": " + QString::fromStdString(*message),
+                    error, quiet);
     sim.setQTable(std::get<QTable>(table));
     controller_->resetEpisode();
-    emit statusMessage(tr("Imported the Q-table from %1; learning continues from it").arg(QFileInfo(path).fileName()));
+    emit statusMessage(tr("Imported the Q-table from %1; learning continues from it")
+                           .arg(QFileInfo(path).fileName()));
     return true;
 }
 
 void SessionFiles::chooseAndOpenMaze() {
-    const QString path = QFileDialog::getOpenFileName(dialogParent_, tr("Open maze"), QSettings().value("lastMaze").toString(),
+    const QString path = QFileDialog::getOpenFileName(dialogParent_, tr("Open maze"),
+                                                      QSettings().value("lastMaze").toString(),
                                                       tr("QNav mazes (*.json);;All files (*)"));
-    if (!path.isEmpty()) openMaze(path);
+    if (!path.isEmpty())
+        openMaze(path);
 }
 
 void SessionFiles::chooseAndOpenExperiment() {
-    const QString path = QFileDialog::getOpenFileName(dialogParent_, tr("Open experiment"), {}, tr("QNav experiments (*.json)"));
-    if (!path.isEmpty()) openExperiment(path);
+    const QString path = QFileDialog::getOpenFileName(dialogParent_, tr("Open experiment"), {},
+                                                      tr("QNav experiments (*.json)"));
+    if (!path.isEmpty())
+        openExperiment(path);
 }
 
 void SessionFiles::chooseAndSaveExperiment() {
-    const QString path = QFileDialog::getSaveFileName(dialogParent_, tr("Save experiment"), "experiment.json", tr("QNav experiments (*.json)"));
-    if (!path.isEmpty()) saveExperiment(path);
+    const QString path = QFileDialog::getSaveFileName(
+        dialogParent_, tr("Save experiment"), "experiment.json", tr("QNav experiments (*.json)"));
+    if (!path.isEmpty())
+        saveExperiment(path);
 }
 
 void SessionFiles::chooseAndExportStepsCsv() {
-    const QString path = QFileDialog::getSaveFileName(dialogParent_, tr("Export steps.csv"), "steps.csv", tr("CSV (*.csv)"));
-    if (!path.isEmpty()) exportStepsCsv(path);
+    const QString path = QFileDialog::getSaveFileName(dialogParent_, tr("Export steps.csv"),
+                                                      "steps.csv", tr("CSV (*.csv)"));
+    if (!path.isEmpty())
+        exportStepsCsv(path);
 }
 
 void SessionFiles::chooseAndExportQTable() {
-    const QString path = QFileDialog::getSaveFileName(dialogParent_, tr("Export Q-table"), "qtable.csv", tr("CSV (*.csv);;JSON (*.json)"));
-    if (!path.isEmpty()) exportQTable(path);
+    const QString path = QFileDialog::getSaveFileName(
+        dialogParent_, tr("Export Q-table"), "qtable.csv", tr("CSV (*.csv);;JSON (*.json)"));
+    if (!path.isEmpty())
+        exportQTable(path);
 }
 
 void SessionFiles::chooseAndImportQTable() {
-    const QString path = QFileDialog::getOpenFileName(dialogParent_, tr("Import Q-table"), {}, tr("Q-tables (*.csv *.json)"));
-    if (!path.isEmpty()) importQTable(path);
+    const QString path = QFileDialog::getOpenFileName(dialogParent_, tr("Import Q-table"), {},
+                                                      tr("Q-tables (*.csv *.json)"));
+    if (!path.isEmpty())
+        importQTable(path);
 }
 
 }  // namespace qnav

@@ -15,10 +15,11 @@ class SimulationController;
 
 class SessionFiles : public QObject {
     Q_OBJECT
-public:
+  public:
     SessionFiles(SimulationController* controller, QWidget* dialogParent);
 
-    /// Loads a maze file; on failure shows a dialog (unless `quiet`) and returns false, changing nothing.
+    /// Loads a maze file; on failure shows a dialog (unless `quiet`) and returns false, changing
+    /// nothing.
     bool openMaze(const QString& path, QString* error = nullptr, bool quiet = false);
     bool openExperiment(const QString& path, QString* error = nullptr, bool quiet = false);
     bool saveExperiment(const QString& path, QString* error = nullptr);
@@ -29,7 +30,7 @@ public:
 
     QStringList recentMazes() const;
 
-public slots:
+  public slots:
     void chooseAndOpenMaze();
     void chooseAndOpenExperiment();
     void chooseAndSaveExperiment();
@@ -37,11 +38,11 @@ public slots:
     void chooseAndExportQTable();
     void chooseAndImportQTable();
 
-signals:
+  signals:
     void recentMazesChanged();
     void statusMessage(const QString& text);
 
-private:
+  private:
     void rememberMaze(const QString& path);
     bool fail(const QString& title, const QString& message, QString* error, bool quiet);
     SimulationController* controller_;

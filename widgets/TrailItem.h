@@ -9,7 +9,7 @@
 namespace qnav {
 
 class TrailItem : public QGraphicsItem {
-public:
+  public:
     TrailItem();
     QRectF boundingRect() const override;
     void paint(QPainter* painter, const QStyleOptionGraphicsItem* option, QWidget* widget) override;
@@ -22,7 +22,7 @@ public:
     /// Colour of the fraction t in [0, 1] of the episode.
     static QColor colorAt(double t);
 
-private:
+  private:
     std::vector<QPointF> points_;
     QRectF bounds_;
     double lineScale_ = 1.0;

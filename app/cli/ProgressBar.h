@@ -8,12 +8,12 @@ namespace qnav::cli {
 /// A one-line progress bar on stderr, drawn only when stderr is a terminal (so logs and CI
 /// output stay clean), redrawn at most ten times a second.
 class ProgressBar {
-public:
+  public:
     explicit ProgressBar(const char* label);
     void update(std::size_t done, std::size_t total);
     void finish();
 
-private:
+  private:
     const char* label_;
     bool enabled_;
     bool drawn_ = false;

@@ -1,4 +1,6 @@
 // qnav: the QNav desktop application.
 #include "widgets/GuiApp.h"
 
-int main(int argc, char** argv) { return qnav::runGui(argc, argv); }
+int main(int argc, char** argv) {
+    return qnav::runGui(argc, argv);
+}

@@ -10,18 +10,20 @@ namespace qnav {
 
 AtomicFileSet::~AtomicFileSet() {
     std::error_code ignored;
-    for (const auto& file : staged_) std::filesystem::remove(file.temporary, ignored);
+    for (const auto& file : staged_)
+        std::filesystem::remove(file.temporary, ignored);
 }
 
 void AtomicFileSet::stage(const std::filesystem::path& destination, const std::string& contents) {
-    const auto directory = destination.has_parent_path() ? destination.parent_path()
-                                                         : std::filesystem::path(".");
+    const auto directory =
+        destination.has_parent_path() ? destination.parent_path() : std::filesystem::path(".");
     const auto temporary =
         directory / ("." + destination.filename().string() + ".tmp-" + std::to_string(::getpid()) +
                      "-" + std::to_string(staged_.size()));
     {
         std::ofstream stream(temporary, std::ios::binary | std::ios::trunc);
-        if (!stream) throw std::runtime_error(destination.string() + ": cannot create file");
+        if (!stream)
+            throw std::runtime_error(destination.string() + ": cannot create file");
         stream.write(contents.data(), static_cast<std::streamsize>(contents.size()));
         stream.flush();
         if (!stream) {
@@ -39,8 +41,8 @@ void AtomicFileSet::commit() {
         std::error_code error;
         std::filesystem::rename(file.temporary, file.destination, error);
         if (error)
-            throw std::runtime_error(file.destination.string() + ": cannot rename into place: " +
-                                     error.message());
+            throw std::runtime_error(file.destination.string() +
+                                     ": cannot rename into place: " + error.message());
         staged_.erase(staged_.begin());
     }
 }

@@ -11,7 +11,7 @@
 namespace qnav {
 
 class AtomicFileSet {
-public:
+  public:
     AtomicFileSet() = default;
     AtomicFileSet(const AtomicFileSet&) = delete;
     AtomicFileSet& operator=(const AtomicFileSet&) = delete;
@@ -24,7 +24,7 @@ public:
     /// failure (files already renamed stay; the rest are removed).
     void commit();
 
-private:
+  private:
     struct Staged {
         std::filesystem::path temporary;
         std::filesystem::path destination;

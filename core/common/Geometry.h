@@ -21,14 +21,22 @@ struct Pose2 {
     double headingRad = 0.0;
 };
 
-inline double degToRad(double deg) { return deg * std::numbers::pi / 180.0; }
-inline double radToDeg(double rad) { return rad * 180.0 / std::numbers::pi; }
+inline double degToRad(double deg) {
+    return deg * std::numbers::pi / 180.0;
+}
+inline double radToDeg(double rad) {
+    return rad * 180.0 / std::numbers::pi;
+}
 
 /// Unit vector at angle `rad` counter-clockwise from +x.
-inline Vec2 unitVector(double rad) { return {std::cos(rad), std::sin(rad)}; }
+inline Vec2 unitVector(double rad) {
+    return {std::cos(rad), std::sin(rad)};
+}
 
 /// z component of the 2-D cross product.
-inline double cross2(const Vec2& a, const Vec2& b) { return a.x() * b.y() - a.y() * b.x(); }
+inline double cross2(const Vec2& a, const Vec2& b) {
+    return a.x() * b.y() - a.y() * b.x();
+}
 
 /// Point `local` (robot frame: x forward, y left) expressed in the world frame of `pose`.
 inline Vec2 toWorld(const Pose2& pose, const Vec2& local) {
@@ -61,7 +69,8 @@ inline bool segmentsIntersect(const Vec2& a, const Vec2& b, const Vec2& c, const
 
 /// Distance between the closed segments [a, b] and [c, d] (0 when they cross).
 inline double segmentSegmentDistance(const Vec2& a, const Vec2& b, const Vec2& c, const Vec2& d) {
-    if (segmentsIntersect(a, b, c, d)) return 0.0;
+    if (segmentsIntersect(a, b, c, d))
+        return 0.0;
     return std::min(std::min(pointSegmentDistance(a, c, d), pointSegmentDistance(b, c, d)),
                     std::min(pointSegmentDistance(c, a, b), pointSegmentDistance(d, a, b)));
 }

@@ -14,9 +14,15 @@ void appendShortest(std::string& out, T value) {
 }
 }  // namespace
 
-void appendNumber(std::string& out, double value) { appendShortest(out, value); }
-void appendNumber(std::string& out, float value) { appendShortest(out, value); }
-void appendInteger(std::string& out, long long value) { appendShortest(out, value); }
+void appendNumber(std::string& out, double value) {
+    appendShortest(out, value);
+}
+void appendNumber(std::string& out, float value) {
+    appendShortest(out, value);
+}
+void appendInteger(std::string& out, long long value) {
+    appendShortest(out, value);
+}
 
 std::string formatNumber(double value) {
     std::string out;

@@ -23,15 +23,18 @@ double Rng::standardNormal() {
 
 std::size_t Rng::categorical(std::span<const double> probabilities) {
     double total = 0.0;
-    for (double p : probabilities) total += p;
+    for (double p : probabilities)
+        total += p;
     const double u = uniform01() * total;
     double cumulative = 0.0;
     std::size_t lastPositive = 0;
     for (std::size_t i = 0; i < probabilities.size(); ++i) {
-        if (probabilities[i] <= 0.0) continue;
+        if (probabilities[i] <= 0.0)
+            continue;
         lastPositive = i;
         cumulative += probabilities[i];
-        if (u < cumulative) return i;
+        if (u < cumulative)
+            return i;
     }
     return lastPositive;
 }

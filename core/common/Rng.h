@@ -11,7 +11,7 @@
 namespace qnav {
 
 class Rng {
-public:
+  public:
     explicit Rng(std::uint64_t seed = 1) : engine_(seed) {}
 
     void reseed(std::uint64_t seed) {
@@ -38,7 +38,7 @@ public:
     /// index with a positive weight absorbs rounding).
     std::size_t categorical(std::span<const double> probabilities);
 
-private:
+  private:
     std::mt19937_64 engine_;
     bool hasSpareNormal_ = false;
     double spareNormal_ = 0.0;

@@ -16,10 +16,12 @@ enum class Action : std::uint8_t {
 
 /// L, R and F: the actions the learner chooses among (the Q-table's columns).
 inline constexpr int kLearnedActionCount = 3;
-inline constexpr std::array<Action, kLearnedActionCount> kLearnedActions{Action::Left, Action::Right,
-                                                                        Action::Forward};
+inline constexpr std::array<Action, kLearnedActionCount> kLearnedActions{
+    Action::Left, Action::Right, Action::Forward};
 
-inline constexpr int actionIndex(Action a) { return static_cast<int>(a); }
+inline constexpr int actionIndex(Action a) {
+    return static_cast<int>(a);
+}
 /// "L", "R", "F" or "B".
 std::string_view actionLetter(Action a);
 std::optional<Action> actionFromLetter(char letter);

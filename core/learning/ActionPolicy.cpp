@@ -11,14 +11,18 @@ ActionProbabilities greedyShares(std::span<const double, kLearnedActionCount> q)
     const double best = std::max({q[0], q[1], q[2]});
     ActionProbabilities p{};
     int ties = 0;
-    for (std::size_t i = 0; i < p.size(); ++i) ties += q[i] == best ? 1 : 0;
-    for (std::size_t i = 0; i < p.size(); ++i) p[i] = q[i] == best ? 1.0 / ties : 0.0;
+    for (std::size_t i = 0; i < p.size(); ++i)
+        ties += q[i] == best ? 1 : 0;
+    for (std::size_t i = 0; i < p.size(); ++i)
+        p[i] = q[i] == best ? 1.0 / ties : 0.0;
     return p;
 }
 }  // namespace
 
-ActionProbabilities boltzmannProbabilities(std::span<const double, kLearnedActionCount> q, double tau) {
-    if (!(tau > 0.0)) return greedyShares(q);
+ActionProbabilities boltzmannProbabilities(std::span<const double, kLearnedActionCount> q,
+                                           double tau) {
+    if (!(tau > 0.0))
+        return greedyShares(q);
     const double best = std::max({q[0], q[1], q[2]});
     ActionProbabilities p{};
     double sum = 0.0;
@@ -28,20 +32,24 @@ ActionProbabilities boltzmannProbabilities(std::span<const double, kLearnedActio
         p[i] = std::exp((q[i] - best) / tau);
         sum += p[i];
     }
-    for (double& v : p) v /= sum;
+    for (double& v : p)
+        v /= sum;
     return p;
 }
 
 ActionProbabilities epsilonGreedyProbabilities(std::span<const double, kLearnedActionCount> q,
                                                double epsilon) {
     ActionProbabilities p = greedyShares(q);
-    for (double& v : p) v = (1.0 - epsilon) * v + epsilon / kLearnedActionCount;
+    for (double& v : p)
+        v = (1.0 - epsilon) * v + epsilon / kLearnedActionCount;
     return p;
 }
 
 ActionProbabilities largestDistanceProbabilities(const GroupedDistances& d) {
-    if (d.frontMm >= d.leftMm && d.frontMm >= d.rightMm) return {0.0, 0.0, 1.0};
-    if (d.leftMm >= d.rightMm) return {1.0, 0.0, 0.0};
+    if (d.frontMm >= d.leftMm && d.frontMm >= d.rightMm)
+        return {0.0, 0.0, 1.0};
+    if (d.leftMm >= d.rightMm)
+        return {1.0, 0.0, 0.0};
     return {0.0, 1.0, 0.0};
 }
 
@@ -51,16 +59,20 @@ Action drawAction(const ActionProbabilities& p, Rng& rng) {
 
 std::string_view policyName(PolicyKind k) {
     switch (k) {
-        case PolicyKind::Learned: return "learned";
-        case PolicyKind::Random: return "random";
-        case PolicyKind::LargestDistance: return "largest_distance";
+        case PolicyKind::Learned:
+            return "learned";
+        case PolicyKind::Random:
+            return "random";
+        case PolicyKind::LargestDistance:
+            return "largest_distance";
     }
     return "learned";
 }
 
 std::optional<PolicyKind> policyFromName(std::string_view name) {
     for (auto k : {PolicyKind::Learned, PolicyKind::Random, PolicyKind::LargestDistance})
-        if (policyName(k) == name) return k;
+        if (policyName(k) == name)
+            return k;
     return std::nullopt;
 }
 
@@ -70,7 +82,8 @@ std::string_view explorationName(ExplorationKind k) {
 
 std::optional<ExplorationKind> explorationFromName(std::string_view name) {
     for (auto k : {ExplorationKind::Boltzmann, ExplorationKind::EpsilonGreedy})
-        if (explorationName(k) == name) return k;
+        if (explorationName(k) == name)
+            return k;
     return std::nullopt;
 }
 

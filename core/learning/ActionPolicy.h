@@ -20,7 +20,8 @@ using ActionProbabilities = std::array<double, kLearnedActionCount>;
 /// never overflows. As tau goes to 0 it becomes greedy; tau <= 0 is greedy outright. Ties at the
 /// maximum share the probability equally, so the draw breaks them at random (a first-max rule
 /// would send every tie of a zero table to L).
-ActionProbabilities boltzmannProbabilities(std::span<const double, kLearnedActionCount> q, double tau);
+ActionProbabilities boltzmannProbabilities(std::span<const double, kLearnedActionCount> q,
+                                           double tau);
 
 /// Greedy with probability 1 - epsilon (shared among tied maxima), uniform otherwise.
 ActionProbabilities epsilonGreedyProbabilities(std::span<const double, kLearnedActionCount> q,

@@ -9,6 +9,8 @@ double QTable::rowMax(int state) const {
     return std::max({r[0], r[1], r[2]});
 }
 
-void QTable::clear() { std::fill(values_.begin(), values_.end(), 0.0); }
+void QTable::clear() {
+    std::fill(values_.begin(), values_.end(), 0.0);
+}
 
 }  // namespace qnav

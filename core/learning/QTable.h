@@ -9,15 +9,16 @@ namespace qnav {
 /// Q(s, a) for every state of an encoding and the three learned actions, zero-initialised as the
 /// paper says. Row-major: row s holds Q(s, L), Q(s, R), Q(s, F).
 class QTable {
-public:
-    explicit QTable(int stateCount = 6) : values_(static_cast<std::size_t>(stateCount) * kLearnedActionCount, 0.0) {}
+  public:
+    explicit QTable(int stateCount = 6)
+        : values_(static_cast<std::size_t>(stateCount) * kLearnedActionCount, 0.0) {}
 
     int stateCount() const { return static_cast<int>(values_.size() / kLearnedActionCount); }
     double value(int state, Action a) const { return values_[offset(state, a)]; }
     void setValue(int state, Action a, double q) { values_[offset(state, a)] = q; }
     std::span<const double, kLearnedActionCount> row(int state) const {
-        return std::span<const double, kLearnedActionCount>(values_.data() + offset(state, Action::Left),
-                                                            kLearnedActionCount);
+        return std::span<const double, kLearnedActionCount>(
+            values_.data() + offset(state, Action::Left), kLearnedActionCount);
     }
     double rowMax(int state) const;
     /// All values, row-major, for writers and the GUI.
@@ -26,9 +27,10 @@ public:
     void clear();
     bool operator==(const QTable&) const = default;
 
-private:
+  private:
     std::size_t offset(int state, Action a) const {
-        return static_cast<std::size_t>(state) * kLearnedActionCount + static_cast<std::size_t>(actionIndex(a));
+        return static_cast<std::size_t>(state) * kLearnedActionCount +
+               static_cast<std::size_t>(actionIndex(a));
     }
     std::vector<double> values_;
 };

@@ -21,7 +21,8 @@ struct RewardTables {
     static RewardTables paper();
     double reward(int rankState, Action action, bool subHealthAfter) const {
         const auto& table = subHealthAfter ? subHealth : health;
-        return table[static_cast<std::size_t>(rankState)][static_cast<std::size_t>(actionIndex(action))];
+        return table[static_cast<std::size_t>(rankState)]
+                    [static_cast<std::size_t>(actionIndex(action))];
     }
     bool operator==(const RewardTables&) const = default;
 };

@@ -9,7 +9,8 @@ std::array<int, 3> rankVector(const GroupedDistances& d) {
         int rank = 1;
         for (int j = 0; j < 3; ++j) {
             // j ranks below i when it is smaller, or equal and earlier in left, right, front.
-            if (values[j] < values[i] || (values[j] == values[i] && j < i)) ++rank;
+            if (values[j] < values[i] || (values[j] == values[i] && j < i))
+                ++rank;
         }
         ranks[i] = rank;
     }
@@ -26,22 +27,27 @@ int rankStateIndex(const GroupedDistances& d) {
 
 std::optional<int> rankStateFromLabel(std::string_view label) {
     for (int i = 0; i < kRankStateCount; ++i)
-        if (kRankStateLabels[static_cast<std::size_t>(i)] == label) return i;
+        if (kRankStateLabels[static_cast<std::size_t>(i)] == label)
+            return i;
     return std::nullopt;
 }
 
 std::string_view encodingName(StateEncoding e) {
     switch (e) {
-        case StateEncoding::Rank: return "rank";
-        case StateEncoding::RankHealth: return "rank_health";
-        case StateEncoding::Binned: return "binned";
+        case StateEncoding::Rank:
+            return "rank";
+        case StateEncoding::RankHealth:
+            return "rank_health";
+        case StateEncoding::Binned:
+            return "binned";
     }
     return "rank";
 }
 
 std::optional<StateEncoding> encodingFromName(std::string_view name) {
     for (auto e : {StateEncoding::Rank, StateEncoding::RankHealth, StateEncoding::Binned})
-        if (encodingName(e) == name) return e;
+        if (encodingName(e) == name)
+            return e;
     return std::nullopt;
 }
 
@@ -50,9 +56,12 @@ StateEncoder::StateEncoder(StateEncoding encoding, double subHealthMm, double fa
 
 int StateEncoder::stateCount() const {
     switch (encoding_) {
-        case StateEncoding::Rank: return kRankStateCount;
-        case StateEncoding::RankHealth: return 2 * kRankStateCount;
-        case StateEncoding::Binned: return 27;
+        case StateEncoding::Rank:
+            return kRankStateCount;
+        case StateEncoding::RankHealth:
+            return 2 * kRankStateCount;
+        case StateEncoding::Binned:
+            return 27;
     }
     return kRankStateCount;
 }
@@ -63,19 +72,23 @@ int StateEncoder::level(double distanceMm) const {
 
 int StateEncoder::encode(const GroupedDistances& d) const {
     switch (encoding_) {
-        case StateEncoding::Rank: return rankStateIndex(d);
+        case StateEncoding::Rank:
+            return rankStateIndex(d);
         case StateEncoding::RankHealth:
             return rankStateIndex(d) + (d.minimumMm() < subHealthMm_ ? kRankStateCount : 0);
-        case StateEncoding::Binned: return 9 * level(d.leftMm) + 3 * level(d.rightMm) + level(d.frontMm);
+        case StateEncoding::Binned:
+            return 9 * level(d.leftMm) + 3 * level(d.rightMm) + level(d.frontMm);
     }
     return 0;
 }
 
 std::string StateEncoder::label(int index) const {
     switch (encoding_) {
-        case StateEncoding::Rank: return std::string(kRankStateLabels[static_cast<std::size_t>(index)]);
+        case StateEncoding::Rank:
+            return std::string(kRankStateLabels[static_cast<std::size_t>(index)]);
         case StateEncoding::RankHealth:
-            return std::string(kRankStateLabels[static_cast<std::size_t>(index % kRankStateCount)]) +
+            return std::string(
+                       kRankStateLabels[static_cast<std::size_t>(index % kRankStateCount)]) +
                    (index >= kRankStateCount ? "s" : "h");
         case StateEncoding::Binned: {
             constexpr char levels[3] = {'n', 'm', 'f'};
@@ -87,9 +100,12 @@ std::string StateEncoder::label(int index) const {
 
 int StateEncoder::rankPart(int index) const {
     switch (encoding_) {
-        case StateEncoding::Rank: return index;
-        case StateEncoding::RankHealth: return index % kRankStateCount;
-        case StateEncoding::Binned: return -1;
+        case StateEncoding::Rank:
+            return index;
+        case StateEncoding::RankHealth:
+            return index % kRankStateCount;
+        case StateEncoding::Binned:
+            return -1;
     }
     return -1;
 }

@@ -23,8 +23,8 @@ namespace qnav {
 
 inline constexpr int kRankStateCount = 6;
 /// The canonical labels, in row order.
-inline constexpr std::array<std::string_view, kRankStateCount> kRankStateLabels{"123", "132", "213",
-                                                                              "231", "312", "321"};
+inline constexpr std::array<std::string_view, kRankStateCount> kRankStateLabels{
+    "123", "132", "213", "231", "312", "321"};
 
 /// The rank vector [left right front] for the distances.
 std::array<int, 3> rankVector(const GroupedDistances& d);
@@ -38,7 +38,7 @@ std::string_view encodingName(StateEncoding e);
 std::optional<StateEncoding> encodingFromName(std::string_view name);
 
 class StateEncoder {
-public:
+  public:
     StateEncoder(StateEncoding encoding, double subHealthMm, double farMm);
     StateEncoding encoding() const { return encoding_; }
     int stateCount() const;
@@ -48,7 +48,7 @@ public:
     /// The rank state (0..5) that a state of this encoding refines (binned states: -1).
     int rankPart(int index) const;
 
-private:
+  private:
     int level(double distanceMm) const;
     StateEncoding encoding_;
     double subHealthMm_;

@@ -25,7 +25,8 @@ void Maze::bounds(Vec2& minM, Vec2& maxM) const {
         grow(wall.toM);
     }
     for (const auto& box : boxes)
-        for (const auto& corner : box.corners()) grow(corner);
+        for (const auto& corner : box.corners())
+            grow(corner);
     for (const auto& cone : cones) {
         grow(cone.centerM - Vec2{cone.radiusM, cone.radiusM});
         grow(cone.centerM + Vec2{cone.radiusM, cone.radiusM});

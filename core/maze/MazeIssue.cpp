@@ -8,7 +8,8 @@ std::string formatIssues(const std::string& fileName, const std::vector<MazeIssu
     std::string out;
     for (const auto& issue : issues) {
         out += fileName;
-        if (!issue.place.empty()) out += ": " + issue.place;
+        if (!issue.place.empty())
+            out += ": " + issue.place;
         out += issue.severity == MazeIssue::Severity::Error ? ": error: " : ": warning: ";
         out += issue.message;
         out += '\n';

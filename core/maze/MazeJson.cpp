@@ -36,8 +36,8 @@ std::optional<MazeIssue> checkEncoding(std::string_view text) {
     auto byteAt = [&](std::size_t i) { return static_cast<unsigned char>(text[i]); };
     if (text.empty())
         return MazeIssue{MazeIssue::Severity::Error, lineColumn(text, 0), "the file is empty"};
-    if (text.size() >= 2 && ((byteAt(0) == 0xFF && byteAt(1) == 0xFE) ||
-                             (byteAt(0) == 0xFE && byteAt(1) == 0xFF)))
+    if (text.size() >= 2 &&
+        ((byteAt(0) == 0xFF && byteAt(1) == 0xFE) || (byteAt(0) == 0xFE && byteAt(1) == 0xFF)))
         return MazeIssue{MazeIssue::Severity::Error, lineColumn(text, 0),
                          "the file is UTF-16 encoded; maze files are UTF-8 (re-save it as UTF-8)"};
     for (std::size_t i = 0; i < text.size(); ++i) {
@@ -55,17 +55,21 @@ std::optional<MazeIssue> checkEncoding(std::string_view text) {
     for (std::size_t i = 0; i < text.size(); ++i) {
         const char c = text[i];
         if (inString) {
-            if (escaped) escaped = false;
-            else if (c == '\\') escaped = true;
-            else if (c == '"') inString = false;
+            if (escaped)
+                escaped = false;
+            else if (c == '\\')
+                escaped = true;
+            else if (c == '"')
+                inString = false;
             continue;
         }
-        if (c == '"') inString = true;
+        if (c == '"')
+            inString = true;
         else if (c == '[' || c == '{') {
             if (++depth > kMaxMazeJsonDepth)
-                return MazeIssue{MazeIssue::Severity::Error, lineColumn(text, i),
-                                 "nesting deeper than " + std::to_string(kMaxMazeJsonDepth) +
-                                     " levels"};
+                return MazeIssue{
+                    MazeIssue::Severity::Error, lineColumn(text, i),
+                    "nesting deeper than " + std::to_string(kMaxMazeJsonDepth) + " levels"};
         } else if (c == ']' || c == '}') {
             --depth;
         }
@@ -75,7 +79,7 @@ std::optional<MazeIssue> checkEncoding(std::string_view text) {
 
 /// Reads typed fields out of a JSON value, collecting every problem with its JSON pointer.
 class FieldReader {
-public:
+  public:
     explicit FieldReader(std::vector<MazeIssue>& issues) : issues_(issues) {}
 
     void error(const std::string& place, const std::string& message) {
@@ -87,14 +91,22 @@ public:
 
     static std::string describe(const json& v) {
         switch (v.type()) {
-            case json::value_t::null: return "null";
-            case json::value_t::boolean: return "a boolean";
-            case json::value_t::string: return "a string";
-            case json::value_t::array: return "an array";
-            case json::value_t::object: return "an object";
-            case json::value_t::binary: return "binary data";
-            case json::value_t::discarded: return "nothing";
-            default: return "a number";
+            case json::value_t::null:
+                return "null";
+            case json::value_t::boolean:
+                return "a boolean";
+            case json::value_t::string:
+                return "a string";
+            case json::value_t::array:
+                return "an array";
+            case json::value_t::object:
+                return "an object";
+            case json::value_t::binary:
+                return "binary data";
+            case json::value_t::discarded:
+                return "nothing";
+            default:
+                return "a number";
         }
     }
 
@@ -120,15 +132,15 @@ public:
     bool point(const json& v, const std::string& place, Vec2& out) {
         if (!v.is_array() || v.size() != 2) {
             error(place, "expected a point [x, y] in metres, found " +
-                             (v.is_array() ? "an array of " + std::to_string(v.size()) +
-                                                 " elements"
+                             (v.is_array() ? "an array of " + std::to_string(v.size()) + " elements"
                                            : describe(v)));
             return false;
         }
         double x = 0, y = 0;
         const bool okX = number(v[0], place + "/0", kMaxCoordinateM, x);
         const bool okY = number(v[1], place + "/1", kMaxCoordinateM, y);
-        if (!okX || !okY) return false;
+        if (!okX || !okY)
+            return false;
         out = {x, y};
         return true;
     }
@@ -139,14 +151,16 @@ public:
         if (it == object.end()) {
             // Named by the pointer the member would have ("/start", "/walls/3/to"), so that a
             // missing top-level key has a place too.
-            if (required) error(place + "/" + key, std::string("missing \"") + key + "\"");
+            if (required)
+                error(place + "/" + key, std::string("missing \"") + key + "\"");
             return nullptr;
         }
         return &*it;
     }
 
     bool isObject(const json& v, const std::string& place) {
-        if (v.is_object()) return true;
+        if (v.is_object())
+            return true;
         error(place, "expected an object, found " + describe(v));
         return false;
     }
@@ -155,13 +169,14 @@ public:
                      std::initializer_list<const char*> known) {
         for (auto it = object.begin(); it != object.end(); ++it) {
             bool isKnown = false;
-            for (const char* key : known) isKnown = isKnown || it.key() == key;
+            for (const char* key : known)
+                isKnown = isKnown || it.key() == key;
             if (!isKnown)
                 warning(place + "/" + it.key(), "unknown key, ignored (not kept on save)");
         }
     }
 
-private:
+  private:
     std::vector<MazeIssue>& issues_;
 };
 
@@ -170,7 +185,8 @@ void readArray(FieldReader& reader, const json& root, const char* key, std::vect
                ReadItem readItem) {
     const std::string place = std::string("/") + key;
     const json* array = reader.member(root, key, "", false);
-    if (!array || array->is_null()) return;
+    if (!array || array->is_null())
+        return;
     if (!array->is_array()) {
         reader.error(place, "expected an array, found " + FieldReader::describe(*array));
         return;
@@ -178,9 +194,11 @@ void readArray(FieldReader& reader, const json& root, const char* key, std::vect
     for (std::size_t i = 0; i < array->size(); ++i) {
         const std::string itemPlace = place + "/" + std::to_string(i);
         const json& value = (*array)[i];
-        if (!reader.isObject(value, itemPlace)) continue;
+        if (!reader.isObject(value, itemPlace))
+            continue;
         Item item{};
-        if (readItem(value, itemPlace, item)) out.push_back(item);
+        if (readItem(value, itemPlace, item))
+            out.push_back(item);
     }
 }
 
@@ -202,7 +220,7 @@ void checkFormat(FieldReader& reader, const json& root) {
 /// of thrown: the stock builder throws a number overflow ("1e400") as an out_of_range exception,
 /// which carries no position, so the error could not say where it is.
 class PositionedDomParser : public nlohmann::detail::json_sax_dom_parser<json> {
-public:
+  public:
     explicit PositionedDomParser(json& result) : json_sax_dom_parser(result, false) {}
 
     template <class Exception>
@@ -239,14 +257,17 @@ MazeLoadResult mazeFromJsonValue(const json& root) {
     MazeLoadResult result;
     FieldReader reader(result.issues);
     if (!root.is_object()) {
-        reader.error("", "the top level must be a JSON object, found " + FieldReader::describe(root));
+        reader.error("",
+                     "the top level must be a JSON object, found " + FieldReader::describe(root));
         return result;
     }
     Maze maze;
     checkFormat(reader, root);
     if (const json* name = reader.member(root, "name", "", false)) {
-        if (name->is_string()) maze.name = name->get<std::string>();
-        else reader.error("/name", "expected a string, found " + FieldReader::describe(*name));
+        if (name->is_string())
+            maze.name = name->get<std::string>();
+        else
+            reader.error("/name", "expected a string, found " + FieldReader::describe(*name));
     }
 
     readArray(reader, root, "walls", maze.walls, [&](const json& v, const std::string& p, Wall& w) {
@@ -281,11 +302,12 @@ MazeLoadResult mazeFromJsonValue(const json& root) {
         if (reader.isObject(*start, "/start")) {
             reader.unknownKeys(*start, "/start", {"position", "heading_deg"});
             const json* position = reader.member(*start, "position", "/start", true);
-            haveStart = position && reader.point(*position, "/start/position",
-                                                 maze.start.positionM);
+            haveStart =
+                position && reader.point(*position, "/start/position", maze.start.positionM);
             if (const json* heading = reader.member(*start, "heading_deg", "/start", false))
-                haveStart = reader.number(*heading, "/start/heading_deg", 1e6,
-                                          maze.start.headingDeg) && haveStart;
+                haveStart =
+                    reader.number(*heading, "/start/heading_deg", 1e6, maze.start.headingDeg) &&
+                    haveStart;
         }
     }
     if (const json* exit = reader.member(root, "exit", "", true)) {
@@ -299,16 +321,20 @@ MazeLoadResult mazeFromJsonValue(const json& root) {
         }
     }
 
-    static const std::set<std::string> known{"format", "version", "name", "walls", "boxes",
-                                              "cones",  "start",   "exit"};
+    static const std::set<std::string> known{"format", "version", "name",  "walls",
+                                             "boxes",  "cones",   "start", "exit"};
     for (auto it = root.begin(); it != root.end(); ++it)
-        if (!known.contains(it.key())) maze.extraKeys[it.key()] = it.value();
+        if (!known.contains(it.key()))
+            maze.extraKeys[it.key()] = it.value();
 
-    if (hasErrors(result.issues)) return result;
-    if (!haveStart || !haveExit) return result;
+    if (hasErrors(result.issues))
+        return result;
+    if (!haveStart || !haveExit)
+        return result;
     auto semantic = validateMaze(maze);
     result.issues.insert(result.issues.end(), semantic.begin(), semantic.end());
-    if (!hasErrors(result.issues)) result.maze = std::move(maze);
+    if (!hasErrors(result.issues))
+        result.maze = std::move(maze);
     return result;
 }
 
@@ -357,17 +383,21 @@ MazeLoadResult loadMazeFile(const std::filesystem::path& path) {
         return result;
     }
     if (std::filesystem::is_directory(path, error)) {
-        result.issues.push_back({MazeIssue::Severity::Error, "", "is a directory, not a maze file"});
+        result.issues.push_back(
+            {MazeIssue::Severity::Error, "", "is a directory, not a maze file"});
         return result;
     }
     const auto size = std::filesystem::file_size(path, error);
-    if (!error && size > kMaxMazeFileBytes) return parseMazeJson(std::string(kMaxMazeFileBytes + 1, ' '));
+    if (!error && size > kMaxMazeFileBytes)
+        return parseMazeJson(std::string(kMaxMazeFileBytes + 1, ' '));
     std::ifstream stream(path, std::ios::binary);
     if (!stream) {
-        result.issues.push_back({MazeIssue::Severity::Error, "", "cannot open the file for reading"});
+        result.issues.push_back(
+            {MazeIssue::Severity::Error, "", "cannot open the file for reading"});
         return result;
     }
-    const std::string text((std::istreambuf_iterator<char>(stream)), std::istreambuf_iterator<char>());
+    const std::string text((std::istreambuf_iterator<char>(stream)),
+                           std::istreambuf_iterator<char>());
     return parseMazeJson(text);
 }
 
@@ -383,7 +413,8 @@ json mazeToJsonValue(const Maze& maze) {
     root["walls"] = walls;
     json boxes = json::array();
     for (const auto& box : maze.boxes)
-        boxes.push_back({{"center", point(box.centerM)}, {"size", point(box.sizeM)},
+        boxes.push_back({{"center", point(box.centerM)},
+                         {"size", point(box.sizeM)},
                          {"angle_deg", box.angleDeg}});
     root["boxes"] = boxes;
     json cones = json::array();

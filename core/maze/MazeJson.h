@@ -25,8 +25,8 @@
 namespace qnav {
 
 struct MazeLoadResult {
-    std::optional<Maze> maze;      ///< present when there is no error (warnings allowed)
-    std::vector<MazeIssue> issues; ///< errors and warnings, in file order
+    std::optional<Maze> maze;       ///< present when there is no error (warnings allowed)
+    std::vector<MazeIssue> issues;  ///< errors and warnings, in file order
     bool ok() const { return maze.has_value(); }
 };
 

@@ -41,8 +41,12 @@ ReachabilityGrid::ReachabilityGrid(const Maze& maze, double clearanceM, double c
             exitReachable_ = reached(column, row) && maze.exit.contains(cellCentre(column, row));
 }
 
-bool ReachabilityGrid::blocked(int column, int row) const { return blocked_[index(column, row)] != 0; }
-bool ReachabilityGrid::reached(int column, int row) const { return reached_[index(column, row)] != 0; }
+bool ReachabilityGrid::blocked(int column, int row) const {
+    return blocked_[index(column, row)] != 0;
+}
+bool ReachabilityGrid::reached(int column, int row) const {
+    return reached_[index(column, row)] != 0;
+}
 
 Vec2 ReachabilityGrid::cellCentre(int column, int row) const {
     return originM_ + Vec2{(column + 0.5) * cellM_, (row + 0.5) * cellM_};
@@ -53,13 +57,18 @@ void ReachabilityGrid::markObstacles(const Maze& maze, double clearanceM) {
     auto markWithin = [&](Vec2 lo, Vec2 hi, auto&& isBlocked) {
         lo -= Vec2{clearanceM, clearanceM};
         hi += Vec2{clearanceM, clearanceM};
-        const int c0 = std::clamp(static_cast<int>(std::floor((lo.x() - originM_.x()) / cellM_)), 0, columns_ - 1);
-        const int c1 = std::clamp(static_cast<int>(std::floor((hi.x() - originM_.x()) / cellM_)), 0, columns_ - 1);
-        const int r0 = std::clamp(static_cast<int>(std::floor((lo.y() - originM_.y()) / cellM_)), 0, rows_ - 1);
-        const int r1 = std::clamp(static_cast<int>(std::floor((hi.y() - originM_.y()) / cellM_)), 0, rows_ - 1);
+        const int c0 = std::clamp(static_cast<int>(std::floor((lo.x() - originM_.x()) / cellM_)), 0,
+                                  columns_ - 1);
+        const int c1 = std::clamp(static_cast<int>(std::floor((hi.x() - originM_.x()) / cellM_)), 0,
+                                  columns_ - 1);
+        const int r0 = std::clamp(static_cast<int>(std::floor((lo.y() - originM_.y()) / cellM_)), 0,
+                                  rows_ - 1);
+        const int r1 = std::clamp(static_cast<int>(std::floor((hi.y() - originM_.y()) / cellM_)), 0,
+                                  rows_ - 1);
         for (int row = r0; row <= r1; ++row)
             for (int column = c0; column <= c1; ++column)
-                if (isBlocked(cellCentre(column, row))) blocked_[index(column, row)] = 1;
+                if (isBlocked(cellCentre(column, row)))
+                    blocked_[index(column, row)] = 1;
     };
     // Walls: visit only the cells near the segment, sampled along it every half cell, so that a
     // long diagonal wall costs its length, not the area of its bounding box.
@@ -68,7 +77,8 @@ void ReachabilityGrid::markObstacles(const Maze& maze, double clearanceM) {
         const int samples = std::max(1, static_cast<int>(std::ceil(length / (0.5 * cellM_))));
         const Vec2 halfCell{0.5 * cellM_, 0.5 * cellM_};  // markWithin adds the clearance
         for (int k = 0; k <= samples; ++k) {
-            const Vec2 p = wall.fromM + (wall.toM - wall.fromM) * (static_cast<double>(k) / samples);
+            const Vec2 p =
+                wall.fromM + (wall.toM - wall.fromM) * (static_cast<double>(k) / samples);
             markWithin(p - halfCell, p + halfCell, [&](const Vec2& c) {
                 return pointSegmentDistance(c, wall.fromM, wall.toM) < clearanceM;
             });
@@ -82,9 +92,11 @@ void ReachabilityGrid::markObstacles(const Maze& maze, double clearanceM) {
             hi = hi.cwiseMax(c);
         }
         markWithin(lo, hi, [&](const Vec2& p) {
-            if (insidePolygon(p, corners)) return true;
+            if (insidePolygon(p, corners))
+                return true;
             for (std::size_t i = 0; i < 4; ++i)
-                if (pointSegmentDistance(p, corners[i], corners[(i + 1) % 4]) < clearanceM) return true;
+                if (pointSegmentDistance(p, corners[i], corners[(i + 1) % 4]) < clearanceM)
+                    return true;
             return false;
         });
     }
@@ -99,7 +111,8 @@ void ReachabilityGrid::markObstacles(const Maze& maze, double clearanceM) {
 void ReachabilityGrid::floodFrom(const Vec2& startM) {
     const int c = static_cast<int>(std::floor((startM.x() - originM_.x()) / cellM_));
     const int r = static_cast<int>(std::floor((startM.y() - originM_.y()) / cellM_));
-    if (c < 0 || r < 0 || c >= columns_ || r >= rows_) return;
+    if (c < 0 || r < 0 || c >= columns_ || r >= rows_)
+        return;
     std::vector<std::pair<int, int>> stack{{c, r}};
     // The start cell itself may be marked blocked by rounding when the robot starts close to a
     // wall; the validator has already checked the real footprint, so start from it regardless.
@@ -110,9 +123,11 @@ void ReachabilityGrid::floodFrom(const Vec2& startM) {
         constexpr int dc[4] = {1, -1, 0, 0}, dr[4] = {0, 0, 1, -1};
         for (int k = 0; k < 4; ++k) {
             const int nc = column + dc[k], nr = row + dr[k];
-            if (nc < 0 || nr < 0 || nc >= columns_ || nr >= rows_) continue;
+            if (nc < 0 || nr < 0 || nc >= columns_ || nr >= rows_)
+                continue;
             const auto i = index(nc, nr);
-            if (blocked_[i] || reached_[i]) continue;
+            if (blocked_[i] || reached_[i])
+                continue;
             reached_[i] = 1;
             stack.emplace_back(nc, nr);
         }

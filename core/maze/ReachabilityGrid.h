@@ -11,7 +11,7 @@
 namespace qnav {
 
 class ReachabilityGrid {
-public:
+  public:
     /// Builds the grid over the maze's bounds plus a margin. The cell size grows beyond
     /// `cellM` for very large mazes so that the grid never exceeds about a million cells.
     ReachabilityGrid(const Maze& maze, double clearanceM, double cellM = 0.05);
@@ -23,7 +23,7 @@ public:
     bool blocked(int column, int row) const;
     bool reached(int column, int row) const;
 
-private:
+  private:
     std::size_t index(int column, int row) const {
         return static_cast<std::size_t>(row) * static_cast<std::size_t>(columns_) +
                static_cast<std::size_t>(column);

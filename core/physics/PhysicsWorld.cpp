@@ -4,29 +4,32 @@
 
 #include <box2d/box2d.h>
 
-#include <cmath>
 #include <algorithm>
 #include <array>
+#include <cmath>
 
 namespace qnav {
 
 namespace {
 
-b2Vec2 toB2(const Vec2& v) { return {static_cast<float>(v.x()), static_cast<float>(v.y())}; }
+b2Vec2 toB2(const Vec2& v) {
+    return {static_cast<float>(v.x()), static_cast<float>(v.y())};
+}
 
 /// Closest-hit ray callback that ignores the robot's own fixtures and sensors: Box2D reports
 /// every fixture the ray crosses, and returning the fraction clips the ray to the closest so far.
 class ClosestObstacleCallback final : public b2RayCastCallback {
-public:
+  public:
     explicit ClosestObstacleCallback(const b2Body* robot) : robot_(robot) {}
     float ReportFixture(b2Fixture* fixture, const b2Vec2&, const b2Vec2&, float fraction) override {
-        if (fixture->GetBody() == robot_ || fixture->IsSensor()) return -1.0f;  // ignore, go on
+        if (fixture->GetBody() == robot_ || fixture->IsSensor())
+            return -1.0f;  // ignore, go on
         closestFraction = fraction;
         return fraction;
     }
     float closestFraction = 1.0f;
 
-private:
+  private:
     const b2Body* robot_;
 };
 
@@ -43,11 +46,12 @@ struct PhysicsWorld::Impl {
         std::array<const b2Fixture*, 16> items{};
         std::size_t count = 0;
         void insert(const b2Fixture* f) {
-            if (count < items.size() && !contains(f)) items[count++] = f;
+            if (count < items.size() && !contains(f))
+                items[count++] = f;
         }
         bool contains(const b2Fixture* f) const {
-            return std::find(items.begin(), items.begin() + static_cast<std::ptrdiff_t>(count), f) !=
-                   items.begin() + static_cast<std::ptrdiff_t>(count);
+            return std::find(items.begin(), items.begin() + static_cast<std::ptrdiff_t>(count),
+                             f) != items.begin() + static_cast<std::ptrdiff_t>(count);
         }
         bool empty() const { return count == 0; }
     };
@@ -55,9 +59,11 @@ struct PhysicsWorld::Impl {
         FixtureSet touching;
         for (const b2ContactEdge* edge = robot->GetContactList(); edge; edge = edge->next) {
             const b2Contact* contact = edge->contact;
-            if (!contact->IsTouching()) continue;
-            const b2Fixture* other =
-                contact->GetFixtureA()->GetBody() == robot ? contact->GetFixtureB() : contact->GetFixtureA();
+            if (!contact->IsTouching())
+                continue;
+            const b2Fixture* other = contact->GetFixtureA()->GetBody() == robot
+                                         ? contact->GetFixtureB()
+                                         : contact->GetFixtureA();
             touching.insert(other);
         }
         return touching;
@@ -76,8 +82,9 @@ PhysicsWorld::PhysicsWorld(const Maze& maze, const PhysicsSettings& settings)
     }
     for (const auto& box : maze.boxes) {
         b2PolygonShape polygon;
-        polygon.SetAsBox(static_cast<float>(box.sizeM.x() / 2), static_cast<float>(box.sizeM.y() / 2),
-                         toB2(box.centerM), static_cast<float>(degToRad(box.angleDeg)));
+        polygon.SetAsBox(static_cast<float>(box.sizeM.x() / 2),
+                         static_cast<float>(box.sizeM.y() / 2), toB2(box.centerM),
+                         static_cast<float>(degToRad(box.angleDeg)));
         impl_->walls->CreateFixture(&polygon, 0.0f);
     }
     for (const auto& cone : maze.cones) {
@@ -96,7 +103,8 @@ PhysicsWorld::PhysicsWorld(const Maze& maze, const PhysicsSettings& settings)
     impl_->robot = world.CreateBody(&robotDef);
     const auto outline = amigo::bodyOutline();
     b2Vec2 points[8];
-    for (std::size_t i = 0; i < outline.size(); ++i) points[i] = toB2(outline[i]);
+    for (std::size_t i = 0; i < outline.size(); ++i)
+        points[i] = toB2(outline[i]);
     b2PolygonShape body;
     body.Set(points, 8);
     b2FixtureDef fixture;
@@ -122,13 +130,17 @@ Pose2 PhysicsWorld::robotPose() const {
     return {{p.x, p.y}, impl_->robot->GetAngle()};
 }
 
-bool PhysicsWorld::robotTouching() const { return !impl_->touchingFixtures().empty(); }
+bool PhysicsWorld::robotTouching() const {
+    return !impl_->touchingFixtures().empty();
+}
 
-MotionResult PhysicsWorld::drive(double distanceM, const std::function<void(const Pose2&)>& onSubstep) {
+MotionResult PhysicsWorld::drive(double distanceM,
+                                 const std::function<void(const Pose2&)>& onSubstep) {
     return move(distanceM, 0.0, onSubstep);
 }
 
-MotionResult PhysicsWorld::turn(double angleRad, const std::function<void(const Pose2&)>& onSubstep) {
+MotionResult PhysicsWorld::turn(double angleRad,
+                                const std::function<void(const Pose2&)>& onSubstep) {
     return move(0.0, angleRad, onSubstep);
 }
 
@@ -139,7 +151,8 @@ MotionResult PhysicsWorld::move(double linearM, double angularRad,
     const bool turning = angularRad != 0.0;
     const double amount = turning ? std::abs(angularRad) : std::abs(linearM);
     const double speed = turning ? settings_.turnSpeedRadps : settings_.driveSpeedMps;
-    if (amount == 0.0 || !(speed > 0.0)) return result;
+    if (amount == 0.0 || !(speed > 0.0))
+        return result;
     // A whole number of sub-steps at a speed just under the nominal one, so the commanded
     // distance is covered exactly when nothing is in the way.
     const int substeps = std::max(1, static_cast<int>(std::ceil(amount / (speed * dt) - 1e-9)));
@@ -168,7 +181,8 @@ MotionResult PhysicsWorld::move(double linearM, double angularRad,
         const Pose2 pose = robotPose();
         result.achieved = turning ? sign * (pose.headingRad - startPose.headingRad)
                                   : sign * (pose.positionM - startPose.positionM).dot(forward);
-        if (onSubstep) onSubstep(pose);
+        if (onSubstep)
+            onSubstep(pose);
         // A collision: a new touching contact, or the body stalled (moved less than half of
         // what this sub-step commanded) against something it was already touching.
         bool newContact = false;

@@ -14,9 +14,9 @@
 namespace qnav {
 
 struct PhysicsSettings {
-    double stepHz = 60.0;            ///< fixed physics sub-step rate; never varies during a run
-    double driveSpeedMps = 0.5;      ///< forward/backward speed (MobileSim's AmigoBot: 0.5 m/s)
-    double turnSpeedRadps = 1.745;   ///< turn-in-place rate (100 deg/s)
+    double stepHz = 60.0;           ///< fixed physics sub-step rate; never varies during a run
+    double driveSpeedMps = 0.5;     ///< forward/backward speed (MobileSim's AmigoBot: 0.5 m/s)
+    double turnSpeedRadps = 1.745;  ///< turn-in-place rate (100 deg/s)
     int velocityIterations = 6;
     int positionIterations = 2;
 };
@@ -35,7 +35,7 @@ struct PhysicsCounters {
 };
 
 class PhysicsWorld final : public RayCaster {
-public:
+  public:
     PhysicsWorld(const Maze& maze, const PhysicsSettings& settings);
     ~PhysicsWorld() override;
     PhysicsWorld(const PhysicsWorld&) = delete;
@@ -60,7 +60,7 @@ public:
 
     const PhysicsCounters& counters() const { return counters_; }
 
-private:
+  private:
     struct Impl;
     MotionResult move(double linearM, double angularRad,
                       const std::function<void(const Pose2&)>& onSubstep);

@@ -16,7 +16,8 @@ SonarModel::SonarModel(SonarSettings settings) : settings_(settings) {
 }
 
 double SonarModel::rayAngleDeg(double unitHeadingDeg, int ray, int rayCount) const {
-    if (rayCount <= 1) return unitHeadingDeg;
+    if (rayCount <= 1)
+        return unitHeadingDeg;
     const double half = settings_.fieldOfViewDeg / 2.0;
     return unitHeadingDeg - half + settings_.fieldOfViewDeg * ray / (rayCount - 1);
 }
@@ -40,7 +41,8 @@ SonarUnitReading SonarModel::readUnit(const RayCaster& world, const Pose2& pose,
     // Only the six front units the learner uses draw noise, so scanning the rear units for the
     // GUI never changes a run's random sequence.
     const bool noisy = settings_.noiseSigmaMm > 0.0 && unit.index < amigo::kFrontSonarCount;
-    if (noisy) rangeMm += settings_.noiseSigmaMm * rng.standardNormal();
+    if (noisy)
+        rangeMm += settings_.noiseSigmaMm * rng.standardNormal();
     reading.rangeMm = std::round(std::clamp(rangeMm, settings_.minRangeMm, settings_.maxRangeMm));
     return reading;
 }

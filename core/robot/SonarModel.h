@@ -16,17 +16,17 @@ namespace qnav {
 inline constexpr int kMaxRaysPerCone = 15;
 
 struct SonarSettings {
-    int raysPerCone = 5;             ///< rays spread evenly across the cone, edges included
-    double noiseSigmaMm = 0.0;       ///< Gaussian noise added to each unit's range
-    double minRangeMm = 100.0;       ///< readings are clipped to [minRangeMm, maxRangeMm]
+    int raysPerCone = 5;        ///< rays spread evenly across the cone, edges included
+    double noiseSigmaMm = 0.0;  ///< Gaussian noise added to each unit's range
+    double minRangeMm = 100.0;  ///< readings are clipped to [minRangeMm, maxRangeMm]
     double maxRangeMm = amigo::kSonarMaxRangeMm;
     double fieldOfViewDeg = amigo::kSonarFieldOfViewDeg;
 };
 
 /// One unit's reading.
 struct SonarUnitReading {
-    double rangeMm = 0.0;     ///< what the robot reads: closest ray + noise, clipped, whole mm
-    double echoRangeMm = 0.0; ///< closest ray before noise and clipping
+    double rangeMm = 0.0;      ///< what the robot reads: closest ray + noise, clipped, whole mm
+    double echoRangeMm = 0.0;  ///< closest ray before noise and clipping
     int rayCount = 0;
     std::array<float, kMaxRaysPerCone> rayRangeMm{};  ///< per-ray distances, for drawing
 };
@@ -39,7 +39,7 @@ struct SonarScan {
 };
 
 class SonarModel {
-public:
+  public:
     explicit SonarModel(SonarSettings settings = {});
     const SonarSettings& settings() const { return settings_; }
 
@@ -53,7 +53,7 @@ public:
     /// `unitHeadingDeg`.
     double rayAngleDeg(double unitHeadingDeg, int ray, int rayCount) const;
 
-private:
+  private:
     SonarUnitReading readUnit(const RayCaster& world, const Pose2& pose,
                               const amigo::SonarUnit& unit, Rng& rng) const;
     SonarSettings settings_;

@@ -16,7 +16,8 @@ BatchResult runBatch(const Maze& maze, const SimulationParams& params, std::uint
     const std::size_t total = static_cast<std::size_t>(lastSeed - firstSeed) + 1;
     BatchResult result;
     result.runs.resize(total);
-    if (threads == 0) threads = std::max(1u, std::thread::hardware_concurrency());
+    if (threads == 0)
+        threads = std::max(1u, std::thread::hardware_concurrency());
     threads = static_cast<unsigned>(std::min<std::size_t>(threads, total));
     std::atomic<std::size_t> next{0};
     std::size_t done = 0;
@@ -35,9 +36,11 @@ BatchResult runBatch(const Maze& maze, const SimulationParams& params, std::uint
         }
     };
     std::vector<std::thread> pool;
-    for (unsigned t = 1; t < threads; ++t) pool.emplace_back(worker);
+    for (unsigned t = 1; t < threads; ++t)
+        pool.emplace_back(worker);
     worker();
-    for (auto& t : pool) t.join();
+    for (auto& t : pool)
+        t.join();
     return result;
 }
 
@@ -51,7 +54,8 @@ std::string batchRunsCsv(const BatchResult& result) {
         std::string perEpisode;
         for (std::size_t e = 0; e < run.episodes.size(); ++e) {
             escapedCount += run.episodes[e].escaped ? 1 : 0;
-            if (e) perEpisode += ';';
+            if (e)
+                perEpisode += ';';
             perEpisode += std::to_string(run.episodes[e].steps);
         }
         out += std::to_string(run.seed) + ',' + (first.escaped ? "1" : "0") + ',' +
@@ -68,7 +72,8 @@ EpisodeStatistics episodeStatistics(const BatchResult& result, std::size_t episo
     std::vector<double> steps;
     std::size_t count = 0;
     for (const auto& run : result.runs) {
-        if (episode >= run.episodes.size()) continue;
+        if (episode >= run.episodes.size())
+            continue;
         const auto& o = run.episodes[episode];
         ++count;
         stats.escapeRate += o.escaped ? 1.0 : 0.0;
@@ -76,7 +81,8 @@ EpisodeStatistics episodeStatistics(const BatchResult& result, std::size_t episo
         stats.meanBackwardMoves += o.backwardMoves;
         steps.push_back(o.steps);  // a run that did not escape counts as its step limit
     }
-    if (count == 0) return stats;
+    if (count == 0)
+        return stats;
     stats.escapeRate /= static_cast<double>(count);
     stats.meanCollisions /= static_cast<double>(count);
     stats.meanBackwardMoves /= static_cast<double>(count);
@@ -113,8 +119,9 @@ json batchSummaryJson(const BatchResult& result, const Maze& maze, const Simulat
         {"version", 1},
         {"maze", {{"file", mazeFile}, {"name", maze.name}}},
         {"params", paramsToJson(shown)},
-        {"seed", {{"first", result.runs.empty() ? 0 : result.runs.front().seed},
-                  {"last", result.runs.empty() ? 0 : result.runs.back().seed}}},
+        {"seed",
+         {{"first", result.runs.empty() ? 0 : result.runs.front().seed},
+          {"last", result.runs.empty() ? 0 : result.runs.back().seed}}},
         {"runs", result.runs.size()},
         {"escape_rate", first.escapeRate},
         {"median_steps_to_exit", first.medianSteps},

@@ -11,36 +11,47 @@ namespace qnav {
 using json = nlohmann::json;
 
 std::optional<std::string> applyConfigJson(SimulationParams& params, const json& config) {
-    if (!config.is_object()) return std::string("the top level must be a JSON object");
+    if (!config.is_object())
+        return std::string("the top level must be a JSON object");
     SimulationParams staged = params;
     if (const auto it = config.find("preset"); it != config.end()) {
-        if (!it->is_string()) return std::string("/preset: expected a preset name");
-        if (auto problem = applyPreset(staged, it->get<std::string>())) return "/preset: " + *problem;
+        if (!it->is_string())
+            return std::string("/preset: expected a preset name");
+        if (auto problem = applyPreset(staged, it->get<std::string>()))
+            return "/preset: " + *problem;
     }
     for (auto it = config.begin(); it != config.end(); ++it) {
-        if (it.key() == "preset") continue;
+        if (it.key() == "preset")
+            continue;
         if (it.key() == "rewards") {
-            if (auto problem = rewardsFromJson(it.value(), staged.rewards)) return "/" + *problem;
+            if (auto problem = rewardsFromJson(it.value(), staged.rewards))
+                return "/" + *problem;
             continue;
         }
-        if (auto problem = setParameterJson(staged, it.key(), it.value())) return "/" + it.key() + ": " + *problem;
+        if (auto problem = setParameterJson(staged, it.key(), it.value()))
+            return "/" + it.key() + ": " + *problem;
     }
     params = staged;
     return std::nullopt;
 }
 
-std::optional<std::string> applyConfigFile(SimulationParams& params, const std::filesystem::path& path) {
+std::optional<std::string> applyConfigFile(SimulationParams& params,
+                                           const std::filesystem::path& path) {
     std::ifstream stream(path, std::ios::binary);
-    if (!stream) return path.string() + ": cannot open the config file";
-    const std::string text((std::istreambuf_iterator<char>(stream)), std::istreambuf_iterator<char>());
-    if (text.size() > (1u << 20)) return path.string() + ": config file larger than 1 MiB";
+    if (!stream)
+        return path.string() + ": cannot open the config file";
+    const std::string text((std::istreambuf_iterator<char>(stream)),
+                           std::istreambuf_iterator<char>());
+    if (text.size() > (1u << 20))
+        return path.string() + ": config file larger than 1 MiB";
     json config;
     try {
         config = json::parse(text);
     } catch (const json::parse_error& e) {
         return path.string() + ": invalid JSON at byte " + std::to_string(e.byte) + ": " + e.what();
     }
-    if (auto problem = applyConfigJson(params, config)) return path.string() + ": " + *problem;
+    if (auto problem = applyConfigJson(params, config))
+        return path.string() + ": " + *problem;
     return std::nullopt;
 }
 

@@ -19,7 +19,8 @@ namespace qnav {
 /// Applies a config JSON value; on error returns "PLACE: message" and leaves params unchanged.
 std::optional<std::string> applyConfigJson(SimulationParams& params, const nlohmann::json& config);
 /// Reads and applies a config file; errors start with the file name.
-std::optional<std::string> applyConfigFile(SimulationParams& params, const std::filesystem::path& path);
+std::optional<std::string> applyConfigFile(SimulationParams& params,
+                                           const std::filesystem::path& path);
 /// Applies "key=value"; errors name the key.
 std::optional<std::string> applySetting(SimulationParams& params, const std::string& assignment);
 /// Checks relations between keys that no single key's bounds can (e.g. far_mm > subhealth_mm).

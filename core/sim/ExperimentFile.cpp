@@ -36,7 +36,8 @@ std::variant<Experiment, std::string> experimentFromJson(const std::string& text
         return std::string("/format: expected \"qnav-experiment\"");
     Experiment experiment;
     const auto maze = root.find("maze");
-    if (maze == root.end()) return std::string("/maze: missing");
+    if (maze == root.end())
+        return std::string("/maze: missing");
     auto loaded = mazeFromJsonValue(*maze);
     if (!loaded.ok()) {
         for (const auto& issue : loaded.issues)
@@ -45,12 +46,14 @@ std::variant<Experiment, std::string> experimentFromJson(const std::string& text
     }
     experiment.maze = *loaded.maze;
     if (const auto params = root.find("params"); params != root.end())
-        if (auto problem = applyConfigJson(experiment.params, *params)) return "/params" + *problem;
+        if (auto problem = applyConfigJson(experiment.params, *params))
+            return "/params" + *problem;
     if (const auto q = root.find("q_table"); q != root.end()) {
         const StateEncoder encoder(experiment.params.encoding, experiment.params.subHealthMm,
                                    experiment.params.farMm);
         auto table = qTableFromJson(*q, encoder);
-        if (auto* problem = std::get_if<std::string>(&table)) return "/q_table" + *problem;
+        if (auto* problem = std::get_if<std::string>(&table))
+            return "/q_table" + *problem;
         experiment.qTable = std::get<QTable>(table);
     }
     return experiment;
@@ -58,8 +61,10 @@ std::variant<Experiment, std::string> experimentFromJson(const std::string& text
 
 std::variant<Experiment, std::string> loadExperimentFile(const std::filesystem::path& path) {
     std::ifstream stream(path, std::ios::binary);
-    if (!stream) return std::string("cannot open the file");
-    const std::string text((std::istreambuf_iterator<char>(stream)), std::istreambuf_iterator<char>());
+    if (!stream)
+        return std::string("cannot open the file");
+    const std::string text((std::istreambuf_iterator<char>(stream)),
+                           std::istreambuf_iterator<char>());
     return experimentFromJson(text);
 }
 

@@ -4,8 +4,8 @@
 //   { "format": "qnav-experiment", "version": 1, "maze": {...qnav-maze...},
 //     "params": {...key: value..., "rewards": {...}}, "q_table": {...qnav-qtable...} }
 
-#include "core/maze/Maze.h"
 #include "core/learning/QTable.h"
+#include "core/maze/Maze.h"
 #include "core/sim/SimulationParams.h"
 
 #include <filesystem>

@@ -6,7 +6,8 @@ namespace qnav {
 
 namespace {
 void applyStep(const StepRecord& step, std::vector<double>& q) {
-    if (!step.has(StepRecord::kLearned)) return;
+    if (!step.has(StepRecord::kLearned))
+        return;
     q[static_cast<std::size_t>(step.state) * kLearnedActionCount +
       static_cast<std::size_t>(actionIndex(step.action))] = step.qAfter;
 }
@@ -35,8 +36,10 @@ void History::append(const StepRecord& step) {
 }
 
 std::size_t History::memoryBytes() const {
-    std::size_t bytes = steps_.capacity() * sizeof(StepRecord) + episodes_.capacity() * sizeof(EpisodeRecord);
-    for (const auto& e : episodes_) bytes += e.initialQ.capacity() * sizeof(double);
+    std::size_t bytes =
+        steps_.capacity() * sizeof(StepRecord) + episodes_.capacity() * sizeof(EpisodeRecord);
+    for (const auto& e : episodes_)
+        bytes += e.initialQ.capacity() * sizeof(double);
     return bytes;
 }
 
@@ -57,15 +60,17 @@ void History::replay(const std::function<void(const StepRecord&, const EpisodeRe
 }
 
 std::size_t History::episodeOfStep(std::size_t index) const {
-    const auto it = std::upper_bound(episodes_.begin(), episodes_.end(), index,
-                                     [](std::size_t i, const EpisodeRecord& e) { return i < e.firstStep; });
+    const auto it =
+        std::upper_bound(episodes_.begin(), episodes_.end(), index,
+                         [](std::size_t i, const EpisodeRecord& e) { return i < e.firstStep; });
     return static_cast<std::size_t>(std::max<std::ptrdiff_t>(0, (it - episodes_.begin()) - 1));
 }
 
 std::vector<double> History::qTableAfter(std::size_t index) const {
     const auto& episode = episodes_[episodeOfStep(index)];
     std::vector<double> q = episode.initialQ;
-    for (std::size_t i = episode.firstStep; i <= index && i < steps_.size(); ++i) applyStep(steps_[i], q);
+    for (std::size_t i = episode.firstStep; i <= index && i < steps_.size(); ++i)
+        applyStep(steps_[i], q);
     return q;
 }
 

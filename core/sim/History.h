@@ -12,19 +12,19 @@
 namespace qnav {
 
 struct EpisodeRecord {
-    int episode = 1;              ///< 1-based
-    std::size_t firstStep = 0;    ///< index into History::steps()
+    int episode = 1;            ///< 1-based
+    std::size_t firstStep = 0;  ///< index into History::steps()
     std::size_t stepCount = 0;
     bool escaped = false;
-    bool finished = false;        ///< escaped or truncated
+    bool finished = false;  ///< escaped or truncated
     int collisions = 0;
     int backwardMoves = 0;
-    std::vector<double> initialQ; ///< the Q-table (row-major) when the episode began
-    Pose2 finalPose;              ///< pose after its last step
+    std::vector<double> initialQ;  ///< the Q-table (row-major) when the episode began
+    Pose2 finalPose;               ///< pose after its last step
 };
 
 class History {
-public:
+  public:
     const std::vector<StepRecord>& steps() const { return steps_; }
     const std::vector<EpisodeRecord>& episodes() const { return episodes_; }
     std::size_t size() const { return steps_.size(); }
@@ -47,7 +47,7 @@ public:
     /// Index of the episode holding step `index`.
     std::size_t episodeOfStep(std::size_t index) const;
 
-private:
+  private:
     std::vector<StepRecord> steps_;
     std::vector<EpisodeRecord> episodes_;
 };

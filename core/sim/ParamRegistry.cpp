@@ -17,7 +17,8 @@ std::optional<double> parseReal(const std::string& text) {
     const char* begin = text.data();
     const char* end = begin + text.size();
     const auto result = std::from_chars(begin, end, value);
-    if (result.ec != std::errc() || result.ptr != end || !std::isfinite(value)) return std::nullopt;
+    if (result.ec != std::errc() || result.ptr != end || !std::isfinite(value))
+        return std::nullopt;
     return value;
 }
 
@@ -26,7 +27,8 @@ std::optional<long long> parseInteger(const std::string& text) {
     const char* begin = text.data();
     const char* end = begin + text.size();
     const auto result = std::from_chars(begin, end, value);
-    if (result.ec != std::errc() || result.ptr != end) return std::nullopt;
+    if (result.ec != std::errc() || result.ptr != end)
+        return std::nullopt;
     return value;
 }
 
@@ -52,9 +54,11 @@ ParamSpec real(std::string key, std::string unit, std::string group, std::string
     spec.needsReset = needsReset;
     spec.get = [member](const SimulationParams& p) { return formatNumber(p.*member); };
     spec.toJson = [member](const SimulationParams& p) { return json(p.*member); };
-    spec.set = [member, spec](SimulationParams& p, const std::string& text) -> std::optional<std::string> {
+    spec.set = [member, spec](SimulationParams& p,
+                              const std::string& text) -> std::optional<std::string> {
         const auto value = parseReal(text);
-        if (!value) return "expected a finite number, got \"" + text + "\"";
+        if (!value)
+            return "expected a finite number, got \"" + text + "\"";
         if (!withinBounds(spec, *value))
             return "value " + text + " is outside " + spec.boundsText();
         p.*member = *value;
@@ -77,16 +81,19 @@ ParamSpec integer(std::string key, std::string unit, std::string group, std::str
     spec.needsReset = needsReset;
     spec.get = [member](const SimulationParams& p) { return std::to_string(p.*member); };
     spec.toJson = [member](const SimulationParams& p) { return json(p.*member); };
-    spec.set = [member, spec](SimulationParams& p, const std::string& text) -> std::optional<std::string> {
+    spec.set = [member, spec](SimulationParams& p,
+                              const std::string& text) -> std::optional<std::string> {
         if constexpr (std::is_same_v<Int, std::uint64_t>) {
             std::uint64_t value = 0;
             const auto result = std::from_chars(text.data(), text.data() + text.size(), value);
             if (result.ec != std::errc() || result.ptr != text.data() + text.size())
-                return "expected a whole number from 0 to 18446744073709551615, got \"" + text + "\"";
+                return "expected a whole number from 0 to 18446744073709551615, got \"" + text +
+                       "\"";
             p.*member = value;
         } else {
             const auto value = parseInteger(text);
-            if (!value) return "expected a whole number, got \"" + text + "\"";
+            if (!value)
+                return "expected a whole number, got \"" + text + "\"";
             if (!withinBounds(spec, static_cast<double>(*value)))
                 return "value " + text + " is outside " + spec.boundsText();
             p.*member = static_cast<Int>(*value);
@@ -106,11 +113,16 @@ ParamSpec choice(std::string key, std::string group, std::string description,
     spec.group = std::move(group);
     spec.description = std::move(description);
     spec.needsReset = needsReset;
-    for (Enum v : values) spec.choices.emplace_back(nameOf(v));
-    spec.get = [member, nameOf](const SimulationParams& p) { return std::string(nameOf(p.*member)); };
-    spec.toJson = [member, nameOf](const SimulationParams& p) { return json(std::string(nameOf(p.*member))); };
-    spec.set = [member, nameOf, values, spec](SimulationParams& p,
-                                               const std::string& text) -> std::optional<std::string> {
+    for (Enum v : values)
+        spec.choices.emplace_back(nameOf(v));
+    spec.get = [member, nameOf](const SimulationParams& p) {
+        return std::string(nameOf(p.*member));
+    };
+    spec.toJson = [member, nameOf](const SimulationParams& p) {
+        return json(std::string(nameOf(p.*member)));
+    };
+    spec.set = [member, nameOf, values, spec](
+                   SimulationParams& p, const std::string& text) -> std::optional<std::string> {
         for (Enum v : values)
             if (nameOf(v) == text) {
                 p.*member = v;
@@ -131,10 +143,14 @@ ParamSpec boolean(std::string key, std::string group, std::string description,
     spec.choices = {"0", "1"};
     spec.get = [member](const SimulationParams& p) { return std::string(p.*member ? "1" : "0"); };
     spec.toJson = [member](const SimulationParams& p) { return json(p.*member); };
-    spec.set = [member](SimulationParams& p, const std::string& text) -> std::optional<std::string> {
-        if (text == "1" || text == "true" || text == "on") p.*member = true;
-        else if (text == "0" || text == "false" || text == "off") p.*member = false;
-        else return "expected 0 or 1 (or true/false), got \"" + text + "\"";
+    spec.set = [member](SimulationParams& p,
+                        const std::string& text) -> std::optional<std::string> {
+        if (text == "1" || text == "true" || text == "on")
+            p.*member = true;
+        else if (text == "0" || text == "false" || text == "off")
+            p.*member = false;
+        else
+            return "expected 0 or 1 (or true/false), got \"" + text + "\"";
         return std::nullopt;
     };
     return spec;
@@ -150,13 +166,13 @@ std::vector<ParamSpec> buildSpecs() {
                          "Learning rate eta in Q <- (1-eta) Q + eta (r + beta max Q'). The paper "
                          "requires 0 < eta <= 1 and gives no value.",
                          0, false, 1, true, &P::eta));
-    specs.push_back(real("beta", "", learning,
-                         "Discount factor beta. The paper requires 0 < beta <= 1 and gives no value; "
-                         "a large beta lets turning in place collect reward forever.",
-                         0, true, 1, true, &P::beta));
-    specs.push_back(real("tau0", "", learning,
-                         "Initial Boltzmann temperature tau (paper: 0.9).", 0, false, 1e6, true,
-                         &P::tau0, true));
+    specs.push_back(
+        real("beta", "", learning,
+             "Discount factor beta. The paper requires 0 < beta <= 1 and gives no value; "
+             "a large beta lets turning in place collect reward forever.",
+             0, true, 1, true, &P::beta));
+    specs.push_back(real("tau0", "", learning, "Initial Boltzmann temperature tau (paper: 0.9).", 0,
+                         false, 1e6, true, &P::tau0, true));
     specs.push_back(real("tau_decay", "", learning,
                          "tau is multiplied by this after every learning step (paper: 0.9).", 0,
                          false, 1, true, &P::tauDecay, true));
@@ -174,8 +190,7 @@ std::vector<ParamSpec> buildSpecs() {
                          "Exploration probability of epsilon_greedy (not in the paper).", 0, true,
                          1, true, &P::epsilon));
     specs.push_back(choice<LearnerKind>(
-        "learner", learning,
-        "Update rule: q_learning (the paper), sarsa or expected_sarsa.",
+        "learner", learning, "Update rule: q_learning (the paper), sarsa or expected_sarsa.",
         {LearnerKind::QLearning, LearnerKind::Sarsa, LearnerKind::ExpectedSarsa}, learnerName,
         &P::learner, false));
     specs.push_back(choice<PolicyKind>(
@@ -218,9 +233,9 @@ std::vector<ParamSpec> buildSpecs() {
                          "Standard deviation of Gaussian noise on each front sonar reading (the "
                          "paper's real sonar is noisy; 0 is ideal).",
                          0, true, 1e4, true, &P::sonarNoiseMm));
-    specs.push_back(integer<int>("sonar_rays", "", sensing,
-                                 "Rays cast across each 30 deg sonar cone; the closest echo counts.",
-                                 1, 15, &P::sonarRays));
+    specs.push_back(integer<int>(
+        "sonar_rays", "", sensing,
+        "Rays cast across each 30 deg sonar cone; the closest echo counts.", 1, 15, &P::sonarRays));
     specs.push_back(real("drive_speed_mm_s", "mm/s", sensing,
                          "Speed of forward and backward moves (MobileSim's AmigoBot: 500; max "
                          "1000).",
@@ -251,7 +266,8 @@ std::string ParamSpec::boundsText() const {
         case Kind::Choice:
         case Kind::Boolean: {
             std::string out = "{";
-            for (std::size_t i = 0; i < choices.size(); ++i) out += (i ? ", " : "") + choices[i];
+            for (std::size_t i = 0; i < choices.size(); ++i)
+                out += (i ? ", " : "") + choices[i];
             return out + "}";
         }
         default: {
@@ -271,30 +287,38 @@ const std::vector<ParamSpec>& parameterSpecs() {
 
 const ParamSpec* findParameter(const std::string& key) {
     for (const auto& spec : parameterSpecs())
-        if (spec.key == key) return &spec;
+        if (spec.key == key)
+            return &spec;
     return nullptr;
 }
 
 std::optional<std::string> setParameter(SimulationParams& params, const std::string& key,
                                         const std::string& text) {
     const ParamSpec* spec = findParameter(key);
-    if (!spec) return "unknown parameter \"" + key + "\" (see --help for the list)";
-    if (auto problem = spec->set(params, text)) return key + ": " + *problem;
+    if (!spec)
+        return "unknown parameter \"" + key + "\" (see --help for the list)";
+    if (auto problem = spec->set(params, text))
+        return key + ": " + *problem;
     return std::nullopt;
 }
 
 std::optional<std::string> setParameterJson(SimulationParams& params, const std::string& key,
                                             const json& value) {
     std::string text;
-    if (value.is_string()) text = value.get<std::string>();
-    else if (value.is_boolean()) text = value.get<bool>() ? "1" : "0";
-    else if (value.is_number_integer()) text = value.dump();
+    if (value.is_string())
+        text = value.get<std::string>();
+    else if (value.is_boolean())
+        text = value.get<bool>() ? "1" : "0";
+    else if (value.is_number_integer())
+        text = value.dump();
     else if (value.is_number()) {
         const double v = value.get<double>();
-        if (!std::isfinite(v)) return key + ": the number is not finite";
+        if (!std::isfinite(v))
+            return key + ": the number is not finite";
         text = formatNumber(v);
     } else {
-        if (!findParameter(key)) return "unknown parameter \"" + key + "\"";
+        if (!findParameter(key))
+            return "unknown parameter \"" + key + "\"";
         return key + ": expected a number or a string, found " + value.dump();
     }
     return setParameter(params, key, text);
@@ -312,17 +336,21 @@ json rewardsToJson(const RewardTables& tables) {
 }
 
 std::optional<std::string> rewardsFromJson(const json& value, RewardTables& tables) {
-    if (!value.is_object()) return std::string("rewards: expected an object");
+    if (!value.is_object())
+        return std::string("rewards: expected an object");
     for (auto it = value.begin(); it != value.end(); ++it) {
         RewardTable* table = it.key() == "health"       ? &tables.health
                              : it.key() == "sub_health" ? &tables.subHealth
                                                         : nullptr;
-        if (!table) return "rewards/" + it.key() + ": expected \"health\" or \"sub_health\"";
-        if (!it.value().is_object()) return "rewards/" + it.key() + ": expected an object of rows";
+        if (!table)
+            return "rewards/" + it.key() + ": expected \"health\" or \"sub_health\"";
+        if (!it.value().is_object())
+            return "rewards/" + it.key() + ": expected an object of rows";
         for (auto row = it.value().begin(); row != it.value().end(); ++row) {
             const std::string place = "rewards/" + it.key() + "/" + row.key();
             const auto state = rankStateFromLabel(row.key());
-            if (!state) return place + ": not a state (use 123, 132, 213, 231, 312, 321)";
+            if (!state)
+                return place + ": not a state (use 123, 132, 213, 231, 312, 321)";
             if (!row.value().is_array() || row.value().size() != 3)
                 return place + ": expected [L, R, F]";
             for (std::size_t a = 0; a < 3; ++a) {
@@ -338,7 +366,8 @@ std::optional<std::string> rewardsFromJson(const json& value, RewardTables& tabl
 
 json paramsToJson(const SimulationParams& params) {
     json out = json::object();
-    for (const auto& spec : parameterSpecs()) out[spec.key] = spec.toJson(params);
+    for (const auto& spec : parameterSpecs())
+        out[spec.key] = spec.toJson(params);
     out["rewards"] = rewardsToJson(params.rewards);
     return out;
 }

@@ -19,15 +19,15 @@ struct ParamSpec {
     enum class Kind { Real, Integer, Choice, Boolean };
     std::string key;
     Kind kind = Kind::Real;
-    std::string unit;         ///< "mm", "deg", "" ...
-    std::string group;        ///< "learning", "states and rewards", "actions", "sensing", "episodes"
+    std::string unit;   ///< "mm", "deg", "" ...
+    std::string group;  ///< "learning", "states and rewards", "actions", "sensing", "episodes"
     std::string description;  ///< what it means, with the paper's value where it has one
     double minimum = 0.0;     ///< Real/Integer bounds
     double maximum = 0.0;
     bool minimumInclusive = true;
     bool maximumInclusive = true;
     std::vector<std::string> choices;  ///< for Choice
-    bool needsReset = false;  ///< takes effect only when learning is reset (GUI)
+    bool needsReset = false;           ///< takes effect only when learning is reset (GUI)
     std::function<std::string(const SimulationParams&)> get;
     /// Parses and stores `text`; returns an error message (without the key) on failure.
     std::function<std::optional<std::string>(SimulationParams&, const std::string&)> set;

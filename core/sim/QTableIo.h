@@ -17,8 +17,10 @@ namespace qnav {
 
 nlohmann::json qTableToJson(const QTable& table, const StateEncoder& encoder);
 /// The table, or an error message ("/states/132/1: expected a finite number").
-std::variant<QTable, std::string> qTableFromJson(const nlohmann::json& value, const StateEncoder& encoder);
+std::variant<QTable, std::string> qTableFromJson(const nlohmann::json& value,
+                                                 const StateEncoder& encoder);
 /// Reads qtable.csv text: header state,L,R,F and one row per state of the encoding, any order.
-std::variant<QTable, std::string> qTableFromCsv(const std::string& text, const StateEncoder& encoder);
+std::variant<QTable, std::string> qTableFromCsv(const std::string& text,
+                                                const StateEncoder& encoder);
 
 }  // namespace qnav

@@ -11,12 +11,14 @@ using json = nlohmann::json;
 std::vector<EpisodeOutcome> episodeOutcomes(const History& history) {
     std::vector<EpisodeOutcome> outcomes;
     for (const auto& e : history.episodes())
-        outcomes.push_back({e.escaped, static_cast<int>(e.stepCount), e.collisions, e.backwardMoves});
+        outcomes.push_back(
+            {e.escaped, static_cast<int>(e.stepCount), e.collisions, e.backwardMoves});
     return outcomes;
 }
 
 double median(std::vector<double> values) {
-    if (values.empty()) return 0.0;
+    if (values.empty())
+        return 0.0;
     std::sort(values.begin(), values.end());
     const std::size_t n = values.size();
     return n % 2 ? values[n / 2] : 0.5 * (values[n / 2 - 1] + values[n / 2]);

@@ -13,7 +13,7 @@ namespace qnav {
 /// What one episode came to.
 struct EpisodeOutcome {
     bool escaped = false;
-    int steps = 0;          ///< steps taken (the step limit when it did not escape)
+    int steps = 0;  ///< steps taken (the step limit when it did not escape)
     int collisions = 0;
     int backwardMoves = 0;
 };

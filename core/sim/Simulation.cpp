@@ -30,7 +30,8 @@ std::uint16_t toReadingMm(double mm) {
 
 float headingInDegrees(double headingRad) {
     double deg = std::remainder(radToDeg(headingRad), 360.0);  // [-180, 180]
-    if (deg <= -180.0) deg += 360.0;
+    if (deg <= -180.0)
+        deg += 360.0;
     return static_cast<float>(deg);
 }
 
@@ -52,7 +53,8 @@ Simulation::~Simulation() = default;
 bool Simulation::updateParams(const SimulationParams& params) {
     bool needsReset = false;
     for (const auto& spec : parameterSpecs())
-        if (spec.needsReset && spec.get(params) != spec.get(activeParams_)) needsReset = true;
+        if (spec.needsReset && spec.get(params) != spec.get(activeParams_))
+            needsReset = true;
     params_ = params;
     // What acts at once: everything not marked needsReset. The encoder keeps the active
     // encoding but follows the distance thresholds, which do not change the state count.
@@ -82,12 +84,15 @@ void Simulation::resetLearning() {
 void Simulation::setQTable(const QTable& table) {
     if (table.stateCount() != encoder_.stateCount())
         throw std::invalid_argument("the Q-table has " + std::to_string(table.stateCount()) +
-                                    " states; the " + std::string(encodingName(encoder_.encoding())) +
+                                    " states; the " +
+                                    std::string(encodingName(encoder_.encoding())) +
                                     " encoding has " + std::to_string(encoder_.stateCount()));
     q_ = table;
-    if (episodeRunning_) history_.currentEpisode().initialQ = q_.values();
+    if (episodeRunning_)
+        history_.currentEpisode().initialQ = q_.values();
     // Steps already recorded in this episode would replay from the wrong table: start afresh.
-    if (episodeRunning_ && history_.currentEpisode().stepCount > 0) restartEpisode();
+    if (episodeRunning_ && history_.currentEpisode().stepCount > 0)
+        restartEpisode();
 }
 
 void Simulation::restartEpisode() {
@@ -103,7 +108,9 @@ bool Simulation::allEpisodesDone() const {
     return !episodeRunning_ && episodeNumber_ >= params_.episodes;
 }
 
-Pose2 Simulation::robotPose() const { return world_ ? world_->robotPose() : maze_.start.pose(); }
+Pose2 Simulation::robotPose() const {
+    return world_ ? world_->robotPose() : maze_.start.pose();
+}
 
 PhysicsCounters Simulation::physicsCounters() const {
     PhysicsCounters total = retiredCounters_;
@@ -118,7 +125,8 @@ SonarScan Simulation::idealScanAt(const Pose2& pose) const {
     SonarSettings settings = sonarSettingsOf(params_);
     settings.noiseSigmaMm = 0.0;
     Rng unused(0);
-    if (world_) return SonarModel(settings).scan(*world_, pose, unused, true);
+    if (world_)
+        return SonarModel(settings).scan(*world_, pose, unused, true);
     const PhysicsWorld world(maze_, physicsSettingsOf(params_));
     return SonarModel(settings).scan(world, pose, unused, true);
 }
@@ -149,27 +157,37 @@ void Simulation::sense() {
 ActionProbabilities Simulation::policyProbabilities(int state, const GroupedDistances& d,
                                                     double tau) const {
     switch (params_.policy) {
-        case PolicyKind::Random: return kUniformProbabilities;
-        case PolicyKind::LargestDistance: return largestDistanceProbabilities(d);
-        case PolicyKind::Learned: break;
+        case PolicyKind::Random:
+            return kUniformProbabilities;
+        case PolicyKind::LargestDistance:
+            return largestDistanceProbabilities(d);
+        case PolicyKind::Learned:
+            break;
     }
     return params_.exploration == ExplorationKind::Boltzmann
                ? boltzmannProbabilities(q_.row(state), tau)
                : epsilonGreedyProbabilities(q_.row(state), params_.epsilon);
 }
 
-MotionResult Simulation::execute(Action action, const std::function<void(const Pose2&)>& onSubstep) {
+MotionResult Simulation::execute(Action action,
+                                 const std::function<void(const Pose2&)>& onSubstep) {
     switch (action) {
-        case Action::Left: return world_->turn(degToRad(params_.turnDeg), onSubstep);
-        case Action::Right: return world_->turn(-degToRad(params_.turnDeg), onSubstep);
-        case Action::Forward: return world_->drive(params_.forwardMm / 1000.0, onSubstep);
-        case Action::Backward: return world_->drive(-params_.backwardMm / 1000.0, onSubstep);
+        case Action::Left:
+            return world_->turn(degToRad(params_.turnDeg), onSubstep);
+        case Action::Right:
+            return world_->turn(-degToRad(params_.turnDeg), onSubstep);
+        case Action::Forward:
+            return world_->drive(params_.forwardMm / 1000.0, onSubstep);
+        case Action::Backward:
+            return world_->drive(-params_.backwardMm / 1000.0, onSubstep);
     }
     return {};
 }
 
-StepRecord Simulation::step(const std::function<void(const Pose2&)>& onSubstep, DecisionDetail* detail) {
-    if (!episodeRunning_) beginEpisode();
+StepRecord Simulation::step(const std::function<void(const Pose2&)>& onSubstep,
+                            DecisionDetail* detail) {
+    if (!episodeRunning_)
+        beginEpisode();
     const Pose2 pose = world_->robotPose();
     StepRecord record;
     record.xM = static_cast<float>(pose.positionM.x());
@@ -187,8 +205,8 @@ StepRecord Simulation::step(const std::function<void(const Pose2&)>& onSubstep, 
     // Protection (step 4). The guard: never two protection moves in a row. Backing up does not
     // clear an obstacle beside the robot, so without the guard a robot touching a side wall
     // would back up forever; after one protective move the learner chooses again.
-    const bool protect = params_.protection && before.minimumMm() < params_.protectMm &&
-                         !lastWasProtection_;
+    const bool protect =
+        params_.protection && before.minimumMm() < params_.protectMm && !lastWasProtection_;
     ActionProbabilities probabilities{};
     Action action = Action::Backward;
     if (!protect) {
@@ -235,7 +253,8 @@ StepRecord Simulation::step(const std::function<void(const Pose2&)>& onSubstep, 
                 }
             }
             if (!terminated)
-                bootstrap = bootstrapValue(params_.learner, q_, state_, nextAction, nextProbabilities);
+                bootstrap =
+                    bootstrapValue(params_.learner, q_, state_, nextAction, nextProbabilities);
             target = record.reward + (terminated ? 0.0 : params_.beta * bootstrap);
             record.qAfter = temporalDifferenceUpdate(qBefore, record.reward, bootstrap, terminated,
                                                      params_.eta, params_.beta);
@@ -248,9 +267,12 @@ StepRecord Simulation::step(const std::function<void(const Pose2&)>& onSubstep, 
         record.flags |= StepRecord::kCollided;
         ++history_.currentEpisode().collisions;
     }
-    if (subHealth) record.flags |= StepRecord::kSubHealth;
-    if (terminated) record.flags |= StepRecord::kEscaped;
-    if (truncated) record.flags |= StepRecord::kTruncated;
+    if (subHealth)
+        record.flags |= StepRecord::kSubHealth;
+    if (terminated)
+        record.flags |= StepRecord::kEscaped;
+    if (truncated)
+        record.flags |= StepRecord::kTruncated;
     history_.append(record);
 
     if (terminated || truncated) {
@@ -275,15 +297,19 @@ StepRecord Simulation::step(const std::function<void(const Pose2&)>& onSubstep, 
 }
 
 const EpisodeRecord& Simulation::runEpisode() {
-    if (!episodeRunning_) beginEpisode();
+    if (!episodeRunning_)
+        beginEpisode();
     const std::size_t index = history_.episodes().size() - 1;
-    while (episodeRunning_) step();
+    while (episodeRunning_)
+        step();
     return history_.episodes()[index];
 }
 
 void Simulation::runAll() {
-    if (episodeRunning_) runEpisode();
-    while (episodeNumber_ < params_.episodes) runEpisode();
+    if (episodeRunning_)
+        runEpisode();
+    while (episodeNumber_ < params_.episodes)
+        runEpisode();
 }
 
 }  // namespace qnav

@@ -14,17 +14,17 @@ namespace qnav {
 
 struct SimulationParams {
     // Learning (Section IV.A).
-    double eta = 0.5;         ///< learning rate, 0 < eta <= 1 (the paper leaves it open)
-    double beta = 0.2;        ///< discount factor, 0 <= beta <= 1 (the paper leaves it open)
-    double tau0 = 0.9;        ///< initial Boltzmann temperature (paper: 0.9)
-    double tauDecay = 0.9;    ///< tau <- tau * tau_decay after each learning step (paper: 0.9)
-    double tauMin = 0.8;      ///< temperature floor; 0 is the paper taken literally
-    double epsilon = 0.1;     ///< for exploration = epsilon_greedy
+    double eta = 0.5;       ///< learning rate, 0 < eta <= 1 (the paper leaves it open)
+    double beta = 0.2;      ///< discount factor, 0 <= beta <= 1 (the paper leaves it open)
+    double tau0 = 0.9;      ///< initial Boltzmann temperature (paper: 0.9)
+    double tauDecay = 0.9;  ///< tau <- tau * tau_decay after each learning step (paper: 0.9)
+    double tauMin = 0.8;    ///< temperature floor; 0 is the paper taken literally
+    double epsilon = 0.1;   ///< for exploration = epsilon_greedy
     ExplorationKind exploration = ExplorationKind::Boltzmann;
     LearnerKind learner = LearnerKind::QLearning;
     PolicyKind policy = PolicyKind::Learned;
     StateEncoding encoding = StateEncoding::Rank;
-    double farMm = 1000.0;    ///< binned encoding: mid/far boundary
+    double farMm = 1000.0;  ///< binned encoding: mid/far boundary
 
     // States and rewards (Section IV.B, IV.C).
     double protectMm = 170.0;    ///< protective backward move below this distance (paper: 170)

@@ -19,12 +19,12 @@ struct StepRecord {
         kTruncated = 1 << 4,   ///< the episode's step limit ended it here
         kLearned = 1 << 5,     ///< the Q-table was updated on this step
     };
-    double tau = 0.0;          ///< temperature used for this step's choice
-    double reward = 0.0;       ///< 0 on protection rows
-    double qAfter = 0.0;       ///< Q(state, action) after the update (unchanged if not learned)
-    float xM = 0, yM = 0;      ///< pose when the decision was made
-    float headingDeg = 0;      ///< in (-180, 180]
-    float tEpisodeS = 0;       ///< simulated seconds since the episode began, at decision time
+    double tau = 0.0;      ///< temperature used for this step's choice
+    double reward = 0.0;   ///< 0 on protection rows
+    double qAfter = 0.0;   ///< Q(state, action) after the update (unchanged if not learned)
+    float xM = 0, yM = 0;  ///< pose when the decision was made
+    float headingDeg = 0;  ///< in (-180, 180]
+    float tEpisodeS = 0;   ///< simulated seconds since the episode began, at decision time
     std::array<std::uint16_t, 3> readingsMm{};      ///< left, right, front that defined `state`
     std::array<std::uint16_t, 3> nextReadingsMm{};  ///< left, right, front after the move
     std::uint8_t state = 0;

@@ -8,11 +8,13 @@ namespace qnav {
 
 std::string stepsCsvHeader(const StateEncoder& encoder) {
     std::string header =
-        "episode,step,t_episode,x_m,y_m,heading_deg,left_mm,right_mm,front_mm,state,action,collided,"
+        "episode,step,t_episode,x_m,y_m,heading_deg,left_mm,right_mm,front_mm,state,action,"
+        "collided,"
         "next_left_mm,next_right_mm,next_front_mm,next_state,sub_health,reward,tau,q_sa_before,"
         "q_sa_after,escaped";
     for (int s = 0; s < encoder.stateCount(); ++s)
-        for (Action a : kLearnedActions) header += ",Q_" + encoder.label(s) + "_" + std::string(actionLetter(a));
+        for (Action a : kLearnedActions)
+            header += ",Q_" + encoder.label(s) + "_" + std::string(actionLetter(a));
     return header + "\n";
 }
 
@@ -33,18 +35,26 @@ void writeStepsCsv(std::ostream& out, const History& history, const StateEncoder
         field([&] { appendNumber(line, step.xM); });
         field([&] { appendNumber(line, step.yM); });
         field([&] { appendNumber(line, step.headingDeg); });
-        for (auto mm : step.readingsMm) field([&] { appendInteger(line, mm); });
+        for (auto mm : step.readingsMm)
+            field([&] { appendInteger(line, mm); });
         field([&] { line += encoder.label(step.state); });
         field([&] { appendInteger(line, actionIndex(step.action)); });
         field([&] { line += step.has(StepRecord::kCollided) ? '1' : '0'; });
-        for (auto mm : step.nextReadingsMm) field([&] { appendInteger(line, mm); });
+        for (auto mm : step.nextReadingsMm)
+            field([&] { appendInteger(line, mm); });
         field([&] { line += encoder.label(step.nextState); });
         field([&] { line += step.has(StepRecord::kSubHealth) ? '1' : '0'; });
         field([&] { appendNumber(line, step.reward); });
         field([&] { appendNumber(line, step.tau); });
         const bool protection = step.action == Action::Backward;
-        field([&] { if (!protection) appendNumber(line, qBefore); });
-        field([&] { if (!protection) appendNumber(line, step.qAfter); });
+        field([&] {
+            if (!protection)
+                appendNumber(line, qBefore);
+        });
+        field([&] {
+            if (!protection)
+                appendNumber(line, step.qAfter);
+        });
         line += step.has(StepRecord::kEscaped) ? '1' : '0';
         for (double v : q) {
             line += ',';

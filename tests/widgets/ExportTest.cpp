@@ -19,14 +19,15 @@ using namespace qnav;
 namespace {
 QByteArray readAll(const QString& path) {
     QFile f(path);
-    if (!f.open(QIODevice::ReadOnly)) return {};
+    if (!f.open(QIODevice::ReadOnly))
+        return {};
     return f.readAll();
 }
 }  // namespace
 
 class ExportTest : public QObject {
     Q_OBJECT
-private slots:
+  private slots:
     void chartsExportAsPngAndSvg() {
         SimulationController c;
         c.setMaze(testing::bundledMaze(), "spiral.json");
@@ -41,22 +42,26 @@ private slots:
             QString error;
             const QString png = dir.filePath(HistoryCharts::figureFileName(figure) + ".png");
             const QString svg = dir.filePath(HistoryCharts::figureFileName(figure) + ".svg");
-            QVERIFY2(saveChartFigure(charts.chart(figure), QSize(800, 500), png, &error), qPrintable(error));
-            QVERIFY2(saveChartFigure(charts.chart(figure), QSize(800, 500), svg, &error), qPrintable(error));
+            QVERIFY2(saveChartFigure(charts.chart(figure), QSize(800, 500), png, &error),
+                     qPrintable(error));
+            QVERIFY2(saveChartFigure(charts.chart(figure), QSize(800, 500), svg, &error),
+                     qPrintable(error));
             const QImage image(png);
             QVERIFY(!image.isNull());
             QCOMPARE(image.size(), QSize(1600, 1000));  // rendered at 2x
             // Not a blank page: the plot put dark pixels somewhere.
             int dark = 0;
             for (int y = 0; y < image.height(); y += 4)
-                for (int x = 0; x < image.width(); x += 4) dark += qGray(image.pixel(x, y)) < 128 ? 1 : 0;
+                for (int x = 0; x < image.width(); x += 4)
+                    dark += qGray(image.pixel(x, y)) < 128 ? 1 : 0;
             QVERIFY(dark > 50);
             const QByteArray svgText = readAll(svg);
             QVERIFY(svgText.contains("<svg"));
             QVERIFY(svgText.contains("<path") || svgText.contains("<polyline"));
         }
         QString error;
-        QVERIFY(!saveChartFigure(charts.chart(HistoryCharts::Figure::Actions), QSize(100, 100), dir.filePath("x.bmpx"), &error));
+        QVERIFY(!saveChartFigure(charts.chart(HistoryCharts::Figure::Actions), QSize(100, 100),
+                                 dir.filePath("x.bmpx"), &error));
         QVERIFY(error.contains("unknown figure format"));
     }
 
@@ -64,7 +69,8 @@ private slots:
         QTemporaryDir dir;
         const QString maze = QString(QNAV_MAZE_DIR) + "/spiral.json";
         QProcess cli;
-        cli.start(QNAV_CLI_PATH, {"run", "--maze", maze, "--seed", "7", "--steps", "300", "--set", "eta=0.4", "--out", dir.filePath("cli")});
+        cli.start(QNAV_CLI_PATH, {"run", "--maze", maze, "--seed", "7", "--steps", "300", "--set",
+                                  "eta=0.4", "--out", dir.filePath("cli")});
         QVERIFY(cli.waitForFinished(60000));
         QCOMPARE(cli.exitCode(), 0);
 
@@ -126,7 +132,8 @@ private slots:
         QVERIFY2(files.saveExperiment(dir.filePath("e.json"), &error), qPrintable(error));
         SimulationController other;
         SessionFiles otherFiles(&other, nullptr);
-        QVERIFY2(otherFiles.openExperiment(dir.filePath("e.json"), &error, true), qPrintable(error));
+        QVERIFY2(otherFiles.openExperiment(dir.filePath("e.json"), &error, true),
+                 qPrintable(error));
         QCOMPARE(other.params().beta, 0.35);
         QCOMPARE(other.params().rewards.health[2][1], 4.0);
         QCOMPARE(other.maze(), c.maze());
@@ -141,8 +148,10 @@ private slots:
         QTemporaryDir dir;
         QFile bad(dir.filePath("bad.json"));
         QVERIFY(bad.open(QIODevice::WriteOnly));
-        bad.write("{\"format\": \"qnav-maze\", \"version\": 1, \"walls\": [{\"from\": [0, 0], \"to\": [0, 0]}],"
-                  " \"start\": {\"position\": [5, 5]}, \"exit\": {\"min\": [0, 0], \"max\": [1, 1]}}");
+        bad.write(
+            "{\"format\": \"qnav-maze\", \"version\": 1, \"walls\": [{\"from\": [0, 0], \"to\": "
+            "[0, 0]}],"
+            " \"start\": {\"position\": [5, 5]}, \"exit\": {\"min\": [0, 0], \"max\": [1, 1]}}");
         bad.close();
         QString error;
         QVERIFY(!files.openMaze(dir.filePath("bad.json"), &error, true));

@@ -9,10 +9,11 @@ using namespace qnav;
 
 class MinMaxDownsamplerTest : public QObject {
     Q_OBJECT
-private slots:
+  private slots:
     void shortSeriesAreKeptWhole() {
         MinMaxDownsampler d(64);
-        for (int i = 0; i < 10; ++i) d.append(i * 0.5);
+        for (int i = 0; i < 10; ++i)
+            d.append(i * 0.5);
         const auto points = d.points();
         QCOMPARE(points.size(), 10);
         QCOMPARE(points.front(), QPointF(1, 0.0));
@@ -24,8 +25,10 @@ private slots:
         constexpr int n = 1'000'000;
         for (int i = 0; i < n; ++i) {
             double v = std::sin(i * 1e-4);
-            if (i == 123'457) v = 50.0;   // one spike up
-            if (i == 876'543) v = -40.0;  // one spike down
+            if (i == 123'457)
+                v = 50.0;  // one spike up
+            if (i == 876'543)
+                v = -40.0;  // one spike down
             d.append(v);
         }
         QCOMPARE(d.sampleCount(), std::size_t(n));
@@ -36,7 +39,8 @@ private slots:
         for (qsizetype i = 0; i < points.size(); ++i) {
             lo = std::min(lo, points[i].y());
             hi = std::max(hi, points[i].y());
-            if (i > 0) QVERIFY(points[i].x() >= points[i - 1].x());  // in step order
+            if (i > 0)
+                QVERIFY(points[i].x() >= points[i - 1].x());  // in step order
         }
         QCOMPARE(hi, 50.0);
         QCOMPARE(lo, -40.0);
@@ -44,7 +48,8 @@ private slots:
         QCOMPARE(d.minimum(), -40.0);
         // The spikes sit at their own steps (1-based x).
         bool spikeAtItsStep = false;
-        for (const auto& p : points) spikeAtItsStep = spikeAtItsStep || (p.y() == 50.0 && p.x() == 123'458.0);
+        for (const auto& p : points)
+            spikeAtItsStep = spikeAtItsStep || (p.y() == 50.0 && p.x() == 123'458.0);
         QVERIFY(spikeAtItsStep);
     }
 
@@ -52,8 +57,10 @@ private slots:
         // Compare with a brute-force min/max over the same bucket boundaries.
         MinMaxDownsampler d(16);
         std::vector<double> values;
-        for (int i = 0; i < 1000; ++i) values.push_back(std::fmod(i * 7.31, 13.0) - (i % 97 == 0 ? 20 : 0));
-        for (double v : values) d.append(v);
+        for (int i = 0; i < 1000; ++i)
+            values.push_back(std::fmod(i * 7.31, 13.0) - (i % 97 == 0 ? 20 : 0));
+        for (double v : values)
+            d.append(v);
         const std::size_t per = d.samplesPerBucket();
         const auto points = d.points();
         for (std::size_t b = 0; b * per < values.size(); ++b) {
@@ -65,7 +72,8 @@ private slots:
             bool foundLo = false, foundHi = false;
             for (const auto& p : points) {
                 const auto index = static_cast<std::size_t>(p.x()) - 1;
-                if (index / per != b) continue;
+                if (index / per != b)
+                    continue;
                 foundLo = foundLo || p.y() == lo;
                 foundHi = foundHi || p.y() == hi;
             }
@@ -75,7 +83,8 @@ private slots:
 
     void clearStartsOver() {
         MinMaxDownsampler d(8);
-        for (int i = 0; i < 100; ++i) d.append(i);
+        for (int i = 0; i < 100; ++i)
+            d.append(i);
         d.clear();
         QCOMPARE(d.sampleCount(), std::size_t(0));
         QVERIFY(d.points().isEmpty());

@@ -17,7 +17,7 @@ using namespace qnav;
 
 class PanelsTest : public QObject {
     Q_OBJECT
-private slots:
+  private slots:
     void parameterEditsReachTheParams() {
         ParametersPanel panel;
         QSignalSpy edited(&panel, &ParametersPanel::paramsEdited);
@@ -40,7 +40,8 @@ private slots:
         emit seed->editingFinished();
         QCOMPARE(panel.params().seed, std::uint64_t(42));
         // Every registry key has an editor with a tooltip.
-        for (const char* key : {"tau0", "tau_min", "protect_mm", "subhealth_mm", "sonar_noise_mm", "protection", "encoding"}) {
+        for (const char* key : {"tau0", "tau_min", "protect_mm", "subhealth_mm", "sonar_noise_mm",
+                                "protection", "encoding"}) {
             QVERIFY2(panel.editorFor(key), key);
             QVERIFY(!panel.editorFor(key)->toolTip().isEmpty());
         }
@@ -60,7 +61,8 @@ private slots:
         p.beta = 0.8;
         const StateEncoder encoder(StateEncoding::Rank, 300, 1000);
         const QString text = updateFormula(d, encoder, p);
-        QCOMPARE(text, QString::fromUtf8("Q([1 3 2], R) \u2190 (1 \u2212 0.5) \u00D7 1.20 + 0.5 \u00D7 (5.00 + 0.8 \u00D7 2.10) = 3.94"));
+        QCOMPARE(text, QString::fromUtf8("Q([1 3 2], R) \u2190 (1 \u2212 0.5) \u00D7 1.20 + 0.5 "
+                                         "\u00D7 (5.00 + 0.8 \u00D7 2.10) = 3.94"));
         d.record.action = Action::Backward;
         QVERIFY(updateFormula(d, encoder, p).contains("protection"));
     }

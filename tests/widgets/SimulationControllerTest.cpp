@@ -10,7 +10,7 @@ using namespace qnav;
 
 class SimulationControllerTest : public QObject {
     Q_OBJECT
-private slots:
+  private slots:
     void runPauseAndToggle() {
         SimulationController c;
         c.setMaze(testing::bundledMaze(), "spiral.json");
@@ -51,8 +51,10 @@ private slots:
         SimulationController c;
         c.setParams(params);
         c.setMaze(testing::bundledMaze(), "spiral.json");
-        c.setSpeedIndex(static_cast<int>(SimulationController::speeds().size()) - 1);  // as fast as possible
-        while (c.simulation().history().size() < 150) c.advanceFrame(0.016);
+        c.setSpeedIndex(static_cast<int>(SimulationController::speeds().size()) -
+                        1);  // as fast as possible
+        while (c.simulation().history().size() < 150)
+            c.advanceFrame(0.016);
         Simulation reference(testing::bundledMaze(), params);
         for (std::size_t i = 0; i < c.simulation().history().size(); ++i) {
             const StepRecord r = reference.step();
@@ -75,11 +77,16 @@ private slots:
         const Pose2 end = c.simulation().robotPose();
         // Mid-move: not yet where the move ends (unless the move was blocked at once).
         if (!c.lastDecision().record.has(StepRecord::kCollided))
-            QVERIFY((mid.positionM - end.positionM).norm() + std::abs(mid.headingRad - end.headingRad) > 1e-4);
+            QVERIFY((mid.positionM - end.positionM).norm() +
+                        std::abs(mid.headingRad - end.headingRad) >
+                    1e-4);
         // And it has moved on from the start, or is at it while turning.
-        QVERIFY((mid.positionM - start.positionM).norm() + std::abs(mid.headingRad - start.headingRad) > 1e-6);
+        QVERIFY((mid.positionM - start.positionM).norm() +
+                    std::abs(mid.headingRad - start.headingRad) >
+                1e-6);
         // After enough frames the move has played out and the next decisions follow.
-        for (int i = 0; i < 40; ++i) c.advanceFrame(0.016);
+        for (int i = 0; i < 40; ++i)
+            c.advanceFrame(0.016);
         QVERIFY(c.simulation().history().size() >= 2);
     }
 
@@ -149,7 +156,8 @@ private slots:
         c.setSpeedIndex(static_cast<int>(SimulationController::speeds().size()) - 1);
         c.run();
         QSignalSpy finished(&c, &SimulationController::episodeFinished);
-        for (int i = 0; i < 10 && c.isRunning(); ++i) c.advanceFrame(0.016);
+        for (int i = 0; i < 10 && c.isRunning(); ++i)
+            c.advanceFrame(0.016);
         QVERIFY(!c.isRunning());
         QCOMPARE(finished.count(), 1);
         QCOMPARE(c.simulation().history().size(), std::size_t(20));
