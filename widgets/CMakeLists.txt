@@ -27,3 +27,6 @@ add_library(qnav_widgets STATIC
 target_link_libraries(qnav_widgets PUBLIC qnav_sim Qt6::Widgets Qt6::Charts Qt6::Svg PRIVATE qnav_warnings)
 target_compile_definitions(qnav_widgets PRIVATE QNAV_DEFAULT_MAZE="${QNAV_MAZE_DIR}/spiral.json"
                            QNAV_VERSION="${PROJECT_VERSION}")
+
+# The maze editor, in its own folder.
+add_subdirectory(editor)

@@ -13,6 +13,7 @@
 #include "widgets/RewardTableModel.h"
 #include "widgets/SessionFiles.h"
 #include "widgets/SimulationController.h"
+#include "widgets/editor/MazeEditor.h"
 
 #include <QAction>
 #include <QApplication>
@@ -88,6 +89,7 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
         view_->fitToMaze();
     });
     restoreSettings();
+    installMazeEditor(this);
     installClassroomMenus(this);  // Scenarios menu, File > Export figures
 }
 

@@ -48,6 +48,27 @@ void SimulationController::setMaze(const Maze& maze, const QString& path) {
     emit frameAdvanced();
 }
 
+void SimulationController::replaceMazeKeepingLearning(const Maze& maze, const QString& path) {
+    auto next = std::make_unique<Simulation>(maze, params_);  // throws before anything changes
+    next->setScanRear(true);
+    next->setQTable(simulation_->qTable());
+    next->setTau(simulation_->tau());
+    maze_ = maze;
+    mazePath_ = path;
+    simulation_ = std::move(next);
+    substepPoses_.clear();
+    substepCursor_ = 0;
+    pendingSimSeconds_ = 0.0;
+    hasDecision_ = false;
+    emit mazeChanged();
+    // The history starts afresh with the new simulation, so the views reset theirs too.
+    emit learningReset();
+    emit stepped();
+    emit frameAdvanced();
+    emit message(
+        tr("Episode restarts on the edited maze; the Q-table is kept (Reset learning clears it)"));
+}
+
 void SimulationController::setParams(const SimulationParams& params) {
     params_ = params;
     const bool immediate = simulation_->updateParams(params);

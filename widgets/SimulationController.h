@@ -37,6 +37,10 @@ public:
     // --- the experiment -------------------------------------------------------------------
     /// Replaces the maze (and restarts learning). The previous maze stays if this throws.
     void setMaze(const Maze& maze, const QString& path);
+    /// Replaces the maze but keeps what was learned: the new simulation gets the old Q-table and
+    /// tau, and the episode restarts on the new maze (for the maze editor). Keeps running if it
+    /// was. The previous maze stays if this throws.
+    void replaceMazeKeepingLearning(const Maze& maze, const QString& path);
     const Maze& maze() const { return maze_; }
     QString mazePath() const { return mazePath_; }
     /// New parameters. Those that need a reset are kept pending until resetLearning().

@@ -173,4 +173,74 @@ Maze makeOpenRoom(const Vec2& sizeM, double doorWidthM, std::uint64_t seed) {
     return maze;
 }
 
+Maze makeGridMaze(const GridMazeSpec& spec) {
+    if (spec.rows < 1 || spec.columns < 1) throw std::invalid_argument("a grid maze needs cells");
+    if (!(spec.cellSizeM >= 0.6)) throw std::invalid_argument("cells must be at least 0.6 m");
+    const int rows = spec.rows, columns = spec.columns;
+    const double c = spec.cellSizeM;
+    // eastOpen[r][k]: no wall between (r, k) and (r, k + 1); northOpen likewise upwards.
+    std::vector<std::vector<bool>> eastOpen(rows, std::vector<bool>(columns, false));
+    std::vector<std::vector<bool>> northOpen(rows, std::vector<bool>(columns, false));
+    std::vector<std::vector<bool>> visited(rows, std::vector<bool>(columns, false));
+    Rng rng(spec.seed);
+    // An explicit stack instead of recursion, so that large grids cannot overflow the call stack.
+    std::vector<std::pair<int, int>> stack{{0, 0}};
+    visited[0][0] = true;
+    while (!stack.empty()) {
+        const auto [r, k] = stack.back();
+        std::vector<std::pair<int, int>> unvisited;
+        const std::pair<int, int> steps[4] = {{1, 0}, {-1, 0}, {0, 1}, {0, -1}};
+        for (const auto& [dr, dk] : steps) {
+            const int nr = r + dr, nk = k + dk;
+            if (nr >= 0 && nr < rows && nk >= 0 && nk < columns && !visited[nr][nk])
+                unvisited.push_back({nr, nk});
+        }
+        if (unvisited.empty()) {
+            stack.pop_back();
+            continue;
+        }
+        const auto [nr, nk] = unvisited[rng.uniformIndex(unvisited.size())];
+        if (nr != r) northOpen[std::min(r, nr)][k] = true;
+        else eastOpen[r][std::min(k, nk)] = true;
+        visited[nr][nk] = true;
+        stack.push_back({nr, nk});
+    }
+    eastOpen[rows - 1][columns - 1] = true;  // the way out
+
+    Maze maze;
+    maze.name = "Grid maze " + std::to_string(rows) + " x " + std::to_string(columns) + ", seed " +
+                std::to_string(spec.seed);
+    // Horizontal lines y = j c (j = 0..rows): a wall piece above cell (j - 1, k) unless open.
+    for (int j = 0; j <= rows; ++j) {
+        int runStart = -1;
+        for (int k = 0; k <= columns; ++k) {
+            const bool wall = k < columns && (j == 0 || j == rows || !northOpen[j - 1][k]);
+            if (wall && runStart < 0) runStart = k;
+            if (!wall && runStart >= 0) {
+                maze.walls.push_back({{runStart * c, j * c}, {k * c, j * c}});
+                runStart = -1;
+            }
+        }
+    }
+    // Vertical lines x = i c (i = 0..columns): a wall piece right of cell (r, i - 1) unless open.
+    for (int i = 0; i <= columns; ++i) {
+        int runStart = -1;
+        for (int r = 0; r <= rows; ++r) {
+            const bool wall = r < rows && (i == 0 || !eastOpen[r][i - 1]);
+            if (wall && runStart < 0) runStart = r;
+            if (!wall && runStart >= 0) {
+                maze.walls.push_back({{i * c, runStart * c}, {i * c, r * c}});
+                runStart = -1;
+            }
+        }
+    }
+    maze.start.positionM = {c / 2, c / 2};
+    maze.start.headingDeg = eastOpen[0][0] || rows == 1 ? 0.0 : 90.0;
+    maze.exit = {{columns * c, (rows - 1) * c}, {columns * c + 0.8 * c, rows * c}};
+    maze.extraKeys["description"] =
+        "A perfect grid maze (recursive backtracker): start in the lower-left cell, exit beyond "
+        "the upper-right one.";
+    return maze;
+}
+
 }  // namespace qnav

@@ -37,4 +37,17 @@ Maze makeCorridor(const std::vector<Vec2>& pathM, double widthM, const std::stri
 /// a few boxes and cones inside placed from `seed`, start near the left wall.
 Maze makeOpenRoom(const Vec2& sizeM, double doorWidthM, std::uint64_t seed);
 
+struct GridMazeSpec {
+    std::uint64_t seed = 1;
+    int rows = 4;
+    int columns = 4;
+    double cellSizeM = 1.0;  ///< square cells; must leave the robot room to turn (at least 0.6)
+};
+
+/// A "perfect" maze carved by a recursive backtracker on a rows x columns grid of cells with the
+/// lower-left corner at the origin: every cell is reachable by exactly one path. The robot starts
+/// in the lower-left cell facing an open side; the exit region lies beyond the upper-right cell,
+/// through a gap in its east wall. Collinear wall pieces are merged into single walls.
+Maze makeGridMaze(const GridMazeSpec& spec);
+
 }  // namespace qnav

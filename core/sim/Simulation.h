@@ -53,6 +53,8 @@ public:
     void restartEpisode();
     /// Replaces the Q-table (e.g. imported); must have the encoding's state count.
     void setQTable(const QTable& table);
+    /// Replaces the Boltzmann temperature (e.g. carried over to a rebuilt simulation).
+    void setTau(double tau) { tau_ = tau; }
 
     /// One decision step. Starts the next episode first if none is running. `onSubstep` sees the
     /// robot's pose after every physics sub-step; `detail` receives the whole decision.

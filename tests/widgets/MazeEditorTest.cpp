@@ -1,0 +1,394 @@
+// The maze editor: tools driven by real mouse and key events on the maze view, the undo
+// commands, files, templates, validation and the hand-over to the simulation.
+#include "TestMaze.h"
+#include "core/maze/MazeGenerators.h"
+#include "core/maze/MazeJson.h"
+#include "core/maze/MazeValidator.h"
+#include "widgets/MainWindow.h"
+#include "widgets/MazeView.h"
+#include "widgets/SimulationController.h"
+#include "widgets/editor/EditorTools.h"
+#include "widgets/editor/MazeCommands.h"
+#include "widgets/editor/MazeDocument.h"
+#include "widgets/editor/MazeEditor.h"
+#include "widgets/editor/ValidationPanel.h"
+
+#include <QListWidget>
+#include <QTemporaryDir>
+#include <QtTest>
+
+#include <fstream>
+#include <functional>
+#include <sstream>
+
+using namespace qnav;
+
+namespace {
+/// A maze with nothing but a valid start and exit, far from where the tests draw.
+Maze blankMaze() {
+    Maze maze;
+    maze.name = "Test";
+    maze.start = {{-3.0, -3.0}, 90.0};
+    maze.exit = {{3.0, 3.0}, {3.5, 3.5}};
+    return maze;
+}
+bool near(const Vec2& a, const Vec2& b) {
+    return (a - b).norm() < 1e-9;
+}
+}  // namespace
+
+class MazeEditorTest : public QObject {
+    Q_OBJECT
+  private:
+    std::unique_ptr<MainWindow> window_;
+    MazeEditor* editor_ = nullptr;
+    MazeView* view_ = nullptr;
+    MazeDocument* doc_ = nullptr;
+
+    /// The viewport pixel of a world point, mapped at the moment of use.
+    QPoint at(double xM, double yM) const { return view_->mapFromScene(QPointF(xM, yM)); }
+    QWidget* viewport() const { return view_->viewport(); }
+    void press(double x, double y, Qt::KeyboardModifiers m = {}) {
+        QTest::mousePress(viewport(), Qt::LeftButton, m, at(x, y));
+    }
+    void move(double x, double y) { QTest::mouseMove(viewport(), at(x, y)); }
+    void release(double x, double y, Qt::KeyboardModifiers m = {}) {
+        QTest::mouseRelease(viewport(), Qt::LeftButton, m, at(x, y));
+    }
+    void click(double x, double y, Qt::KeyboardModifiers m = {}) {
+        QTest::mouseClick(viewport(), Qt::LeftButton, m, at(x, y));
+    }
+    void drag(double x0, double y0, double x1, double y1) {
+        press(x0, y0);
+        move((x0 + x1) / 2, (y0 + y1) / 2);
+        move(x1, y1);
+        release(x1, y1);
+    }
+    void startWith(const Maze& maze, EditorTools::Tool tool) {
+        doc_->resetTo(maze, QString());
+        editor_->tools()->setTool(tool);
+    }
+
+  private slots:
+    void init() {
+        window_ = std::make_unique<MainWindow>();
+        window_->resize(1400, 900);
+        window_->show();
+        QVERIFY(QTest::qWaitForWindowExposed(window_.get()));
+        editor_ = window_->findChild<MazeEditor*>("mazeEditor");
+        QVERIFY(editor_);
+        doc_ = editor_->document();
+        view_ = window_->mazeView();
+        doc_->resetTo(blankMaze(), QString());
+        editor_->setEditMode(true);
+        // A fixed scale, so that picking tolerances are predictable: 100 px per metre.
+        view_->resetTransform();
+        view_->scale(100, -100);
+        view_->centerOn(0, 0);
+    }
+    void cleanup() {
+        editor_->document()->undoStack()->setClean();  // no "unsaved changes" prompt on close
+        window_.reset();
+    }
+
+    void wallDragMakesOneSegment() {
+        startWith(blankMaze(), EditorTools::Tool::Wall);
+        drag(0, 0, 1, 0);
+        QCOMPARE(doc_->maze().walls.size(), std::size_t(1));
+        QVERIFY(near(doc_->maze().walls[0].fromM, {0, 0}));
+        QVERIFY(near(doc_->maze().walls[0].toM, {1, 0}));
+        QCOMPARE(doc_->undoStack()->count(), 1);
+        QCOMPARE(doc_->undoStack()->text(0), QString("Add wall"));
+        doc_->undoStack()->undo();
+        QVERIFY(doc_->maze().walls.empty());
+        doc_->undoStack()->redo();
+        QCOMPARE(doc_->maze().walls.size(), std::size_t(1));
+    }
+
+    void clicksMakeAPolylineThatEscEnds() {
+        startWith(blankMaze(), EditorTools::Tool::Wall);
+        click(0, 0);
+        click(1, 0);
+        click(1, 1);
+        QTest::keyClick(viewport(), Qt::Key_Escape);
+        click(2, 2);  // a new polyline starts: no wall yet
+        QCOMPARE(doc_->maze().walls.size(), std::size_t(2));
+        QVERIFY(near(doc_->maze().walls[1].fromM, {1, 0}));
+        QVERIFY(near(doc_->maze().walls[1].toM, {1, 1}));
+        // Double-click ends the polyline too.
+        click(2, 1);
+        QTest::mouseDClick(viewport(), Qt::LeftButton, {}, at(2, 1));
+        click(0, 2);
+        QCOMPARE(doc_->maze().walls.size(), std::size_t(3));
+    }
+
+    void shiftSnapsTheAngleAndPointsSnapToTheGrid() {
+        startWith(blankMaze(), EditorTools::Tool::Wall);
+        click(0.01, -0.02);  // snaps to (0, 0)
+        click(1.0, 0.12, Qt::ShiftModifier);
+        const Wall& wall = doc_->maze().walls.at(0);
+        QVERIFY(near(wall.fromM, {0, 0}));
+        const Vec2 d = wall.toM - wall.fromM;
+        const double angleDeg = radToDeg(std::atan2(d.y(), d.x()));
+        QVERIFY2(std::abs(angleDeg - 15.0 * std::round(angleDeg / 15.0)) < 1e-9,
+                 qPrintable(QString::number(angleDeg)));
+    }
+
+    void boxConeStartAndExitTools() {
+        startWith(blankMaze(), EditorTools::Tool::Box);
+        drag(0, 0, 0.4, 0.3);
+        QCOMPARE(doc_->maze().boxes.size(), std::size_t(1));
+        QVERIFY(near(doc_->maze().boxes[0].centerM, {0.2, 0.15}));
+        QVERIFY(near(doc_->maze().boxes[0].sizeM, {0.4, 0.3}));
+        QCOMPARE(doc_->undoStack()->text(0), QString("Add box"));
+
+        editor_->tools()->setTool(EditorTools::Tool::Cone);
+        click(1, 1);
+        editor_->tools()->setConeRadiusM(0.2);
+        click(1.5, 1);
+        QCOMPARE(doc_->maze().cones.size(), std::size_t(2));
+        QCOMPARE(doc_->maze().cones[0].radiusM, 0.12);
+        QCOMPARE(doc_->maze().cones[1].radiusM, 0.2);
+
+        editor_->tools()->setTool(EditorTools::Tool::Start);
+        drag(-1, -1, -1, 0);
+        QVERIFY(near(doc_->maze().start.positionM, {-1, -1}));
+        QCOMPARE(doc_->maze().start.headingDeg, 90.0);
+        QCOMPARE(doc_->undoStack()->text(doc_->undoStack()->count() - 1),
+                 QString("Set start pose"));
+
+        editor_->tools()->setTool(EditorTools::Tool::Exit);
+        drag(2, 0, 1.5, 1);
+        QVERIFY(near(doc_->maze().exit.minM, {1.5, 0}));
+        QVERIFY(near(doc_->maze().exit.maxM, {2, 1}));
+        QCOMPARE(doc_->undoStack()->count(), 5);
+    }
+
+    void aDragIsOneUndoEntryAndADragBackIsNone() {
+        Maze maze = blankMaze();
+        maze.cones.push_back({{0, 0}, 0.12});
+        startWith(maze, EditorTools::Tool::Select);
+        press(0, 0);
+        move(0.2, 0);
+        move(0.35, 0.1);
+        move(0.5, 0);
+        release(0.5, 0);
+        QVERIFY(near(doc_->maze().cones[0].centerM, {0.5, 0}));
+        QCOMPARE(doc_->undoStack()->count(), 1);
+        QCOMPARE(doc_->undoStack()->text(0), QString("Move cone"));
+        doc_->undoStack()->undo();
+        QVERIFY(near(doc_->maze().cones[0].centerM, {0, 0}));
+        doc_->undoStack()->redo();
+        // Dragged away and back: no entry.
+        press(0.5, 0);
+        move(0.8, 0.2);
+        move(0.5, 0);
+        release(0.5, 0);
+        QCOMPARE(doc_->undoStack()->count(), 1);
+    }
+
+    void rubberBandShiftClickDeleteDuplicateNudge() {
+        Maze maze = blankMaze();
+        for (int i = 0; i < 3; ++i)
+            maze.cones.push_back({{0.5 * i, 0}, 0.12});
+        maze.walls.push_back({{0, 1}, {1, 1}});
+        startWith(maze, EditorTools::Tool::Select);
+        drag(-0.4, -0.4, 1.4, 0.4);  // rubber band over the cones only
+        QCOMPARE(doc_->selection().size(), std::size_t(3));
+        QTest::keyClick(viewport(), Qt::Key_Right);
+        QVERIFY(near(doc_->maze().cones[2].centerM, {1.05, 0}));
+        QCOMPARE(doc_->undoStack()->text(0), QString("Move 3 cones"));
+        QTest::keyClick(viewport(), Qt::Key_D, Qt::ControlModifier);
+        QCOMPARE(doc_->maze().cones.size(), std::size_t(6));
+        QCOMPARE(doc_->undoStack()->text(1), QString("Duplicate 3 cones"));
+        doc_->undoStack()->undo();
+        // Click one cone, Shift-click another: two cones.
+        click(0.05, 0);
+        QCOMPARE(doc_->selection(), (MazeSelection{{MazeItemRef::Kind::Cone, 0}}));
+        click(1.05, 0, Qt::ShiftModifier);
+        QCOMPARE(doc_->selection().size(), std::size_t(2));
+        QTest::keyClick(viewport(), Qt::Key_Delete);
+        QCOMPARE(doc_->undoStack()->text(1), QString("Delete 2 cones"));
+        QCOMPARE(doc_->maze().cones.size(), std::size_t(1));
+        doc_->undoStack()->undo();
+        // Two kinds of item: "items".
+        doc_->undoStack()->push(new DeleteItemsCommand(
+            doc_, {{MazeItemRef::Kind::Cone, 0}, {MazeItemRef::Kind::Wall, 0}}));
+        QCOMPARE(doc_->undoStack()->text(1), QString("Delete 2 items"));
+        QVERIFY(doc_->maze().walls.empty());
+        doc_->undoStack()->undo();
+        Maze moved = maze;
+        for (auto& c : moved.cones)
+            c.centerM.x() += 0.05;
+        QCOMPARE(doc_->maze(), moved);
+    }
+
+    void everyCommandRoundTripsAndNoOpsLeaveNoEntry() {
+        Maze maze = blankMaze();
+        maze.walls.push_back({{0, 0}, {1, 0}});
+        maze.boxes.push_back({{2, 2}, {0.4, 0.3}, 0});
+        startWith(maze, EditorTools::Tool::Select);
+        QUndoStack* stack = doc_->undoStack();
+        Maze additions;
+        additions.cones.push_back({{1, 1}, 0.1});
+        // Each command is made just before its push: it records the maze at that moment.
+        std::vector<std::function<QUndoCommand*()>> commands{
+            [&] { return new AddItemsCommand(doc_, additions, "Add"); },
+            [&] {
+                return new MoveItemsCommand(doc_, {{MazeItemRef::Kind::Wall, 0}}, {0.1, 0}, 1);
+            },
+            [&] {
+                Maze after = doc_->maze();
+                after.boxes[0].angleDeg = 30;
+                return new EditItemCommand(doc_, {MazeItemRef::Kind::Box, 0}, after, "angle");
+            },
+            [&] {
+                return new SetStartCommand(doc_, {{0.5, 0.5}, 0});
+            },
+            [&] {
+                return new SetExitCommand(doc_, {{4, 4}, {5, 5}});
+            },
+            [&] {
+                return new DeleteItemsCommand(doc_, {{MazeItemRef::Kind::Wall, 0}});
+            },
+            [&] {
+                return new ReplaceMazeCommand(doc_, makeSpiral({}), "new from template: Spiral");
+            }};
+        for (const auto& make : commands) {
+            const std::string before = mazeToJson(doc_->maze());
+            QUndoCommand* command = make();
+            const int count = stack->count();
+            stack->push(command);
+            QCOMPARE(stack->count(), count + 1);
+            const std::string after = mazeToJson(doc_->maze());
+            QVERIFY(before != after);
+            stack->undo();
+            QVERIFY2(mazeToJson(doc_->maze()) == before, qPrintable(command->text()));
+            stack->redo();
+            QCOMPARE(mazeToJson(doc_->maze()), after);
+        }
+        QCOMPARE(stack->text(stack->count() - 1), QString("New from template: Spiral"));
+        // No-ops: the same start, the same exit, a zero move, an unchanged edit.
+        const int count = stack->count();
+        stack->push(new SetStartCommand(doc_, doc_->maze().start));
+        stack->push(new SetExitCommand(doc_, doc_->maze().exit));
+        stack->push(new MoveItemsCommand(doc_, {{MazeItemRef::Kind::Wall, 0}}, {0, 0}, 99));
+        stack->push(new EditItemCommand(doc_, {MazeItemRef::Kind::Wall, 0}, doc_->maze(), "x"));
+        QCOMPARE(stack->count(), count);
+    }
+
+    void saveLoadRoundTripAndDirtyTitle() {
+        QTemporaryDir dir;
+        startWith(blankMaze(), EditorTools::Tool::Cone);
+        QVERIFY(!window_->isWindowModified());
+        click(0, 0);
+        QVERIFY(doc_->isDirty());
+        QVERIFY(window_->isWindowModified());
+        QVERIFY(window_->windowTitle().contains("[*]"));
+        const QString path = dir.filePath("edited.json");
+        QString error;
+        QVERIFY2(editor_->saveMazeAs(path, &error), qPrintable(error));
+        QVERIFY(!doc_->isDirty());
+        QVERIFY(!window_->isWindowModified());
+        const Maze saved = doc_->maze();
+        MazeDocument other;
+        QVERIFY(other.load(path, &error));
+        QCOMPARE(other.maze(), saved);
+        QCOMPARE(other.path(), path);
+        QVERIFY(!other.load(dir.filePath("missing.json"), &error));
+        QVERIFY(!error.isEmpty());
+    }
+
+    void handDrawnSpiralUndoesToEmptyAndRedoesToTheSameBytes() {
+        QTemporaryDir dir;
+        Maze empty;
+        empty.name = "Hand-drawn spiral";
+        startWith(empty, EditorTools::Tool::Wall);
+        // Two polylines: the inner spiral arm and the outer loop.
+        for (auto [x, y] : std::vector<std::pair<double, double>>{
+                 {-0.5, -0.5}, {0.5, -0.5}, {0.5, 0.5}, {-1.5, 0.5}, {-1.5, -1.5}, {1.5, -1.5}})
+            click(x, y);
+        QTest::keyClick(viewport(), Qt::Key_Escape);
+        for (auto [x, y] : std::vector<std::pair<double, double>>{{-0.5, -0.5}, {-0.5, 0}})
+            click(x, y);
+        QTest::mouseDClick(viewport(), Qt::LeftButton, {}, at(-0.5, 0));
+        editor_->tools()->setTool(EditorTools::Tool::Start);
+        drag(0, 0, 0.4, 0);
+        editor_->tools()->setTool(EditorTools::Tool::Exit);
+        drag(1.5, -1.5, 2.0, -0.5);
+        QCOMPARE(doc_->maze().walls.size(), std::size_t(6));
+        const QString path = dir.filePath("spiral.json");
+        QVERIFY(editor_->saveMazeAs(path));
+        std::ifstream in(path.toStdString());
+        std::stringstream bytes;
+        bytes << in.rdbuf();
+        QCOMPARE(bytes.str(), mazeToJson(doc_->maze()));
+        QUndoStack* stack = doc_->undoStack();
+        QCOMPARE(stack->count(), 8);
+        while (stack->canUndo())
+            stack->undo();
+        QCOMPARE(doc_->maze(), empty);
+        while (stack->canRedo())
+            stack->redo();
+        QCOMPARE(mazeToJson(doc_->maze()), bytes.str());
+        QVERIFY(!doc_->isDirty());
+    }
+
+    void gridMazesValidateWithAReachableExit() {
+        for (std::uint64_t seed : {1, 2, 3, 7, 42, 1234}) {
+            GridMazeSpec spec;
+            spec.seed = seed;
+            spec.rows = 3 + static_cast<int>(seed % 3);
+            spec.columns = 4;
+            const Maze maze = makeGridMaze(spec);
+            const auto issues = validateMaze(maze);
+            QVERIFY2(issues.empty(),
+                     qPrintable(QString::fromStdString(formatIssues("grid", issues))));
+        }
+        GridMazeSpec a, b;
+        b.seed = 2;
+        QVERIFY(!(makeGridMaze(a).walls == makeGridMaze(b).walls));
+    }
+
+    void validationListsAStartInAWallAndClickSelectsIt() {
+        Maze maze = blankMaze();
+        maze.walls.push_back({{5, 5}, {6, 5}});
+        maze.walls.push_back({{-4, -3}, {-2, -3}});  // through the start
+        startWith(maze, EditorTools::Tool::Select);
+        QListWidget* list = editor_->validationPanel()->list();
+        QListWidgetItem* wallIssue = nullptr;
+        for (int row = 0; row < list->count(); ++row)
+            if (list->item(row)->text().startsWith("Error") &&
+                list->item(row)->data(Qt::UserRole).toString() == "/walls/1")
+                wallIssue = list->item(row);
+        QVERIFY(wallIssue);
+        QVERIFY(window_->controller()->runBlocker().startsWith("the maze has"));
+        QTest::mouseClick(list->viewport(), Qt::LeftButton, {},
+                          list->visualItemRect(wallIssue).center());
+        QCOMPARE(doc_->selection(), (MazeSelection{{MazeItemRef::Kind::Wall, 1}}));
+        doc_->undoStack()->push(new DeleteItemsCommand(doc_, doc_->selection()));
+        QVERIFY(window_->controller()->runBlocker().isEmpty());
+    }
+
+    void leavingEditModeKeepsTheQTable() {
+        SimulationController* controller = window_->controller();
+        editor_->setEditMode(false);
+        controller->setMaze(testing::bundledMaze(), "spiral.json");
+        controller->runSteps(200);
+        const QTable learned = controller->simulation().qTable();
+        const double tau = controller->simulation().tau();
+        editor_->setEditMode(true);
+        QCOMPARE(doc_->maze(), controller->maze());
+        editor_->tools()->setTool(EditorTools::Tool::Cone);
+        click(3, 3);
+        editor_->setEditMode(false);
+        QCOMPARE(controller->maze(), doc_->maze());
+        QCOMPARE(controller->simulation().qTable().values(), learned.values());
+        QCOMPARE(controller->simulation().tau(), tau);
+        // Undo history survives the hand-over.
+        QCOMPARE(doc_->undoStack()->count(), 1);
+    }
+};
+
+QTEST_MAIN(MazeEditorTest)
+#include "MazeEditorTest.moc"

@@ -1,0 +1,371 @@
+#include "widgets/editor/MazeEditor.h"
+
+#include "core/maze/MazeIssue.h"
+#include "widgets/MainWindow.h"
+#include "widgets/MazeScene.h"
+#include "widgets/MazeView.h"
+#include "widgets/SessionFiles.h"
+#include "widgets/SimulationController.h"
+#include "widgets/editor/EditorTools.h"
+#include "widgets/editor/MazeCommands.h"
+#include "widgets/editor/MazeDocument.h"
+#include "widgets/editor/PropertyPanel.h"
+#include "widgets/editor/TemplateDialog.h"
+#include "widgets/editor/ValidationPanel.h"
+
+#include <QActionGroup>
+#include <QCloseEvent>
+#include <QDockWidget>
+#include <QDoubleSpinBox>
+#include <QFileDialog>
+#include <QFileInfo>
+#include <QLabel>
+#include <QMenuBar>
+#include <QMessageBox>
+#include <QStatusBar>
+#include <QToolBar>
+#include <QUndoView>
+
+namespace qnav {
+
+namespace {
+MazeScene* sceneOf(MainWindow* window) {
+    return static_cast<MazeScene*>(window->mazeView()->scene());
+}
+}  // namespace
+
+MazeEditor* installMazeEditor(MainWindow* window) {
+    return new MazeEditor(window);
+}
+
+MazeEditor::MazeEditor(MainWindow* window)
+    : QObject(window),
+      window_(window),
+      document_(new MazeDocument(this)),
+      tools_(new EditorTools(window->mazeView(), document_, this)) {
+    setObjectName("mazeEditor");
+    SimulationController* controller = window_->controller();
+    document_->resetTo(controller->maze(), controller->mazePath());
+    buildDocks();
+    buildActions();
+    connect(document_, &MazeDocument::changed, this, [this] {
+        if (editing_)
+            sceneOf(window_)->setMaze(document_->maze());
+    });
+    connect(document_, &MazeDocument::dirtyChanged, this, &MazeEditor::updateTitle);
+    connect(document_, &MazeDocument::pathChanged, this, &MazeEditor::updateTitle);
+    connect(validation_, &ValidationPanel::issuesChanged, this, &MazeEditor::updateRunBlocker);
+    // A maze opened elsewhere (File > Open, recent files, drops) becomes the document.
+    connect(controller, &SimulationController::mazeChanged, this, [this, controller] {
+        if (!(document_->maze() == controller->maze()))
+            document_->resetTo(controller->maze(), controller->mazePath());
+        updateTitle();
+    });
+    // Run while editing: apply the edited maze and run on it.
+    connect(controller, &SimulationController::runningChanged, this, [this](bool running) {
+        if (running && editing_)
+            editAction_->setChecked(false);
+    });
+    window_->installEventFilter(this);  // to ask before closing over unsaved changes
+    updateRunBlocker();
+}
+
+void MazeEditor::buildDocks() {
+    auto dock = [this](const QString& title, const QString& name, QWidget* content,
+                       Qt::DockWidgetArea area) {
+        auto* d = new QDockWidget(title, window_);
+        d->setObjectName(name);
+        d->setWidget(content);
+        window_->addDockWidget(area, d);
+        d->hide();
+        docks_.push_back(d);
+        return d;
+    };
+    properties_ = new PropertyPanel(document_);
+    validation_ = new ValidationPanel(document_);
+    auto* undoView = new QUndoView(document_->undoStack());
+    undoView->setObjectName("undoHistoryView");
+    undoView->setEmptyLabel(tr("<opened maze>"));
+    QDockWidget* propertiesDock =
+        dock(tr("Maze item"), "mazeItemDock", properties_, Qt::LeftDockWidgetArea);
+    QDockWidget* validationDock =
+        dock(tr("Maze problems"), "mazeProblemsDock", validation_, Qt::LeftDockWidgetArea);
+    QDockWidget* historyDock =
+        dock(tr("Undo history"), "undoHistoryDock", undoView, Qt::LeftDockWidgetArea);
+    window_->splitDockWidget(propertiesDock, validationDock, Qt::Vertical);
+    window_->splitDockWidget(validationDock, historyDock, Qt::Vertical);
+}
+
+void MazeEditor::buildActions() {
+    editAction_ = new QAction(tr("Edit maze"), this);
+    editAction_->setObjectName("editMazeAction");
+    editAction_->setCheckable(true);
+    editAction_->setShortcut(QKeySequence(tr("Ctrl+Shift+E")));
+    editAction_->setToolTip(
+        tr("Edit the maze: draw walls, boxes, cones, the start and the exit "
+           "(Ctrl+Shift+E)"));
+    connect(editAction_, &QAction::toggled, this, &MazeEditor::setEditMode);
+    if (auto* simulationBar = window_->findChild<QToolBar*>("simulationToolBar")) {
+        simulationBar->addSeparator();
+        simulationBar->addAction(editAction_);
+    }
+    window_->addAction(editAction_);
+
+    // The maze file actions go at the top of the File menu.
+    QMenu* fileMenu = window_->menuBar()->actions().isEmpty()
+                          ? window_->menuBar()->addMenu(tr("&File"))
+                          : window_->menuBar()->actions().front()->menu();
+    QAction* first = fileMenu->actions().isEmpty() ? nullptr : fileMenu->actions().front();
+    auto add = [this, fileMenu, first](const QString& text, const QKeySequence& keys, auto slot) {
+        auto* action = new QAction(text, this);
+        action->setShortcut(keys);
+        connect(action, &QAction::triggered, this, slot);
+        fileMenu->insertAction(first, action);
+        return action;
+    };
+    add(tr("&New maze"), QKeySequence::New, &MazeEditor::newMaze);
+    add(tr("New from &template\u2026"), QKeySequence(), &MazeEditor::newFromTemplate);
+    if (first)
+        fileMenu->insertSeparator(first);
+    add(tr("Save &maze"), QKeySequence(tr("Ctrl+Alt+S")), &MazeEditor::saveMaze);
+    add(tr("Save maze &as\u2026"), QKeySequence(), &MazeEditor::chooseAndSaveMazeAs);
+    if (first)
+        fileMenu->insertSeparator(first);
+    // Opening a maze over unsaved edits asks first.
+    for (QAction* action : fileMenu->actions()) {
+        if (action->shortcut() != QKeySequence(QKeySequence::Open))
+            continue;
+        action->disconnect(SIGNAL(triggered(bool)));
+        connect(action, &QAction::triggered, this, [this] {
+            if (confirmDiscardOrSave())
+                window_->files()->chooseAndOpenMaze();
+        });
+    }
+
+    toolBar_ = new QToolBar(tr("Maze editor"), window_);
+    toolBar_->setObjectName("mazeEditorToolBar");
+    toolBar_->setToolButtonStyle(Qt::ToolButtonTextOnly);
+    window_->addToolBarBreak();
+    window_->addToolBar(toolBar_);
+    auto* group = new QActionGroup(this);
+    const std::pair<QString, EditorTools::Tool> toolList[] = {
+        {tr("Select"), EditorTools::Tool::Select}, {tr("Wall"), EditorTools::Tool::Wall},
+        {tr("Box"), EditorTools::Tool::Box},       {tr("Cone"), EditorTools::Tool::Cone},
+        {tr("Start"), EditorTools::Tool::Start},   {tr("Exit"), EditorTools::Tool::Exit}};
+    for (const auto& [name, tool] : toolList) {
+        QAction* action = toolBar_->addAction(name);
+        action->setCheckable(true);
+        action->setChecked(tool == tools_->tool());
+        action->setObjectName("tool" + name);
+        group->addAction(action);
+        connect(action, &QAction::triggered, this, [this, t = tool] { tools_->setTool(t); });
+    }
+    toolBar_->addSeparator();
+    QUndoStack* stack = document_->undoStack();
+    QAction* undo = stack->createUndoAction(this, tr("Undo"));
+    undo->setShortcut(QKeySequence::Undo);
+    QAction* redo = stack->createRedoAction(this, tr("Redo"));
+    redo->setShortcut(QKeySequence::Redo);
+    toolBar_->addAction(undo);
+    toolBar_->addAction(redo);
+    toolBar_->addSeparator();
+    QAction* snap = toolBar_->addAction(tr("Snap to grid"));
+    snap->setCheckable(true);
+    snap->setChecked(tools_->snapToGrid());
+    connect(snap, &QAction::toggled, this, [this](bool on) { tools_->setSnapToGrid(on); });
+    auto* grid = new QDoubleSpinBox;
+    grid->setObjectName("gridStepMm");
+    grid->setRange(1, 1000);
+    grid->setDecimals(0);
+    grid->setSuffix(tr(" mm grid"));
+    grid->setValue(tools_->gridStepM() * 1000);
+    connect(grid, &QDoubleSpinBox::valueChanged, this,
+            [this](double mm) { tools_->setGridStepM(mm / 1000); });
+    toolBar_->addWidget(grid);
+    auto* cone = new QDoubleSpinBox;
+    cone->setObjectName("coneRadiusMm");
+    cone->setRange(10, 1000);
+    cone->setDecimals(0);
+    cone->setPrefix(tr("cone r "));
+    cone->setSuffix(tr(" mm"));
+    cone->setValue(tools_->coneRadiusM() * 1000);
+    connect(cone, &QDoubleSpinBox::valueChanged, this,
+            [this](double mm) { tools_->setConeRadiusM(mm / 1000); });
+    toolBar_->addWidget(cone);
+    toolBar_->hide();
+
+    cursorLabel_ = new QLabel;
+    cursorLabel_->setMinimumWidth(170);
+    cursorLabel_->hide();
+    window_->statusBar()->addPermanentWidget(cursorLabel_);
+    connect(tools_, &EditorTools::cursorTextChanged, cursorLabel_, &QLabel::setText);
+}
+
+void MazeEditor::setEditMode(bool on) {
+    if (on == editing_)
+        return;
+    editing_ = on;
+    if (editAction_->isChecked() != on)
+        editAction_->setChecked(on);
+    SimulationController* controller = window_->controller();
+    MazeScene* scene = sceneOf(window_);
+    if (on) {
+        controller->pause();
+        trailWasVisible_ = scene->trail()->isVisible();
+        scene->robot()->hide();
+        scene->trail()->hide();
+        scene->setMaze(document_->maze());
+        window_->statusBar()->showMessage(
+            tr("Edit mode: draw with the tools; Run or Edit maze again applies the maze"), 5000);
+    } else {
+        scene->robot()->show();
+        scene->trail()->setVisible(trailWasVisible_);
+        applyToSimulation();
+        scene->setMaze(controller->maze());
+    }
+    tools_->setActive(on);
+    toolBar_->setVisible(on);
+    cursorLabel_->setVisible(on);
+    for (QDockWidget* d : docks_)
+        d->setVisible(on);
+    updateTitle();
+}
+
+void MazeEditor::applyToSimulation() {
+    SimulationController* controller = window_->controller();
+    if (document_->maze() == controller->maze())
+        return;
+    const auto errors =
+        std::count_if(validation_->issues().begin(), validation_->issues().end(),
+                      [](const MazeIssue& i) { return i.severity == MazeIssue::Severity::Error; });
+    if (errors > 0) {
+        window_->statusBar()->showMessage(
+            tr("The edited maze has errors; the simulation keeps the previous maze"), 8000);
+        return;
+    }
+    try {
+        controller->replaceMazeKeepingLearning(document_->maze(), document_->path());
+    } catch (const std::exception&) {
+        // E.g. a pending change of the state encoding: the old Q-table no longer fits.
+        try {
+            controller->setMaze(document_->maze(), document_->path());
+            window_->statusBar()->showMessage(
+                tr("Episode restarts on the edited maze; the Q-table was cleared (its encoding "
+                   "changed)"),
+                8000);
+        } catch (const std::exception& e) {
+            QMessageBox::warning(window_, tr("Cannot use the maze"), QString::fromUtf8(e.what()));
+        }
+    }
+}
+
+void MazeEditor::updateRunBlocker() {
+    std::vector<const MazeIssue*> errors;
+    for (const auto& issue : validation_->issues())
+        if (issue.severity == MazeIssue::Severity::Error)
+            errors.push_back(&issue);
+    if (errors.empty()) {
+        window_->controller()->setRunBlocker(QString());
+        return;
+    }
+    const MazeIssue& first = *errors.front();
+    const QString place = QString::fromStdString(first.place);
+    window_->controller()->setRunBlocker(
+        tr("the maze has %n error(s): %1", nullptr, static_cast<int>(errors.size()))
+            .arg((place.isEmpty() ? QString() : place + QStringLiteral(" ")) +
+                 QString::fromStdString(first.message)));
+}
+
+void MazeEditor::updateTitle() {
+    const QString name = QString::fromStdString(document_->maze().name);
+    const QString shown = !name.isEmpty()                ? name
+                          : !document_->path().isEmpty() ? QFileInfo(document_->path()).fileName()
+                                                         : tr("untitled maze");
+    window_->setWindowTitle(
+        tr("QNav \u2014 %1%2[*]").arg(shown, editing_ ? tr(" (editing)") : QString()));
+    window_->setWindowModified(document_->isDirty());
+}
+
+bool MazeEditor::confirmDiscardOrSave() {
+    if (!document_->isDirty())
+        return true;
+    const auto answer = QMessageBox::question(
+        window_, tr("Unsaved maze"), tr("The maze has unsaved changes. Save them first?"),
+        QMessageBox::Save | QMessageBox::Discard | QMessageBox::Cancel, QMessageBox::Save);
+    if (answer == QMessageBox::Cancel)
+        return false;
+    if (answer == QMessageBox::Save) {
+        saveMaze();
+        return !document_->isDirty();
+    }
+    return true;
+}
+
+void MazeEditor::newMaze() {
+    if (!confirmDiscardOrSave())
+        return;
+    Maze blank;
+    blank.name = "New maze";
+    blank.exit = {{1.0, -0.5}, {1.5, 0.5}};
+    document_->resetTo(blank, QString());
+    setEditMode(true);
+}
+
+void MazeEditor::newFromTemplate() {
+    TemplateDialog dialog(window_);
+    if (dialog.exec() != QDialog::Accepted)
+        return;
+    try {
+        const Maze maze = dialog.maze();
+        document_->undoStack()->push(new ReplaceMazeCommand(
+            document_, maze, tr("new from template: %1").arg(dialog.templateName())));
+        document_->setPath(QString());  // so that Save asks for a new file
+        setEditMode(true);
+        window_->mazeView()->fitToMaze();
+    } catch (const std::exception& e) {
+        QMessageBox::warning(window_, tr("Cannot make the maze"), QString::fromUtf8(e.what()));
+    }
+}
+
+bool MazeEditor::saveMazeAs(const QString& path, QString* error) {
+    QString message;
+    if (!document_->save(path, &message)) {
+        if (error)
+            *error = message;
+        return false;
+    }
+    window_->statusBar()->showMessage(tr("Saved %1").arg(path), 5000);
+    updateTitle();
+    return true;
+}
+
+void MazeEditor::saveMaze() {
+    if (document_->path().isEmpty()) {
+        chooseAndSaveMazeAs();
+        return;
+    }
+    QString error;
+    if (!saveMazeAs(document_->path(), &error))
+        QMessageBox::warning(window_, tr("Cannot save the maze"), error);
+}
+
+void MazeEditor::chooseAndSaveMazeAs() {
+    const QString path = QFileDialog::getSaveFileName(
+        window_, tr("Save maze"), document_->path().isEmpty() ? "maze.json" : document_->path(),
+        tr("QNav maze (*.json)"));
+    if (path.isEmpty())
+        return;
+    QString error;
+    if (!saveMazeAs(path, &error))
+        QMessageBox::warning(window_, tr("Cannot save the maze"), error);
+}
+
+bool MazeEditor::eventFilter(QObject* watched, QEvent* event) {
+    if (watched == window_ && event->type() == QEvent::Close && !confirmDiscardOrSave()) {
+        event->ignore();
+        return true;
+    }
+    return false;
+}
+
+}  // namespace qnav

@@ -1,0 +1,75 @@
+#pragma once
+// The maze editor inside the main window: an "Edit maze" mode with its tool bar, property,
+// validation and undo-history docks, the maze file actions, and the hand-over to the simulation.
+// Entering edit mode pauses the run; leaving it (or pressing Run) applies the edited maze if it
+// changed, keeping the Q-table. While the edited maze has errors, Run is blocked with the reason.
+
+#include <QObject>
+#include <QString>
+
+class QAction;
+class QDockWidget;
+class QLabel;
+class QToolBar;
+
+namespace qnav {
+
+class EditorTools;
+class MainWindow;
+class MazeDocument;
+class PropertyPanel;
+class ValidationPanel;
+
+class MazeEditor : public QObject {
+    Q_OBJECT
+  public:
+    /// Adds the editor to `window` (which owns it).
+    explicit MazeEditor(MainWindow* window);
+
+    MazeDocument* document() const { return document_; }
+    EditorTools* tools() const { return tools_; }
+    ValidationPanel* validationPanel() const { return validation_; }
+    QAction* editAction() const { return editAction_; }
+    QToolBar* toolBar() const { return toolBar_; }
+    bool isEditing() const { return editing_; }
+
+    /// Saves the document to `path` (atomic); false and `error` on failure.
+    bool saveMazeAs(const QString& path, QString* error = nullptr);
+    /// Asks whether to save unsaved changes; false when the user cancels.
+    bool confirmDiscardOrSave();
+
+  public slots:
+    void setEditMode(bool on);
+    void newMaze();
+    void newFromTemplate();
+    void saveMaze();
+    void chooseAndSaveMazeAs();
+
+  protected:
+    bool eventFilter(QObject* watched, QEvent* event) override;
+
+  private:
+    void buildActions();
+    void buildDocks();
+    /// Pushes the edited maze to the simulation if it differs from what is running.
+    void applyToSimulation();
+    void updateRunBlocker();
+    void updateTitle();
+
+    MainWindow* window_;
+    MazeDocument* document_;
+    EditorTools* tools_;
+    ValidationPanel* validation_ = nullptr;
+    PropertyPanel* properties_ = nullptr;
+    QAction* editAction_ = nullptr;
+    QToolBar* toolBar_ = nullptr;
+    QLabel* cursorLabel_ = nullptr;
+    std::vector<QDockWidget*> docks_;
+    bool editing_ = false;
+    bool trailWasVisible_ = true;
+};
+
+/// Creates the maze editor for `window`; the one line MainWindow needs.
+MazeEditor* installMazeEditor(MainWindow* window);
+
+}  // namespace qnav
