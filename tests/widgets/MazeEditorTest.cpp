@@ -388,6 +388,28 @@ class MazeEditorTest : public QObject {
         // Undo history survives the hand-over.
         QCOMPARE(doc_->undoStack()->count(), 1);
     }
+
+    /// With QNAV_EDITOR_SCREENSHOT_DIR set, saves pictures of the editor in use (for the docs).
+    void screenshotsWhenAsked() {
+        const QString dir = qEnvironmentVariable("QNAV_EDITOR_SCREENSHOT_DIR");
+        if (dir.isEmpty())
+            QSKIP("set QNAV_EDITOR_SCREENSHOT_DIR to take screenshots");
+        doc_->resetTo(makeSpiral({}), QString());
+        view_->fitToMaze();
+        editor_->tools()->setTool(EditorTools::Tool::Wall);
+        click(2.75, -2.75);
+        click(2.75, 2.2);
+        move(1.0, 2.2);
+        window_->grab().save(dir + "/editor-wall-tool.png");
+        QTest::keyClick(viewport(), Qt::Key_Escape);
+        editor_->tools()->setTool(EditorTools::Tool::Select);
+        drag(-1.2, -1.2, 1.2, 1.2);
+        window_->grab().save(dir + "/editor-select-tool.png");
+        Maze broken = makeSpiral({});
+        broken.walls.push_back({{-0.5, 0}, {0.5, 0}});
+        doc_->resetTo(broken, QString());
+        window_->grab().save(dir + "/editor-problems.png");
+    }
 };
 
 QTEST_MAIN(MazeEditorTest)

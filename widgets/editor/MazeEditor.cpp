@@ -159,6 +159,9 @@ void MazeEditor::buildActions() {
         action->setObjectName("tool" + name);
         group->addAction(action);
         connect(action, &QAction::triggered, this, [this, t = tool] { tools_->setTool(t); });
+        // The buttons follow the tool however it was chosen (a shortcut, a test, a template).
+        connect(tools_, &EditorTools::toolChanged, action,
+                [action, t = tool](EditorTools::Tool now) { action->setChecked(now == t); });
     }
     toolBar_->addSeparator();
     QUndoStack* stack = document_->undoStack();
