@@ -13,3 +13,6 @@ add_dependencies(test_core_sim qnav-cli)
 qnav_core_test(test_core_classroom sim/StatisticsTest.cpp sim/RunAnalysisTest.cpp sim/ScenariosTest.cpp
                sim/PaperReportTest.cpp sim/ComparisonTest.cpp sim/ClassroomCliTest.cpp)
 add_dependencies(test_core_classroom qnav-cli)
+if(QNAV_BUILD_GUI)
+  target_compile_definitions(test_core_classroom PRIVATE QNAV_FIGURE_COMMANDS=1)
+endif()

@@ -67,7 +67,15 @@ class ClassroomCli : public ::testing::Test {
 
 const std::string kSpiral = std::string(QNAV_MAZE_DIR) + "/spiral.json";
 
+/// reproduce and compare draw with Qt: a build without the GUI has them say so instead.
+#ifdef QNAV_FIGURE_COMMANDS
+#define SKIP_WITHOUT_FIGURES()
+#else
+#define SKIP_WITHOUT_FIGURES() GTEST_SKIP() << "qnav-cli was built without Qt (QNAV_BUILD_GUI=OFF)"
+#endif
+
 TEST_F(ClassroomCli, ReproduceWritesTheFourFiguresAndAReportTheCsvFilesConfirm) {
+    SKIP_WITHOUT_FIGURES();
     const fs::path dir = fresh("reproduce");
     // The defaults: the bundled spiral, preset paper, the median run of seeds 1..100.
     const Result r = cli("reproduce --out '" + dir.string() + "'");
@@ -111,6 +119,7 @@ TEST_F(ClassroomCli, ReproduceWritesTheFourFiguresAndAReportTheCsvFilesConfirm) 
 }
 
 TEST_F(ClassroomCli, ReproduceIsByteIdenticalForTheSameSeedAndTakesItsOptions) {
+    SKIP_WITHOUT_FIGURES();
     const fs::path a = fresh("a"), b = fresh("b");
     const std::string args = "reproduce --maze '" + kSpiral +
                              "' --seed 4 --steps 500 --context-seeds none --settle-window 30 "
@@ -129,6 +138,7 @@ TEST_F(ClassroomCli, ReproduceIsByteIdenticalForTheSameSeedAndTakesItsOptions) {
 }
 
 TEST_F(ClassroomCli, ReproduceRefusesBadInput) {
+    SKIP_WITHOUT_FIGURES();
     const fs::path dir = fresh("bad");
     for (const std::string& args :
          {"reproduce --preset nonsense --context-seeds none --out '" + dir.string() + "'",
@@ -144,6 +154,7 @@ TEST_F(ClassroomCli, ReproduceRefusesBadInput) {
 }
 
 TEST_F(ClassroomCli, CompareWritesTableCsvFigureAndLearningCurve) {
+    SKIP_WITHOUT_FIGURES();
     const fs::path dir = fresh("compare");
     const Result r = cli(
         "compare --maze '" + kSpiral +
@@ -169,6 +180,7 @@ TEST_F(ClassroomCli, CompareWritesTableCsvFigureAndLearningCurve) {
 }
 
 TEST_F(ClassroomCli, CompareRefusesBadInput) {
+    SKIP_WITHOUT_FIGURES();
     const fs::path dir = fresh("badcompare");
     const std::string base = "compare --maze '" + kSpiral + "' --out '" + dir.string() + "' ";
     for (const std::string& args :
