@@ -34,7 +34,10 @@ ClassroomCommands::ClassroomCommands(CLI::App& app) {
         "reproduce",
         "The paper's experiment: one run drawn as Figs. 8 to 11 (.png, .svg, .csv) with report.md "
         "setting it beside the paper's claims");
-    reproduce_->add_option("--maze", r.maze, "Maze file (default: the bundled mazes/spiral.json)");
+    reproduce_->add_option(
+        "--maze", r.maze,
+        "Maze file (default: the scenario's maze for --preset SCENARIO, else the "
+        "bundled mazes/spiral.json)");
     reproduce_->add_option("--preset", r.preset, "Preset or scenario (default: paper)");
     reproduce_->add_option("--seed", r.seed,
                            "Seed of the run (default: the median run of --context-seeds, a typical "
@@ -113,6 +116,8 @@ int ClassroomCommands::runScenarios() const {
                   << "\n    parameters: " << sets << '\n';
         if (!edits.empty())
             std::cout << "    rewards: " << edits << '\n';
+        std::cout << "    try: qnav-cli reproduce --preset " << s.name << " --out " << s.name
+                  << '\n';
         std::cout << wrapped(s.description, 4);
     }
     return kExitSuccess;

@@ -6,6 +6,7 @@
 #include "core/sim/BatchRunner.h"
 #include "core/sim/PaperReport.h"
 #include "core/sim/ParamRegistry.h"
+#include "core/sim/Scenarios.h"
 #include "widgets/ReproduceFigures.h"
 
 #include <QString>
@@ -36,7 +37,10 @@ bool figureCommandsAvailable() {
 }
 
 int runReproduceCommand(const ReproduceOptions& o) {
-    const std::string mazeFile = o.maze.empty() ? bundledMazeFile("spiral.json").string() : o.maze;
+    // No --maze: the scenario's maze when --preset names a scenario, else the paper's spiral.
+    const Scenario* scenario = findScenario(o.preset);
+    const std::string bundled = scenario ? scenario->mazeFile : std::string("spiral.json");
+    const std::string mazeFile = o.maze.empty() ? bundledMazeFile(bundled).string() : o.maze;
     const Maze maze = loadMazeForCommand(mazeFile);
     SimulationParams params = resolveCommandParams(o.preset, o.settings, o.steps, std::nullopt);
     if (o.settleWindowSteps < 1)
@@ -47,7 +51,7 @@ int runReproduceCommand(const ReproduceOptions& o) {
     PaperFigureOptions figures;
     PaperReportOptions& report = figures.report;
     report.settle = {o.settleWindowSteps, o.settleThresholdQ};
-    report.mazeFile = o.maze.empty() ? "mazes/spiral.json" : o.maze;
+    report.mazeFile = o.maze.empty() ? "mazes/" + bundled : o.maze;
 
     std::optional<BatchResult> context;
     std::string contextRange;

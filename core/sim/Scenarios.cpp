@@ -31,7 +31,7 @@ std::vector<Scenario> buildScenarios() {
          {},
          "The spiral of Fig. 1 with the paper's numbers (tau0 0.9 decaying by 0.9 a step, 170 mm "
          "protection, 300 mm sub-health, 100 mm and 15 degree actions) and QNav's defaults for "
-         "what the paper leaves open. Nearly every run gets out, the median run in about 230 "
+         "what the paper leaves open. Nearly every run gets out, the median run in about 240 "
          "steps (the paper's maze allowed about 300). Watch the action history (Fig. 9): in most "
          "runs the robot backs up (code 3) less often after step 150 than before it, and in most "
          "it never backs up after step 150 at all, as the paper reports."},

@@ -137,6 +137,17 @@ TEST_F(ClassroomCli, ReproduceIsByteIdenticalForTheSameSeedAndTakesItsOptions) {
     EXPECT_NE(readFile(a / "fig10_q_history.csv").find(",largest_q_range_30\n"), std::string::npos);
 }
 
+TEST_F(ClassroomCli, ReproduceTakesTheScenariosMaze) {
+    SKIP_WITHOUT_FIGURES();
+    const fs::path dir = fresh("cones");
+    const Result r =
+        cli("reproduce --preset field-test-cones --seed 3 --context-seeds none --out '" +
+            dir.string() + "'");
+    ASSERT_EQ(r.status, 0) << r.err;
+    EXPECT_NE(readFile(dir / "report.md").find("- Maze: `mazes/field-test.json` (Field test"),
+              std::string::npos);
+}
+
 TEST_F(ClassroomCli, ReproduceRefusesBadInput) {
     SKIP_WITHOUT_FIGURES();
     const fs::path dir = fresh("bad");
@@ -202,6 +213,8 @@ TEST_F(ClassroomCli, ScenariosAreListedAndAcceptedByPreset) {
         EXPECT_NE(list.out.find("maze: mazes/" + s.mazeFile), std::string::npos) << s.name;
     }
     EXPECT_NE(list.out.find("rewards: sub-health 123 F = 5"), std::string::npos);
+    EXPECT_NE(list.out.find("try: qnav-cli reproduce --preset wrong-habit --out wrong-habit"),
+              std::string::npos);
     const Result markdown = cli("scenarios --markdown");
     EXPECT_EQ(markdown.status, 0);
     EXPECT_NE(markdown.out.find("- **wrong-habit**: "), std::string::npos);

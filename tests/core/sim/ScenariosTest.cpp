@@ -203,8 +203,8 @@ TEST(Scenarios, TheDefaultsNearlyAlwaysGetOut) {
 }
 
 TEST(Scenarios, PaperRunBacksUpMostlyEarly) {
-    // Measured: 100% out, median 231 steps; of 60 runs, 88% back up less often after step 150
-    // than before and 70% never do after it.
+    // Measured: 100% out, median 231 steps (242 over seeds 1..100); of 60 runs, 88% back up less
+    // often after step 150 than before and 70% never do after it.
     const Measures& m = measuresOf("paper-run");
     EXPECT_GE(m.escapeRate, 0.9);
     EXPECT_GE(m.medianSteps, 200);
