@@ -56,7 +56,8 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
     setWindowTitle(tr("QNav \u2014 Q-learning robot navigation"));
     setWindowIcon(QIcon(":/qnav/qnav.svg"));
     setAcceptDrops(true);
-    setDockOptions(QMainWindow::AnimatedDocks | QMainWindow::AllowTabbedDocks | QMainWindow::AllowNestedDocks);
+    setDockOptions(QMainWindow::AnimatedDocks | QMainWindow::AllowTabbedDocks |
+                   QMainWindow::AllowNestedDocks);
     controller_ = new SimulationController(this);
     files_ = new SessionFiles(controller_, this);
     buildCentral();
@@ -75,17 +76,24 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
     parts.timelineLabel = findChild<QLabel*>("timelineLabel");
     parts.status = statusLabel_;
     parts.visibleFigures = [this] {
-        return chartTabs_->isVisible() ? HistoryCharts::figureBit(static_cast<HistoryCharts::Figure>(chartTabs_->currentIndex())) : 0u;
+        return chartTabs_->isVisible()
+                   ? HistoryCharts::figureBit(
+                         static_cast<HistoryCharts::Figure>(chartTabs_->currentIndex()))
+                   : 0u;
     };
     liveView_ = new LiveView(parts, this);
     connect(chartTabs_, &QTabWidget::currentChanged, liveView_, &LiveView::refreshChartsNow);
 
     buildActions();
-    connect(files_, &SessionFiles::statusMessage, this, [this](const QString& m) { statusBar()->showMessage(m, 5000); });
-    connect(controller_, &SimulationController::message, this, [this](const QString& m) { statusBar()->showMessage(m, 8000); });
+    connect(files_, &SessionFiles::statusMessage, this,
+            [this](const QString& m) { statusBar()->showMessage(m, 5000); });
+    connect(controller_, &SimulationController::message, this,
+            [this](const QString& m) { statusBar()->showMessage(m, 8000); });
     connect(controller_, &SimulationController::mazeChanged, this, [this] {
         const QString name = QString::fromStdString(controller_->maze().name);
-        setWindowTitle(tr("QNav \u2014 %1").arg(name.isEmpty() ? QFileInfo(controller_->mazePath()).fileName() : name));
+        setWindowTitle(
+            tr("QNav \u2014 %1")
+                .arg(name.isEmpty() ? QFileInfo(controller_->mazePath()).fileName() : name));
         view_->fitToMaze();
     });
     restoreSettings();
@@ -108,7 +116,8 @@ void MainWindow::buildCentral() {
     auto* timelineTitle = new QLabel(tr("Timeline"));
     timeline_ = new QSlider(Qt::Horizontal);
     timeline_->setObjectName("timeline");
-    timeline_->setToolTip(tr("Drag to replay the recorded steps: robot, cones and Q-table as they were"));
+    timeline_->setToolTip(
+        tr("Drag to replay the recorded steps: robot, cones and Q-table as they were"));
     auto* label = new QLabel;
     label->setObjectName("timelineLabel");
     label->setMinimumWidth(120);
@@ -124,7 +133,8 @@ void MainWindow::buildCentral() {
 }
 
 void MainWindow::buildDocks() {
-    auto dock = [this](const QString& title, const QString& name, QWidget* content, Qt::DockWidgetArea area) {
+    auto dock = [this](const QString& title, const QString& name, QWidget* content,
+                       Qt::DockWidgetArea area) {
         auto* d = new QDockWidget(title, this);
         d->setObjectName(name);
         d->setWidget(content);
@@ -133,18 +143,24 @@ void MainWindow::buildDocks() {
     };
     parametersPanel_ = new ParametersPanel;
     parametersPanel_->setParams(controller_->params());
-    auto* paramsDock = dock(tr("Parameters"), "parametersDock", parametersPanel_, Qt::LeftDockWidgetArea);
-    connect(parametersPanel_, &ParametersPanel::paramsEdited, controller_, [this](const SimulationParams& p) {
-        controller_->setParams(p);
-        parametersPanel_->setResetPending(controller_->resetPending());
-    });
-    connect(parametersPanel_, &ParametersPanel::resetLearningRequested, controller_, &SimulationController::resetLearning);
-    connect(controller_, &SimulationController::learningReset, this, [this] { parametersPanel_->setResetPending(false); });
+    auto* paramsDock =
+        dock(tr("Parameters"), "parametersDock", parametersPanel_, Qt::LeftDockWidgetArea);
+    connect(parametersPanel_, &ParametersPanel::paramsEdited, controller_,
+            [this](const SimulationParams& p) {
+                controller_->setParams(p);
+                parametersPanel_->setResetPending(controller_->resetPending());
+            });
+    connect(parametersPanel_, &ParametersPanel::resetLearningRequested, controller_,
+            &SimulationController::resetLearning);
+    connect(controller_, &SimulationController::learningReset, this,
+            [this] { parametersPanel_->setResetPending(false); });
 
     qTableModel_ = new QTableModel(this);
     auto* qView = makeTableView(qTableModel_);
     qView->setObjectName("qTableView");
-    qView->setToolTip(tr("Q(s, a): heat map, \u2605 greedy action, \u25B6 current state; P(a|s) under the current tau"));
+    qView->setToolTip(
+        tr("Q(s, a): heat map, \u2605 greedy action, \u25B6 current state; P(a|s) under the "
+           "current tau"));
     auto* qDock = dock(tr("Q-table"), "qTableDock", qView, Qt::RightDockWidgetArea);
 
     auto* rewards = new QWidget;
@@ -153,12 +169,15 @@ void MainWindow::buildDocks() {
     auto* rewardTables = new QHBoxLayout;
     const std::array<QString, 2> titles{tr("Health (Fig. 5)"), tr("Sub-health (Fig. 6)")};
     for (int k = 0; k < 2; ++k) {
-        auto* model = new RewardTableModel(k == 0 ? RewardTableModel::Kind::Health : RewardTableModel::Kind::SubHealth, this);
+        auto* model = new RewardTableModel(
+            k == 0 ? RewardTableModel::Kind::Health : RewardTableModel::Kind::SubHealth, this);
         rewardModels_[static_cast<std::size_t>(k)] = model;
         auto* column = new QVBoxLayout;
-        column->addWidget(new QLabel(QStringLiteral("<b>%1</b>").arg(titles[static_cast<std::size_t>(k)])));
+        column->addWidget(
+            new QLabel(QStringLiteral("<b>%1</b>").arg(titles[static_cast<std::size_t>(k)])));
         auto* view = makeTableView(model);
-        view->setEditTriggers(QAbstractItemView::DoubleClicked | QAbstractItemView::EditKeyPressed | QAbstractItemView::AnyKeyPressed);
+        view->setEditTriggers(QAbstractItemView::DoubleClicked | QAbstractItemView::EditKeyPressed |
+                              QAbstractItemView::AnyKeyPressed);
         column->addWidget(view);
         rewardTables->addLayout(column);
         connect(model, &RewardTableModel::rewardsEdited, this, [this](const RewardTables& edited) {
@@ -166,7 +185,8 @@ void MainWindow::buildDocks() {
             // Keep the other table as it is in the run; take the edited one.
             p.rewards = edited;
             controller_->setParams(p);
-            for (auto* m : rewardModels_) m->setTables(p.rewards);
+            for (auto* m : rewardModels_)
+                m->setTables(p.rewards);
             parametersPanel_->setParams(p);
         });
     }
@@ -176,7 +196,8 @@ void MainWindow::buildDocks() {
         SimulationParams p = controller_->params();
         p.rewards = RewardTables::paper();
         controller_->setParams(p);
-        for (auto* m : rewardModels_) m->setTables(p.rewards);
+        for (auto* m : rewardModels_)
+            m->setTables(p.rewards);
     });
     rewardsLayout->addWidget(restore);
     auto* rewardsDock = dock(tr("Reward tables"), "rewardsDock", rewards, Qt::RightDockWidgetArea);
@@ -191,7 +212,8 @@ void MainWindow::buildDocks() {
     charts_ = new HistoryCharts(this);
     chartTabs_ = new QTabWidget;
     chartTabs_->setObjectName("chartTabs");
-    const std::array<QString, 5> tabNames{tr("All Q-values"), tr("Chosen states"), tr("Actions"), tr("Learning curve"), tr("tau and reward")};
+    const std::array<QString, 5> tabNames{tr("All Q-values"), tr("Chosen states"), tr("Actions"),
+                                          tr("Learning curve"), tr("tau and reward")};
     for (int f = 0; f < HistoryCharts::kFigureCount; ++f) {
         auto* chartView = new QChartView(charts_->chart(static_cast<HistoryCharts::Figure>(f)));
         chartView->setRenderHint(QPainter::Antialiasing);
@@ -230,15 +252,18 @@ void MainWindow::buildDocks() {
                 for (std::size_t k = 0; k < boxes.size(); ++k) {
                     const QSignalBlocker block(boxes[k]);
                     boxes[k]->clear();
-                    for (int s = 0; s < encoder.stateCount(); ++s) boxes[k]->addItem(stateVectorLabel(encoder.label(s)), s);
-                    if (k < chosen.size()) boxes[k]->setCurrentIndex(chosen[k]);
+                    for (int s = 0; s < encoder.stateCount(); ++s)
+                        boxes[k]->addItem(stateVectorLabel(encoder.label(s)), s);
+                    if (k < chosen.size())
+                        boxes[k]->setCurrentIndex(chosen[k]);
                 }
             };
             fill();
             connect(charts_, &HistoryCharts::qSeriesRebuilt, this, fill);
             for (QComboBox* box : boxes)
                 connect(box, &QComboBox::currentIndexChanged, this, [this, boxes] {
-                    charts_->setChosenStates({boxes[0]->currentData().toInt(), boxes[1]->currentData().toInt()});
+                    charts_->setChosenStates(
+                        {boxes[0]->currentData().toInt(), boxes[1]->currentData().toInt()});
                     liveView_->refreshChartsNow();
                 });
             chartTabs_->addTab(page, tabNames[1]);
@@ -257,47 +282,65 @@ void MainWindow::buildDocks() {
 
 void MainWindow::buildActions() {
     QMenu* file = menuBar()->addMenu(tr("&File"));
-    file->addAction(tr("&Open maze\u2026"), QKeySequence::Open, files_, &SessionFiles::chooseAndOpenMaze);
+    file->addAction(tr("&Open maze\u2026"), QKeySequence::Open, files_,
+                    &SessionFiles::chooseAndOpenMaze);
     recentMenu_ = file->addMenu(tr("Open &recent"));
     connect(files_, &SessionFiles::recentMazesChanged, this, &MainWindow::rebuildRecentMenu);
     rebuildRecentMenu();
     file->addSeparator();
-    file->addAction(tr("Open e&xperiment\u2026"), QKeySequence(tr("Ctrl+Shift+O")), files_, &SessionFiles::chooseAndOpenExperiment);
-    file->addAction(tr("&Save experiment\u2026"), QKeySequence::Save, files_, &SessionFiles::chooseAndSaveExperiment);
+    file->addAction(tr("Open e&xperiment\u2026"), QKeySequence(tr("Ctrl+Shift+O")), files_,
+                    &SessionFiles::chooseAndOpenExperiment);
+    file->addAction(tr("&Save experiment\u2026"), QKeySequence::Save, files_,
+                    &SessionFiles::chooseAndSaveExperiment);
     file->addSeparator();
-    file->addAction(tr("Export &steps.csv\u2026"), QKeySequence(tr("Ctrl+E")), files_, &SessionFiles::chooseAndExportStepsCsv);
+    file->addAction(tr("Export &steps.csv\u2026"), QKeySequence(tr("Ctrl+E")), files_,
+                    &SessionFiles::chooseAndExportStepsCsv);
     file->addAction(tr("Export &Q-table\u2026"), files_, &SessionFiles::chooseAndExportQTable);
     file->addAction(tr("&Import Q-table\u2026"), files_, &SessionFiles::chooseAndImportQTable);
     QMenu* figures = file->addMenu(tr("Export &figure"));
-    figures->addAction(tr("Maze view\u2026"), this, [this] { exportFigure(view_->viewport(), "maze"); });
+    figures->addAction(tr("Maze view\u2026"), this,
+                       [this] { exportFigure(view_->viewport(), "maze"); });
     for (int f = 0; f < HistoryCharts::kFigureCount; ++f) {
         const auto figure = static_cast<HistoryCharts::Figure>(f);
-        figures->addAction(HistoryCharts::figureTitle(figure) + QStringLiteral("\u2026"), this, [this, f, figure] {
-            exportFigure(chartViews_[static_cast<std::size_t>(f)], HistoryCharts::figureFileName(figure));
-        });
+        figures->addAction(HistoryCharts::figureTitle(figure) + QStringLiteral("\u2026"), this,
+                           [this, f, figure] {
+                               exportFigure(chartViews_[static_cast<std::size_t>(f)],
+                                            HistoryCharts::figureFileName(figure));
+                           });
     }
     file->addSeparator();
     file->addAction(tr("&Quit"), QKeySequence::Quit, this, &QWidget::close);
 
     QMenu* runMenu = menuBar()->addMenu(tr("&Run"));
-    runAction_ = runMenu->addAction(tr("&Run / Pause"), QKeySequence(Qt::Key_Space), controller_, &SimulationController::toggleRun);
+    runAction_ = runMenu->addAction(tr("&Run / Pause"), QKeySequence(Qt::Key_Space), controller_,
+                                    &SimulationController::toggleRun);
     runAction_->setCheckable(true);
     connect(controller_, &SimulationController::runningChanged, runAction_, &QAction::setChecked);
-    QAction* step = runMenu->addAction(tr("&Step one decision"), QKeySequence(Qt::Key_N), controller_, &SimulationController::stepOnce);
-    QAction* resetEpisode = runMenu->addAction(tr("Reset &episode"), QKeySequence(tr("Ctrl+R")), controller_, &SimulationController::resetEpisode);
-    QAction* resetLearning = runMenu->addAction(tr("Reset &learning (clear the Q-table)"), QKeySequence(tr("Ctrl+Shift+R")), controller_, &SimulationController::resetLearning);
+    QAction* step = runMenu->addAction(tr("&Step one decision"), QKeySequence(Qt::Key_N),
+                                       controller_, &SimulationController::stepOnce);
+    QAction* resetEpisode = runMenu->addAction(tr("Reset &episode"), QKeySequence(tr("Ctrl+R")),
+                                               controller_, &SimulationController::resetEpisode);
+    QAction* resetLearning = runMenu->addAction(tr("Reset &learning (clear the Q-table)"),
+                                                QKeySequence(tr("Ctrl+Shift+R")), controller_,
+                                                &SimulationController::resetLearning);
     runMenu->addSeparator();
-    QAction* faster = runMenu->addAction(tr("&Faster"), QKeySequence(Qt::Key_Plus), this, [this] { controller_->setSpeedIndex(controller_->speedIndex() + 1); });
-    QAction* slower = runMenu->addAction(tr("S&lower"), QKeySequence(Qt::Key_Minus), this, [this] { controller_->setSpeedIndex(controller_->speedIndex() - 1); });
+    QAction* faster = runMenu->addAction(tr("&Faster"), QKeySequence(Qt::Key_Plus), this, [this] {
+        controller_->setSpeedIndex(controller_->speedIndex() + 1);
+    });
+    QAction* slower = runMenu->addAction(tr("S&lower"), QKeySequence(Qt::Key_Minus), this, [this] {
+        controller_->setSpeedIndex(controller_->speedIndex() - 1);
+    });
     QAction* pauseAtEnd = runMenu->addAction(tr("&Pause when the episodes are done"));
     pauseAtEnd->setCheckable(true);
     pauseAtEnd->setChecked(controller_->pauseAtEpisodeEnd());
-    connect(pauseAtEnd, &QAction::toggled, controller_, &SimulationController::setPauseAtEpisodeEnd);
+    connect(pauseAtEnd, &QAction::toggled, controller_,
+            &SimulationController::setPauseAtEpisodeEnd);
     (void)faster;
     (void)slower;
 
     QMenu* viewMenu = menuBar()->addMenu(tr("&View"));
-    QAction* fit = viewMenu->addAction(tr("&Fit maze"), QKeySequence(tr("F")), view_, &MazeView::fitToMaze);
+    QAction* fit =
+        viewMenu->addAction(tr("&Fit maze"), QKeySequence(tr("F")), view_, &MazeView::fitToMaze);
     viewMenu->addAction(tr("Zoom &in"), QKeySequence::ZoomIn, view_, &MazeView::zoomIn);
     viewMenu->addAction(tr("Zoom &out"), QKeySequence::ZoomOut, view_, &MazeView::zoomOut);
     viewMenu->addSeparator();
@@ -311,14 +354,17 @@ void MainWindow::buildActions() {
     toggle(tr("&Trail (coloured by time)"), true, [this](bool on) { liveView_->setShowTrail(on); });
     toggle(tr("Sonar &cones"), true, [this](bool on) { scene_->robot()->setShowCones(on); });
     toggle(tr("Sonar r&ays and hits"), true, [this](bool on) { scene_->robot()->setShowRays(on); });
-    toggle(tr("Sub-health and protection &rings"), true, [this](bool on) { scene_->robot()->setShowRings(on); });
+    toggle(tr("Sub-health and protection &rings"), true,
+           [this](bool on) { scene_->robot()->setShowRings(on); });
     toggle(tr("&Grid (0.5 m)"), true, [this](bool on) { view_->setShowGrid(on); });
     viewMenu->addSeparator();
-    QAction* presentation = viewMenu->addAction(tr("&Presentation mode"), QKeySequence(Qt::Key_F11));
+    QAction* presentation =
+        viewMenu->addAction(tr("&Presentation mode"), QKeySequence(Qt::Key_F11));
     presentation->setCheckable(true);
     connect(presentation, &QAction::toggled, this, &MainWindow::setPresentationMode);
     viewMenu->addSeparator();
-    for (QDockWidget* d : findChildren<QDockWidget*>()) viewMenu->addAction(d->toggleViewAction());
+    for (QDockWidget* d : findChildren<QDockWidget*>())
+        viewMenu->addAction(d->toggleViewAction());
 
     QMenu* help = menuBar()->addMenu(tr("&Help"));
     help->addAction(tr("&About QNav"), this, &MainWindow::showAbout);
@@ -342,7 +388,8 @@ void MainWindow::buildActions() {
     speedLabel_->setMinimumWidth(130);
     bar->addWidget(speedSlider_);
     bar->addWidget(speedLabel_);
-    connect(speedSlider_, &QSlider::valueChanged, controller_, &SimulationController::setSpeedIndex);
+    connect(speedSlider_, &QSlider::valueChanged, controller_,
+            &SimulationController::setSpeedIndex);
     connect(controller_, &SimulationController::speedChanged, this, [this](int index) {
         speedSlider_->setValue(index);
         speedLabel_->setText(SimulationController::speedLabel(index));
@@ -350,13 +397,16 @@ void MainWindow::buildActions() {
     bar->addSeparator();
     bar->addAction(fit);
     for (QAction* a : {runAction_, step, resetEpisode, resetLearning, fit})
-        a->setToolTip(a->text().remove('&') + QStringLiteral(" (%1)").arg(a->shortcut().toString(QKeySequence::NativeText)));
+        a->setToolTip(a->text().remove('&') + QStringLiteral(" (%1)").arg(a->shortcut().toString(
+                                                  QKeySequence::NativeText)));
 }
 
 void MainWindow::rebuildRecentMenu() {
     recentMenu_->clear();
     for (const QString& path : files_->recentMazes())
-        recentMenu_->addAction(QFileInfo(path).fileName(), this, [this, path] { files_->openMaze(path); })->setToolTip(path);
+        recentMenu_
+            ->addAction(QFileInfo(path).fileName(), this, [this, path] { files_->openMaze(path); })
+            ->setToolTip(path);
     recentMenu_->setEnabled(!recentMenu_->isEmpty());
 }
 
@@ -378,24 +428,31 @@ void MainWindow::closeEvent(QCloseEvent* event) {
 }
 
 void MainWindow::dragEnterEvent(QDragEnterEvent* event) {
-    if (event->mimeData()->hasUrls()) event->acceptProposedAction();
+    if (event->mimeData()->hasUrls())
+        event->acceptProposedAction();
 }
 
 void MainWindow::dropEvent(QDropEvent* event) {
     const auto urls = event->mimeData()->urls();
-    if (!urls.isEmpty() && urls.front().isLocalFile()) files_->openMaze(urls.front().toLocalFile());
+    if (!urls.isEmpty() && urls.front().isLocalFile())
+        files_->openMaze(urls.front().toLocalFile());
 }
 
 void MainWindow::exportFigure(QWidget* source, const QString& baseName) {
-    const QString path = QFileDialog::getSaveFileName(this, tr("Export figure"), baseName + ".png", tr("PNG image (*.png);;SVG drawing (*.svg)"));
-    if (path.isEmpty()) return;
+    const QString path = QFileDialog::getSaveFileName(this, tr("Export figure"), baseName + ".png",
+                                                      tr("PNG image (*.png);;SVG drawing (*.svg)"));
+    if (path.isEmpty())
+        return;
     QString error;
-    if (!saveWidgetFigure(source, path, &error)) QMessageBox::warning(this, tr("Cannot export"), error);
-    else statusBar()->showMessage(tr("Wrote %1").arg(path), 5000);
+    if (!saveWidgetFigure(source, path, &error))
+        QMessageBox::warning(this, tr("Cannot export"), error);
+    else
+        statusBar()->showMessage(tr("Wrote %1").arg(path), 5000);
 }
 
 void MainWindow::prepareForScreenshot() {
-    for (QDockWidget* d : findChildren<QDockWidget*>()) d->show();
+    for (QDockWidget* d : findChildren<QDockWidget*>())
+        d->show();
     liveView_->refreshAll();
     charts_->update(liveView_->series(), controller_->simulation().encoder());  // every tab
     view_->fitToMaze();
@@ -415,12 +472,17 @@ void MainWindow::setPresentationMode(bool on) {
 
 void MainWindow::showAbout() {
     QMessageBox::about(this, tr("About QNav"),
-                       tr("<h3>QNav</h3><p>A teaching lab for reinforcement learning in robot navigation. It reimplements "
-                          "<i>A Reinforcement Learning Based Robotic Navigation System</i>: an AmigoBot with sonar learns by "
+                       tr("<h3>QNav</h3><p>A teaching lab for reinforcement learning in robot "
+                          "navigation. It reimplements "
+                          "<i>A Reinforcement Learning Based Robotic Navigation System</i>: an "
+                          "AmigoBot with sonar learns by "
                           "Q-learning, with no map, to drive out of a spiral maze.</p>"
-                          "<p>States are the ranks of the left, right and front sonar distances; rewards come from the "
-                          "paper's health and sub-health tables (Figs. 5 and 6); actions are L, R (15\u00B0) and F (100 mm), "
-                          "with a protective backward move below 170 mm.</p><p>Physics: Box2D. Charts: Qt Charts.</p>"));
+                          "<p>States are the ranks of the left, right and front sonar distances; "
+                          "rewards come from the "
+                          "paper's health and sub-health tables (Figs. 5 and 6); actions are L, R "
+                          "(15\u00B0) and F (100 mm), "
+                          "with a protective backward move below 170 mm.</p><p>Physics: Box2D. "
+                          "Charts: Qt Charts.</p>"));
 }
 
 }  // namespace qnav

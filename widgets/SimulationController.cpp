@@ -11,7 +11,8 @@ const std::vector<double>& SimulationController::speeds() {
 
 QString SimulationController::speedLabel(int index) {
     const double s = speeds().at(static_cast<std::size_t>(index));
-    if (s == 0.0) return tr("as fast as possible");
+    if (s == 0.0)
+        return tr("as fast as possible");
     return QStringLiteral("%1x real time").arg(s);
 }
 
@@ -78,11 +79,13 @@ void SimulationController::setParams(const SimulationParams& params) {
 
 void SimulationController::setRunBlocker(const QString& reason) {
     runBlocker_ = reason;
-    if (!reason.isEmpty()) pause();
+    if (!reason.isEmpty())
+        pause();
 }
 
 void SimulationController::run() {
-    if (running_) return;
+    if (running_)
+        return;
     if (!runBlocker_.isEmpty()) {
         emit message(tr("Cannot run: %1").arg(runBlocker_));
         return;
@@ -96,14 +99,17 @@ void SimulationController::run() {
 }
 
 void SimulationController::pause() {
-    if (!running_) return;
+    if (!running_)
+        return;
     running_ = false;
     frameTimer_.stop();
     decisionsPerSecond_ = 0.0;
     emit runningChanged(false);
 }
 
-void SimulationController::toggleRun() { running_ ? pause() : run(); }
+void SimulationController::toggleRun() {
+    running_ ? pause() : run();
+}
 
 void SimulationController::stepOnce() {
     if (!runBlocker_.isEmpty()) {
@@ -122,7 +128,8 @@ void SimulationController::runSteps(int count) {
     substepPoses_.clear();
     substepCursor_ = 0;
     for (int i = 0; i < count; ++i)
-        if (!decide(false)) break;  // the episodes are done (see pauseAtEpisodeEnd)
+        if (!decide(false))
+            break;  // the episodes are done (see pauseAtEpisodeEnd)
     emit stepped();
     emit frameAdvanced();
 }
@@ -154,7 +161,8 @@ void SimulationController::resetLearning() {
 
 void SimulationController::setSpeedIndex(int index) {
     index = std::clamp(index, 0, static_cast<int>(speeds().size()) - 1);
-    if (index == speedIndex_) return;
+    if (index == speedIndex_)
+        return;
     speedIndex_ = index;
     emit speedChanged(index);
 }
@@ -176,24 +184,28 @@ bool SimulationController::decide(bool animate) {
     }
     auto recordPose = [this](const Pose2& pose) { substepPoses_.push_back(pose); };
     // Start the next episode first, so that the scan kept is the one the decision uses.
-    if (!simulation_->episodeRunning()) simulation_->restartEpisode();
+    if (!simulation_->episodeRunning())
+        simulation_->restartEpisode();
     lastDecisionScan_ = simulation_->currentScan();
-    const StepRecord record =
-        animate ? simulation_->step(recordPose, &lastDecision_) : simulation_->step({}, &lastDecision_);
+    const StepRecord record = animate ? simulation_->step(recordPose, &lastDecision_)
+                                      : simulation_->step({}, &lastDecision_);
     hasDecision_ = true;
     ++decisionsThisSecond_;
     if (lastDecision_.terminated || lastDecision_.truncated) {
-        if (lastDecision_.terminated) ++escapes_;
+        if (lastDecision_.terminated)
+            ++escapes_;
         const auto& episode = simulation_->history().episodes().back();
         emit episodeFinished(episode.episode, episode.escaped, static_cast<int>(episode.stepCount));
-        if (pauseAtEpisodeEnd_ && simulation_->episodeNumber() >= params_.episodes) return false;
+        if (pauseAtEpisodeEnd_ && simulation_->episodeNumber() >= params_.episodes)
+            return false;
     }
     (void)record;
     return true;
 }
 
 void SimulationController::onFrameTimer() {
-    const double wall = frameClock_.isValid() ? frameClock_.restart() / 1000.0 : kFrameIntervalMs / 1000.0;
+    const double wall =
+        frameClock_.isValid() ? frameClock_.restart() / 1000.0 : kFrameIntervalMs / 1000.0;
     advanceFrame(wall);
 }
 
@@ -223,16 +235,20 @@ void SimulationController::advanceFrame(double wallSeconds) {
             }
             keepRunning = decide(true);
             ++decisions;
-            if (substepPoses_.empty()) pendingSimSeconds_ -= dt;  // a move that went nowhere
+            if (substepPoses_.empty())
+                pendingSimSeconds_ -= dt;  // a move that went nowhere
         }
-        if (work.elapsed() >= kFrameBudgetMs) pendingSimSeconds_ = 0.0;  // do not owe time
+        if (work.elapsed() >= kFrameBudgetMs)
+            pendingSimSeconds_ = 0.0;  // do not owe time
     }
     lastFrameWorkMs_ = static_cast<double>(work.nsecsElapsed()) / 1e6;
     if (rateClock_.isValid() && rateClock_.elapsed() >= 1000) {
-        decisionsPerSecond_ = decisionsThisSecond_ * 1000.0 / static_cast<double>(rateClock_.restart());
+        decisionsPerSecond_ =
+            decisionsThisSecond_ * 1000.0 / static_cast<double>(rateClock_.restart());
         decisionsThisSecond_ = 0;
     }
-    if (decisions > 0) emit stepped();
+    if (decisions > 0)
+        emit stepped();
     emit frameAdvanced();
     if (!keepRunning) {
         pause();

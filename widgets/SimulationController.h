@@ -21,7 +21,7 @@ namespace qnav {
 
 class SimulationController : public QObject {
     Q_OBJECT
-public:
+  public:
     /// Playback speeds as multiples of real time; the last is "as fast as possible".
     static const std::vector<double>& speeds();
     static QString speedLabel(int index);
@@ -77,7 +77,7 @@ public:
     /// Wall time the last frame spent simulating, milliseconds.
     double lastFrameWorkMs() const { return lastFrameWorkMs_; }
 
-public slots:
+  public slots:
     void run();
     void pause();
     void toggleRun();
@@ -89,7 +89,7 @@ public slots:
     /// One frame's worth of work; called by the frame timer (public for tests and benchmarks).
     void advanceFrame(double wallSeconds);
 
-signals:
+  signals:
     void mazeChanged();
     void learningReset();
     /// One or more decisions were made since the last signal.
@@ -102,10 +102,10 @@ signals:
     void episodeFinished(int episode, bool escaped, int steps);
     void message(const QString& text);
 
-private slots:
+  private slots:
     void onFrameTimer();
 
-private:
+  private:
     void rebuildSimulation();
     /// One decision; records its sub-step poses when `animate`. Returns false at a pause point.
     bool decide(bool animate);

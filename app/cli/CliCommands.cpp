@@ -53,9 +53,13 @@ struct RunOptions {
 void addSimulationOptions(CLI::App* command, RunOptions& o) {
     command->add_option("--maze", o.maze, "Maze file (qnav-maze JSON)")->required();
     command->add_option("--steps", o.steps, "Step limit of each episode (max_steps)");
-    command->add_option("--episodes", o.episodes, "Episodes per run, the Q-table kept between them");
-    command->add_option("--config", o.config, "JSON file of parameters (and \"preset\", \"rewards\")");
-    command->add_option("--preset", o.preset, "Named parameter set or scenario (see qnav-cli presets, qnav-cli scenarios)");
+    command->add_option("--episodes", o.episodes,
+                        "Episodes per run, the Q-table kept between them");
+    command->add_option("--config", o.config,
+                        "JSON file of parameters (and \"preset\", \"rewards\")");
+    command->add_option(
+        "--preset", o.preset,
+        "Named parameter set or scenario (see qnav-cli presets, qnav-cli scenarios)");
     command->add_option("--set", o.settings, "key=value, repeatable (see qnav-cli params)")
         ->allow_extra_args(false);
     command->add_option("--out", o.out, "Output directory (created if missing)")->required();
@@ -65,9 +69,11 @@ std::string formatIssueLines(const std::string& file, const std::vector<MazeIssu
                              MazeIssue::Severity severity) {
     std::string out;
     for (const auto& issue : issues) {
-        if (issue.severity != severity) continue;
+        if (issue.severity != severity)
+            continue;
         out += (out.empty() ? "" : "\n");
-        if (severity == MazeIssue::Severity::Warning) out += "qnav-cli: warning: ";
+        if (severity == MazeIssue::Severity::Warning)
+            out += "qnav-cli: warning: ";
         out += file + (issue.place.empty() ? "" : ": " + issue.place) + ": " + issue.message;
     }
     return out;
@@ -75,8 +81,10 @@ std::string formatIssueLines(const std::string& file, const std::vector<MazeIssu
 
 /// The maze of `result`, read from `file`: warnings go to stderr, errors are thrown as BadInput.
 Maze mazeOrThrow(const std::string& file, const MazeLoadResult& result) {
-    const std::string warnings = formatIssueLines(file, result.issues, MazeIssue::Severity::Warning);
-    if (!warnings.empty()) std::cerr << warnings << '\n';
+    const std::string warnings =
+        formatIssueLines(file, result.issues, MazeIssue::Severity::Warning);
+    if (!warnings.empty())
+        std::cerr << warnings << '\n';
     if (!result.ok()) {
         std::string errors = formatIssueLines(file, result.issues, MazeIssue::Severity::Error);
         // One message; further errors on their own lines, each prefixed like the first.
@@ -89,27 +97,35 @@ Maze mazeOrThrow(const std::string& file, const MazeLoadResult& result) {
     return *result.maze;
 }
 
-Maze loadMazeOrThrow(const std::string& file) { return mazeOrThrow(file, loadMazeFile(file)); }
+Maze loadMazeOrThrow(const std::string& file) {
+    return mazeOrThrow(file, loadMazeFile(file));
+}
 
 SimulationParams resolveParams(const RunOptions& o) {
     SimulationParams params;
     if (!o.preset.empty())
-        if (auto problem = applyPresetOrScenario(params, o.preset)) throw BadInput("--preset: " + *problem);
+        if (auto problem = applyPresetOrScenario(params, o.preset))
+            throw BadInput("--preset: " + *problem);
     if (!o.config.empty())
-        if (auto problem = applyConfigFile(params, o.config)) throw BadInput(*problem);
+        if (auto problem = applyConfigFile(params, o.config))
+            throw BadInput(*problem);
     for (const auto& setting : o.settings)
-        if (auto problem = applySetting(params, setting)) throw BadInput("--set: " + *problem);
+        if (auto problem = applySetting(params, setting))
+            throw BadInput("--set: " + *problem);
     auto setInt = [&](const char* key, const std::optional<long long>& value, const char* flag) {
-        if (!value) return;
+        if (!value)
+            return;
         if (auto problem = setParameter(params, key, std::to_string(*value)))
             throw BadInput(std::string(flag) + ": " + *problem);
     };
     setInt("max_steps", o.steps ? std::optional<long long>(*o.steps) : std::nullopt, "--steps");
-    setInt("episodes", o.episodes ? std::optional<long long>(*o.episodes) : std::nullopt, "--episodes");
+    setInt("episodes", o.episodes ? std::optional<long long>(*o.episodes) : std::nullopt,
+           "--episodes");
     if (o.seed)
         if (auto problem = setParameter(params, "seed", *o.seed))
             throw BadInput("--seed: " + *problem);
-    if (auto problem = checkParamsConsistent(params)) throw BadInput(*problem);
+    if (auto problem = checkParamsConsistent(params))
+        throw BadInput(*problem);
     return params;
 }
 
@@ -119,7 +135,9 @@ fs::path prepareOutputDirectory(const std::string& out) {
     if (fs::exists(dir, error) && !fs::is_directory(dir, error))
         throw BadInput("--out " + out + ": exists and is not a directory");
     fs::create_directories(dir, error);
-    if (error) throw std::runtime_error("--out " + out + ": cannot create the directory: " + error.message());
+    if (error)
+        throw std::runtime_error("--out " + out +
+                                 ": cannot create the directory: " + error.message());
     return dir;
 }
 
@@ -138,8 +156,10 @@ std::pair<std::uint64_t, std::uint64_t> parseSeedRange(const std::string& text) 
     }
     const auto first = parse(std::string_view(text).substr(0, dots));
     const auto last = parse(std::string_view(text).substr(dots + 2));
-    if (last < first) throw BadInput("--seeds: " + text + " is empty (B must not be below A)");
-    if (last - first >= 10'000'000) throw BadInput("--seeds: " + text + " is more than 10^7 seeds");
+    if (last < first)
+        throw BadInput("--seeds: " + text + " is empty (B must not be below A)");
+    if (last - first >= 10'000'000)
+        throw BadInput("--seeds: " + text + " is more than 10^7 seeds");
     return {first, last};
 }
 
@@ -156,11 +176,12 @@ int commandRun(const RunOptions& o) {
     files.commit();
     const auto outcomes = episodeOutcomes(simulation.history());
     int escaped = 0;
-    for (const auto& e : outcomes) escaped += e.escaped ? 1 : 0;
+    for (const auto& e : outcomes)
+        escaped += e.escaped ? 1 : 0;
     std::cout << "qnav-cli run: " << outcomes.size() << " episode(s), " << escaped << " escaped";
     if (!outcomes.empty())
-        std::cout << "; episode 1: " << (outcomes[0].escaped ? "escaped" : "did not escape") << " in "
-                  << outcomes[0].steps << " steps";
+        std::cout << "; episode 1: " << (outcomes[0].escaped ? "escaped" : "did not escape")
+                  << " in " << outcomes[0].steps << " steps";
     std::cout << "; wrote " << (dir / "steps.csv").string() << ", qtable.csv, summary.json\n";
     return kExitSuccess;
 }
@@ -171,8 +192,9 @@ int commandBatch(const RunOptions& o) {
     const auto [first, last] = parseSeedRange(o.seeds);
     const fs::path dir = prepareOutputDirectory(o.out);
     ProgressBar progress("batch");
-    const BatchResult result = runBatch(maze, params, first, last, o.threads,
-                                        [&](std::size_t done, std::size_t total) { progress.update(done, total); });
+    const BatchResult result =
+        runBatch(maze, params, first, last, o.threads,
+                 [&](std::size_t done, std::size_t total) { progress.update(done, total); });
     progress.finish();
     AtomicFileSet files;
     files.stage(dir / "runs.csv", batchRunsCsv(result));
@@ -190,16 +212,20 @@ int commandValidate(const std::vector<std::string>& files) {
     int failed = 0;
     for (const auto& file : files) {
         const auto result = loadMazeFile(file);
-        const std::string warnings = formatIssueLines(file, result.issues, MazeIssue::Severity::Warning);
-        if (!warnings.empty()) std::cerr << warnings << '\n';
+        const std::string warnings =
+            formatIssueLines(file, result.issues, MazeIssue::Severity::Warning);
+        if (!warnings.empty())
+            std::cerr << warnings << '\n';
         if (result.ok()) {
             const Maze& m = *result.maze;
-            std::cout << file << ": ok (" << m.walls.size() << " walls, " << m.boxes.size() << " boxes, "
-                      << m.cones.size() << " cones)\n";
+            std::cout << file << ": ok (" << m.walls.size() << " walls, " << m.boxes.size()
+                      << " boxes, " << m.cones.size() << " cones)\n";
         } else {
             ++failed;
-            std::istringstream lines(formatIssueLines(file, result.issues, MazeIssue::Severity::Error));
-            for (std::string line; std::getline(lines, line);) std::cerr << "qnav-cli: error: " << line << '\n';
+            std::istringstream lines(
+                formatIssueLines(file, result.issues, MazeIssue::Severity::Error));
+            for (std::string line; std::getline(lines, line);)
+                std::cerr << "qnav-cli: error: " << line << '\n';
         }
     }
     return failed ? kExitBadInput : kExitSuccess;
@@ -226,24 +252,32 @@ int commandGenerate(const GenerateOptions& g) {
         spec.corridorWidthM = g.widthMm / 1000.0;
         spec.clockwise = g.clockwise;
         spec.rotationDeg = g.rotateDeg;
-        if (g.style == "walls") spec.style = SpiralSpec::Style::Walls;
-        else if (g.style == "cones") spec.style = SpiralSpec::Style::ConesAndBoxes;
-        else throw BadInput("--style: expected walls or cones, got \"" + g.style + "\"");
-        if (g.segments < 5 || g.segments > 40) throw BadInput("--segments: expected 5..40");
-        if (!(g.widthMm >= 500 && g.widthMm <= 5000)) throw BadInput("--width-mm: expected 500..5000");
+        if (g.style == "walls")
+            spec.style = SpiralSpec::Style::Walls;
+        else if (g.style == "cones")
+            spec.style = SpiralSpec::Style::ConesAndBoxes;
+        else
+            throw BadInput("--style: expected walls or cones, got \"" + g.style + "\"");
+        if (g.segments < 5 || g.segments > 40)
+            throw BadInput("--segments: expected 5..40");
+        if (!(g.widthMm >= 500 && g.widthMm <= 5000))
+            throw BadInput("--width-mm: expected 500..5000");
         maze = makeSpiral(spec);
     } else if (g.kind == "room") {
         maze = makeOpenRoom({6.0, 5.0}, 1.0, g.seed);
     } else if (g.kind == "corridor") {
         // A corridor with four right-angle turns, alternating left and right.
-        maze = makeCorridor({{0, 0}, {3.5, 0}, {3.5, 3}, {7, 3}, {7, 6}, {3.5, 6}}, g.widthMm / 1000.0,
-                            "Corridor with turns");
+        maze = makeCorridor({{0, 0}, {3.5, 0}, {3.5, 3}, {7, 3}, {7, 6}, {3.5, 6}},
+                            g.widthMm / 1000.0, "Corridor with turns");
     } else {
         throw BadInput("generate: unknown kind \"" + g.kind + "\" (spiral, corridor or room)");
     }
-    if (!g.name.empty()) maze.name = g.name;
-    if (!g.description.empty()) maze.extraKeys["description"] = g.description;
-    if (hasErrors(validateMaze(maze))) throw BadInput("generate: the generated maze is not valid");
+    if (!g.name.empty())
+        maze.name = g.name;
+    if (!g.description.empty())
+        maze.extraKeys["description"] = g.description;
+    if (hasErrors(validateMaze(maze)))
+        throw BadInput("generate: the generated maze is not valid");
     saveMazeFile(maze, g.out);
     std::cout << "qnav-cli generate: wrote " << g.out << " (" << maze.name << ")\n";
     return kExitSuccess;
@@ -264,8 +298,8 @@ int commandConvert(const ConvertOptions& c) {
         return out.str();
     };
     MazeImportOptions options;
-    options.format = c.format.empty() ? mazeFileFormatFromExtension(c.in)
-                                      : mazeFileFormatFromName(c.format);
+    options.format =
+        c.format.empty() ? mazeFileFormatFromExtension(c.in) : mazeFileFormatFromName(c.format);
     if (!options.format && !c.format.empty())
         throw BadInput("--format: expected micromouse, maz, aria or json, got \"" + c.format +
                        "\"");
@@ -308,14 +342,15 @@ int commandParams(bool markdown) {
         std::cout << "| key | default | unit | range | meaning |\n|---|---|---|---|---|\n";
         const SimulationParams defaults;
         for (const auto& spec : parameterSpecs())
-            std::cout << "| `" << spec.key << "` | " << spec.get(defaults) << " | " << spec.unit << " | "
-                      << spec.boundsText() << " | " << spec.description << " |\n";
+            std::cout << "| `" << spec.key << "` | " << spec.get(defaults) << " | " << spec.unit
+                      << " | " << spec.boundsText() << " | " << spec.description << " |\n";
         return kExitSuccess;
     }
     const SimulationParams defaults;
     for (const auto& spec : parameterSpecs())
-        std::cout << spec.key << " = " << spec.get(defaults) << (spec.unit.empty() ? "" : " " + spec.unit)
-                  << "  " << spec.boundsText() << "\n    " << spec.description << "\n";
+        std::cout << spec.key << " = " << spec.get(defaults)
+                  << (spec.unit.empty() ? "" : " " + spec.unit) << "  " << spec.boundsText()
+                  << "\n    " << spec.description << "\n";
     return kExitSuccess;
 }
 
@@ -324,7 +359,8 @@ int commandPresets() {
         std::cout << preset.name << ": " << preset.title << "\n    " << preset.description << "\n";
         if (!preset.settings.empty()) {
             std::cout << "    sets:";
-            for (const auto& [key, value] : preset.settings) std::cout << ' ' << key << '=' << value;
+            for (const auto& [key, value] : preset.settings)
+                std::cout << ' ' << key << '=' << value;
             std::cout << '\n';
         }
     }
@@ -334,36 +370,45 @@ int commandPresets() {
 }  // namespace
 
 int runCli(int argc, char** argv) {
-    CLI::App app{"qnav-cli: headless runs of QNav, the Q-learning AmigoBot of \"A Reinforcement "
-                 "Learning Based Robotic Navigation System\".\nExit status: 0 success, 2 bad input "
-                 "(usage, maze, parameter), 1 other failure."};
+    CLI::App app{
+        "qnav-cli: headless runs of QNav, the Q-learning AmigoBot of \"A Reinforcement "
+        "Learning Based Robotic Navigation System\".\nExit status: 0 success, 2 bad input "
+        "(usage, maze, parameter), 1 other failure."};
     app.require_subcommand(1);
     app.set_version_flag("--version", std::string("qnav-cli ") + QNAV_VERSION);
 
     RunOptions runOptions;
-    CLI::App* run = app.add_subcommand("run", "One run: writes DIR/steps.csv, DIR/qtable.csv, DIR/summary.json");
+    CLI::App* run = app.add_subcommand(
+        "run", "One run: writes DIR/steps.csv, DIR/qtable.csv, DIR/summary.json");
     addSimulationOptions(run, runOptions);
     run->add_option("--seed", runOptions.seed, "Seed of the run's random generator");
 
     RunOptions batchOptions;
-    CLI::App* batch = app.add_subcommand("batch", "Many seeds: writes DIR/runs.csv and DIR/summary.json");
+    CLI::App* batch =
+        app.add_subcommand("batch", "Many seeds: writes DIR/runs.csv and DIR/summary.json");
     addSimulationOptions(batch, batchOptions);
     batch->add_option("--seeds", batchOptions.seeds, "Seeds A..B (inclusive)")->required();
-    batch->add_option("--threads", batchOptions.threads, "Worker threads (default: all cores); results do not depend on it");
+    batch->add_option("--threads", batchOptions.threads,
+                      "Worker threads (default: all cores); results do not depend on it");
 
     std::vector<std::string> validateFiles;
-    CLI::App* validate = app.add_subcommand("validate", "Checks maze files; exit 2 if any has an error");
+    CLI::App* validate =
+        app.add_subcommand("validate", "Checks maze files; exit 2 if any has an error");
     validate->add_option("files", validateFiles, "Maze files")->required();
 
     GenerateOptions generateOptions;
-    CLI::App* generate = app.add_subcommand("generate", "Writes a generated maze (spiral, corridor or room)");
+    CLI::App* generate =
+        app.add_subcommand("generate", "Writes a generated maze (spiral, corridor or room)");
     generate->add_option("kind", generateOptions.kind, "spiral, corridor or room")->required();
     generate->add_option("out", generateOptions.out, "Output maze file")->required();
-    generate->add_option("--segments", generateOptions.segments, "Spiral wall segments (8 = two turns)");
+    generate->add_option("--segments", generateOptions.segments,
+                         "Spiral wall segments (8 = two turns)");
     generate->add_option("--width-mm", generateOptions.widthMm, "Spiral corridor width, mm");
     generate->add_flag("--clockwise", generateOptions.clockwise, "Mirror the spiral");
-    generate->add_option("--rotate-deg", generateOptions.rotateDeg, "Rotate the spiral about the start");
-    generate->add_option("--style", generateOptions.style, "walls, or cones (Fig. 7: cones inside, boxes outside)");
+    generate->add_option("--rotate-deg", generateOptions.rotateDeg,
+                         "Rotate the spiral about the start");
+    generate->add_option("--style", generateOptions.style,
+                         "walls, or cones (Fig. 7: cones inside, boxes outside)");
     generate->add_option("--seed", generateOptions.seed, "Room obstacle placement seed");
     generate->add_option("--name", generateOptions.name, "Maze name");
     generate->add_option("--description", generateOptions.description, "Maze description");
@@ -381,7 +426,8 @@ int runCli(int argc, char** argv) {
                         "micromouse, maz, aria or json (default: from IN's extension)");
 
     bool markdown = false;
-    CLI::App* params = app.add_subcommand("params", "Lists every parameter key with its default, unit and meaning");
+    CLI::App* params = app.add_subcommand(
+        "params", "Lists every parameter key with its default, unit and meaning");
     params->add_flag("--markdown", markdown, "As a Markdown table");
     CLI::App* presetList = app.add_subcommand("presets", "Lists the named parameter sets");
     ClassroomCommands classroom(app);  // reproduce, compare, scenarios
@@ -389,19 +435,28 @@ int runCli(int argc, char** argv) {
     try {
         app.parse(argc, argv);
     } catch (const CLI::ParseError& e) {
-        if (e.get_exit_code() == 0) return app.exit(e);  // --help, --version
+        if (e.get_exit_code() == 0)
+            return app.exit(e);  // --help, --version
         std::cerr << "qnav-cli: error: " << e.what() << "\n(see qnav-cli --help)\n";
         return kExitBadInput;
     }
     try {
-        if (run->parsed()) return commandRun(runOptions);
-        if (batch->parsed()) return commandBatch(batchOptions);
-        if (validate->parsed()) return commandValidate(validateFiles);
-        if (generate->parsed()) return commandGenerate(generateOptions);
-        if (convert->parsed()) return commandConvert(convertOptions);
-        if (params->parsed()) return commandParams(markdown);
-        if (presetList->parsed()) return commandPresets();
-        if (auto status = classroom.runParsed()) return *status;
+        if (run->parsed())
+            return commandRun(runOptions);
+        if (batch->parsed())
+            return commandBatch(batchOptions);
+        if (validate->parsed())
+            return commandValidate(validateFiles);
+        if (generate->parsed())
+            return commandGenerate(generateOptions);
+        if (convert->parsed())
+            return commandConvert(convertOptions);
+        if (params->parsed())
+            return commandParams(markdown);
+        if (presetList->parsed())
+            return commandPresets();
+        if (auto status = classroom.runParsed())
+            return *status;
     } catch (const BadInput& e) {
         std::cerr << "qnav-cli: error: " << e.what() << '\n';
         return kExitBadInput;

@@ -39,7 +39,8 @@ void addBoxLine(Maze& maze, const Vec2& a, const Vec2& b, const Vec2& outward,
     const Vec2 along = (b - a) / length;
     const double angleDeg = radToDeg(std::atan2(along.y(), along.x()));
     for (int i = 0; i < count; ++i) {
-        const Vec2 centre = a + along * ((i + 0.5) * boxLength) + outward * (spec.boxThicknessM / 2);
+        const Vec2 centre =
+            a + along * ((i + 0.5) * boxLength) + outward * (spec.boxThicknessM / 2);
         maze.boxes.push_back({centre, {boxLength, spec.boxThicknessM}, angleDeg});
     }
 }
@@ -47,8 +48,10 @@ void addBoxLine(Maze& maze, const Vec2& a, const Vec2& b, const Vec2& outward,
 }  // namespace
 
 Maze makeSpiral(const SpiralSpec& spec) {
-    if (spec.segments < 5) throw std::invalid_argument("a spiral needs at least 5 segments");
-    if (!(spec.corridorWidthM > 0.4)) throw std::invalid_argument("corridor width must exceed 0.4 m");
+    if (spec.segments < 5)
+        throw std::invalid_argument("a spiral needs at least 5 segments");
+    if (!(spec.corridorWidthM > 0.4))
+        throw std::invalid_argument("corridor width must exceed 0.4 m");
     const double w = spec.corridorWidthM;
     // Canonical spiral (counter-clockwise, unrotated): vertices start at (0, 0) and head east,
     // north, west, south with lengths 1, 1, 2, 2, ... w; shifted by (-w/2, -w/2) so that the
@@ -85,8 +88,8 @@ Maze makeSpiral(const SpiralSpec& spec) {
     // N-5, parallel and one corridor inwards) and the end of the last segment.
     const Vec2 innerEnd = vertices[static_cast<std::size_t>(spec.segments - 4)];
     const Vec2 outerEnd = vertices.back();
-    const Vec2 corners[4] = {innerEnd, outerEnd, {innerEnd.x(), outerEnd.y()},
-                             {outerEnd.x(), innerEnd.y()}};
+    const Vec2 corners[4] = {
+        innerEnd, outerEnd, {innerEnd.x(), outerEnd.y()}, {outerEnd.x(), innerEnd.y()}};
     Vec2 lo = placement.apply(corners[0]), hi = lo;
     for (const auto& c : corners) {
         lo = lo.cwiseMin(placement.apply(c));
@@ -100,7 +103,8 @@ Maze makeSpiral(const SpiralSpec& spec) {
 }
 
 Maze makeCorridor(const std::vector<Vec2>& pathM, double widthM, const std::string& name) {
-    if (pathM.size() < 2) throw std::invalid_argument("a corridor needs at least two points");
+    if (pathM.size() < 2)
+        throw std::invalid_argument("a corridor needs at least two points");
     const double h = widthM / 2.0;
     auto leftNormal = [](const Vec2& d) { return Vec2{-d.y(), d.x()}; };
     std::vector<Vec2> left, right;
@@ -151,8 +155,11 @@ Maze makeOpenRoom(const Vec2& sizeM, double doorWidthM, std::uint64_t seed) {
     maze.name = "Open room with obstacles";
     const double W = sizeM.x(), H = sizeM.y();
     const double doorLo = H / 2 - doorWidthM / 2, doorHi = H / 2 + doorWidthM / 2;
-    maze.walls = {{{0, 0}, {W, 0}},      {{W, 0}, {W, doorLo}}, {{W, doorHi}, {W, H}},
-                  {{W, H}, {0, H}},      {{0, H}, {0, 0}}};
+    maze.walls = {{{0, 0}, {W, 0}},
+                  {{W, 0}, {W, doorLo}},
+                  {{W, doorHi}, {W, H}},
+                  {{W, H}, {0, H}},
+                  {{0, H}, {0, 0}}};
     maze.start = {{0.6, H / 2}, 0.0};
     maze.exit = {{W, doorLo}, {W + 0.6, doorHi}};
     Rng rng(seed);
@@ -160,9 +167,12 @@ Maze makeOpenRoom(const Vec2& sizeM, double doorWidthM, std::uint64_t seed) {
     for (int attempt = 0; attempt < 200 && maze.boxes.size() + maze.cones.size() < 9; ++attempt) {
         const Vec2 c{1.5 + rng.uniform01() * (W - 3.0), 0.6 + rng.uniform01() * (H - 1.2)};
         bool clear = true;
-        for (const auto& b : maze.boxes) clear = clear && (b.centerM - c).norm() > 1.1;
-        for (const auto& k : maze.cones) clear = clear && (k.centerM - c).norm() > 1.1;
-        if (!clear) continue;
+        for (const auto& b : maze.boxes)
+            clear = clear && (b.centerM - c).norm() > 1.1;
+        for (const auto& k : maze.cones)
+            clear = clear && (k.centerM - c).norm() > 1.1;
+        if (!clear)
+            continue;
         if (rng.uniform01() < 0.5)
             maze.boxes.push_back({c, {0.4, 0.3}, std::round(rng.uniform01() * 8) * 22.5});
         else
@@ -174,8 +184,10 @@ Maze makeOpenRoom(const Vec2& sizeM, double doorWidthM, std::uint64_t seed) {
 }
 
 Maze makeGridMaze(const GridMazeSpec& spec) {
-    if (spec.rows < 1 || spec.columns < 1) throw std::invalid_argument("a grid maze needs cells");
-    if (!(spec.cellSizeM >= 0.6)) throw std::invalid_argument("cells must be at least 0.6 m");
+    if (spec.rows < 1 || spec.columns < 1)
+        throw std::invalid_argument("a grid maze needs cells");
+    if (!(spec.cellSizeM >= 0.6))
+        throw std::invalid_argument("cells must be at least 0.6 m");
     const int rows = spec.rows, columns = spec.columns;
     const double c = spec.cellSizeM;
     // eastOpen[r][k]: no wall between (r, k) and (r, k + 1); northOpen likewise upwards.
@@ -200,8 +212,10 @@ Maze makeGridMaze(const GridMazeSpec& spec) {
             continue;
         }
         const auto [nr, nk] = unvisited[rng.uniformIndex(unvisited.size())];
-        if (nr != r) northOpen[std::min(r, nr)][k] = true;
-        else eastOpen[r][std::min(k, nk)] = true;
+        if (nr != r)
+            northOpen[std::min(r, nr)][k] = true;
+        else
+            eastOpen[r][std::min(k, nk)] = true;
         visited[nr][nk] = true;
         stack.push_back({nr, nk});
     }
@@ -215,7 +229,8 @@ Maze makeGridMaze(const GridMazeSpec& spec) {
         int runStart = -1;
         for (int k = 0; k <= columns; ++k) {
             const bool wall = k < columns && (j == 0 || j == rows || !northOpen[j - 1][k]);
-            if (wall && runStart < 0) runStart = k;
+            if (wall && runStart < 0)
+                runStart = k;
             if (!wall && runStart >= 0) {
                 maze.walls.push_back({{runStart * c, j * c}, {k * c, j * c}});
                 runStart = -1;
@@ -227,7 +242,8 @@ Maze makeGridMaze(const GridMazeSpec& spec) {
         int runStart = -1;
         for (int r = 0; r <= rows; ++r) {
             const bool wall = r < rows && (i == 0 || !eastOpen[r][i - 1]);
-            if (wall && runStart < 0) runStart = r;
+            if (wall && runStart < 0)
+                runStart = r;
             if (!wall && runStart >= 0) {
                 maze.walls.push_back({{i * c, runStart * c}, {i * c, r * c}});
                 runStart = -1;

@@ -31,7 +31,7 @@ struct DecisionDetail {
 };
 
 class Simulation {
-public:
+  public:
     Simulation(Maze maze, SimulationParams params);
     ~Simulation();
     Simulation(const Simulation&) = delete;
@@ -86,7 +86,7 @@ public:
     /// (the timeline). Uses no random numbers and changes nothing.
     SonarScan idealScanAt(const Pose2& pose) const;
 
-private:
+  private:
     void beginEpisode();
     void sense();
     ActionProbabilities policyProbabilities(int state, const GroupedDistances& d, double tau) const;
