@@ -451,8 +451,10 @@ void MainWindow::exportFigure(QWidget* source, const QString& baseName) {
 }
 
 void MainWindow::prepareForScreenshot() {
+    // The run-mode docks; the editor's own docks appear in edit mode only.
     for (QDockWidget* d : findChildren<QDockWidget*>())
-        d->show();
+        if (!d->property("qnavEditorDock").toBool())
+            d->show();
     liveView_->refreshAll();
     charts_->update(liveView_->series(), controller_->simulation().encoder());  // every tab
     view_->fitToMaze();

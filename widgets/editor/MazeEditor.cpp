@@ -75,6 +75,7 @@ void MazeEditor::buildDocks() {
                        Qt::DockWidgetArea area) {
         auto* d = new QDockWidget(title, window_);
         d->setObjectName(name);
+        d->setProperty("qnavEditorDock", true);  // shown in edit mode only
         d->setWidget(content);
         window_->addDockWidget(area, d);
         d->hide();
