@@ -22,6 +22,8 @@
 #include <QPainter>
 
 #include <QElapsedTimer>
+#include <algorithm>
+#include <cstdio>
 #include <memory>
 #include <random>
 
@@ -116,8 +118,13 @@ void copyPrefix(const History& source, std::size_t count, History& target) {
     }
 }
 
-/// One chart refresh with ~10^6 steps recorded: fold in the ~300 steps a frame-rate run adds
-/// between refreshes, replace the visible chart's series, repaint the chart view.
+/// One chart refresh with ~10^6 steps recorded: fold in the steps a run at the fastest speed adds
+/// between two refreshes (LiveView::kChartRefreshMs = 250 ms of ~250 decisions per 16 ms frame,
+/// about 4000), replace the visible chart's series, repaint the chart view as the GUI does
+/// (antialiased). Reports the mean and the slowest refresh.
+/// Refreshes per benchmark: each adds new steps, and the source histories hold 1.4 10^6.
+constexpr int kRefreshes = 90;
+
 void chartRefresh(benchmark::State& state, const History& source, HistoryCharts::Figure figure) {
     constexpr std::size_t kSteps = 1'000'000;
     History growing;
@@ -127,15 +134,18 @@ void chartRefresh(benchmark::State& state, const History& source, HistoryCharts:
     series.consume(growing, 6);
     HistoryCharts charts;
     QChartView view(charts.chart(figure));
-    view.resize(1100, 300);  // the charts dock of a 1600 x 1000 window
+    view.setRenderHint(QPainter::Antialiasing);  // as MainWindow's chart views
+    view.resize(1100, 300);  // wider than the charts dock of a 1600 x 1000 window
     view.show();
-    QImage canvas(view.size(), QImage::Format_ARGB32_Premultiplied);
+    QCoreApplication::processEvents();
+    constexpr int kStepsPerRefresh = 4000;
     std::size_t next = kSteps;
     double updateMs = 0, renderMs = 0;
+    std::vector<double> refreshMs;
     for (auto _ : state) {
         QElapsedTimer t;
         t.start();
-        for (int k = 0; k < 300 && next < source.size(); ++k) {
+        for (int k = 0; k < kStepsPerRefresh && next < source.size(); ++k) {
             if (growing.episodes().size() < source.episodes().size() &&
                 next == source.episodes()[growing.episodes().size()].firstStep) {
                 const auto& e = source.episodes()[growing.episodes().size()];
@@ -146,37 +156,56 @@ void chartRefresh(benchmark::State& state, const History& source, HistoryCharts:
         series.consume(growing, 6);
         charts.update(series, encoder, HistoryCharts::figureBit(figure));
         const auto updated = t.nsecsElapsed();
-        QPainter painter(&canvas);
-        view.render(&painter);
-        painter.end();
+        view.viewport()->repaint();  // a real paint event, into the window's backing store
+        if (qEnvironmentVariableIsSet("QNAV_BENCH_TRACE"))
+            std::fprintf(stderr, "refresh %zu: update %.2f ms, total %.2f ms, full redraws %d\n",
+                         refreshMs.size(), static_cast<double>(updated) / 1e6,
+                         static_cast<double>(t.nsecsElapsed()) / 1e6,
+                         charts.fullRedrawCount(figure));
         updateMs += static_cast<double>(updated) / 1e6;
         renderMs += static_cast<double>(t.nsecsElapsed() - updated) / 1e6;
+        refreshMs.push_back(static_cast<double>(t.nsecsElapsed()) / 1e6);
     }
     const double n = static_cast<double>(state.iterations());
     state.counters["update_ms"] = updateMs / n;
     state.counters["render_ms"] = renderMs / n;
+    // The first refresh lays the chart out and draws everything once; the rest are the steady
+    // state. The slowest one includes the full redraws after an axis range change.
+    refreshMs.erase(refreshMs.begin());
+    std::sort(refreshMs.begin(), refreshMs.end());
+    state.counters["median_refresh_ms"] = refreshMs[refreshMs.size() / 2];
+    state.counters["slowest_refresh_ms"] = refreshMs.back();
     state.counters["steps_recorded"] = static_cast<double>(growing.size());
-    state.counters["points_per_series"] = static_cast<double>(series.q(0, 0).points().size());
+    state.counters["full_redraws"] = charts.fullRedrawCount(figure);
+    std::size_t points = 0;
+    for (int s = 0; s < 6; ++s)
+        for (int a = 0; a < 3; ++a)
+            points += static_cast<std::size_t>(series.q(s, a).points().size());
+    state.counters["q_points_drawn"] = static_cast<double>(points);
 }
 
 void BM_ChartRefresh_RealRun_1e6Steps_AllQValues(benchmark::State& state) {
-    chartRefresh(state, realHistory(1'100'000), HistoryCharts::Figure::AllQValues);
+    chartRefresh(state, realHistory(1'400'000), HistoryCharts::Figure::AllQValues);
 }
-BENCHMARK(BM_ChartRefresh_RealRun_1e6Steps_AllQValues)->Unit(benchmark::kMillisecond)->MinTime(2.0);
+BENCHMARK(BM_ChartRefresh_RealRun_1e6Steps_AllQValues)
+    ->Unit(benchmark::kMillisecond)
+    ->Iterations(kRefreshes);
 
 void BM_ChartRefresh_RealRun_1e6Steps_Actions(benchmark::State& state) {
-    chartRefresh(state, realHistory(1'100'000), HistoryCharts::Figure::Actions);
+    chartRefresh(state, realHistory(1'400'000), HistoryCharts::Figure::Actions);
 }
-BENCHMARK(BM_ChartRefresh_RealRun_1e6Steps_Actions)->Unit(benchmark::kMillisecond)->MinTime(2.0);
+BENCHMARK(BM_ChartRefresh_RealRun_1e6Steps_Actions)
+    ->Unit(benchmark::kMillisecond)
+    ->Iterations(kRefreshes);
 
 /// Worst case: every Q-value jumps across its whole range in every bucket (random rewards).
 void BM_ChartRefresh_WorstCase_1e6Steps_AllQValues(benchmark::State& state) {
-    static const History synthetic = syntheticHistory(1'100'000);
+    static const History synthetic = syntheticHistory(1'400'000);
     chartRefresh(state, synthetic, HistoryCharts::Figure::AllQValues);
 }
 BENCHMARK(BM_ChartRefresh_WorstCase_1e6Steps_AllQValues)
     ->Unit(benchmark::kMillisecond)
-    ->MinTime(2.0);
+    ->Iterations(kRefreshes);
 
 }  // namespace
 

@@ -9,6 +9,7 @@ add_library(qnav_widgets STATIC
   RewardTableModel.h RewardTableModel.cpp
   MinMaxDownsampler.h MinMaxDownsampler.cpp
   HistorySeries.h HistorySeries.cpp
+  PlotLineLayer.h PlotLineLayer.cpp
   HistoryCharts.h HistoryCharts.cpp
   QSeriesToggles.h QSeriesToggles.cpp
   ParametersPanel.h ParametersPanel.cpp

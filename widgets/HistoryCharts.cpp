@@ -9,6 +9,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <functional>
 
 namespace qnav {
 
@@ -36,7 +37,7 @@ void attach(QChart* chart, QAbstractSeries* series, QAbstractAxis* x, QAbstractA
     series->attachAxis(y);
 }
 
-/// Sets an axis to [lo, hi] with a little headroom; a flat range gets +-1.
+/// Sets an axis to [lo, hi] with a little headroom; a flat range gets +-1 (the learning curve).
 void setRange(QValueAxis* axis, double lo, double hi, bool pad = true) {
     if (!(hi > lo)) {
         lo -= 1.0;
@@ -77,11 +78,14 @@ HistoryCharts::HistoryCharts(QObject* parent) : QObject(parent) {
     for (int f = 0; f < kFigureCount; ++f)
         charts_[static_cast<std::size_t>(f)] = makeChart(figureTitle(static_cast<Figure>(f)));
 
-    // Fig. 10 and 11 axes; their series are built when the state count is known.
+    // Fig. 10 and 11 axes and line layers; their series are built when the state count is known.
     for (Figure f : {Figure::AllQValues, Figure::StateQValues}) {
         QChart* c = chart(f);
-        c->addAxis(valueAxis(tr("step")), Qt::AlignBottom);
-        c->addAxis(valueAxis(tr("Q value")), Qt::AlignLeft);
+        auto* x = valueAxis(tr("step"));
+        auto* y = valueAxis(tr("Q value"));
+        c->addAxis(x, Qt::AlignBottom);
+        c->addAxis(y, Qt::AlignLeft);
+        (f == Figure::AllQValues ? qLayer_ : chosenLayer_) = new PlotLineLayer(c, x, y);
     }
 
     // Fig. 9: the action code over steps, drawn as a step plot.
@@ -102,6 +106,8 @@ HistoryCharts::HistoryCharts(QObject* parent) : QObject(parent) {
         actionSeries_->setName(tr("action"));
         actionSeries_->setPen(QPen(QColor(40, 80, 160), 1.2));
         attach(c, actionSeries_, x, y);
+        actionLayer_ = new PlotLineLayer(c, x, y);
+        actionLayer_->setSeries({actionSeries_});
         c->legend()->hide();
     }
 
@@ -147,6 +153,11 @@ HistoryCharts::HistoryCharts(QObject* parent) : QObject(parent) {
         rewardSeries_->setPen(QPen(QColor(30, 140, 120, 180), 1));
         attach(c, tauSeries_, x, yTau);
         attach(c, rewardSeries_, x, yReward);
+        // Reward below tau: it is the noisier line.
+        rewardLayer_ = new PlotLineLayer(c, x, yReward);
+        rewardLayer_->setSeries({rewardSeries_});
+        tauLayer_ = new PlotLineLayer(c, x, yTau);
+        tauLayer_->setSeries({tauSeries_});
     }
     for (QChart* c : charts_)
         makeLegendToggleable(c);
@@ -257,6 +268,8 @@ void HistoryCharts::rebuildQSeries(const StateEncoder& encoder, int stateCount) 
         }
     c->legend()->setVisible(qLegendVisible_ && stateCount <= 12);
     makeLegendToggleable(c);
+    qLayer_->setSeries(qSeries_);
+    qDrawn_.assign(qSeries_.size(), 0);
     builtStateCount_ = stateCount;
     emit qSeriesRebuilt();
 }
@@ -264,6 +277,22 @@ void HistoryCharts::rebuildQSeries(const StateEncoder& encoder, int stateCount) 
 QLineSeries* HistoryCharts::qSeries(int state, int action) const {
     const auto i = static_cast<std::size_t>(state * 3 + action);
     return i < qSeries_.size() ? qSeries_[i] : nullptr;
+}
+
+int HistoryCharts::fullRedrawCount(Figure figure) const {
+    switch (figure) {
+        case Figure::AllQValues:
+            return qLayer_->fullRedrawCount();
+        case Figure::StateQValues:
+            return chosenLayer_->fullRedrawCount();
+        case Figure::Actions:
+            return actionLayer_->fullRedrawCount();
+        case Figure::TauReward:
+            return tauLayer_->fullRedrawCount() + rewardLayer_->fullRedrawCount();
+        case Figure::LearningCurve:
+            break;
+    }
+    return 0;
 }
 
 void HistoryCharts::setQLegendVisible(bool on) {
@@ -292,6 +321,8 @@ void HistoryCharts::rebuildChosenSeries(const StateEncoder& encoder) {
             attach(c, series, axisOf(c, Qt::Horizontal), axisOf(c, Qt::Vertical));
             chosenSeries_.push_back(series);
         }
+    chosenLayer_->setSeries(chosenSeries_);
+    chosenDrawn_.assign(chosenSeries_.size(), 0);
     makeLegendToggleable(c);
     builtChosenStates_ = chosenStates_;
 }
@@ -299,8 +330,8 @@ void HistoryCharts::rebuildChosenSeries(const StateEncoder& encoder) {
 namespace {
 
 /// Brings the axis to a nice range covering [lo, hi], but only when the current range does not
-/// cover it or is far too wide: every range change re-maps every point of every series on the
-/// axis, which a refresh with 10^6 steps recorded must not pay each time. Growing axes get 25%
+/// cover it or is far too wide: every range change redraws every line on the axis from scratch,
+/// which a refresh with 10^6 steps recorded must not pay each time. Growing axes get 25%
 /// headroom so they change rarely.
 bool axisNeedsRange(const QValueAxis* axis, double lo, double hi) {
     const double span = std::max(hi - lo, 1e-9);
@@ -319,21 +350,55 @@ void applyRange(QValueAxis* axis, double lo, double hi, bool growing) {
     axis->applyNiceNumbers();
 }
 
-/// Replaces the series' points, fitting the axes first; the series are emptied before a range
-/// change so that their old points are not re-mapped for nothing.
-void refill(const std::vector<QLineSeries*>& lines, const std::vector<QList<QPointF>>& points,
-            QValueAxis* x, double xLo, double xHi, QValueAxis* y, double yLo, double yHi) {
-    const bool xChange = x && axisNeedsRange(x, xLo, xHi);
-    const bool yChange = y && axisNeedsRange(y, yLo, yHi);
-    if (xChange || yChange)
-        for (QLineSeries* line : lines)
-            line->clear();
-    if (xChange)
+constexpr std::uint64_t kDrawnEmpty = ~std::uint64_t{0};
+
+std::uint64_t revisionOf(const MinMaxDownsampler* source) {
+    return source ? source->revision() : kDrawnEmpty;
+}
+
+/// A line's points from its downsampler, and how many of them are final.
+using PointsOf = std::function<QList<QPointF>(const MinMaxDownsampler&, qsizetype* stable)>;
+
+QList<QPointF> plainPoints(const MinMaxDownsampler& data, qsizetype* stable) {
+    return data.points(0.0, stable);
+}
+
+/// Fig. 9 as a step plot: each sample becomes a horizontal run to the next. Point k of the
+/// samples is point 2k of the steps, so the first `s` samples give 2s - 1 final points.
+QList<QPointF> steppedPoints(const MinMaxDownsampler& data, qsizetype* stable) {
+    qsizetype stableSamples = 0;
+    const QList<QPointF> samples = data.points(0.0, &stableSamples);
+    QList<QPointF> stepped;
+    stepped.reserve(samples.size() * 2);
+    for (qsizetype i = 0; i < samples.size(); ++i) {
+        if (i > 0)
+            stepped.append({samples[i].x(), samples[i - 1].y()});
+        stepped.append(samples[i]);
+    }
+    *stable = std::max<qsizetype>(0, 2 * stableSamples - 1);
+    return stepped;
+}
+
+/// Fits the axes, then hands every line whose source changed since it was last drawn (`drawn`
+/// holds the source revisions drawn, 0 for never) its new points and how many are final. Axis
+/// changes cost nothing here: the layer redraws itself once at the new scale.
+void refill(PlotLineLayer& layer, const std::vector<const MinMaxDownsampler*>& sources,
+            std::vector<std::uint64_t>& drawn, const PointsOf& pointsOf, QValueAxis* x, double xLo,
+            double xHi, QValueAxis* y, double yLo, double yHi) {
+    drawn.resize(layer.lineCount(), 0);
+    if (x && axisNeedsRange(x, xLo, xHi))
         applyRange(x, xLo, xHi, true);
-    if (yChange)
+    if (y && axisNeedsRange(y, yLo, yHi))
         applyRange(y, yLo, yHi, false);
-    for (std::size_t i = 0; i < lines.size(); ++i)
-        lines[i]->replace(points[i]);
+    for (std::size_t i = 0; i < layer.lineCount(); ++i) {
+        const MinMaxDownsampler* source = i < sources.size() ? sources[i] : nullptr;
+        if (drawn[i] == revisionOf(source))
+            continue;
+        qsizetype stable = 0;
+        QList<QPointF> points = source ? pointsOf(*source, &stable) : QList<QPointF>();
+        layer.setPoints(i, std::move(points), stable, source ? source->layoutRevision() : 0);
+        drawn[i] = revisionOf(source);
+    }
 }
 
 }  // namespace
@@ -356,46 +421,45 @@ void HistoryCharts::update(const HistorySeries& series, const StateEncoder& enco
     auto wanted = [figures](Figure f) { return (figures & (1u << static_cast<unsigned>(f))) != 0; };
     const double steps = std::max<double>(1.0, static_cast<double>(series.stepCount()));
     const bool haveData = series.stepCount() > 0 && series.stateCount() == stateCount;
-    auto qPoints = [&](int state, int action, double& lo, double& hi) {
-        if (!haveData)
-            return QList<QPointF>();
-        const auto& data = series.q(state, action);
-        lo = std::min(lo, data.minimum());
-        hi = std::max(hi, data.maximum());
-        return data.points();
+    // The Q-value lines' sources and the range of their values.
+    auto qSources = [&](const std::vector<std::pair<int, int>>& cells, double& lo, double& hi) {
+        std::vector<const MinMaxDownsampler*> sources;
+        for (const auto& [state, action] : cells) {
+            if (!haveData) {
+                sources.push_back(nullptr);
+                continue;
+            }
+            const MinMaxDownsampler& data = series.q(state, action);
+            lo = std::min(lo, data.minimum());
+            hi = std::max(hi, data.maximum());
+            sources.push_back(&data);
+        }
+        return sources;
     };
     if (wanted(Figure::AllQValues)) {
         double lo = 0, hi = 0;
-        std::vector<QList<QPointF>> points;
+        std::vector<std::pair<int, int>> cells;
         for (int s = 0; s < stateCount; ++s)
             for (int a = 0; a < 3; ++a)
-                points.push_back(qPoints(s, a, lo, hi));
+                cells.emplace_back(s, a);
+        const auto sources = qSources(cells, lo, hi);
         QChart* c = chart(Figure::AllQValues);
-        refill(qSeries_, points, axisOf(c, Qt::Horizontal), 0, steps, axisOf(c, Qt::Vertical), lo,
-               hi);
+        refill(*qLayer_, sources, qDrawn_, plainPoints, axisOf(c, Qt::Horizontal), 0, steps,
+               axisOf(c, Qt::Vertical), lo, hi);
     }
     if (wanted(Figure::StateQValues)) {
         double lo = 0, hi = 0;
-        std::vector<QList<QPointF>> points;
+        std::vector<std::pair<int, int>> cells;
         for (std::size_t i = 0; i < chosenSeries_.size(); ++i)
-            points.push_back(qPoints(chosenStates_[i / 3], static_cast<int>(i % 3), lo, hi));
+            cells.emplace_back(chosenStates_[i / 3], static_cast<int>(i % 3));
+        const auto sources = qSources(cells, lo, hi);
         QChart* c = chart(Figure::StateQValues);
-        refill(chosenSeries_, points, axisOf(c, Qt::Horizontal), 0, steps, axisOf(c, Qt::Vertical),
-               lo, hi);
+        refill(*chosenLayer_, sources, chosenDrawn_, plainPoints, axisOf(c, Qt::Horizontal), 0,
+               steps, axisOf(c, Qt::Vertical), lo, hi);
     }
-    if (wanted(Figure::Actions)) {
-        // A step plot: each sample becomes a horizontal run to the next.
-        const QList<QPointF> samples = series.actions().points();
-        QList<QPointF> stepped;
-        stepped.reserve(samples.size() * 2);
-        for (qsizetype i = 0; i < samples.size(); ++i) {
-            if (i > 0)
-                stepped.append({samples[i].x(), samples[i - 1].y()});
-            stepped.append(samples[i]);
-        }
-        refill({actionSeries_}, {stepped}, axisOf(chart(Figure::Actions), Qt::Horizontal), 0, steps,
-               nullptr, 0, 0);
-    }
+    if (wanted(Figure::Actions))
+        refill(*actionLayer_, {&series.actions()}, actionDrawn_, steppedPoints,
+               axisOf(chart(Figure::Actions), Qt::Horizontal), 0, steps, nullptr, 0, 0);
     if (wanted(Figure::LearningCurve)) {
         QList<QPointF> all, escaped, failed;
         double most = 1;
@@ -417,9 +481,9 @@ void HistoryCharts::update(const HistorySeries& series, const StateEncoder& enco
     }
     if (wanted(Figure::TauReward)) {
         QChart* c = chart(Figure::TauReward);
-        refill({tauSeries_}, {series.tau().points()}, axisOf(c, Qt::Horizontal), 0, steps,
-               axisOf(c, Qt::Vertical, 0), 0, std::max(1e-3, series.tau().maximum()));
-        refill({rewardSeries_}, {series.reward().points()}, nullptr, 0, 0,
+        refill(*tauLayer_, {&series.tau()}, tauDrawn_, plainPoints, axisOf(c, Qt::Horizontal), 0,
+               steps, axisOf(c, Qt::Vertical, 0), 0, std::max(1e-3, series.tau().maximum()));
+        refill(*rewardLayer_, {&series.reward()}, rewardDrawn_, plainPoints, nullptr, 0, 0,
                axisOf(c, Qt::Vertical, 1), std::min(0.0, series.reward().minimum()),
                std::max(0.0, series.reward().maximum()));
     }

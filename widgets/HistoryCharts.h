@@ -6,6 +6,7 @@
 
 #include "core/learning/StateEncoder.h"
 #include "widgets/HistorySeries.h"
+#include "widgets/PlotLineLayer.h"
 
 #include <QChart>
 #include <QLineSeries>
@@ -35,7 +36,8 @@ class HistoryCharts : public QObject {
     static constexpr unsigned kAllFigures = (1u << kFigureCount) - 1;
     static constexpr unsigned figureBit(Figure f) { return 1u << static_cast<unsigned>(f); }
     /// Re-reads the series into the charts selected by `figures` (bits of figureBit): at most
-    /// two points per bucket per series. Hidden charts need not be updated.
+    /// two points per bucket per series, only for the series that changed. Hidden charts need
+    /// not be updated.
     void update(const HistorySeries& series, const StateEncoder& encoder,
                 unsigned figures = kAllFigures);
     /// Which states Fig. 11 shows (encoder state indices).
@@ -44,8 +46,12 @@ class HistoryCharts : public QObject {
     /// Larger fonts and lines for presentation mode.
     void setPresentationScale(double scale);
 
-    /// The Fig. 10 line of Q(state, action), or null.
+    /// The Fig. 10 series of Q(state, action), or null: its name, pen and visibility (the legend,
+    /// the toggles); its points are drawn by qLayer().
     QLineSeries* qSeries(int state, int action) const;
+    const PlotLineLayer* qLayer() const { return qLayer_; }
+    /// How often the figure's lines were redrawn from scratch on screen (benchmark, tests).
+    int fullRedrawCount(Figure figure) const;
     int qStateCount() const { return builtStateCount_; }
     /// Shows the Fig. 10 legend inside the chart (for exported figures); the GUI uses its own
     /// grid of check boxes instead, since 18 entries do not fit beside a short chart.
@@ -67,7 +73,14 @@ class HistoryCharts : public QObject {
 
     /// Guarded: a QChartView that shows a chart owns it and may delete it first.
     std::array<QPointer<QChart>, kFigureCount> charts_{};
+    // The step-indexed lines are drawn by PlotLineLayers (owned by their charts); each line's
+    // QLineSeries holds no points, only its name, pen and visibility (the legend, the toggles).
     std::vector<QLineSeries*> qSeries_;
+    PlotLineLayer* qLayer_ = nullptr;
+    PlotLineLayer* chosenLayer_ = nullptr;
+    PlotLineLayer* actionLayer_ = nullptr;
+    PlotLineLayer* tauLayer_ = nullptr;
+    PlotLineLayer* rewardLayer_ = nullptr;
     std::vector<QLineSeries*> chosenSeries_;
     std::vector<int> chosenStates_;
     std::vector<int> builtChosenStates_;
@@ -77,6 +90,8 @@ class HistoryCharts : public QObject {
     QScatterSeries* failedSeries_ = nullptr;
     QLineSeries* tauSeries_ = nullptr;
     QLineSeries* rewardSeries_ = nullptr;
+    /// Source revisions each line last drew (see MinMaxDownsampler::revision()).
+    std::vector<std::uint64_t> qDrawn_, chosenDrawn_, actionDrawn_, tauDrawn_, rewardDrawn_;
     int builtStateCount_ = -1;
     double scale_ = 1.0;
     bool qLegendVisible_ = false;

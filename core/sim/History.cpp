@@ -27,17 +27,12 @@ void History::beginEpisode(int episode, const std::vector<double>& initialQ) {
 }
 
 void History::append(const StepRecord& step) {
-    // Grow by an eighth instead of the library's doubling: doubling can leave half the capacity
-    // unused, which would take the history past its budget of 64 bytes a step (StepRecord.h).
-    if (steps_.size() == steps_.capacity())
-        steps_.reserve(steps_.size() + std::max<std::size_t>(steps_.size() / 8, 4096));
-    steps_.push_back(step);
+    steps_.push_back(step);  // never moves the steps already stored (see ChunkedLog)
     ++episodes_.back().stepCount;
 }
 
 std::size_t History::memoryBytes() const {
-    std::size_t bytes =
-        steps_.capacity() * sizeof(StepRecord) + episodes_.capacity() * sizeof(EpisodeRecord);
+    std::size_t bytes = steps_.memoryBytes() + episodes_.capacity() * sizeof(EpisodeRecord);
     for (const auto& e : episodes_)
         bytes += e.initialQ.capacity() * sizeof(double);
     return bytes;

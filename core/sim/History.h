@@ -2,6 +2,7 @@
 // Everything a run has done: a compact record per step and a record per episode. Owned by the
 // Simulation; readers (CSV writer, GUI charts and timeline) take a const reference.
 
+#include "core/common/ChunkedLog.h"
 #include "core/common/Geometry.h"
 #include "core/sim/StepRecord.h"
 
@@ -25,7 +26,7 @@ struct EpisodeRecord {
 
 class History {
   public:
-    const std::vector<StepRecord>& steps() const { return steps_; }
+    const ChunkedLog<StepRecord>& steps() const { return steps_; }
     const std::vector<EpisodeRecord>& episodes() const { return episodes_; }
     std::size_t size() const { return steps_.size(); }
 
@@ -48,7 +49,7 @@ class History {
     std::size_t episodeOfStep(std::size_t index) const;
 
   private:
-    std::vector<StepRecord> steps_;
+    ChunkedLog<StepRecord> steps_;
     std::vector<EpisodeRecord> episodes_;
 };
 

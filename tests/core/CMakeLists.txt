@@ -1,4 +1,5 @@
-qnav_core_test(test_core_common common/RngTest.cpp common/NumberFormatTest.cpp common/AtomicFileSetTest.cpp)
+qnav_core_test(test_core_common common/RngTest.cpp common/NumberFormatTest.cpp common/AtomicFileSetTest.cpp
+               common/ChunkedLogTest.cpp)
 qnav_core_test(test_core_robot robot/SonarModelTest.cpp)
 qnav_core_test(test_core_maze maze/MazeJsonTest.cpp maze/MazeValidatorTest.cpp maze/MazeGeneratorsTest.cpp
                maze/MazeImportersTest.cpp)
