@@ -5,6 +5,7 @@
 #include <Eigen/Core>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 
 #include <numbers>
@@ -51,6 +52,15 @@ inline double pointSegmentDistance(const Vec2& p, const Vec2& a, const Vec2& b) 
     double t = len2 > 0.0 ? (p - a).dot(ab) / len2 : 0.0;
     t = t < 0.0 ? 0.0 : (t > 1.0 ? 1.0 : t);
     return (p - (a + t * ab)).norm();
+}
+
+/// True when p lies inside or on the counter-clockwise convex polygon (left of every edge).
+template <std::size_t N>
+bool pointInConvex(const Vec2& p, const std::array<Vec2, N>& polygon) {
+    for (std::size_t i = 0; i < N; ++i)
+        if (cross2(polygon[(i + 1) % N] - polygon[i], p - polygon[i]) < 0.0)
+            return false;
+    return true;
 }
 
 /// True when the closed segments [a, b] and [c, d] intersect.

@@ -4,6 +4,7 @@ add_library(qnav_maze STATIC
   MazeJson.h MazeJson.cpp
   MazeValidator.h MazeValidator.cpp
   ReachabilityGrid.h ReachabilityGrid.cpp
+  NarrowPassages.h NarrowPassages.cpp
   MazeGenerators.h MazeGenerators.cpp
   MazeImporters.h MazeImporters.cpp
 )

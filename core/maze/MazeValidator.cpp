@@ -1,9 +1,11 @@
 #include "core/maze/MazeValidator.h"
 
+#include "core/maze/NarrowPassages.h"
 #include "core/maze/ReachabilityGrid.h"
 #include "core/robot/AmigoBot.h"
 
 #include <cmath>
+#include <cstdio>
 
 namespace qnav {
 
@@ -18,18 +20,12 @@ std::string item(const char* array, std::size_t i) {
 }
 
 template <std::size_t N>
-bool pointInConvex(const Vec2& p, const std::array<Vec2, N>& polygon) {
-    // Counter-clockwise convex polygon: p is inside when it is left of every edge.
-    for (std::size_t i = 0; i < N; ++i)
-        if (cross2(polygon[(i + 1) % N] - polygon[i], p - polygon[i]) < 0.0) return false;
-    return true;
-}
-
-template <std::size_t N>
 bool segmentTouchesPolygon(const Vec2& a, const Vec2& b, const std::array<Vec2, N>& polygon) {
-    if (pointInConvex(a, polygon) || pointInConvex(b, polygon)) return true;
+    if (pointInConvex(a, polygon) || pointInConvex(b, polygon))
+        return true;
     for (std::size_t i = 0; i < N; ++i)
-        if (segmentsIntersect(a, b, polygon[i], polygon[(i + 1) % N])) return true;
+        if (segmentsIntersect(a, b, polygon[i], polygon[(i + 1) % N]))
+            return true;
     return false;
 }
 
@@ -38,9 +34,11 @@ bool segmentTouchesPolygon(const Vec2& a, const Vec2& b, const std::array<Vec2, 
 bool robotOverlapsObstacle(const Maze& maze, const Pose2& pose, std::string* what) {
     std::array<Vec2, 8> body{};
     const auto outline = amigo::bodyOutline();
-    for (std::size_t i = 0; i < outline.size(); ++i) body[i] = toWorld(pose, outline[i]);
+    for (std::size_t i = 0; i < outline.size(); ++i)
+        body[i] = toWorld(pose, outline[i]);
     auto found = [&](std::string place) {
-        if (what) *what = std::move(place);
+        if (what)
+            *what = std::move(place);
         return true;
     };
     for (std::size_t i = 0; i < maze.walls.size(); ++i)
@@ -48,15 +46,18 @@ bool robotOverlapsObstacle(const Maze& maze, const Pose2& pose, std::string* wha
             return found(item("walls", i));
     for (std::size_t i = 0; i < maze.boxes.size(); ++i) {
         auto corners = maze.boxes[i].corners();
-        if (maze.boxes[i].sizeM.x() * maze.boxes[i].sizeM.y() <= 0.0) continue;
+        if (maze.boxes[i].sizeM.x() * maze.boxes[i].sizeM.y() <= 0.0)
+            continue;
         for (std::size_t k = 0; k < 4; ++k)
             if (segmentTouchesPolygon(corners[k], corners[(k + 1) % 4], body))
                 return found(item("boxes", i));
-        if (pointInConvex(pose.positionM, corners)) return found(item("boxes", i));
+        if (pointInConvex(pose.positionM, corners))
+            return found(item("boxes", i));
     }
     for (std::size_t i = 0; i < maze.cones.size(); ++i) {
         const auto& cone = maze.cones[i];
-        if (pointInConvex(cone.centerM, body)) return found(item("cones", i));
+        if (pointInConvex(cone.centerM, body))
+            return found(item("cones", i));
         for (std::size_t k = 0; k < body.size(); ++k)
             if (pointSegmentDistance(cone.centerM, body[k], body[(k + 1) % body.size()]) <=
                 cone.radiusM)
@@ -103,13 +104,57 @@ void checkExitReachable(const Maze& maze, std::vector<MazeIssue>& issues) {
                           "wide body"});
 }
 
-std::vector<MazeIssue> validateMaze(const Maze& maze) {
+void checkNarrowPassages(const Maze& maze, std::vector<MazeIssue>& issues, double protectMm) {
+    if (!(protectMm > 0.0))
+        return;
+    const double halfWidthM = amigo::kWidthM / 2.0;
+    // Where the shell keeps the protection distance from everything, the robot passes without a
+    // protective move. If such room leads from the start to the exit, the robot never needs a
+    // narrow passage; if the robot cannot reach the exit at all, checkExitReachable says so.
+    // A 10 cm grid is fine enough for that room and keeps the check cheap for large mazes.
+    constexpr double kComfortCellM = 0.10;
+    if (ReachabilityGrid(maze, halfWidthM + protectMm / 1000.0, kComfortCellM).exitReachable())
+        return;
+    const ReachabilityGrid robot(maze, halfWidthM);
+    if (!robot.exitReachable())
+        return;
+    const double robotMm = amigo::kWidthM * 1000.0;
+    const double neededMm = robotMm + 2.0 * protectMm;
+    std::vector<Passage> passages =
+        findNarrowPassages(maze, amigo::kWidthM, neededMm / 1000.0, halfWidthM);
+    // Only the passages the robot can get to: not those of a closed-off part of the maze.
+    std::erase_if(passages, [&robot](const Passage& p) {
+        return !robot.reachedNear(p.sidesM[0]) && !robot.reachedNear(p.sidesM[1]);
+    });
+    for (std::size_t i = 0; i < passages.size() && i < kMaxNarrowPassageWarnings; ++i) {
+        const Passage& p = passages[i];
+        const Vec2 middle = (p.fromM + p.toM) / 2.0;
+        char text[400];
+        std::snprintf(text, sizeof text,
+                      "the passage between %s and %s at (%.2f, %.2f) m is %.0f mm wide, under "
+                      "%.0f mm (robot %.0f mm + 2 x %.0f mm protection) and on the only way to "
+                      "the exit: the robot backs up there instead of passing",
+                      p.firstItem.c_str(), p.secondItem.c_str(), middle.x(), middle.y(),
+                      p.widthM() * 1000.0, neededMm, robotMm, protectMm);
+        issues.push_back({MazeIssue::Severity::Warning, p.firstItem, text});
+    }
+    if (passages.size() > kMaxNarrowPassageWarnings)
+        issues.push_back({MazeIssue::Severity::Warning, "",
+                          std::to_string(passages.size() - kMaxNarrowPassageWarnings) +
+                              " more passages are narrower than " +
+                              std::to_string(static_cast<int>(std::lround(neededMm))) + " mm"});
+}
+
+std::vector<MazeIssue> validateMaze(const Maze& maze, double protectMm) {
     std::vector<MazeIssue> issues;
     checkDegenerateItems(maze, issues);
     checkExitRegion(maze, issues);
     if (issues.empty()) {
         checkStartClear(maze, issues);
-        if (!hasErrors(issues)) checkExitReachable(maze, issues);
+        if (!hasErrors(issues)) {
+            checkExitReachable(maze, issues);
+            checkNarrowPassages(maze, issues, protectMm);
+        }
     }
     return issues;
 }

@@ -48,6 +48,16 @@ bool ReachabilityGrid::reached(int column, int row) const {
     return reached_[index(column, row)] != 0;
 }
 
+bool ReachabilityGrid::reachedNear(const Vec2& pointM) const {
+    const int c = static_cast<int>(std::floor((pointM.x() - originM_.x()) / cellM_));
+    const int r = static_cast<int>(std::floor((pointM.y() - originM_.y()) / cellM_));
+    for (int row = r - 1; row <= r + 1; ++row)
+        for (int column = c - 1; column <= c + 1; ++column)
+            if (column >= 0 && row >= 0 && column < columns_ && row < rows_ && reached(column, row))
+                return true;
+    return false;
+}
+
 Vec2 ReachabilityGrid::cellCentre(int column, int row) const {
     return originM_ + Vec2{(column + 0.5) * cellM_, (row + 0.5) * cellM_};
 }

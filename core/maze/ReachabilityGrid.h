@@ -22,6 +22,9 @@ class ReachabilityGrid {
     int rows() const { return rows_; }
     bool blocked(int column, int row) const;
     bool reached(int column, int row) const;
+    /// True when the cell holding `pointM` or one of its eight neighbours was reached (a cell's
+    /// centre may be blocked by rounding while the point itself is clear).
+    bool reachedNear(const Vec2& pointM) const;
 
   private:
     std::size_t index(int column, int row) const {

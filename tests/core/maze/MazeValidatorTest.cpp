@@ -1,9 +1,12 @@
 // Semantic checks on a maze value: errors make it unusable, an unreachable exit is a warning.
 #include "core/maze/MazeValidator.h"
 
+#include "core/maze/MazeGenerators.h"
 #include "core/maze/MazeJson.h"
+#include "core/maze/NarrowPassages.h"
 #include "core/maze/ReachabilityGrid.h"
 #include "core/robot/AmigoBot.h"
+#include "core/sim/SimulationParams.h"
 
 #include <gtest/gtest.h>
 
@@ -60,21 +63,23 @@ TEST(MazeValidator, UnreachableExitIsAWarningNotAnError) {
 }
 
 TEST(MazeValidator, AGapNarrowerThanTheRobotBlocksTheWay) {
-    // The body is 279 mm wide: a 200 mm gap stops it, a 600 mm gap does not.
+    // The body is 279 mm wide: a 200 mm gap stops it (and is no passage to warn about), a 700 mm
+    // gap does not (and is wide enough not to trigger the protection either).
     const auto narrow = validateMaze(roomWithGap(0.2));
     EXPECT_FALSE(hasErrors(narrow));
     EXPECT_EQ(count(narrow, MazeIssue::Severity::Warning), 1);
+    EXPECT_EQ(narrow.at(0).place, "/exit");
     EXPECT_FALSE(ReachabilityGrid(roomWithGap(0.2), amigo::kWidthM / 2).exitReachable());
-    EXPECT_TRUE(validateMaze(roomWithGap(0.6)).empty());
-    EXPECT_TRUE(ReachabilityGrid(roomWithGap(0.6), amigo::kWidthM / 2).exitReachable());
+    EXPECT_TRUE(validateMaze(roomWithGap(0.7)).empty());
+    EXPECT_TRUE(ReachabilityGrid(roomWithGap(0.7), amigo::kWidthM / 2).exitReachable());
 }
 
 TEST(MazeValidator, BoxesAndConesBlockTheWayToo) {
-    Maze boxed = roomWithGap(0.6);
-    boxed.boxes.push_back({{0.8, 0.0}, {0.2, 0.7}, 0.0});
+    Maze boxed = roomWithGap(0.7);
+    boxed.boxes.push_back({{0.8, 0.0}, {0.2, 0.8}, 0.0});
     EXPECT_EQ(count(validateMaze(boxed), MazeIssue::Severity::Warning), 1);
-    Maze coned = roomWithGap(0.6);
-    coned.cones.push_back({{0.8, 0.0}, 0.2});
+    Maze coned = roomWithGap(0.7);
+    coned.cones.push_back({{0.8, 0.0}, 0.25});
     EXPECT_EQ(count(validateMaze(coned), MazeIssue::Severity::Warning), 1);
 }
 
@@ -141,6 +146,130 @@ TEST(MazeValidator, DegenerateItems) {
     issues.clear();
     checkDegenerateItems(ok, issues);
     EXPECT_TRUE(issues.empty());
+}
+
+std::vector<MazeIssue> narrowPassageWarnings(const Maze& maze, double protectMm = kPaperProtectMm) {
+    std::vector<MazeIssue> issues;
+    checkNarrowPassages(maze, issues, protectMm);
+    return issues;
+}
+
+TEST(MazeValidator, TheProtectionDistanceIsTheSimulationDefault) {
+    EXPECT_EQ(SimulationParams{}.protectMm, kPaperProtectMm);
+}
+
+TEST(MazeValidator, ANeededPassageNarrowerThanTheRobotPlusTheProtectionWarnsNamingBothWalls) {
+    // The way to the exit leads through the doorway; 279 mm + 2 x 170 mm = 619 mm.
+    const auto issues = validateMaze(roomWithGap(0.5));
+    ASSERT_EQ(issues.size(), 1u);
+    EXPECT_EQ(issues[0].severity, MazeIssue::Severity::Warning);
+    EXPECT_EQ(issues[0].place, "/walls/4");
+    EXPECT_NE(issues[0].message.find("between /walls/4 and /walls/5 at (0.80, 0.00) m"),
+              std::string::npos)
+        << issues[0].message;
+    EXPECT_NE(issues[0].message.find("500 mm wide"), std::string::npos) << issues[0].message;
+    EXPECT_NE(issues[0].message.find("619 mm"), std::string::npos) << issues[0].message;
+    EXPECT_EQ(narrowPassageWarnings(roomWithGap(0.615)).size(), 1u);
+    EXPECT_TRUE(narrowPassageWarnings(roomWithGap(0.625)).empty());
+    EXPECT_TRUE(validateMaze(roomWithGap(0.625)).empty());
+    // The bound follows the protection distance the run uses; without protection, no warning.
+    EXPECT_TRUE(narrowPassageWarnings(roomWithGap(0.5), 100.0).empty());   // 479 mm
+    EXPECT_EQ(narrowPassageWarnings(roomWithGap(0.5), 120.0).size(), 1u);  // 519 mm
+    EXPECT_TRUE(validateMaze(roomWithGap(0.5), 0.0).empty());
+}
+
+TEST(MazeValidator, ANarrowGapWithAWiderWayAroundItIsNotNeeded) {
+    // A second, 900 mm doorway in the same wall: the robot never has to squeeze through.
+    Maze maze = roomWithGap(0.5);
+    maze.walls[4].toM.y() = -1.4;
+    maze.walls.push_back({{0.8, -0.5}, {0.8, -0.25}});  // the doorway from -1.4 to -0.5
+    EXPECT_TRUE(validateMaze(maze).empty());
+    // A narrow dead end off the way is not needed either.
+    Maze deadEnd = closedRoom();
+    deadEnd.walls.push_back({{-1.8, -0.25}, {-0.8, -0.25}});
+    deadEnd.walls.push_back({{-1.8, 0.25}, {-0.8, 0.25}});
+    EXPECT_TRUE(validateMaze(deadEnd).empty());
+    EXPECT_EQ(findNarrowPassages(deadEnd, amigo::kWidthM, 0.619, amigo::kWidthM / 2).size(), 1u);
+}
+
+TEST(MazeValidator, NarrowPassagesBetweenBoxesConesAndWallsMeasureFromTheSurfaces) {
+    Maze maze = closedRoom();
+    maze.boxes.push_back({{-1.0, 1.0}, {0.4, 0.4}, 45.0});  // corner at x = -1 + 0.2 sqrt 2
+    maze.cones.push_back({{-0.1, 1.0}, 0.1});               // 0.4 - 0.28284 m from the corner
+    maze.cones.push_back({{1.0, -1.5}, 0.1});               // 0.4 m from the wall y = -2
+    const auto passages = findNarrowPassages(maze, amigo::kWidthM, 0.619, amigo::kWidthM / 2);
+    ASSERT_EQ(passages.size(), 2u);
+    EXPECT_EQ(passages[0].firstItem, "/walls/0");  // narrowest first
+    EXPECT_EQ(passages[0].secondItem, "/cones/1");
+    EXPECT_NEAR(passages[0].widthM(), 0.4, 1e-9);
+    EXPECT_NEAR(passages[0].fromM.y(), -2.0, 1e-9);
+    EXPECT_NEAR(passages[0].toM.y(), -1.6, 1e-9);
+    EXPECT_EQ(passages[1].firstItem, "/boxes/0");
+    EXPECT_EQ(passages[1].secondItem, "/cones/0");
+    EXPECT_NEAR(passages[1].widthM(), 0.9 - 0.2 * std::numbers::sqrt2 - 0.1, 1e-9);
+}
+
+TEST(MazeValidator, ConeRowsAndPolylineCornersAreNoPassages) {
+    // Neighbouring cones leave 60 mm (no passage: the robot does not fit); every second cone is
+    // 360 mm apart but the cone between them fills that gap.
+    Maze coneRow = closedRoom();
+    for (int k = 0; k <= 12; ++k)  // wall to wall: 80 mm from the end cones to the room's walls
+        coneRow.cones.push_back({{-1.8 + k * 0.3, 1.0}, 0.12});
+    EXPECT_TRUE(findNarrowPassages(coneRow, amigo::kWidthM, 0.619, amigo::kWidthM / 2).empty());
+    // An octagon of 450 mm sides: sides two apart meet the side between them at its ends.
+    Maze octagon = closedRoom();
+    const double radiusM = 0.45 / (2 * std::sin(std::numbers::pi / 8));
+    for (int k = 0; k < 8; ++k) {
+        auto corner = [radiusM](int i) {
+            const double a = i * std::numbers::pi / 4;
+            return Vec2{radiusM * std::cos(a), radiusM * std::sin(a)};
+        };
+        octagon.walls.push_back({corner(k), corner(k + 1)});
+    }
+    EXPECT_TRUE(findNarrowPassages(octagon, amigo::kWidthM, 0.619, amigo::kWidthM / 2).empty());
+    // The same cones with one taken out and the next moved: that one gap is a passage.
+    coneRow.cones.erase(coneRow.cones.begin() + 6);
+    coneRow.cones[6].centerM.x() -= 0.06;  // 0.6 - 0.06 - 0.24 = 0.30 m between the cones
+    const auto passages = findNarrowPassages(coneRow, amigo::kWidthM, 0.619, amigo::kWidthM / 2);
+    ASSERT_EQ(passages.size(), 1u);
+    EXPECT_EQ(passages[0].firstItem, "/cones/5");
+    EXPECT_EQ(passages[0].secondItem, "/cones/6");
+    EXPECT_NEAR(passages[0].widthM(), 0.30, 1e-9);
+}
+
+TEST(MazeValidator, TheSpiralsHaveNoNarrowPassagesUnlessTheirCorridorsAreNarrow) {
+    for (const auto style : {SpiralSpec::Style::Walls, SpiralSpec::Style::ConesAndBoxes}) {
+        SpiralSpec spec;
+        spec.style = style;
+        EXPECT_TRUE(narrowPassageWarnings(makeSpiral(spec)).empty());
+    }
+    SpiralSpec narrow;
+    narrow.corridorWidthM = 0.55;
+    const auto issues = narrowPassageWarnings(makeSpiral(narrow));
+    EXPECT_FALSE(issues.empty());
+    for (const auto& issue : issues)
+        EXPECT_EQ(issue.severity, MazeIssue::Severity::Warning);
+}
+
+TEST(MazeValidator, ManyNarrowPassagesAreListedUpToALimitAndCounted) {
+    // Four walls across the room, each with three 450 mm doorways: 12 passages on the way.
+    Maze maze = closedRoom();
+    for (const double x : {-1.3, -0.65, 0.65, 1.3}) {
+        double fromY = -2.0;
+        for (const double doorY : {-1.2, 0.0, 1.2}) {
+            maze.walls.push_back({{x, fromY}, {x, doorY - 0.225}});
+            fromY = doorY + 0.225;
+        }
+        maze.walls.push_back({{x, fromY}, {x, 2.0}});
+    }
+    maze.exit = {{1.5, -1.8}, {1.9, 1.8}};
+    const auto issues = validateMaze(maze);
+    ASSERT_EQ(issues.size(), kMaxNarrowPassageWarnings + 1);
+    EXPECT_NE(issues.front().message.find("450 mm wide"), std::string::npos);
+    EXPECT_EQ(issues.back().place, "");
+    EXPECT_NE(issues.back().message.find("2 more passages are narrower than 619 mm"),
+              std::string::npos)
+        << issues.back().message;
 }
 
 TEST(MazeValidator, EmptyExitRegion) {
