@@ -40,6 +40,8 @@ QAction* helpMenuAction(MainWindow* window) {
 }
 
 void chooseScenario(MainWindow* window, const Scenario& scenario) {
+    if (!window->files()->confirmReplaceMaze())  // the scenario's maze replaces the current one
+        return;
     QString error;
     if (!applyScenarioToWindow(window, scenario, &error)) {
         QMessageBox::warning(window, QObject::tr("Cannot load the scenario"), error);

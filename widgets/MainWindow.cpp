@@ -405,7 +405,8 @@ void MainWindow::rebuildRecentMenu() {
     recentMenu_->clear();
     for (const QString& path : files_->recentMazes())
         recentMenu_
-            ->addAction(QFileInfo(path).fileName(), this, [this, path] { files_->openMaze(path); })
+            ->addAction(QFileInfo(path).fileName(), this,
+                        [this, path] { files_->openMazeAfterConfirm(path); })
             ->setToolTip(path);
     recentMenu_->setEnabled(!recentMenu_->isEmpty());
 }
@@ -434,8 +435,14 @@ void MainWindow::dragEnterEvent(QDragEnterEvent* event) {
 
 void MainWindow::dropEvent(QDropEvent* event) {
     const auto urls = event->mimeData()->urls();
-    if (!urls.isEmpty() && urls.front().isLocalFile())
-        files_->openMaze(urls.front().toLocalFile());
+    if (urls.isEmpty() || !urls.front().isLocalFile())
+        return;
+    event->acceptProposedAction();
+    // Opened once the drop is over: the unsaved-changes question must not hold the file
+    // manager's drag while it waits for an answer.
+    QMetaObject::invokeMethod(
+        this, [this, path = urls.front().toLocalFile()] { files_->openMazeAfterConfirm(path); },
+        Qt::QueuedConnection);
 }
 
 void MainWindow::exportFigure(QWidget* source, const QString& baseName) {

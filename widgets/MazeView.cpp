@@ -18,6 +18,10 @@ MazeView::MazeView(MazeScene* scene, QWidget* parent)
     setViewportUpdateMode(QGraphicsView::FullViewportUpdate);
     setBackgroundBrush(QColor(250, 250, 246));
     setMouseTracking(true);
+    // A maze file dropped on the view goes to the main window, which opens it: nothing in the
+    // scene takes drops, and a view that accepted them would swallow the drag.
+    setAcceptDrops(false);
+    viewport()->setAcceptDrops(false);
     scale(100, -100);  // 100 px per metre, y up
 }
 

@@ -65,6 +65,18 @@ QStringList SessionFiles::recentMazes() const {
     return QSettings().value("recentMazes").toStringList();
 }
 
+void SessionFiles::setReplaceMazeGuard(std::function<bool()> guard) {
+    replaceMazeGuard_ = std::move(guard);
+}
+
+bool SessionFiles::confirmReplaceMaze() const {
+    return !replaceMazeGuard_ || replaceMazeGuard_();
+}
+
+bool SessionFiles::openMazeAfterConfirm(const QString& path) {
+    return confirmReplaceMaze() && openMaze(path);
+}
+
 void SessionFiles::rememberMaze(const QString& path) {
     QStringList recent = recentMazes();
     const QString absolute = QFileInfo(path).absoluteFilePath();
@@ -189,13 +201,13 @@ void SessionFiles::chooseAndOpenMaze() {
                                                       QSettings().value("lastMaze").toString(),
                                                       tr("QNav mazes (*.json);;All files (*)"));
     if (!path.isEmpty())
-        openMaze(path);
+        openMazeAfterConfirm(path);
 }
 
 void SessionFiles::chooseAndOpenExperiment() {
     const QString path = QFileDialog::getOpenFileName(dialogParent_, tr("Open experiment"), {},
                                                       tr("QNav experiments (*.json)"));
-    if (!path.isEmpty())
+    if (!path.isEmpty() && confirmReplaceMaze())
         openExperiment(path);
 }
 

@@ -7,6 +7,8 @@
 #include <QObject>
 #include <QStringList>
 
+#include <functional>
+
 class QWidget;
 
 namespace qnav {
@@ -30,6 +32,16 @@ class SessionFiles : public QObject {
 
     QStringList recentMazes() const;
 
+    /// Installs the question asked before a user's action replaces the current maze (the maze
+    /// editor asks about unsaved edits); it returns false to keep the current maze.
+    void setReplaceMazeGuard(std::function<bool()> guard);
+    /// Asks the guard (true when none is installed). The programmatic openMaze and
+    /// openExperiment do not ask; the user's ways of opening (dialogs, recent files, drops,
+    /// scenarios) ask first.
+    bool confirmReplaceMaze() const;
+    /// confirmReplaceMaze, then openMaze; false when the user kept the maze or the file failed.
+    bool openMazeAfterConfirm(const QString& path);
+
   public slots:
     void chooseAndOpenMaze();
     void chooseAndOpenExperiment();
@@ -47,6 +59,7 @@ class SessionFiles : public QObject {
     bool fail(const QString& title, const QString& message, QString* error, bool quiet);
     SimulationController* controller_;
     QWidget* dialogParent_;
+    std::function<bool()> replaceMazeGuard_;
 };
 
 }  // namespace qnav

@@ -6,14 +6,26 @@
 #include "core/maze/MazeValidator.h"
 #include "widgets/MainWindow.h"
 #include "widgets/MazeView.h"
+#include "widgets/SessionFiles.h"
 #include "widgets/SimulationController.h"
 #include "widgets/editor/EditorTools.h"
 #include "widgets/editor/MazeCommands.h"
 #include "widgets/editor/MazeDocument.h"
 #include "widgets/editor/MazeEditor.h"
+#include "widgets/editor/PropertyPanel.h"
+#include "widgets/editor/TemplateDialog.h"
 #include "widgets/editor/ValidationPanel.h"
 
+#include <QCheckBox>
+#include <QComboBox>
+#include <QDockWidget>
+#include <QDoubleSpinBox>
 #include <QListWidget>
+#include <QMenuBar>
+#include <QMimeData>
+#include <QScrollBar>
+#include <QSettings>
+#include <QStandardPaths>
 #include <QTemporaryDir>
 #include <QtTest>
 
@@ -69,7 +81,39 @@ class MazeEditorTest : public QObject {
         editor_->tools()->setTool(tool);
     }
 
+    /// The File > Open recent entry for `path`, or null.
+    QAction* recentEntry(const QString& path) const {
+        for (QMenu* menu : window_->menuBar()->findChildren<QMenu*>())
+            if (menu->title() == "Open &recent")
+                for (QAction* action : menu->actions())
+                    if (action->toolTip() == QFileInfo(path).absoluteFilePath())
+                        return action;
+        return nullptr;
+    }
+    /// Drops `path` onto the maze view as a file manager would: the window system hands the
+    /// drag to the innermost widget under the cursor that accepts drops, enter first.
+    void dropFile(const QString& path) {
+        const QPoint overMaze = viewport()->mapTo(window_.get(), viewport()->rect().center());
+        QWidget* target = window_->childAt(overMaze);
+        while (target && !target->isWindow() && !target->acceptDrops())
+            target = target->parentWidget();
+        QCOMPARE(target, static_cast<QWidget*>(window_.get()));  // the view lets it through
+        QMimeData mime;
+        mime.setUrls({QUrl::fromLocalFile(path)});
+        QDragEnterEvent enter(overMaze, Qt::CopyAction, &mime, Qt::LeftButton, {});
+        QApplication::sendEvent(target, &enter);
+        QVERIFY(enter.isAccepted());
+        QDropEvent drop(overMaze, Qt::CopyAction, &mime, Qt::LeftButton, {});
+        QApplication::sendEvent(target, &drop);
+        QVERIFY(drop.isAccepted());
+        QCoreApplication::processEvents();  // the file opens after the drop
+    }
+
   private slots:
+    void initTestCase() {
+        QStandardPaths::setTestModeEnabled(true);  // recent files go to a test settings file
+        QSettings().clear();
+    }
     void init() {
         window_ = std::make_unique<MainWindow>();
         window_->resize(1400, 900);
@@ -370,6 +414,40 @@ class MazeEditorTest : public QObject {
         QVERIFY(window_->controller()->runBlocker().isEmpty());
     }
 
+    void validationListsANeededNarrowPassageAndClickSelectsBothWalls() {
+        // A closed room split by a wall whose 500 mm doorway is the only way to the exit.
+        Maze maze = blankMaze();
+        maze.start = {{0.0, 0.0}, 90.0};
+        maze.exit = {{1.0, 1.0}, {1.8, 1.8}};
+        maze.walls = {{{-2, -2}, {2, -2}}, {{2, -2}, {2, 2}},         {{2, 2}, {-2, 2}},
+                      {{-2, 2}, {-2, -2}}, {{0.8, -2}, {0.8, -0.25}}, {{0.8, 0.25}, {0.8, 2}}};
+        startWith(maze, EditorTools::Tool::Select);
+        QListWidget* list = editor_->validationPanel()->list();
+        auto passageItem = [list]() -> QListWidgetItem* {
+            for (int row = 0; row < list->count(); ++row)
+                if (list->item(row)->text().startsWith("Warning: /walls/4: the passage between "
+                                                       "/walls/4 and /walls/5"))
+                    return list->item(row);
+            return nullptr;
+        };
+        QListWidgetItem* passage = passageItem();
+        QVERIFY(passage);
+        QVERIFY(passage->text().contains("500 mm wide"));
+        QVERIFY(window_->controller()->runBlocker().isEmpty());  // a warning does not block
+        QTest::mouseClick(list->viewport(), Qt::LeftButton, {},
+                          list->visualItemRect(passage).center());
+        QCOMPARE(doc_->selection(),
+                 (MazeSelection{{MazeItemRef::Kind::Wall, 4}, {MazeItemRef::Kind::Wall, 5}}));
+        // It follows the protection distance of the run: none without the protective move.
+        SimulationParams params = window_->controller()->params();
+        params.protection = false;
+        window_->controller()->setParams(params);
+        QVERIFY(!passageItem());
+        params.protection = true;
+        window_->controller()->setParams(params);
+        QVERIFY(passageItem());
+    }
+
     void leavingEditModeKeepsTheQTable() {
         SimulationController* controller = window_->controller();
         editor_->setEditMode(false);
@@ -387,6 +465,71 @@ class MazeEditorTest : public QObject {
         QCOMPARE(controller->simulation().tau(), tau);
         // Undo history survives the hand-over.
         QCOMPARE(doc_->undoStack()->count(), 1);
+    }
+
+    void openingOverUnsavedEditsAsksAndCancelKeepsThem() {
+        QTemporaryDir dir;
+        const QString otherPath = dir.filePath("other.json");
+        const QString droppedPath = dir.filePath("dropped.json");
+        Maze other = blankMaze();
+        other.name = "Other";
+        other.cones.push_back({{1.0, 1.0}, 0.12});
+        saveMazeFile(other, otherPath.toStdString());
+        Maze dropped = other;
+        dropped.name = "Dropped";
+        saveMazeFile(dropped, droppedPath.toStdString());
+        int asked = 0;
+        QMessageBox::StandardButton answer = QMessageBox::Cancel;
+        editor_->setUnsavedChangesPrompt([&] {
+            ++asked;
+            return answer;
+        });
+        // A clean document opens without a question; the file joins Open recent.
+        QVERIFY(window_->files()->openMaze(otherPath, nullptr, true));
+        QCOMPARE(asked, 0);
+        QCOMPARE(doc_->maze(), other);
+        QAction* recent = recentEntry(otherPath);
+        QVERIFY(recent);
+
+        startWith(blankMaze(), EditorTools::Tool::Cone);
+        click(-1, -1);
+        QVERIFY(doc_->isDirty());
+        const Maze edited = doc_->maze();
+        const Maze running = window_->controller()->maze();
+        auto expectNothingLost = [&] {
+            QCOMPARE(doc_->maze(), edited);
+            QVERIFY(doc_->isDirty());
+            QCOMPARE(doc_->undoStack()->count(), 1);
+            QCOMPARE(window_->controller()->maze(), running);
+        };
+        recent->trigger();
+        QCOMPARE(asked, 1);
+        expectNothingLost();
+        dropFile(droppedPath);
+        QCOMPARE(asked, 2);
+        expectNothingLost();
+        QVERIFY(!window_->files()->confirmReplaceMaze());  // what experiments and scenarios ask
+        QCOMPARE(asked, 3);
+        expectNothingLost();
+
+        // Discard with a file that cannot be opened: still nothing lost, and a message says why.
+        answer = QMessageBox::Discard;
+        QString error;
+        QVERIFY(!window_->files()->openMaze(dir.filePath("missing.json"), &error, true));
+        QVERIFY(error.contains("missing.json"));
+        expectNothingLost();
+
+        dropFile(droppedPath);
+        QCOMPARE(asked, 4);
+        QCOMPARE(doc_->maze(), dropped);
+        QVERIFY(!doc_->isDirty());
+        QCOMPARE(doc_->undoStack()->count(), 0);
+        QCOMPARE(window_->controller()->maze(), dropped);
+        click(-1, -1);
+        recentEntry(otherPath)->trigger();
+        QCOMPARE(asked, 5);
+        QCOMPARE(doc_->maze(), other);
+        QCOMPARE(doc_->undoStack()->count(), 0);
     }
 
     /// With QNAV_EDITOR_SCREENSHOT_DIR set, saves pictures of the editor in use (for the docs).

@@ -55,6 +55,13 @@ MazeEditor::MazeEditor(MainWindow* window)
     connect(document_, &MazeDocument::dirtyChanged, this, &MazeEditor::updateTitle);
     connect(document_, &MazeDocument::pathChanged, this, &MazeEditor::updateTitle);
     connect(validation_, &ValidationPanel::issuesChanged, this, &MazeEditor::updateRunBlocker);
+    // The narrow-passage warning depends on the protection distance the run will use.
+    auto followProtection = [this, controller] {
+        const SimulationParams& params = controller->params();
+        validation_->setProtectMm(params.protection ? params.protectMm : 0.0);
+    };
+    connect(controller, &SimulationController::paramsChanged, this, followProtection);
+    followProtection();
     // A maze opened elsewhere (File > Open, recent files, drops) becomes the document.
     connect(controller, &SimulationController::mazeChanged, this, [this, controller] {
         if (!(document_->maze() == controller->maze()))
@@ -67,6 +74,8 @@ MazeEditor::MazeEditor(MainWindow* window)
             editAction_->setChecked(false);
     });
     window_->installEventFilter(this);  // to ask before closing over unsaved changes
+    // Opening a maze (any way the user can) over unsaved edits asks first.
+    window_->files()->setReplaceMazeGuard([this] { return confirmDiscardOrSave(); });
     updateRunBlocker();
 }
 
@@ -132,16 +141,6 @@ void MazeEditor::buildActions() {
     add(tr("Save maze &as\u2026"), QKeySequence(), &MazeEditor::chooseAndSaveMazeAs);
     if (first)
         fileMenu->insertSeparator(first);
-    // Opening a maze over unsaved edits asks first.
-    for (QAction* action : fileMenu->actions()) {
-        if (action->shortcut() != QKeySequence(QKeySequence::Open))
-            continue;
-        action->disconnect(SIGNAL(triggered(bool)));
-        connect(action, &QAction::triggered, this, [this] {
-            if (confirmDiscardOrSave())
-                window_->files()->chooseAndOpenMaze();
-        });
-    }
 
     toolBar_ = new QToolBar(tr("Maze editor"), window_);
     toolBar_->setObjectName("mazeEditorToolBar");
@@ -293,16 +292,22 @@ void MazeEditor::updateTitle() {
 bool MazeEditor::confirmDiscardOrSave() {
     if (!document_->isDirty())
         return true;
-    const auto answer = QMessageBox::question(
-        window_, tr("Unsaved maze"), tr("The maze has unsaved changes. Save them first?"),
-        QMessageBox::Save | QMessageBox::Discard | QMessageBox::Cancel, QMessageBox::Save);
-    if (answer == QMessageBox::Cancel)
-        return false;
+    const QMessageBox::StandardButton answer =
+        unsavedChangesPrompt_
+            ? unsavedChangesPrompt_()
+            : QMessageBox::question(window_, tr("Unsaved maze"),
+                                    tr("The maze has unsaved changes. Save them first?"),
+                                    QMessageBox::Save | QMessageBox::Discard | QMessageBox::Cancel,
+                                    QMessageBox::Save);
     if (answer == QMessageBox::Save) {
         saveMaze();
-        return !document_->isDirty();
+        return !document_->isDirty();  // a failed or cancelled save keeps the edits
     }
-    return true;
+    return answer == QMessageBox::Discard;  // Cancel, or the box closed: keep everything
+}
+
+void MazeEditor::setUnsavedChangesPrompt(UnsavedChangesPrompt prompt) {
+    unsavedChangesPrompt_ = std::move(prompt);
 }
 
 void MazeEditor::newMaze() {
@@ -365,7 +370,9 @@ void MazeEditor::chooseAndSaveMazeAs() {
 }
 
 bool MazeEditor::eventFilter(QObject* watched, QEvent* event) {
-    if (watched == window_ && event->type() == QEvent::Close && !confirmDiscardOrSave()) {
+    if (watched != window_ || event->type() != QEvent::Close)
+        return false;
+    if (!confirmDiscardOrSave()) {
         event->ignore();
         return true;
     }

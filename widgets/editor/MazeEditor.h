@@ -4,8 +4,11 @@
 // Entering edit mode pauses the run; leaving it (or pressing Run) applies the edited maze if it
 // changed, keeping the Q-table. While the edited maze has errors, Run is blocked with the reason.
 
+#include <QMessageBox>
 #include <QObject>
 #include <QString>
+
+#include <functional>
 
 class QAction;
 class QDockWidget;
@@ -35,8 +38,14 @@ class MazeEditor : public QObject {
 
     /// Saves the document to `path` (atomic); false and `error` on failure.
     bool saveMazeAs(const QString& path, QString* error = nullptr);
-    /// Asks whether to save unsaved changes; false when the user cancels.
+    /// Asks whether to save unsaved changes; false when the user cancels. Every way of replacing
+    /// the maze asks: New, templates, closing, and (through SessionFiles) File > Open, Open
+    /// recent, drops, experiments and scenarios.
     bool confirmDiscardOrSave();
+    /// The question confirmDiscardOrSave asks: returns Save, Discard or Cancel. A message box
+    /// unless replaced (tests answer it without a modal dialog).
+    using UnsavedChangesPrompt = std::function<QMessageBox::StandardButton()>;
+    void setUnsavedChangesPrompt(UnsavedChangesPrompt prompt);
 
   public slots:
     void setEditMode(bool on);
@@ -65,6 +74,7 @@ class MazeEditor : public QObject {
     QToolBar* toolBar_ = nullptr;
     QLabel* cursorLabel_ = nullptr;
     std::vector<QDockWidget*> docks_;
+    UnsavedChangesPrompt unsavedChangesPrompt_;
     bool editing_ = false;
     bool trailWasVisible_ = true;
 };

@@ -9,6 +9,11 @@
 
 namespace qnav {
 
+namespace {
+/// Every item an issue names (a QStringList of JSON pointers); Qt::UserRole holds the first.
+constexpr int kItemsRole = Qt::UserRole + 1;
+}  // namespace
+
 ValidationPanel::ValidationPanel(MazeDocument* document, QWidget* parent)
     : QWidget(parent), document_(document), list_(new QListWidget) {
     list_->setObjectName("validationList");
@@ -18,16 +23,27 @@ ValidationPanel::ValidationPanel(MazeDocument* document, QWidget* parent)
     layout->addWidget(list_);
     connect(document_, &MazeDocument::changed, this, &ValidationPanel::revalidate);
     connect(list_, &QListWidget::itemClicked, this, [this](QListWidgetItem* item) {
-        const auto ref =
-            MazeItemRef::fromPointer(item->data(Qt::UserRole).toString().toStdString());
-        if (ref && ref->existsIn(document_->maze()))
-            document_->setSelection({*ref});
+        MazeSelection selection;
+        for (const QString& place : item->data(kItemsRole).toStringList()) {
+            const auto ref = MazeItemRef::fromPointer(place.toStdString());
+            if (ref && ref->existsIn(document_->maze()))
+                selection.push_back(*ref);
+        }
+        if (!selection.empty())
+            document_->setSelection(selection);
     });
     revalidate();
 }
 
+void ValidationPanel::setProtectMm(double protectMm) {
+    if (protectMm == protectMm_)
+        return;
+    protectMm_ = protectMm;
+    revalidate();
+}
+
 void ValidationPanel::revalidate() {
-    issues_ = validateMaze(document_->maze());
+    issues_ = validateMaze(document_->maze(), protectMm_);
     list_->clear();
     for (const auto& issue : issues_) {
         const bool error = issue.severity == MazeIssue::Severity::Error;
@@ -37,11 +53,18 @@ void ValidationPanel::revalidate() {
             place.isEmpty() ? QString() : place + QStringLiteral(": "),
             QString::fromStdString(issue.message)));
         item->setForeground(error ? QColor(180, 20, 20) : QColor(150, 100, 0));
-        // "The start overlaps the obstacle /walls/3": the obstacle is what needs moving.
+        // "The start overlaps the obstacle /walls/3": the obstacle is what needs moving; "the
+        // passage between /walls/2 and /cones/0": both obstacles make it narrow.
         static const QRegularExpression obstacle(QStringLiteral("/(walls|boxes|cones)/\\d+"));
-        const auto named = obstacle.match(QString::fromStdString(issue.message));
-        item->setData(Qt::UserRole, named.hasMatch() ? named.captured(0) : place);
-        item->setToolTip(tr("Click to select the item"));
+        QStringList named;
+        for (const auto& match : obstacle.globalMatch(QString::fromStdString(issue.message)))
+            named.push_back(match.captured(0));
+        if (named.isEmpty())
+            named.push_back(place);
+        item->setData(Qt::UserRole, named.front());
+        item->setData(kItemsRole, named);
+        item->setToolTip(named.size() > 1 ? tr("Click to select the items")
+                                          : tr("Click to select the item"));
         list_->addItem(item);
     }
     if (issues_.empty())

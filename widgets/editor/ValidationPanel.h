@@ -1,8 +1,9 @@
 #pragma once
-// Lists validateMaze's errors and warnings for the document, live; clicking one selects the item
-// its place names ("/walls/3" selects wall 3).
+// Lists validateMaze's errors and warnings for the document, live; clicking one selects the items
+// it names ("/walls/3" selects wall 3; a narrow passage selects both of its obstacles).
 
 #include "core/maze/MazeIssue.h"
+#include "core/maze/MazeValidator.h"
 
 #include <QWidget>
 
@@ -18,6 +19,9 @@ class ValidationPanel : public QWidget {
     explicit ValidationPanel(MazeDocument* document, QWidget* parent = nullptr);
     const std::vector<MazeIssue>& issues() const { return issues_; }
     QListWidget* list() const { return list_; }
+    /// The protection distance the maze will run with (0: protection off), for the
+    /// narrow-passage warning.
+    void setProtectMm(double protectMm);
 
   signals:
     /// The issues were recomputed.
@@ -28,6 +32,7 @@ class ValidationPanel : public QWidget {
     MazeDocument* document_;
     QListWidget* list_;
     std::vector<MazeIssue> issues_;
+    double protectMm_ = kPaperProtectMm;
 };
 
 }  // namespace qnav
