@@ -4,6 +4,7 @@
 
 #include <QMouseEvent>
 #include <QPainter>
+#include <QScrollBar>
 #include <QWheelEvent>
 
 #include <cmath>
@@ -55,9 +56,40 @@ void MazeView::wheelEvent(QWheelEvent* event) {
     event->accept();
 }
 
+void MazeView::mousePressEvent(QMouseEvent* event) {
+    if (event->button() != Qt::MiddleButton || middlePanFrom_) {
+        QGraphicsView::mousePressEvent(event);
+        return;
+    }
+    middlePanFrom_ = event->position().toPoint();
+    cursorBeforePan_ = viewport()->cursor();
+    viewport()->setCursor(Qt::ClosedHandCursor);
+    event->accept();
+}
+
 void MazeView::mouseMoveEvent(QMouseEvent* event) {
     emit cursorMoved(mapToScene(event->position().toPoint()));
+    if (middlePanFrom_ && event->buttons().testFlag(Qt::MiddleButton)) {
+        // The scene follows the cursor, as with the hand drag outside edit mode.
+        const QPoint now = event->position().toPoint();
+        const QPoint delta = now - *middlePanFrom_;
+        middlePanFrom_ = now;
+        horizontalScrollBar()->setValue(horizontalScrollBar()->value() - delta.x());
+        verticalScrollBar()->setValue(verticalScrollBar()->value() - delta.y());
+        event->accept();
+        return;
+    }
     QGraphicsView::mouseMoveEvent(event);
+}
+
+void MazeView::mouseReleaseEvent(QMouseEvent* event) {
+    if (event->button() != Qt::MiddleButton || !middlePanFrom_) {
+        QGraphicsView::mouseReleaseEvent(event);
+        return;
+    }
+    middlePanFrom_.reset();
+    viewport()->setCursor(cursorBeforePan_);
+    event->accept();
 }
 
 void MazeView::resizeEvent(QResizeEvent* event) {

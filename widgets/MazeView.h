@@ -1,8 +1,11 @@
 #pragma once
 // A QGraphicsView of a MazeScene with y up, wheel zoom about the cursor, drag to pan, fit to maze,
-// and a half-metre grid in the background.
+// and a half-metre grid in the background. The middle button pans in every mode, also while the
+// maze editor's tools take the left button.
 
 #include <QGraphicsView>
+
+#include <optional>
 
 namespace qnav {
 
@@ -25,7 +28,9 @@ class MazeView : public QGraphicsView {
 
   protected:
     void wheelEvent(QWheelEvent* event) override;
+    void mousePressEvent(QMouseEvent* event) override;
     void mouseMoveEvent(QMouseEvent* event) override;
+    void mouseReleaseEvent(QMouseEvent* event) override;
     void drawBackground(QPainter* painter, const QRectF& rect) override;
     void resizeEvent(QResizeEvent* event) override;
 
@@ -34,6 +39,8 @@ class MazeView : public QGraphicsView {
     MazeScene* mazeScene_;
     bool showGrid_ = true;
     bool userZoomed_ = false;
+    std::optional<QPoint> middlePanFrom_;  ///< viewport pixel of the middle-button pan so far
+    QCursor cursorBeforePan_;
 };
 
 }  // namespace qnav

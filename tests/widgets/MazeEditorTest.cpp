@@ -532,6 +532,45 @@ class MazeEditorTest : public QObject {
         QCOMPARE(doc_->undoStack()->count(), 0);
     }
 
+    void middleButtonPansWithEveryToolAndEditsNothing() {
+        Maze maze = blankMaze();
+        maze.walls.push_back({{0, 0}, {1, 0}});
+        maze.cones.push_back({{0.5, 1.0}, 0.12});
+        using Tool = EditorTools::Tool;
+        for (const Tool tool :
+             {Tool::Select, Tool::Wall, Tool::Box, Tool::Cone, Tool::Start, Tool::Exit}) {
+            startWith(maze, tool);
+            view_->centerOn(0, 0);
+            const QPoint h0(view_->horizontalScrollBar()->value(),
+                            view_->verticalScrollBar()->value());
+            // Pressed on the wall: a left drag there would move it (Select) or draw (the others).
+            const QPoint from = at(0.5, 0);
+            const QPoint to = from + QPoint(-180, 120);
+            QTest::mousePress(viewport(), Qt::MiddleButton, {}, from);
+            for (int step = 1; step <= 4; ++step) {
+                const QPoint p = from + (to - from) * step / 4;
+                QMouseEvent moved(QEvent::MouseMove, p, viewport()->mapToGlobal(p), Qt::NoButton,
+                                  Qt::MiddleButton, {});
+                QApplication::sendEvent(viewport(), &moved);
+            }
+            QTest::mouseRelease(viewport(), Qt::MiddleButton, {}, to);
+            const QPoint h1(view_->horizontalScrollBar()->value(),
+                            view_->verticalScrollBar()->value());
+            QCOMPARE(h1 - h0, QPoint(180, -120));  // the scene followed the cursor
+            const QPointF grabbed = view_->mapToScene(to);
+            QVERIFY2(std::abs(grabbed.x() - 0.5) < 0.02 && std::abs(grabbed.y()) < 0.02,
+                     qPrintable(QString("%1, %2").arg(grabbed.x()).arg(grabbed.y())));
+            QCOMPARE(doc_->maze(), maze);
+            QCOMPARE(doc_->undoStack()->count(), 0);
+            QVERIFY(doc_->selection().empty());
+            // The left button still edits afterwards.
+            if (tool == Tool::Cone) {
+                click(-1, -1);
+                QCOMPARE(doc_->maze().cones.size(), std::size_t(2));
+            }
+        }
+    }
+
     /// With QNAV_EDITOR_SCREENSHOT_DIR set, saves pictures of the editor in use (for the docs).
     void screenshotsWhenAsked() {
         const QString dir = qEnvironmentVariable("QNAV_EDITOR_SCREENSHOT_DIR");
