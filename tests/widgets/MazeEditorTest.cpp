@@ -47,6 +47,18 @@ Maze blankMaze() {
 bool near(const Vec2& a, const Vec2& b) {
     return (a - b).norm() < 1e-9;
 }
+Vec2 size(const Maze& maze) {
+    Vec2 low, high;
+    maze.bounds(low, high);
+    return high - low;
+}
+/// Types `text` into a spin box as a user does: the number selected, the digits, Enter.
+void typeInto(QAbstractSpinBox* spin, const QString& text) {
+    spin->setFocus();
+    spin->selectAll();
+    QTest::keyClicks(spin, text);
+    QTest::keyClick(spin, Qt::Key_Return);
+}
 }  // namespace
 
 class MazeEditorTest : public QObject {
@@ -569,6 +581,142 @@ class MazeEditorTest : public QObject {
                 QCOMPARE(doc_->maze().cones.size(), std::size_t(2));
             }
         }
+    }
+
+    void propertyPanelFieldsEditTheItemAsOneUndoEntryEach() {
+        Maze maze = blankMaze();
+        maze.walls.push_back({{0, 0}, {1, 0}});
+        maze.boxes.push_back({{1, 1}, {0.4, 0.3}, 0.0});
+        startWith(maze, EditorTools::Tool::Select);
+        auto* panel = window_->findChild<PropertyPanel*>();
+        QVERIFY(panel);
+        auto field = [panel](const char* name) {
+            return panel->findChild<QDoubleSpinBox*>(QString("property_") + name);
+        };
+        QUndoStack* stack = doc_->undoStack();
+
+        doc_->setSelection({{MazeItemRef::Kind::Wall, 0}});
+        QDoubleSpinBox* toX = field("to_x");
+        QVERIFY(toX);
+        QCOMPARE(toX->value(), 1000.0);  // shown in millimetres
+        QCOMPARE(toX->suffix(), QString(" mm"));
+        typeInto(toX, "1250");
+        QVERIFY(near(doc_->maze().walls[0].toM, {1.25, 0}));
+        QVERIFY(near(doc_->maze().walls[0].fromM, {0, 0}));
+        QCOMPARE(stack->count(), 1);
+
+        doc_->setSelection({{MazeItemRef::Kind::Box, 0}});
+        QDoubleSpinBox* angle = field("angle");
+        QVERIFY(angle);
+        angle->setFocus();
+        QTest::keyClick(angle, Qt::Key_Up);  // 15 degrees a step
+        QTest::keyClick(angle, Qt::Key_Up);
+        QCOMPARE(doc_->maze().boxes[0].angleDeg, 30.0);
+        QCOMPARE(stack->count(), 2);  // the two steps of one field merge
+        typeInto(field("width"), "500");
+        QVERIFY(near(doc_->maze().boxes[0].sizeM, {0.5, 0.3}));
+        QCOMPARE(stack->count(), 3);
+
+        doc_->setSelection({{MazeItemRef::Kind::Start, 0}});
+        typeInto(field("heading"), "45");
+        QCOMPARE(doc_->maze().start.headingDeg, 45.0);
+        QCOMPARE(stack->count(), 4);
+        // The fields follow an undo.
+        stack->undo();
+        QCOMPARE(doc_->maze().start.headingDeg, 90.0);
+        QCOMPARE(field("heading")->value(), 90.0);
+        stack->undo();
+        stack->undo();
+        stack->undo();
+        QCOMPARE(doc_->maze(), maze);
+    }
+
+    void everyTemplateMakesAValidMazeWithItsOptions() {
+        TemplateDialog dialog(window_.get());
+        auto* kind = dialog.findChild<QComboBox*>("templateKind");
+        QVERIFY(kind);
+        auto setMm = [&dialog](const char* name, double mm) {
+            auto* spin = dialog.findChild<QDoubleSpinBox*>(name);
+            QVERIFY2(spin, name);
+            spin->setValue(mm);
+        };
+        auto setCount = [&dialog](const char* name, int n) {
+            auto* spin = dialog.findChild<QSpinBox*>(name);
+            QVERIFY2(spin, name);
+            spin->setValue(n);
+        };
+        auto expectValid = [](const Maze& maze) {
+            const auto issues = validateMaze(maze);
+            QVERIFY2(issues.empty(),
+                     qPrintable(QString::fromStdString(formatIssues(maze.name, issues))));
+        };
+
+        kind->setCurrentIndex(0);
+        setMm("roomWidth", 5000);
+        setMm("roomHeight", 3000);
+        setMm("roomDoor", 900);
+        const Maze room = dialog.maze();
+        expectValid(room);
+        QVERIFY(room.boxes.empty() && room.cones.empty());
+        QVERIFY(std::abs(size(room).x() - 5.0) < 0.6 && std::abs(size(room).y() - 3.0) < 0.6);
+        QCOMPARE(dialog.templateName(), QString("Empty room"));
+
+        kind->setCurrentIndex(1);
+        setCount("spiralTurns", 3);
+        setMm("spiralWidth", 1200);
+        dialog.findChild<QCheckBox*>("spiralClockwise")->setChecked(true);
+        const Maze spiral = dialog.maze();
+        expectValid(spiral);
+        SpiralSpec expected;
+        expected.segments = 12;
+        expected.corridorWidthM = 1.2;
+        expected.clockwise = true;
+        QCOMPARE(spiral, makeSpiral(expected));
+        QCOMPARE(spiral.walls.size(), std::size_t(12));
+        dialog.findChild<QComboBox*>("spiralStyle")->setCurrentIndex(1);
+        const Maze fieldTest = dialog.maze();
+        expectValid(fieldTest);
+        QVERIFY(fieldTest.walls.empty());
+        QVERIFY(!fieldTest.cones.empty() && !fieldTest.boxes.empty());
+        // A 450 mm corridor runs but is warned about: narrower than the robot plus protection.
+        dialog.findChild<QComboBox*>("spiralStyle")->setCurrentIndex(0);
+        setMm("spiralWidth", 450);
+        const auto narrow = validateMaze(dialog.maze());
+        QVERIFY(!narrow.empty());
+        QVERIFY(!hasErrors(narrow));
+
+        kind->setCurrentIndex(2);
+        setCount("corridorTurns", 2);
+        setMm("corridorLeg", 2000);
+        setMm("corridorWidth", 1000);
+        const Maze corridor = dialog.maze();
+        expectValid(corridor);
+        // Three 2 m legs, left then right: 4 m along x, 2 m along y, plus the walls' width.
+        QVERIFY(std::abs(size(corridor).x() - 5.0) < 0.6 &&
+                std::abs(size(corridor).y() - 3.0) < 0.6);
+
+        kind->setCurrentIndex(3);
+        setCount("gridSeed", 7);
+        setCount("gridRows", 3);
+        setCount("gridColumns", 4);
+        setMm("gridCell", 800);
+        const Maze grid = dialog.maze();
+        expectValid(grid);
+        GridMazeSpec spec;
+        spec.seed = 7;
+        spec.rows = 3;
+        spec.columns = 4;
+        spec.cellSizeM = 0.8;
+        QCOMPARE(grid, makeGridMaze(spec));
+        // The walls fill 4 x 3 cells of 800 mm; the exit lies beyond the right wall.
+        Maze wallsOnly = grid;
+        wallsOnly.exit = {};
+        wallsOnly.start = {grid.walls.front().fromM, 0.0};
+        QVERIFY(std::abs(size(wallsOnly).x() - 3.2) < 1e-9 &&
+                std::abs(size(wallsOnly).y() - 2.4) < 1e-9);
+        QVERIFY(grid.exit.minM.x() >= 3.2 - 1e-9);
+        setCount("gridSeed", 8);
+        QVERIFY(!(dialog.maze().walls == grid.walls));
     }
 
     /// With QNAV_EDITOR_SCREENSHOT_DIR set, saves pictures of the editor in use (for the docs).

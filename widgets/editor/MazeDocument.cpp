@@ -72,9 +72,14 @@ void MazeDocument::setSelection(MazeSelection selection) {
 void MazeDocument::applyMaze(const Maze& maze, const MazeSelection& selection) {
     maze_ = maze;
     emit changed();
-    selection_ = selection;
+    MazeSelection kept = selection;
     // The selection may name items that are gone; those are dropped.
-    std::erase_if(selection_, [this](const MazeItemRef& r) { return !r.existsIn(maze_); });
+    std::erase_if(kept, [this](const MazeItemRef& r) { return !r.existsIn(maze_); });
+    // Only a real change: the property panel rebuilds its fields on it, and an edit made in one
+    // of them (Enter in a spin box) must not delete that spin box while it handles the key.
+    if (kept == selection_)
+        return;
+    selection_ = std::move(kept);
     emit selectionChanged();
 }
 

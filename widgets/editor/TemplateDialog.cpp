@@ -36,6 +36,7 @@ QSpinBox* count(const QString& name, int value, int min, int max) {
 TemplateDialog::TemplateDialog(QWidget* parent)
     : QDialog(parent), kind_(new QComboBox), pages_(new QStackedWidget) {
     setWindowTitle(tr("New maze from template"));
+    kind_->setObjectName("templateKind");
     kind_->addItems(
         {tr("Empty room"), tr("Spiral"), tr("Corridor with turns"), tr("Random grid maze")});
     auto* room = new QWidget;
