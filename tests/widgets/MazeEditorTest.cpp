@@ -719,26 +719,113 @@ class MazeEditorTest : public QObject {
         QVERIFY(!(dialog.maze().walls == grid.walls));
     }
 
-    /// With QNAV_EDITOR_SCREENSHOT_DIR set, saves pictures of the editor in use (for the docs).
+    void editModeGivesTheRunDocksRoomBackWhenItEnds() {
+        QDockWidget* qTable = window_->findChild<QDockWidget*>("qTableDock");
+        QDockWidget* problems = window_->findChild<QDockWidget*>("mazeProblemsDock");
+        QVERIFY(qTable && problems);
+        QVERIFY(!qTable->isVisible());  // init() entered edit mode
+        QVERIFY(problems->isVisible());
+        editor_->setEditMode(false);
+        QVERIFY(qTable->isVisible());
+        QVERIFY(!problems->isVisible());
+        qTable->hide();  // closed by the user: stays closed after another edit
+        editor_->setEditMode(true);
+        editor_->setEditMode(false);
+        QVERIFY(!qTable->isVisible());
+    }
+
+    /// With QNAV_EDITOR_SCREENSHOT_DIR set, saves pictures of the editor with each tool in use
+    /// (docs/editor-*.png): the spiral drawn wall by wall, then boxes, cones, the start, the exit
+    /// and a problem, each picture taken in the middle of its gesture.
     void screenshotsWhenAsked() {
         const QString dir = qEnvironmentVariable("QNAV_EDITOR_SCREENSHOT_DIR");
         if (dir.isEmpty())
             QSKIP("set QNAV_EDITOR_SCREENSHOT_DIR to take screenshots");
-        doc_->resetTo(makeSpiral({}), QString());
+        window_->resize(1600, 1000);
+        auto shot = [&dir, this](const char* name) {
+            QApplication::processEvents();
+            QVERIFY(window_->grab().save(dir + "/" + name));
+        };
+        using Kind = MazeItemRef::Kind;
+        using Tool = EditorTools::Tool;
+        // Fitted to the whole spiral, then started on its start and exit alone.
+        const Maze spiral = makeSpiral({});
+        doc_->resetTo(spiral, QString());
+        QApplication::processEvents();
         view_->fitToMaze();
-        editor_->tools()->setTool(EditorTools::Tool::Wall);
-        click(2.75, -2.75);
-        click(2.75, 2.2);
-        move(1.0, 2.2);
-        window_->grab().save(dir + "/editor-wall-tool.png");
+        const QPointF centre = view_->mapToScene(viewport()->rect().center());
+        Maze drawing = spiral;
+        drawing.walls.clear();
+        doc_->resetTo(drawing, QString());
+        view_->centerOn(centre);
+        const auto& w = spiral.walls;
+
+        editor_->tools()->setTool(Tool::Wall);
+        click(w[0].fromM.x(), w[0].fromM.y());
+        for (std::size_t k = 0; k + 1 < w.size(); ++k)
+            click(w[k].toM.x(), w[k].toM.y());
+        const Vec2 partWay = w.back().fromM + 0.6 * (w.back().toM - w.back().fromM);
+        move(partWay.x(), partWay.y());
+        shot("editor-wall.png");
+        click(w.back().toM.x(), w.back().toM.y());
         QTest::keyClick(viewport(), Qt::Key_Escape);
-        editor_->tools()->setTool(EditorTools::Tool::Select);
-        drag(-1.2, -1.2, 1.2, 1.2);
-        window_->grab().save(dir + "/editor-select-tool.png");
-        Maze broken = makeSpiral({});
-        broken.walls.push_back({{-0.5, 0}, {0.5, 0}});
-        doc_->resetTo(broken, QString());
-        window_->grab().save(dir + "/editor-problems.png");
+        QCOMPARE(doc_->maze().walls.size(), w.size());
+
+        editor_->tools()->setTool(Tool::Select);
+        click(-0.5, 0.55);  // the inner arm's top wall
+        QCOMPARE(doc_->selection(), (MazeSelection{{Kind::Wall, 2}}));
+        press(0.85, -1.35, Qt::ShiftModifier);
+        move(1.2, -0.2);
+        move(2.1, 1.9);
+        shot("editor-select.png");
+        release(2.1, 1.9, Qt::ShiftModifier);
+
+        editor_->tools()->setTool(Tool::Box);
+        drag(-0.9, 0.95, -0.45, 1.25);
+        doc_->setSelection({{Kind::Box, 0}});
+        press(0.2, 0.95);
+        move(0.5, 1.1);
+        move(0.65, 1.25);
+        shot("editor-box.png");
+        release(0.65, 1.25);
+
+        editor_->tools()->setTool(Tool::Cone);
+        for (double x : {-1.2, -0.9, -0.6, -0.3, 0.0})
+            click(x, -1.1);
+        doc_->setSelection({{Kind::Cone, 4}});
+        move(0.3, -1.1);
+        shot("editor-cone.png");
+
+        editor_->tools()->setTool(Tool::Start);
+        doc_->setSelection({{Kind::Start, 0}});
+        press(0.0, 0.0);
+        move(0.2, 0.1);
+        move(0.35, 0.35);
+        shot("editor-start.png");
+        release(0.35, 0.35);
+
+        editor_->tools()->setTool(Tool::Exit);
+        doc_->setSelection({{Kind::Exit, 0}});
+        press(-2.75, -2.75);
+        move(-2.2, -2.4);
+        move(-1.65, -2.2);
+        shot("editor-exit.png");
+        release(-1.65, -2.2);
+
+        // The first box leaves 400 mm to the walls on either side: too narrow to pass without
+        // the protective move; clicking the warning selects the wall and the box.
+        editor_->tools()->setTool(Tool::Select);
+        QListWidget* list = editor_->validationPanel()->list();
+        QListWidgetItem* passage = nullptr;
+        for (int row = 0; row < list->count(); ++row)
+            if (list->item(row)->text().contains("/walls/2 and /boxes/0"))
+                passage = list->item(row);
+        QVERIFY(passage);
+        list->scrollToItem(passage);
+        QTest::mouseClick(list->viewport(), Qt::LeftButton, {},
+                          list->visualItemRect(passage).center());
+        QCOMPARE(doc_->selection(), (MazeSelection{{Kind::Wall, 2}, {Kind::Box, 0}}));
+        shot("editor-validation.png");
     }
 };
 

@@ -98,8 +98,14 @@ void EditorOverlayItem::paint(QPainter* painter, const QStyleOptionGraphicsItem*
     }
     const QColor preview(200, 30, 120);
     if (previewPolyline_.size() >= 2) {
+        // The segments already placed solid; the one that follows the cursor dashed, since it is
+        // no wall yet.
+        const qsizetype placed = previewPolyline_.size() - 1;
         painter->setPen(cosmeticPen(preview, 3));
-        painter->drawPolyline(previewPolyline_);
+        if (placed >= 2)
+            painter->drawPolyline(previewPolyline_.first(placed));
+        painter->setPen(cosmeticPen(preview, 2.5, Qt::DashLine));
+        painter->drawLine(previewPolyline_[placed - 1], previewPolyline_[placed]);
     }
     if (!previewPolyline_.isEmpty()) {
         painter->setPen(cosmeticPen(preview, 7));

@@ -229,9 +229,32 @@ void MazeEditor::setEditMode(bool on) {
     tools_->setActive(on);
     toolBar_->setVisible(on);
     cursorLabel_->setVisible(on);
+    hideRunDocks(on);
     for (QDockWidget* d : docks_)
         d->setVisible(on);
+    if (on && !docksSized_) {
+        // The first time: room for the problem messages, which are the longest text.
+        docksSized_ = true;
+        window_->resizeDocks({docks_.front()}, {400}, Qt::Horizontal);
+        window_->resizeDocks(QList<QDockWidget*>(docks_.begin(), docks_.end()), {190, 380, 260},
+                             Qt::Vertical);
+    }
     updateTitle();
+}
+
+void MazeEditor::hideRunDocks(bool hide) {
+    if (!hide) {
+        for (const QPointer<QDockWidget>& d : hiddenRunDocks_)
+            if (d)
+                d->show();
+        hiddenRunDocks_.clear();
+        return;
+    }
+    for (QDockWidget* d : window_->findChildren<QDockWidget*>())
+        if (!d->property("qnavEditorDock").toBool() && d->isVisible()) {
+            hiddenRunDocks_.emplace_back(d);
+            d->hide();
+        }
 }
 
 void MazeEditor::applyToSimulation() {
@@ -376,6 +399,8 @@ bool MazeEditor::eventFilter(QObject* watched, QEvent* event) {
         event->ignore();
         return true;
     }
+    // The window saves its dock layout next: the run-mode docks as the user left them.
+    hideRunDocks(false);
     return false;
 }
 

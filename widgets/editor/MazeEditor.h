@@ -6,6 +6,7 @@
 
 #include <QMessageBox>
 #include <QObject>
+#include <QPointer>
 #include <QString>
 
 #include <functional>
@@ -63,6 +64,9 @@ class MazeEditor : public QObject {
     /// Pushes the edited maze to the simulation if it differs from what is running.
     void applyToSimulation();
     void updateRunBlocker();
+    /// Edit mode gives the maze the room of the run-mode docks (parameters, Q-table, charts...):
+    /// hides those that are open and shows them again after.
+    void hideRunDocks(bool hide);
     void updateTitle();
 
     MainWindow* window_;
@@ -74,9 +78,11 @@ class MazeEditor : public QObject {
     QToolBar* toolBar_ = nullptr;
     QLabel* cursorLabel_ = nullptr;
     std::vector<QDockWidget*> docks_;
+    std::vector<QPointer<QDockWidget>> hiddenRunDocks_;
     UnsavedChangesPrompt unsavedChangesPrompt_;
     bool editing_ = false;
     bool trailWasVisible_ = true;
+    bool docksSized_ = false;
 };
 
 /// Creates the maze editor for `window`; the one line MainWindow needs.
