@@ -6,14 +6,26 @@
 #include "core/maze/MazeValidator.h"
 #include "widgets/MainWindow.h"
 #include "widgets/MazeView.h"
+#include "widgets/SessionFiles.h"
 #include "widgets/SimulationController.h"
 #include "widgets/editor/EditorTools.h"
 #include "widgets/editor/MazeCommands.h"
 #include "widgets/editor/MazeDocument.h"
 #include "widgets/editor/MazeEditor.h"
+#include "widgets/editor/PropertyPanel.h"
+#include "widgets/editor/TemplateDialog.h"
 #include "widgets/editor/ValidationPanel.h"
 
+#include <QCheckBox>
+#include <QComboBox>
+#include <QDockWidget>
+#include <QDoubleSpinBox>
 #include <QListWidget>
+#include <QMenuBar>
+#include <QMimeData>
+#include <QScrollBar>
+#include <QSettings>
+#include <QStandardPaths>
 #include <QTemporaryDir>
 #include <QtTest>
 
@@ -34,6 +46,18 @@ Maze blankMaze() {
 }
 bool near(const Vec2& a, const Vec2& b) {
     return (a - b).norm() < 1e-9;
+}
+Vec2 size(const Maze& maze) {
+    Vec2 low, high;
+    maze.bounds(low, high);
+    return high - low;
+}
+/// Types `text` into a spin box as a user does: the number selected, the digits, Enter.
+void typeInto(QAbstractSpinBox* spin, const QString& text) {
+    spin->setFocus();
+    spin->selectAll();
+    QTest::keyClicks(spin, text);
+    QTest::keyClick(spin, Qt::Key_Return);
 }
 }  // namespace
 
@@ -69,7 +93,39 @@ class MazeEditorTest : public QObject {
         editor_->tools()->setTool(tool);
     }
 
+    /// The File > Open recent entry for `path`, or null.
+    QAction* recentEntry(const QString& path) const {
+        for (QMenu* menu : window_->menuBar()->findChildren<QMenu*>())
+            if (menu->title() == "Open &recent")
+                for (QAction* action : menu->actions())
+                    if (action->toolTip() == QFileInfo(path).absoluteFilePath())
+                        return action;
+        return nullptr;
+    }
+    /// Drops `path` onto the maze view as a file manager would: the window system hands the
+    /// drag to the innermost widget under the cursor that accepts drops, enter first.
+    void dropFile(const QString& path) {
+        const QPoint overMaze = viewport()->mapTo(window_.get(), viewport()->rect().center());
+        QWidget* target = window_->childAt(overMaze);
+        while (target && !target->isWindow() && !target->acceptDrops())
+            target = target->parentWidget();
+        QCOMPARE(target, static_cast<QWidget*>(window_.get()));  // the view lets it through
+        QMimeData mime;
+        mime.setUrls({QUrl::fromLocalFile(path)});
+        QDragEnterEvent enter(overMaze, Qt::CopyAction, &mime, Qt::LeftButton, {});
+        QApplication::sendEvent(target, &enter);
+        QVERIFY(enter.isAccepted());
+        QDropEvent drop(overMaze, Qt::CopyAction, &mime, Qt::LeftButton, {});
+        QApplication::sendEvent(target, &drop);
+        QVERIFY(drop.isAccepted());
+        QCoreApplication::processEvents();  // the file opens after the drop
+    }
+
   private slots:
+    void initTestCase() {
+        QStandardPaths::setTestModeEnabled(true);  // recent files go to a test settings file
+        QSettings().clear();
+    }
     void init() {
         window_ = std::make_unique<MainWindow>();
         window_->resize(1400, 900);
@@ -370,6 +426,40 @@ class MazeEditorTest : public QObject {
         QVERIFY(window_->controller()->runBlocker().isEmpty());
     }
 
+    void validationListsANeededNarrowPassageAndClickSelectsBothWalls() {
+        // A closed room split by a wall whose 500 mm doorway is the only way to the exit.
+        Maze maze = blankMaze();
+        maze.start = {{0.0, 0.0}, 90.0};
+        maze.exit = {{1.0, 1.0}, {1.8, 1.8}};
+        maze.walls = {{{-2, -2}, {2, -2}}, {{2, -2}, {2, 2}},         {{2, 2}, {-2, 2}},
+                      {{-2, 2}, {-2, -2}}, {{0.8, -2}, {0.8, -0.25}}, {{0.8, 0.25}, {0.8, 2}}};
+        startWith(maze, EditorTools::Tool::Select);
+        QListWidget* list = editor_->validationPanel()->list();
+        auto passageItem = [list]() -> QListWidgetItem* {
+            for (int row = 0; row < list->count(); ++row)
+                if (list->item(row)->text().startsWith("Warning: /walls/4: the passage between "
+                                                       "/walls/4 and /walls/5"))
+                    return list->item(row);
+            return nullptr;
+        };
+        QListWidgetItem* passage = passageItem();
+        QVERIFY(passage);
+        QVERIFY(passage->text().contains("500 mm wide"));
+        QVERIFY(window_->controller()->runBlocker().isEmpty());  // a warning does not block
+        QTest::mouseClick(list->viewport(), Qt::LeftButton, {},
+                          list->visualItemRect(passage).center());
+        QCOMPARE(doc_->selection(),
+                 (MazeSelection{{MazeItemRef::Kind::Wall, 4}, {MazeItemRef::Kind::Wall, 5}}));
+        // It follows the protection distance of the run: none without the protective move.
+        SimulationParams params = window_->controller()->params();
+        params.protection = false;
+        window_->controller()->setParams(params);
+        QVERIFY(!passageItem());
+        params.protection = true;
+        window_->controller()->setParams(params);
+        QVERIFY(passageItem());
+    }
+
     void leavingEditModeKeepsTheQTable() {
         SimulationController* controller = window_->controller();
         editor_->setEditMode(false);
@@ -389,26 +479,353 @@ class MazeEditorTest : public QObject {
         QCOMPARE(doc_->undoStack()->count(), 1);
     }
 
-    /// With QNAV_EDITOR_SCREENSHOT_DIR set, saves pictures of the editor in use (for the docs).
+    void openingOverUnsavedEditsAsksAndCancelKeepsThem() {
+        QTemporaryDir dir;
+        const QString otherPath = dir.filePath("other.json");
+        const QString droppedPath = dir.filePath("dropped.json");
+        Maze other = blankMaze();
+        other.name = "Other";
+        other.cones.push_back({{1.0, 1.0}, 0.12});
+        saveMazeFile(other, otherPath.toStdString());
+        Maze dropped = other;
+        dropped.name = "Dropped";
+        saveMazeFile(dropped, droppedPath.toStdString());
+        int asked = 0;
+        QMessageBox::StandardButton answer = QMessageBox::Cancel;
+        editor_->setUnsavedChangesPrompt([&] {
+            ++asked;
+            return answer;
+        });
+        // A clean document opens without a question; the file joins Open recent.
+        QVERIFY(window_->files()->openMaze(otherPath, nullptr, true));
+        QCOMPARE(asked, 0);
+        QCOMPARE(doc_->maze(), other);
+        QAction* recent = recentEntry(otherPath);
+        QVERIFY(recent);
+
+        startWith(blankMaze(), EditorTools::Tool::Cone);
+        click(-1, -1);
+        QVERIFY(doc_->isDirty());
+        const Maze edited = doc_->maze();
+        const Maze running = window_->controller()->maze();
+        auto expectNothingLost = [&] {
+            QCOMPARE(doc_->maze(), edited);
+            QVERIFY(doc_->isDirty());
+            QCOMPARE(doc_->undoStack()->count(), 1);
+            QCOMPARE(window_->controller()->maze(), running);
+        };
+        recent->trigger();
+        QCOMPARE(asked, 1);
+        expectNothingLost();
+        dropFile(droppedPath);
+        QCOMPARE(asked, 2);
+        expectNothingLost();
+        QVERIFY(!window_->files()->confirmReplaceMaze());  // what experiments and scenarios ask
+        QCOMPARE(asked, 3);
+        expectNothingLost();
+
+        // Discard with a file that cannot be opened: still nothing lost, and a message says why.
+        answer = QMessageBox::Discard;
+        QString error;
+        QVERIFY(!window_->files()->openMaze(dir.filePath("missing.json"), &error, true));
+        QVERIFY(error.contains("missing.json"));
+        expectNothingLost();
+
+        dropFile(droppedPath);
+        QCOMPARE(asked, 4);
+        QCOMPARE(doc_->maze(), dropped);
+        QVERIFY(!doc_->isDirty());
+        QCOMPARE(doc_->undoStack()->count(), 0);
+        QCOMPARE(window_->controller()->maze(), dropped);
+        click(-1, -1);
+        recentEntry(otherPath)->trigger();
+        QCOMPARE(asked, 5);
+        QCOMPARE(doc_->maze(), other);
+        QCOMPARE(doc_->undoStack()->count(), 0);
+    }
+
+    void middleButtonPansWithEveryToolAndEditsNothing() {
+        Maze maze = blankMaze();
+        maze.walls.push_back({{0, 0}, {1, 0}});
+        maze.cones.push_back({{0.5, 1.0}, 0.12});
+        using Tool = EditorTools::Tool;
+        for (const Tool tool :
+             {Tool::Select, Tool::Wall, Tool::Box, Tool::Cone, Tool::Start, Tool::Exit}) {
+            startWith(maze, tool);
+            view_->centerOn(0, 0);
+            const QPoint h0(view_->horizontalScrollBar()->value(),
+                            view_->verticalScrollBar()->value());
+            // Pressed on the wall: a left drag there would move it (Select) or draw (the others).
+            const QPoint from = at(0.5, 0);
+            const QPoint to = from + QPoint(-180, 120);
+            QTest::mousePress(viewport(), Qt::MiddleButton, {}, from);
+            for (int step = 1; step <= 4; ++step) {
+                const QPoint p = from + (to - from) * step / 4;
+                QMouseEvent moved(QEvent::MouseMove, p, viewport()->mapToGlobal(p), Qt::NoButton,
+                                  Qt::MiddleButton, {});
+                QApplication::sendEvent(viewport(), &moved);
+            }
+            QTest::mouseRelease(viewport(), Qt::MiddleButton, {}, to);
+            const QPoint h1(view_->horizontalScrollBar()->value(),
+                            view_->verticalScrollBar()->value());
+            QCOMPARE(h1 - h0, QPoint(180, -120));  // the scene followed the cursor
+            const QPointF grabbed = view_->mapToScene(to);
+            QVERIFY2(std::abs(grabbed.x() - 0.5) < 0.02 && std::abs(grabbed.y()) < 0.02,
+                     qPrintable(QString("%1, %2").arg(grabbed.x()).arg(grabbed.y())));
+            QCOMPARE(doc_->maze(), maze);
+            QCOMPARE(doc_->undoStack()->count(), 0);
+            QVERIFY(doc_->selection().empty());
+            // The left button still edits afterwards.
+            if (tool == Tool::Cone) {
+                click(-1, -1);
+                QCOMPARE(doc_->maze().cones.size(), std::size_t(2));
+            }
+        }
+    }
+
+    void propertyPanelFieldsEditTheItemAsOneUndoEntryEach() {
+        Maze maze = blankMaze();
+        maze.walls.push_back({{0, 0}, {1, 0}});
+        maze.boxes.push_back({{1, 1}, {0.4, 0.3}, 0.0});
+        startWith(maze, EditorTools::Tool::Select);
+        auto* panel = window_->findChild<PropertyPanel*>();
+        QVERIFY(panel);
+        auto field = [panel](const char* name) {
+            return panel->findChild<QDoubleSpinBox*>(QString("property_") + name);
+        };
+        QUndoStack* stack = doc_->undoStack();
+
+        doc_->setSelection({{MazeItemRef::Kind::Wall, 0}});
+        QDoubleSpinBox* toX = field("to_x");
+        QVERIFY(toX);
+        QCOMPARE(toX->value(), 1000.0);  // shown in millimetres
+        QCOMPARE(toX->suffix(), QString(" mm"));
+        typeInto(toX, "1250");
+        QVERIFY(near(doc_->maze().walls[0].toM, {1.25, 0}));
+        QVERIFY(near(doc_->maze().walls[0].fromM, {0, 0}));
+        QCOMPARE(stack->count(), 1);
+
+        doc_->setSelection({{MazeItemRef::Kind::Box, 0}});
+        QDoubleSpinBox* angle = field("angle");
+        QVERIFY(angle);
+        angle->setFocus();
+        QTest::keyClick(angle, Qt::Key_Up);  // 15 degrees a step
+        QTest::keyClick(angle, Qt::Key_Up);
+        QCOMPARE(doc_->maze().boxes[0].angleDeg, 30.0);
+        QCOMPARE(stack->count(), 2);  // the two steps of one field merge
+        typeInto(field("width"), "500");
+        QVERIFY(near(doc_->maze().boxes[0].sizeM, {0.5, 0.3}));
+        QCOMPARE(stack->count(), 3);
+
+        doc_->setSelection({{MazeItemRef::Kind::Start, 0}});
+        typeInto(field("heading"), "45");
+        QCOMPARE(doc_->maze().start.headingDeg, 45.0);
+        QCOMPARE(stack->count(), 4);
+        // The fields follow an undo.
+        stack->undo();
+        QCOMPARE(doc_->maze().start.headingDeg, 90.0);
+        QCOMPARE(field("heading")->value(), 90.0);
+        stack->undo();
+        stack->undo();
+        stack->undo();
+        QCOMPARE(doc_->maze(), maze);
+    }
+
+    void everyTemplateMakesAValidMazeWithItsOptions() {
+        TemplateDialog dialog(window_.get());
+        auto* kind = dialog.findChild<QComboBox*>("templateKind");
+        QVERIFY(kind);
+        auto setMm = [&dialog](const char* name, double mm) {
+            auto* spin = dialog.findChild<QDoubleSpinBox*>(name);
+            QVERIFY2(spin, name);
+            spin->setValue(mm);
+        };
+        auto setCount = [&dialog](const char* name, int n) {
+            auto* spin = dialog.findChild<QSpinBox*>(name);
+            QVERIFY2(spin, name);
+            spin->setValue(n);
+        };
+        auto expectValid = [](const Maze& maze) {
+            const auto issues = validateMaze(maze);
+            QVERIFY2(issues.empty(),
+                     qPrintable(QString::fromStdString(formatIssues(maze.name, issues))));
+        };
+
+        kind->setCurrentIndex(0);
+        setMm("roomWidth", 5000);
+        setMm("roomHeight", 3000);
+        setMm("roomDoor", 900);
+        const Maze room = dialog.maze();
+        expectValid(room);
+        QVERIFY(room.boxes.empty() && room.cones.empty());
+        QVERIFY(std::abs(size(room).x() - 5.0) < 0.6 && std::abs(size(room).y() - 3.0) < 0.6);
+        QCOMPARE(dialog.templateName(), QString("Empty room"));
+
+        kind->setCurrentIndex(1);
+        setCount("spiralTurns", 3);
+        setMm("spiralWidth", 1200);
+        dialog.findChild<QCheckBox*>("spiralClockwise")->setChecked(true);
+        const Maze spiral = dialog.maze();
+        expectValid(spiral);
+        SpiralSpec expected;
+        expected.segments = 12;
+        expected.corridorWidthM = 1.2;
+        expected.clockwise = true;
+        QCOMPARE(spiral, makeSpiral(expected));
+        QCOMPARE(spiral.walls.size(), std::size_t(12));
+        dialog.findChild<QComboBox*>("spiralStyle")->setCurrentIndex(1);
+        const Maze fieldTest = dialog.maze();
+        expectValid(fieldTest);
+        QVERIFY(fieldTest.walls.empty());
+        QVERIFY(!fieldTest.cones.empty() && !fieldTest.boxes.empty());
+        // A 450 mm corridor runs but is warned about: narrower than the robot plus protection.
+        dialog.findChild<QComboBox*>("spiralStyle")->setCurrentIndex(0);
+        setMm("spiralWidth", 450);
+        const auto narrow = validateMaze(dialog.maze());
+        QVERIFY(!narrow.empty());
+        QVERIFY(!hasErrors(narrow));
+
+        kind->setCurrentIndex(2);
+        setCount("corridorTurns", 2);
+        setMm("corridorLeg", 2000);
+        setMm("corridorWidth", 1000);
+        const Maze corridor = dialog.maze();
+        expectValid(corridor);
+        // Three 2 m legs, left then right: 4 m along x, 2 m along y, plus the walls' width.
+        QVERIFY(std::abs(size(corridor).x() - 5.0) < 0.6 &&
+                std::abs(size(corridor).y() - 3.0) < 0.6);
+
+        kind->setCurrentIndex(3);
+        setCount("gridSeed", 7);
+        setCount("gridRows", 3);
+        setCount("gridColumns", 4);
+        setMm("gridCell", 800);
+        const Maze grid = dialog.maze();
+        expectValid(grid);
+        GridMazeSpec spec;
+        spec.seed = 7;
+        spec.rows = 3;
+        spec.columns = 4;
+        spec.cellSizeM = 0.8;
+        QCOMPARE(grid, makeGridMaze(spec));
+        // The walls fill 4 x 3 cells of 800 mm; the exit lies beyond the right wall.
+        Maze wallsOnly = grid;
+        wallsOnly.exit = {};
+        wallsOnly.start = {grid.walls.front().fromM, 0.0};
+        QVERIFY(std::abs(size(wallsOnly).x() - 3.2) < 1e-9 &&
+                std::abs(size(wallsOnly).y() - 2.4) < 1e-9);
+        QVERIFY(grid.exit.minM.x() >= 3.2 - 1e-9);
+        setCount("gridSeed", 8);
+        QVERIFY(!(dialog.maze().walls == grid.walls));
+    }
+
+    void editModeGivesTheRunDocksRoomBackWhenItEnds() {
+        QDockWidget* qTable = window_->findChild<QDockWidget*>("qTableDock");
+        QDockWidget* problems = window_->findChild<QDockWidget*>("mazeProblemsDock");
+        QVERIFY(qTable && problems);
+        QVERIFY(!qTable->isVisible());  // init() entered edit mode
+        QVERIFY(problems->isVisible());
+        editor_->setEditMode(false);
+        QVERIFY(qTable->isVisible());
+        QVERIFY(!problems->isVisible());
+        qTable->hide();  // closed by the user: stays closed after another edit
+        editor_->setEditMode(true);
+        editor_->setEditMode(false);
+        QVERIFY(!qTable->isVisible());
+    }
+
+    /// With QNAV_EDITOR_SCREENSHOT_DIR set, saves pictures of the editor with each tool in use
+    /// (docs/editor-*.png): the spiral drawn wall by wall, then boxes, cones, the start, the exit
+    /// and a problem, each picture taken in the middle of its gesture.
     void screenshotsWhenAsked() {
         const QString dir = qEnvironmentVariable("QNAV_EDITOR_SCREENSHOT_DIR");
         if (dir.isEmpty())
             QSKIP("set QNAV_EDITOR_SCREENSHOT_DIR to take screenshots");
-        doc_->resetTo(makeSpiral({}), QString());
+        window_->resize(1600, 1000);
+        auto shot = [&dir, this](const char* name) {
+            QApplication::processEvents();
+            QVERIFY(window_->grab().save(dir + "/" + name));
+        };
+        using Kind = MazeItemRef::Kind;
+        using Tool = EditorTools::Tool;
+        // Fitted to the whole spiral, then started on its start and exit alone.
+        const Maze spiral = makeSpiral({});
+        doc_->resetTo(spiral, QString());
+        QApplication::processEvents();
         view_->fitToMaze();
-        editor_->tools()->setTool(EditorTools::Tool::Wall);
-        click(2.75, -2.75);
-        click(2.75, 2.2);
-        move(1.0, 2.2);
-        window_->grab().save(dir + "/editor-wall-tool.png");
+        const QPointF centre = view_->mapToScene(viewport()->rect().center());
+        Maze drawing = spiral;
+        drawing.walls.clear();
+        doc_->resetTo(drawing, QString());
+        view_->centerOn(centre);
+        const auto& w = spiral.walls;
+
+        editor_->tools()->setTool(Tool::Wall);
+        click(w[0].fromM.x(), w[0].fromM.y());
+        for (std::size_t k = 0; k + 1 < w.size(); ++k)
+            click(w[k].toM.x(), w[k].toM.y());
+        const Vec2 partWay = w.back().fromM + 0.6 * (w.back().toM - w.back().fromM);
+        move(partWay.x(), partWay.y());
+        shot("editor-wall.png");
+        click(w.back().toM.x(), w.back().toM.y());
         QTest::keyClick(viewport(), Qt::Key_Escape);
-        editor_->tools()->setTool(EditorTools::Tool::Select);
-        drag(-1.2, -1.2, 1.2, 1.2);
-        window_->grab().save(dir + "/editor-select-tool.png");
-        Maze broken = makeSpiral({});
-        broken.walls.push_back({{-0.5, 0}, {0.5, 0}});
-        doc_->resetTo(broken, QString());
-        window_->grab().save(dir + "/editor-problems.png");
+        QCOMPARE(doc_->maze().walls.size(), w.size());
+
+        editor_->tools()->setTool(Tool::Select);
+        click(-0.5, 0.55);  // the inner arm's top wall
+        QCOMPARE(doc_->selection(), (MazeSelection{{Kind::Wall, 2}}));
+        press(0.85, -1.35, Qt::ShiftModifier);
+        move(1.2, -0.2);
+        move(2.1, 1.9);
+        shot("editor-select.png");
+        release(2.1, 1.9, Qt::ShiftModifier);
+
+        editor_->tools()->setTool(Tool::Box);
+        drag(-0.9, 0.95, -0.45, 1.25);
+        doc_->setSelection({{Kind::Box, 0}});
+        press(0.2, 0.95);
+        move(0.5, 1.1);
+        move(0.65, 1.25);
+        shot("editor-box.png");
+        release(0.65, 1.25);
+
+        editor_->tools()->setTool(Tool::Cone);
+        for (double x : {-1.2, -0.9, -0.6, -0.3, 0.0})
+            click(x, -1.1);
+        doc_->setSelection({{Kind::Cone, 4}});
+        move(0.3, -1.1);
+        shot("editor-cone.png");
+
+        editor_->tools()->setTool(Tool::Start);
+        doc_->setSelection({{Kind::Start, 0}});
+        press(0.0, 0.0);
+        move(0.2, 0.1);
+        move(0.35, 0.35);
+        shot("editor-start.png");
+        release(0.35, 0.35);
+
+        editor_->tools()->setTool(Tool::Exit);
+        doc_->setSelection({{Kind::Exit, 0}});
+        press(-2.75, -2.75);
+        move(-2.2, -2.4);
+        move(-1.65, -2.2);
+        shot("editor-exit.png");
+        release(-1.65, -2.2);
+
+        // The first box leaves 400 mm to the walls on either side: too narrow to pass without
+        // the protective move; clicking the warning selects the wall and the box.
+        editor_->tools()->setTool(Tool::Select);
+        QListWidget* list = editor_->validationPanel()->list();
+        QListWidgetItem* passage = nullptr;
+        for (int row = 0; row < list->count(); ++row)
+            if (list->item(row)->text().contains("/walls/2 and /boxes/0"))
+                passage = list->item(row);
+        QVERIFY(passage);
+        list->scrollToItem(passage);
+        QTest::mouseClick(list->viewport(), Qt::LeftButton, {},
+                          list->visualItemRect(passage).center());
+        QCOMPARE(doc_->selection(), (MazeSelection{{Kind::Wall, 2}, {Kind::Box, 0}}));
+        shot("editor-validation.png");
     }
 };
 

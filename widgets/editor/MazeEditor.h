@@ -4,8 +4,12 @@
 // Entering edit mode pauses the run; leaving it (or pressing Run) applies the edited maze if it
 // changed, keeping the Q-table. While the edited maze has errors, Run is blocked with the reason.
 
+#include <QMessageBox>
 #include <QObject>
+#include <QPointer>
 #include <QString>
+
+#include <functional>
 
 class QAction;
 class QDockWidget;
@@ -35,8 +39,14 @@ class MazeEditor : public QObject {
 
     /// Saves the document to `path` (atomic); false and `error` on failure.
     bool saveMazeAs(const QString& path, QString* error = nullptr);
-    /// Asks whether to save unsaved changes; false when the user cancels.
+    /// Asks whether to save unsaved changes; false when the user cancels. Every way of replacing
+    /// the maze asks: New, templates, closing, and (through SessionFiles) File > Open, Open
+    /// recent, drops, experiments and scenarios.
     bool confirmDiscardOrSave();
+    /// The question confirmDiscardOrSave asks: returns Save, Discard or Cancel. A message box
+    /// unless replaced (tests answer it without a modal dialog).
+    using UnsavedChangesPrompt = std::function<QMessageBox::StandardButton()>;
+    void setUnsavedChangesPrompt(UnsavedChangesPrompt prompt);
 
   public slots:
     void setEditMode(bool on);
@@ -54,6 +64,9 @@ class MazeEditor : public QObject {
     /// Pushes the edited maze to the simulation if it differs from what is running.
     void applyToSimulation();
     void updateRunBlocker();
+    /// Edit mode gives the maze the room of the run-mode docks (parameters, Q-table, charts...):
+    /// hides those that are open and shows them again after.
+    void hideRunDocks(bool hide);
     void updateTitle();
 
     MainWindow* window_;
@@ -65,8 +78,11 @@ class MazeEditor : public QObject {
     QToolBar* toolBar_ = nullptr;
     QLabel* cursorLabel_ = nullptr;
     std::vector<QDockWidget*> docks_;
+    std::vector<QPointer<QDockWidget>> hiddenRunDocks_;
+    UnsavedChangesPrompt unsavedChangesPrompt_;
     bool editing_ = false;
     bool trailWasVisible_ = true;
+    bool docksSized_ = false;
 };
 
 /// Creates the maze editor for `window`; the one line MainWindow needs.
