@@ -2,6 +2,7 @@
 # so that the mains stay a few lines.
 add_library(qnav_cli_commands STATIC
   cli/CliCommands.h cli/CliCommands.cpp
+  cli/CliSupport.h cli/CliSupport.cpp
   cli/ProgressBar.h cli/ProgressBar.cpp
 )
 target_link_libraries(qnav_cli_commands PUBLIC qnav_sim CLI11::CLI11 PRIVATE qnav_warnings)
@@ -20,7 +21,6 @@ endif()
 # exist only in a GUI build; without it they say so.
 target_sources(qnav_cli_commands PRIVATE
   cli/ClassroomCommands.h cli/ClassroomCommands.cpp
-  cli/ClassroomSupport.h cli/ClassroomSupport.cpp
   cli/FigureCommands.h
 )
 target_compile_definitions(qnav_cli_commands PRIVATE QNAV_MAZE_DIR="${QNAV_MAZE_DIR}")

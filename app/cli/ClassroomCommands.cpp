@@ -1,7 +1,7 @@
 #include "app/cli/ClassroomCommands.h"
 
-#include "app/cli/ClassroomSupport.h"
 #include "app/cli/CliCommands.h"
+#include "app/cli/CliSupport.h"
 #include "core/sim/Presets.h"
 #include "core/sim/Scenarios.h"
 
@@ -88,7 +88,7 @@ std::optional<int> ClassroomCommands::runParsed() {
             return runCompareCommand(compareOptions_);
         if (scenarios_->parsed())
             return runScenarios();
-    } catch (const ClassroomBadInput& e) {
+    } catch (const BadInput& e) {
         std::cerr << "qnav-cli: error: " << e.what() << '\n';
         return kExitBadInput;
     } catch (const std::exception& e) {

@@ -1,6 +1,7 @@
 #include "app/cli/CliCommands.h"
 
 #include "app/cli/ClassroomCommands.h"
+#include "app/cli/CliSupport.h"
 #include "app/cli/ProgressBar.h"
 #include "core/common/AtomicFileSet.h"
 #include "core/maze/MazeGenerators.h"
@@ -29,11 +30,6 @@ namespace qnav::cli {
 namespace {
 
 namespace fs = std::filesystem;
-
-/// Bad input (usage, maze, parameter): exit status 2.
-struct BadInput : std::runtime_error {
-    using std::runtime_error::runtime_error;
-};
 
 struct RunOptions {
     std::string maze;
@@ -65,108 +61,14 @@ void addSimulationOptions(CLI::App* command, RunOptions& o) {
     command->add_option("--out", o.out, "Output directory (created if missing)")->required();
 }
 
-std::string formatIssueLines(const std::string& file, const std::vector<MazeIssue>& issues,
-                             MazeIssue::Severity severity) {
-    std::string out;
-    for (const auto& issue : issues) {
-        if (issue.severity != severity)
-            continue;
-        out += (out.empty() ? "" : "\n");
-        if (severity == MazeIssue::Severity::Warning)
-            out += "qnav-cli: warning: ";
-        out += file + (issue.place.empty() ? "" : ": " + issue.place) + ": " + issue.message;
-    }
-    return out;
-}
-
-/// The maze of `result`, read from `file`: warnings go to stderr, errors are thrown as BadInput.
-Maze mazeOrThrow(const std::string& file, const MazeLoadResult& result) {
-    const std::string warnings =
-        formatIssueLines(file, result.issues, MazeIssue::Severity::Warning);
-    if (!warnings.empty())
-        std::cerr << warnings << '\n';
-    if (!result.ok()) {
-        std::string errors = formatIssueLines(file, result.issues, MazeIssue::Severity::Error);
-        // One message; further errors on their own lines, each prefixed like the first.
-        std::string joined;
-        std::istringstream lines(errors);
-        for (std::string line; std::getline(lines, line);)
-            joined += (joined.empty() ? "" : "\nqnav-cli: error: ") + line;
-        throw BadInput(joined);
-    }
-    return *result.maze;
-}
-
-Maze loadMazeOrThrow(const std::string& file) {
-    return mazeOrThrow(file, loadMazeFile(file));
-}
-
-SimulationParams resolveParams(const RunOptions& o) {
-    SimulationParams params;
-    if (!o.preset.empty())
-        if (auto problem = applyPresetOrScenario(params, o.preset))
-            throw BadInput("--preset: " + *problem);
-    if (!o.config.empty())
-        if (auto problem = applyConfigFile(params, o.config))
-            throw BadInput(*problem);
-    for (const auto& setting : o.settings)
-        if (auto problem = applySetting(params, setting))
-            throw BadInput("--set: " + *problem);
-    auto setInt = [&](const char* key, const std::optional<long long>& value, const char* flag) {
-        if (!value)
-            return;
-        if (auto problem = setParameter(params, key, std::to_string(*value)))
-            throw BadInput(std::string(flag) + ": " + *problem);
-    };
-    setInt("max_steps", o.steps ? std::optional<long long>(*o.steps) : std::nullopt, "--steps");
-    setInt("episodes", o.episodes ? std::optional<long long>(*o.episodes) : std::nullopt,
-           "--episodes");
-    if (o.seed)
-        if (auto problem = setParameter(params, "seed", *o.seed))
-            throw BadInput("--seed: " + *problem);
-    if (auto problem = checkParamsConsistent(params))
-        throw BadInput(*problem);
-    return params;
-}
-
-fs::path prepareOutputDirectory(const std::string& out) {
-    const fs::path dir(out);
-    std::error_code error;
-    if (fs::exists(dir, error) && !fs::is_directory(dir, error))
-        throw BadInput("--out " + out + ": exists and is not a directory");
-    fs::create_directories(dir, error);
-    if (error)
-        throw std::runtime_error("--out " + out +
-                                 ": cannot create the directory: " + error.message());
-    return dir;
-}
-
-std::pair<std::uint64_t, std::uint64_t> parseSeedRange(const std::string& text) {
-    const auto dots = text.find("..");
-    auto parse = [&](std::string_view part) {
-        std::uint64_t value = 0;
-        const auto result = std::from_chars(part.data(), part.data() + part.size(), value);
-        if (part.empty() || result.ec != std::errc() || result.ptr != part.data() + part.size())
-            throw BadInput("--seeds: expected A..B with whole numbers, got \"" + text + "\"");
-        return value;
-    };
-    if (dots == std::string::npos) {
-        const auto seed = parse(text);
-        return {seed, seed};
-    }
-    const auto first = parse(std::string_view(text).substr(0, dots));
-    const auto last = parse(std::string_view(text).substr(dots + 2));
-    if (last < first)
-        throw BadInput("--seeds: " + text + " is empty (B must not be below A)");
-    if (last - first >= 10'000'000)
-        throw BadInput("--seeds: " + text + " is more than 10^7 seeds");
-    return {first, last};
+ParamSources paramSources(const RunOptions& o) {
+    return {o.preset, o.config, o.settings, o.steps, o.episodes, o.seed};
 }
 
 int commandRun(const RunOptions& o) {
     const Maze maze = loadMazeOrThrow(o.maze);
-    const SimulationParams params = resolveParams(o);
-    const fs::path dir = prepareOutputDirectory(o.out);
+    const SimulationParams params = resolveParams(paramSources(o));
+    const fs::path dir = prepareOutputDir(o.out);
     Simulation simulation(maze, params);
     simulation.runAll();
     AtomicFileSet files;
@@ -188,9 +90,9 @@ int commandRun(const RunOptions& o) {
 
 int commandBatch(const RunOptions& o) {
     const Maze maze = loadMazeOrThrow(o.maze);
-    const SimulationParams params = resolveParams(o);
-    const auto [first, last] = parseSeedRange(o.seeds);
-    const fs::path dir = prepareOutputDirectory(o.out);
+    const SimulationParams params = resolveParams(paramSources(o));
+    const auto [first, last] = parseSeedRange(o.seeds, "--seeds");
+    const fs::path dir = prepareOutputDir(o.out);
     ProgressBar progress("batch");
     const BatchResult result =
         runBatch(maze, params, first, last, o.threads,

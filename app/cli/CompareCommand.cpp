@@ -1,6 +1,6 @@
 // qnav-cli compare: parameter sets (presets or scenarios) over the same seeds of one maze, as
 // comparison.csv, comparison.md and one figure (PNG and SVG).
-#include "app/cli/ClassroomSupport.h"
+#include "app/cli/CliSupport.h"
 #include "app/cli/FigureCommands.h"
 #include "app/cli/HeadlessQt.h"
 #include "app/cli/ProgressBar.h"
@@ -20,18 +20,18 @@
 namespace qnav::cli {
 
 int runCompareCommand(const CompareOptions& o) {
-    const Maze maze = loadMazeForCommand(o.maze);
-    const auto [first, last] = parseSeedRangeText(o.seeds, "--seeds");
+    const Maze maze = loadMazeOrThrow(o.maze);
+    const auto [first, last] = parseSeedRange(o.seeds, "--seeds");
     if (o.presets.empty())
-        throw ClassroomBadInput("--presets: name at least one preset");
+        throw BadInput("--presets: name at least one preset");
     std::vector<ComparedSet> sets;
     std::set<std::string> seen;
     for (const auto& name : o.presets) {
         if (!seen.insert(name).second)
-            throw ClassroomBadInput("--presets: " + name + " is named twice");
+            throw BadInput("--presets: " + name + " is named twice");
         ComparedSet set;
         set.name = name;
-        set.params = resolveCommandParams(name, o.settings, o.steps, o.episodes);
+        set.params = resolveParams({name, {}, o.settings, o.steps, o.episodes, std::nullopt});
         if (const Preset* preset = findPreset(name))
             set.title = preset->title;
         else if (const Scenario* scenario = findScenario(name))

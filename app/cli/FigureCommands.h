@@ -1,7 +1,7 @@
 #pragma once
 // The sub-commands that draw figures (they link the widgets library and run Qt offscreen):
 // `reproduce` (the paper's Figs. 8 to 11 and report.md for one run) and `compare` (parameter sets
-// over the same seeds). Both throw ClassroomBadInput for bad input.
+// over the same seeds). Both throw BadInput for bad input.
 
 #include <optional>
 #include <string>

@@ -1,5 +1,5 @@
 // qnav-cli built without Qt (QNAV_BUILD_GUI=OFF): the figure commands say so.
-#include "app/cli/ClassroomSupport.h"
+#include "app/cli/CliSupport.h"
 #include "app/cli/FigureCommands.h"
 
 namespace qnav::cli {

@@ -1,6 +1,6 @@
 // qnav-cli reproduce: one run of the paper's experiment drawn as its Figs. 8 to 11, with the CSV
 // behind each figure and report.md setting the run beside the paper's claims.
-#include "app/cli/ClassroomSupport.h"
+#include "app/cli/CliSupport.h"
 #include "app/cli/FigureCommands.h"
 #include "app/cli/HeadlessQt.h"
 #include "core/sim/BatchRunner.h"
@@ -41,12 +41,13 @@ int runReproduceCommand(const ReproduceOptions& o) {
     const Scenario* scenario = findScenario(o.preset);
     const std::string bundled = scenario ? scenario->mazeFile : std::string("spiral.json");
     const std::string mazeFile = o.maze.empty() ? bundledMazeFile(bundled).string() : o.maze;
-    const Maze maze = loadMazeForCommand(mazeFile);
-    SimulationParams params = resolveCommandParams(o.preset, o.settings, o.steps, std::nullopt);
+    const Maze maze = loadMazeOrThrow(mazeFile);
+    SimulationParams params =
+        resolveParams({o.preset, {}, o.settings, o.steps, std::nullopt, std::nullopt});
     if (o.settleWindowSteps < 1)
-        throw ClassroomBadInput("--settle-window: expected at least 1 step");
+        throw BadInput("--settle-window: expected at least 1 step");
     if (!(o.settleThresholdQ > 0.0))
-        throw ClassroomBadInput("--settle-threshold: expected a positive number");
+        throw BadInput("--settle-threshold: expected a positive number");
 
     PaperFigureOptions figures;
     PaperReportOptions& report = figures.report;
@@ -56,13 +57,13 @@ int runReproduceCommand(const ReproduceOptions& o) {
     std::optional<BatchResult> context;
     std::string contextRange;
     if (o.contextSeeds != "none") {
-        const auto [first, last] = parseSeedRangeText(o.contextSeeds, "--context-seeds");
+        const auto [first, last] = parseSeedRange(o.contextSeeds, "--context-seeds");
         context = runBatch(maze, params, first, last, o.threads);
         contextRange = std::to_string(first) + ".." + std::to_string(last);
     }
     if (o.seed) {
         if (auto problem = setParameter(params, "seed", *o.seed))
-            throw ClassroomBadInput("--seed: " + *problem);
+            throw BadInput("--seed: " + *problem);
         report.seedNote = "given with --seed";
     } else if (context) {
         params.seed = medianRunSeed(*context);

@@ -1,0 +1,130 @@
+#include "app/cli/CliSupport.h"
+
+#include "core/sim/ExperimentConfig.h"
+#include "core/sim/ParamRegistry.h"
+#include "core/sim/Scenarios.h"
+
+#include <charconv>
+#include <iostream>
+#include <sstream>
+#include <string_view>
+
+namespace qnav::cli {
+
+namespace fs = std::filesystem;
+
+std::string formatIssueLines(const std::string& file, const std::vector<MazeIssue>& issues,
+                             MazeIssue::Severity severity) {
+    std::string out;
+    for (const auto& issue : issues) {
+        if (issue.severity != severity)
+            continue;
+        out += (out.empty() ? "" : "\n");
+        if (severity == MazeIssue::Severity::Warning)
+            out += "qnav-cli: warning: ";
+        out += file + (issue.place.empty() ? "" : ": " + issue.place) + ": " + issue.message;
+    }
+    return out;
+}
+
+Maze mazeOrThrow(const std::string& file, const MazeLoadResult& result) {
+    const std::string warnings =
+        formatIssueLines(file, result.issues, MazeIssue::Severity::Warning);
+    if (!warnings.empty())
+        std::cerr << warnings << '\n';
+    if (!result.ok()) {
+        const std::string errors =
+            formatIssueLines(file, result.issues, MazeIssue::Severity::Error);
+        std::string joined;
+        std::istringstream lines(errors);
+        for (std::string line; std::getline(lines, line);)
+            joined += (joined.empty() ? "" : "\nqnav-cli: error: ") + line;
+        throw BadInput(joined.empty() ? file + ": cannot load" : joined);
+    }
+    return *result.maze;
+}
+
+Maze loadMazeOrThrow(const std::string& file) {
+    return mazeOrThrow(file, loadMazeFile(file));
+}
+
+SimulationParams resolveParams(const ParamSources& sources) {
+    SimulationParams params;
+    if (!sources.preset.empty())
+        if (auto problem = applyPresetOrScenario(params, sources.preset))
+            throw BadInput("--preset: " + *problem);
+    if (!sources.config.empty())
+        if (auto problem = applyConfigFile(params, sources.config))
+            throw BadInput(*problem);
+    for (const auto& setting : sources.settings)
+        if (auto problem = applySetting(params, setting))
+            throw BadInput("--set: " + *problem);
+    auto set = [&](const char* key, const std::optional<std::string>& value, const char* flag) {
+        if (value)
+            if (auto problem = setParameter(params, key, *value))
+                throw BadInput(std::string(flag) + ": " + *problem);
+    };
+    auto text = [](const std::optional<int>& value) {
+        return value ? std::optional<std::string>(std::to_string(*value)) : std::nullopt;
+    };
+    set("max_steps", text(sources.steps), "--steps");
+    set("episodes", text(sources.episodes), "--episodes");
+    set("seed", sources.seed, "--seed");
+    if (auto problem = checkParamsConsistent(params))
+        throw BadInput(*problem);
+    return params;
+}
+
+std::pair<std::uint64_t, std::uint64_t> parseSeedRange(const std::string& text, const char* flag) {
+    auto parse = [&](std::string_view part) {
+        std::uint64_t value = 0;
+        const auto result = std::from_chars(part.data(), part.data() + part.size(), value);
+        if (part.empty() || result.ec != std::errc() || result.ptr != part.data() + part.size())
+            throw BadInput(std::string(flag) + ": expected A..B with whole numbers, got \"" + text +
+                           "\"");
+        return value;
+    };
+    const auto dots = text.find("..");
+    if (dots == std::string::npos) {
+        const auto seed = parse(text);
+        return {seed, seed};
+    }
+    const auto first = parse(std::string_view(text).substr(0, dots));
+    const auto last = parse(std::string_view(text).substr(dots + 2));
+    if (last < first)
+        throw BadInput(std::string(flag) + ": " + text + " is empty (B must not be below A)");
+    if (last - first >= 10'000'000)
+        throw BadInput(std::string(flag) + ": " + text + " is more than 10^7 seeds");
+    return {first, last};
+}
+
+fs::path bundledMazeFile(const std::string& file) {
+    std::vector<fs::path> dirs;
+#ifdef QNAV_MAZE_DIR
+    dirs.emplace_back(QNAV_MAZE_DIR);
+#endif
+    std::error_code error;
+    const fs::path exe = fs::read_symlink("/proc/self/exe", error);
+    if (!error) {
+        dirs.push_back(exe.parent_path() / ".." / ".." / "mazes");
+        dirs.push_back(exe.parent_path() / ".." / "share" / "qnav" / "mazes");
+    }
+    for (const auto& dir : dirs)
+        if (fs::is_regular_file(dir / file, error))
+            return (dir / file).lexically_normal();
+    throw BadInput("cannot find the bundled maze " + file + " (give its path with --maze)");
+}
+
+fs::path prepareOutputDir(const std::string& out) {
+    const fs::path dir(out);
+    std::error_code error;
+    if (fs::exists(dir, error) && !fs::is_directory(dir, error))
+        throw BadInput("--out " + out + ": exists and is not a directory");
+    fs::create_directories(dir, error);
+    if (error)
+        throw std::runtime_error("--out " + out +
+                                 ": cannot create the directory: " + error.message());
+    return dir;
+}
+
+}  // namespace qnav::cli
