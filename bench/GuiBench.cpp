@@ -11,9 +11,11 @@
 #include "widgets/HistorySeries.h"
 #include "widgets/LiveView.h"
 #include "widgets/MainWindow.h"
+#include "widgets/MazeScene.h"
 #include "widgets/MazeView.h"
 #include "widgets/SessionFiles.h"
 #include "widgets/SimulationController.h"
+#include "widgets/TrailItem.h"
 
 #include <benchmark/benchmark.h>
 #include <QApplication>
@@ -41,6 +43,9 @@ void BM_FrameAtFastestSpeed(benchmark::State& state) {
     controller->setSpeedIndex(static_cast<int>(SimulationController::speeds().size()) - 1);
     controller->setPauseAtEpisodeEnd(false);
     controller->run();  // running: charts refresh on their own timer, not in the frame
+    const bool withTrail = state.range(0) != 0;
+    if (!withTrail)
+        window.findChild<MazeScene*>()->trail()->setVisible(false);
     QWidget* viewport = window.mazeView()->viewport();
     QImage canvas(viewport->size(), QImage::Format_ARGB32_Premultiplied);
     double simulatingMs = 0, advanceMs = 0, renderMs = 0;
@@ -66,7 +71,13 @@ void BM_FrameAtFastestSpeed(benchmark::State& state) {
     state.counters["decisions_per_frame"] =
         static_cast<double>(decisions) / static_cast<double>(state.iterations());
 }
-BENCHMARK(BM_FrameAtFastestSpeed)->Unit(benchmark::kMillisecond)->MinTime(3.0);
+// Argument: the trail shown (1, as the GUI starts) or hidden (0), to see what the trail costs.
+BENCHMARK(BM_FrameAtFastestSpeed)
+    ->ArgName("trail")
+    ->Arg(1)
+    ->Arg(0)
+    ->Unit(benchmark::kMillisecond)
+    ->MinTime(3.0);
 
 /// A history of `count` steps with the Q-table changing as a learner's would.
 History syntheticHistory(std::size_t count) {
