@@ -379,6 +379,20 @@ class MazeEditorTest : public QObject {
         std::stringstream bytes;
         bytes << in.rdbuf();
         QCOMPARE(bytes.str(), mazeToJson(doc_->maze()));
+
+        // Reopened in another window, the saved maze is the drawn one, and it runs.
+        {
+            MainWindow other;
+            QString error;
+            QVERIFY2(other.files()->openMaze(path, &error, true), qPrintable(error));
+            QCOMPARE(other.controller()->simulation().maze(), doc_->maze());
+            const Vec2 startM = other.controller()->simulation().robotPose().positionM;
+            other.controller()->runSteps(40);
+            QCOMPARE(other.controller()->simulation().history().size(), std::size_t(40));
+            QVERIFY((other.controller()->simulation().robotPose().positionM - startM).norm() >
+                    0.05);
+        }
+
         QUndoStack* stack = doc_->undoStack();
         QCOMPARE(stack->count(), 8);
         while (stack->canUndo())
@@ -388,6 +402,13 @@ class MazeEditorTest : public QObject {
             stack->redo();
         QCOMPARE(mazeToJson(doc_->maze()), bytes.str());
         QVERIFY(!doc_->isDirty());
+        // Saved again after the round trip: the same bytes on disk.
+        const QString again = dir.filePath("spiral-again.json");
+        QVERIFY(editor_->saveMazeAs(again));
+        std::ifstream inAgain(again.toStdString());
+        std::stringstream bytesAgain;
+        bytesAgain << inAgain.rdbuf();
+        QCOMPARE(bytesAgain.str(), bytes.str());
     }
 
     void gridMazesValidateWithAReachableExit() {
