@@ -2,6 +2,8 @@
 
 #include "core/sim/ExperimentConfig.h"
 #include "core/sim/Presets.h"
+#include "core/sim/Scenarios.h"
+#include "widgets/ClassroomMenus.h"
 #include "widgets/LiveView.h"
 #include "widgets/MainWindow.h"
 #include "widgets/ParametersPanel.h"
@@ -78,8 +80,11 @@ int runGui(int argc, char** argv) {
         "screenshot", "Save the whole window to FILE (PNG) after --steps, then exit.", "FILE");
     QCommandLineOption set("set", "Set a parameter, key=value (repeatable; see qnav-cli params).",
                            "key=value");
-    QCommandLineOption preset("preset", "Start from a named parameter set (see qnav-cli presets).",
-                              "NAME");
+    QCommandLineOption preset(
+        "preset",
+        "Start from a named parameter set or classroom scenario (see qnav-cli presets, qnav-cli "
+        "scenarios); a scenario also opens its maze unless MAZE is given.",
+        "NAME");
     QCommandLineOption seed("seed", "Seed of the run.", "N");
     QCommandLineOption size("size",
                             "Window size for --screenshot, WIDTHxHEIGHT (default 1600x1000).",
@@ -99,8 +104,8 @@ int runGui(int argc, char** argv) {
 
     SimulationParams params;
     if (parser.isSet(preset))
-        if (auto problem = applyPreset(params, parser.value(preset).toStdString()))
-            return usageError(QString::fromStdString(*problem));
+        if (auto problem = applyPresetOrScenario(params, parser.value(preset).toStdString()))
+            return usageError("--preset: " + QString::fromStdString(*problem));
     for (const QString& assignment : parser.values(set))
         if (auto problem = applySetting(params, assignment.toStdString()))
             return usageError("--set: " + QString::fromStdString(*problem));
@@ -129,6 +134,15 @@ int runGui(int argc, char** argv) {
     }
 
     QString mazePath = parser.positionalArguments().value(0);
+    if (mazePath.isEmpty() && parser.isSet(preset))
+        if (const Scenario* scenario = findScenario(parser.value(preset).toStdString())) {
+            mazePath = bundledMazePath(QString::fromStdString(scenario->mazeFile));
+            if (mazePath.isEmpty()) {
+                std::cerr << "qnav: error: --preset " << scenario->name
+                          << ": cannot find its bundled maze " << scenario->mazeFile << '\n';
+                return 2;
+            }
+        }
     if (mazePath.isEmpty() && !takeScreenshot) {
         // Where the user left off, if that file is still there.
         const QString last = QSettings().value("lastMaze").toString();

@@ -1,0 +1,79 @@
+// The qnav command line, run as a user runs it: a screenshot after N decisions, presets and
+// scenarios, and bad input refused with exit status 2 and nothing written.
+#include <QImage>
+#include <QProcess>
+#include <QTemporaryDir>
+#include <QtTest>
+
+namespace {
+
+struct Result {
+    int exitCode = -1;
+    QString errors;
+};
+
+Result runQnav(const QStringList& arguments) {
+    QProcess process;
+    QProcessEnvironment env = QProcessEnvironment::systemEnvironment();
+    env.insert("QT_QPA_PLATFORM", "offscreen");
+    // Its settings go to a scratch directory, not the user's (a screenshot run clears them).
+    static QTemporaryDir settingsHome;
+    env.insert("XDG_CONFIG_HOME", settingsHome.path());
+    process.setProcessEnvironment(env);
+    process.start(QStringLiteral(QNAV_GUI_PATH), arguments);
+    if (!process.waitForFinished(120'000))
+        return {};
+    return {process.exitStatus() == QProcess::NormalExit ? process.exitCode() : -1,
+            QString::fromUtf8(process.readAllStandardError())};
+}
+
+}  // namespace
+
+class GuiCommandLineTest : public QObject {
+    Q_OBJECT
+  private slots:
+    void screenshotAfterStepsIsTheWholeWindow() {
+        QTemporaryDir dir;
+        const QString shot = dir.filePath("shot.png");
+        const Result r = runQnav(
+            {QStringLiteral(QNAV_MAZE_DIR "/spiral.json"), "--steps", "200", "--screenshot", shot});
+        QCOMPARE(r.exitCode, 0);
+        const QImage image(shot);
+        QVERIFY(!image.isNull());
+        QVERIFY2(image.width() >= 1400 && image.height() >= 900,
+                 qPrintable(QString("%1 x %2").arg(image.width()).arg(image.height())));
+    }
+
+    void aScenarioNameOpensItsMaze() {
+        QTemporaryDir dir;
+        const QString shot = dir.filePath("scenario.png");
+        const Result r =
+            runQnav({"--preset", "field-test-cones", "--steps", "20", "--screenshot", shot});
+        QCOMPARE(r.exitCode, 0);
+        QVERIFY(QFileInfo::exists(shot));
+    }
+
+    void badInputExitsTwoAndWritesNothing_data() {
+        QTest::addColumn<QStringList>("arguments");
+        QTest::addColumn<QString>("message");
+        QTest::newRow("unknown preset")
+            << QStringList{"--preset", "nope"} << "unknown preset or scenario \"nope\"";
+        QTest::newRow("bad setting") << QStringList{"--set", "eta=7"} << "--set: eta";
+        QTest::newRow("missing maze")
+            << QStringList{"/nonexistent/maze.json"} << "/nonexistent/maze.json";
+        QTest::newRow("bad steps") << QStringList{"--steps", "many"} << "--steps";
+    }
+    void badInputExitsTwoAndWritesNothing() {
+        QFETCH(QStringList, arguments);
+        QFETCH(QString, message);
+        QTemporaryDir dir;
+        const QString shot = dir.filePath("never.png");
+        const Result r = runQnav(arguments + QStringList{"--screenshot", shot});
+        QCOMPARE(r.exitCode, 2);
+        QVERIFY2(r.errors.contains(message), qPrintable(r.errors));
+        QVERIFY(!QFileInfo::exists(shot));
+    }
+};
+
+QTEST_MAIN(GuiCommandLineTest)
+#include "GuiCommandLineTest.moc"
