@@ -26,15 +26,29 @@ SimulationController::SimulationController(QObject* parent) : QObject(parent) {
 SimulationController::~SimulationController() = default;
 
 void SimulationController::rebuildSimulation() {
-    auto next = std::make_unique<Simulation>(maze_, params_);
+    adoptSimulation(std::make_unique<Simulation>(maze_, params_));
+    escapes_ = 0;
+    resetPending_ = false;
+}
+
+void SimulationController::adoptSimulation(std::unique_ptr<Simulation> next) {
     next->setScanRear(true);
     simulation_ = std::move(next);
+    clearAnimation();
+}
+
+void SimulationController::clearAnimation() {
     substepPoses_.clear();
     substepCursor_ = 0;
     pendingSimSeconds_ = 0.0;
     hasDecision_ = false;
-    escapes_ = 0;
-    resetPending_ = false;
+}
+
+void SimulationController::announceRestart(bool learningToo) {
+    if (learningToo)
+        emit learningReset();
+    emit stepped();
+    emit frameAdvanced();
 }
 
 void SimulationController::setMaze(const Maze& maze, const QString& path) {
@@ -42,30 +56,23 @@ void SimulationController::setMaze(const Maze& maze, const QString& path) {
     pause();
     maze_ = maze;
     mazePath_ = path;
-    rebuildSimulation();
+    adoptSimulation(std::move(next));
+    escapes_ = 0;
+    resetPending_ = false;
     emit mazeChanged();
-    emit learningReset();
-    emit stepped();
-    emit frameAdvanced();
+    announceRestart(true);
 }
 
 void SimulationController::replaceMazeKeepingLearning(const Maze& maze, const QString& path) {
     auto next = std::make_unique<Simulation>(maze, params_);  // throws before anything changes
-    next->setScanRear(true);
     next->setQTable(simulation_->qTable());
     next->setTau(simulation_->tau());
     maze_ = maze;
     mazePath_ = path;
-    simulation_ = std::move(next);
-    substepPoses_.clear();
-    substepCursor_ = 0;
-    pendingSimSeconds_ = 0.0;
-    hasDecision_ = false;
+    adoptSimulation(std::move(next));
     emit mazeChanged();
     // The history starts afresh with the new simulation, so the views reset theirs too.
-    emit learningReset();
-    emit stepped();
-    emit frameAdvanced();
+    announceRestart(true);
     emit message(
         tr("Episode restarts on the edited maze; the Q-table is kept (Reset learning clears it)"));
 }
@@ -136,27 +143,18 @@ void SimulationController::runSteps(int count) {
 
 void SimulationController::resetEpisode() {
     simulation_->restartEpisode();
-    substepPoses_.clear();
-    substepCursor_ = 0;
-    pendingSimSeconds_ = 0.0;
-    hasDecision_ = false;
-    emit stepped();
-    emit frameAdvanced();
+    clearAnimation();
+    announceRestart(false);
 }
 
 void SimulationController::resetLearning() {
     pause();
     simulation_->updateParams(params_);
     simulation_->resetLearning();
-    substepPoses_.clear();
-    substepCursor_ = 0;
-    pendingSimSeconds_ = 0.0;
-    hasDecision_ = false;
+    clearAnimation();
     escapes_ = 0;
     resetPending_ = false;
-    emit learningReset();
-    emit stepped();
-    emit frameAdvanced();
+    announceRestart(true);
 }
 
 void SimulationController::setSpeedIndex(int index) {
@@ -204,8 +202,8 @@ bool SimulationController::decide(bool animate) {
 }
 
 void SimulationController::onFrameTimer() {
-    const double wall =
-        frameClock_.isValid() ? frameClock_.restart() / 1000.0 : kFrameIntervalMs / 1000.0;
+    const double wall = frameClock_.isValid() ? static_cast<double>(frameClock_.restart()) / 1000.0
+                                              : kFrameIntervalMs / 1000.0;
     advanceFrame(wall);
 }
 

@@ -106,7 +106,14 @@ class SimulationController : public QObject {
     void onFrameTimer();
 
   private:
+    /// A new simulation of maze_ and params_, with the run's counters cleared.
     void rebuildSimulation();
+    /// Makes `next` the simulation, forgetting the last decision's animation.
+    void adoptSimulation(std::unique_ptr<Simulation> next);
+    /// Forgets the sub-step poses and pending time of the last decision.
+    void clearAnimation();
+    /// Tells the views the episode (and, with `learningToo`, the learning) starts over.
+    void announceRestart(bool learningToo);
     /// One decision; records its sub-step poses when `animate`. Returns false at a pause point.
     bool decide(bool animate);
 

@@ -31,7 +31,7 @@ class PanelsTest : public QObject {
         QCOMPARE(panel.params().learner, LearnerKind::Sarsa);
         // A bad seed is refused: no signal, the value stays.
         auto* seed = qobject_cast<QLineEdit*>(panel.editorFor("seed"));
-        const int before = edited.count();
+        const auto before = edited.count();
         seed->setText("-4");
         emit seed->editingFinished();
         QCOMPARE(edited.count(), before);
