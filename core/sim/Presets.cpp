@@ -34,9 +34,9 @@ std::vector<Preset> buildPresets() {
          kPaperNumbers},
         {"paper-literal", "The paper taken literally",
          "tau decays to 0 (no floor) and the sonar is noiseless: after about 50 steps the choice "
-         "is "
-         "greedy, and the rank state flips between 321 and 231 on millimetre differences, so the "
-         "robot tends to dither L, R, L, R in place.",
+         "is greedy and the robot soon locks into a two-step loop (L, R, L, R in place, or F into "
+         "a wall and backed off by the protection move); about one run in ten gets out within "
+         "1000 steps (see the tau-to-zero scenario).",
          paperWith({{"tau_min", "0"}, {"sonar_noise_mm", "0"}})},
         {"sarsa",
          "SARSA",
