@@ -14,6 +14,7 @@
 #include <QApplication>
 #include <QCommandLineParser>
 #include <QDir>
+#include <QEventLoop>
 #include <QFileInfo>
 #include <QScreen>
 #include <QSettings>
@@ -86,10 +87,19 @@ int runGui(int argc, char** argv) {
         "scenarios); a scenario also opens its maze unless MAZE is given.",
         "NAME");
     QCommandLineOption seed("seed", "Seed of the run.", "N");
+    QCommandLineOption speed("speed",
+                             "Speed: a multiple of real AmigoBot time (0.25, 0.5, 1, 2, 5, 10, "
+                             "50) or max (as fast as possible).",
+                             "SPEED");
+    QCommandLineOption runSeconds(
+        "run-seconds",
+        "After --steps, press Run and let the window run live for S seconds (then, with "
+        "--screenshot, pause and save it).",
+        "S");
     QCommandLineOption size("size",
                             "Window size for --screenshot, WIDTHxHEIGHT (default 1600x1000).",
                             "WxH", "1600x1000");
-    for (const auto* o : {&steps, &screenshot, &set, &preset, &seed, &size})
+    for (const auto* o : {&steps, &screenshot, &set, &preset, &seed, &size, &speed, &runSeconds})
         parser.addOption(*o);
     if (!parser.parse(QCoreApplication::arguments()))
         return usageError(parser.errorText());
@@ -120,6 +130,28 @@ int runGui(int argc, char** argv) {
         stepCount = parser.value(steps).toInt(&ok);
         if (!ok || stepCount < 0 || stepCount > 10'000'000)
             return usageError("--steps: expected a whole number from 0 to 10000000");
+    }
+    int speedIndex = -1;
+    if (parser.isSet(speed)) {
+        const QString wanted = parser.value(speed);
+        const auto& values = SimulationController::speeds();
+        for (std::size_t i = 0; i < values.size(); ++i) {
+            bool ok = false;
+            const double number = wanted.toDouble(&ok);
+            if ((values[i] == 0.0 && wanted == "max") ||
+                (ok && values[i] != 0.0 && number == values[i]))
+                speedIndex = static_cast<int>(i);
+        }
+        if (speedIndex < 0)
+            return usageError("--speed: expected 0.25, 0.5, 1, 2, 5, 10, 50 or max, got \"" +
+                              wanted + "\"");
+    }
+    double liveSeconds = 0.0;
+    if (parser.isSet(runSeconds)) {
+        bool ok = false;
+        liveSeconds = parser.value(runSeconds).toDouble(&ok);
+        if (!ok || !(liveSeconds > 0.0) || liveSeconds > 3600.0)
+            return usageError("--run-seconds: expected a number of seconds above 0, at most 3600");
     }
     const bool takeScreenshot = parser.isSet(screenshot);
     QSize windowSize(1600, 1000);
@@ -170,8 +202,19 @@ int runGui(int argc, char** argv) {
     if (takeScreenshot)
         window.resize(windowSize);
     window.show();
+    if (speedIndex >= 0)
+        window.controller()->setSpeedIndex(speedIndex);
     if (stepCount > 0)
         window.controller()->runSteps(stepCount);
+    if (liveSeconds > 0.0) {
+        // The real event loop: frames, chart refreshes and repaints as a user sees them.
+        window.controller()->run();
+        QEventLoop live;
+        QTimer::singleShot(static_cast<int>(liveSeconds * 1000.0), &live, &QEventLoop::quit);
+        live.exec();
+        if (takeScreenshot)
+            window.controller()->pause();
+    }
 
     if (takeScreenshot) {
         const QString file = parser.value(screenshot);

@@ -53,6 +53,15 @@ class GuiCommandLineTest : public QObject {
         QVERIFY(QFileInfo::exists(shot));
     }
 
+    void aLiveRunAtTheFastestSpeedRecordsThousandsOfSteps() {
+        QTemporaryDir dir;
+        const QString shot = dir.filePath("live.png");
+        const Result r = runQnav({"--speed", "max", "--set", "episodes=1000", "--run-seconds", "2",
+                                  "--screenshot", shot});
+        QCOMPARE(r.exitCode, 0);
+        QVERIFY(QFileInfo::exists(shot));
+    }
+
     void badInputExitsTwoAndWritesNothing_data() {
         QTest::addColumn<QStringList>("arguments");
         QTest::addColumn<QString>("message");
@@ -62,6 +71,8 @@ class GuiCommandLineTest : public QObject {
         QTest::newRow("missing maze")
             << QStringList{"/nonexistent/maze.json"} << "/nonexistent/maze.json";
         QTest::newRow("bad steps") << QStringList{"--steps", "many"} << "--steps";
+        QTest::newRow("bad speed") << QStringList{"--speed", "3"} << "--speed: expected";
+        QTest::newRow("bad run time") << QStringList{"--run-seconds", "-1"} << "--run-seconds";
     }
     void badInputExitsTwoAndWritesNothing() {
         QFETCH(QStringList, arguments);
