@@ -40,14 +40,18 @@ ParametersPanel::ParametersPanel(QWidget* parent) : QWidget(parent) {
         presetBox_->setItemData(presetBox_->count() - 1, QString::fromStdString(preset.description),
                                 Qt::ToolTipRole);
     }
+    presetBox_->setPlaceholderText(tr("custom"));
     presetBox_->setToolTip(
-        tr("Replace every parameter by a named set (defaults plus the preset's settings)"));
+        tr("Replace every parameter by a named set (defaults plus the preset's settings); "
+           "\"custom\" when the parameters match no preset"));
     presetRow->addWidget(presetBox_, 1);
     auto* applyButton = new QPushButton(tr("Apply"));
     presetRow->addWidget(applyButton);
     outer->addLayout(presetRow);
-    connect(applyButton, &QPushButton::clicked, this,
-            [this] { applyPreset(presetBox_->currentText()); });
+    connect(applyButton, &QPushButton::clicked, this, [this] {
+        if (presetBox_->currentIndex() >= 0)
+            applyPreset(presetBox_->currentText());
+    });
 
     resetBanner_ = new QWidget;
     auto* bannerLayout = new QHBoxLayout(resetBanner_);
@@ -185,6 +189,7 @@ void ParametersPanel::refreshEditors() {
             l->setText(value);
         editor->setStyleSheet({});
     }
+    showMatchingPreset();
     refreshing_ = false;
 }
 
@@ -201,7 +206,23 @@ void ParametersPanel::applyText(const std::string& key, const QString& text) {
     editors_[key]->setStyleSheet({});
     errorLabel_->hide();
     params_ = next;
+    showMatchingPreset();
     emit paramsEdited(params_);
+}
+
+void ParametersPanel::showMatchingPreset() {
+    // The preset whose settings give exactly these parameters (the seed and reward tables are
+    // the run's own, as Apply keeps them), or none: "custom" rather than a name that is not true.
+    for (const auto& preset : presets()) {
+        SimulationParams candidate;
+        candidate.seed = params_.seed;
+        candidate.rewards = params_.rewards;
+        if (!qnav::applyPreset(candidate, preset.name) && candidate == params_) {
+            presetBox_->setCurrentText(QString::fromStdString(preset.name));
+            return;
+        }
+    }
+    presetBox_->setCurrentIndex(-1);
 }
 
 void ParametersPanel::applyPreset(const QString& name) {

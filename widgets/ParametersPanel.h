@@ -36,6 +36,8 @@ class ParametersPanel : public QWidget {
     void applyText(const std::string& key, const QString& text);
     void refreshEditors();
     void applyPreset(const QString& name);
+    /// Selects the preset that the parameters match, or shows "custom".
+    void showMatchingPreset();
 
     SimulationParams params_;
     std::map<std::string, QWidget*> editors_;

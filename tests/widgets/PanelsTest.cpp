@@ -1,4 +1,5 @@
 // The parameter panel, the "This step" text and the whole window.
+#include "core/sim/Presets.h"
 #include "widgets/DecisionText.h"
 #include "widgets/HistoryCharts.h"
 #include "widgets/LiveView.h"
@@ -10,6 +11,7 @@
 #include <QComboBox>
 #include <QDoubleSpinBox>
 #include <QLineEdit>
+#include <QPushButton>
 #include <QSignalSpy>
 #include <QtTest>
 
@@ -45,6 +47,37 @@ class PanelsTest : public QObject {
             QVERIFY2(panel.editorFor(key), key);
             QVERIFY(!panel.editorFor(key)->toolTip().isEmpty());
         }
+    }
+
+    void thePresetBoxNamesThePresetInUseOrSaysCustom() {
+        ParametersPanel panel;
+        auto* box = panel.findChild<QComboBox*>();  // the first combo box is the preset's
+        QVERIFY(box);
+        QCOMPARE(box->currentText(), QString("default"));
+        SimulationParams paper;
+        QVERIFY(!applyPreset(paper, "paper-literal"));
+        paper.seed = 9;  // the seed is the run's own, not the preset's
+        panel.setParams(paper);
+        QCOMPARE(box->currentText(), QString("paper-literal"));
+        // One edit away from every preset: "custom", and Apply does nothing.
+        qobject_cast<QDoubleSpinBox*>(panel.editorFor("eta"))->setValue(0.3);
+        QCOMPARE(box->currentIndex(), -1);
+        QCOMPARE(box->placeholderText(), QString("custom"));
+        QSignalSpy edited(&panel, &ParametersPanel::paramsEdited);
+        for (QPushButton* button : panel.findChildren<QPushButton*>())
+            if (button->text() == "Apply")
+                button->click();
+        QCOMPARE(edited.count(), 0);
+        QCOMPARE(panel.params().eta, 0.3);
+        // Choosing a preset and applying it names it again.
+        box->setCurrentText("sarsa");
+        for (QPushButton* button : panel.findChildren<QPushButton*>())
+            if (button->text() == "Apply")
+                button->click();
+        QCOMPARE(edited.count(), 1);
+        QCOMPARE(panel.params().learner, LearnerKind::Sarsa);
+        QCOMPARE(panel.params().seed, std::uint64_t(9));
+        QCOMPARE(box->currentText(), QString("sarsa"));
     }
 
     void updateFormulaOnTheWorkedExample() {
