@@ -4,6 +4,7 @@ function(qnav_widget_test name)
   target_link_libraries(${name} PRIVATE qnav_widgets Qt6::Test qnav_warnings)
   target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR})
   target_compile_definitions(${name} PRIVATE QNAV_MAZE_DIR="${QNAV_MAZE_DIR}"
+                             QNAV_SHARED_DATA_DIR="${PROJECT_SOURCE_DIR}/../shared/data"
                              QNAV_CLI_PATH="$<TARGET_FILE:qnav-cli>")
   add_test(NAME ${name} COMMAND ${name})
   set_tests_properties(${name} PROPERTIES ENVIRONMENT "QT_QPA_PLATFORM=offscreen" TIMEOUT 300)

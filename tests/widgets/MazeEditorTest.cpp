@@ -2,6 +2,7 @@
 // commands, files, templates, validation and the hand-over to the simulation.
 #include "TestMaze.h"
 #include "core/maze/MazeGenerators.h"
+#include "core/maze/MazeImporters.h"
 #include "core/maze/MazeJson.h"
 #include "core/maze/MazeValidator.h"
 #include "widgets/MainWindow.h"
@@ -9,6 +10,7 @@
 #include "widgets/SessionFiles.h"
 #include "widgets/SimulationController.h"
 #include "widgets/editor/EditorTools.h"
+#include "widgets/editor/ImportDialog.h"
 #include "widgets/editor/MazeCommands.h"
 #include "widgets/editor/MazeDocument.h"
 #include "widgets/editor/MazeEditor.h"
@@ -409,6 +411,72 @@ class MazeEditorTest : public QObject {
         std::stringstream bytesAgain;
         bytesAgain << inAgain.rdbuf();
         QCOMPARE(bytesAgain.str(), bytes.str());
+    }
+
+    void importingASampleIsOneUndoableReplacementWithNoFileName() {
+        const QString sample =
+            QStringLiteral(QNAV_SHARED_DATA_DIR "/micromouse/training-8x8-test1.txt");
+        const Maze before = doc_->maze();
+        const int entries = doc_->undoStack()->count();
+        MazeImportOptions options;
+        options.cellMm = 450.0;
+        QString error;
+        QVERIFY2(editor_->importMaze(sample, options, &error), qPrintable(error));
+        QVERIFY(editor_->isEditing());
+        QVERIFY(doc_->path().isEmpty());  // Save asks where: never over the source file
+        QVERIFY(doc_->isDirty());
+        QCOMPARE(doc_->undoStack()->count(), entries + 1);
+        QVERIFY(doc_->undoStack()->text(entries).contains("training-8x8-test1.txt"));
+        // The same maze as `qnav-cli convert --cell-mm 450` makes: the core importer's.
+        const MazeLoadResult direct = importMazeFile(sample.toStdString(), options);
+        QVERIFY(direct.ok());
+        QCOMPARE(doc_->maze(), *direct.maze);
+        QCOMPARE(size(doc_->maze()).x(), 16 * 0.45);  // a 16 x 16 grid (despite its name)
+        doc_->undoStack()->undo();
+        QCOMPARE(doc_->maze(), before);
+    }
+
+    void aFileThatDoesNotImportChangesNothing() {
+        QTemporaryDir dir;
+        const QString bad = dir.filePath("short.maz");
+        {
+            QFile file(bad);
+            QVERIFY(file.open(QIODevice::WriteOnly));
+            file.write("not 256 bytes");
+        }
+        const Maze before = doc_->maze();
+        const int entries = doc_->undoStack()->count();
+        QString error;
+        QVERIFY(!editor_->importMaze(bad, MazeImportOptions{}, &error));
+        QVERIFY2(error.contains(bad), qPrintable(error));
+        QVERIFY2(error.contains("256"), qPrintable(error));
+        QCOMPARE(doc_->maze(), before);
+        QCOMPARE(doc_->undoStack()->count(), entries);
+    }
+
+    void theImportDialogOffersTheSizeChoiceOfTheFormat() {
+        {
+            ImportDialog dialog("/some/where/maze.txt");
+            auto* cell = dialog.findChild<QDoubleSpinBox*>();
+            QVERIFY(cell);
+            QCOMPARE(cell->value(), kDefaultImportCellMm);
+            cell->setValue(600.0);
+            const MazeImportOptions options = dialog.options();
+            QCOMPARE(options.format, std::optional<MazeFileFormat>(MazeFileFormat::MicromouseText));
+            QCOMPARE(options.cellMm, 600.0);
+        }
+        {
+            ImportDialog dialog("/some/where/office.map");
+            dialog.show();
+            const MazeImportOptions options = dialog.options();
+            QCOMPARE(options.format, std::optional<MazeFileFormat>(MazeFileFormat::AriaMap));
+            QCOMPARE(options.scale, 1.0);
+            // The ARIA scale shows, the grid cell size does not.
+            const auto spins = dialog.findChildren<QDoubleSpinBox*>();
+            QCOMPARE(spins.size(), 2);
+            QVERIFY(!spins[0]->isVisible());
+            QVERIFY(spins[1]->isVisible());
+        }
     }
 
     void gridMazesValidateWithAReachableExit() {
@@ -847,6 +915,19 @@ class MazeEditorTest : public QObject {
                           list->visualItemRect(passage).center());
         QCOMPARE(doc_->selection(), (MazeSelection{{Kind::Wall, 2}, {Kind::Box, 0}}));
         shot("editor-validation.png");
+
+        // File > Import maze: a real micromouse maze at 900 mm cells, and the dialog's choice.
+        const QString sample =
+            QStringLiteral(QNAV_SHARED_DATA_DIR "/micromouse/alljapan-001-1980.txt");
+        {
+            ImportDialog dialog(sample, window_.get());
+            dialog.show();
+            QApplication::processEvents();
+            QVERIFY(dialog.grab().save(dir + "/editor-import-dialog.png"));
+        }
+        QString error;
+        QVERIFY2(editor_->importMaze(sample, MazeImportOptions{}, &error), qPrintable(error));
+        shot("editor-import.png");
     }
 };
 

@@ -8,5 +8,6 @@ target_sources(qnav_widgets PRIVATE
   PropertyPanel.h PropertyPanel.cpp
   ValidationPanel.h ValidationPanel.cpp
   TemplateDialog.h TemplateDialog.cpp
+  ImportDialog.h ImportDialog.cpp
   MazeEditor.h MazeEditor.cpp
 )

@@ -7,11 +7,14 @@
 #include "widgets/SessionFiles.h"
 #include "widgets/SimulationController.h"
 #include "widgets/editor/EditorTools.h"
+#include "widgets/editor/ImportDialog.h"
 #include "widgets/editor/MazeCommands.h"
 #include "widgets/editor/MazeDocument.h"
 #include "widgets/editor/PropertyPanel.h"
 #include "widgets/editor/TemplateDialog.h"
 #include "widgets/editor/ValidationPanel.h"
+
+#include <algorithm>
 
 #include <QActionGroup>
 #include <QCloseEvent>
@@ -135,6 +138,7 @@ void MazeEditor::buildActions() {
     };
     add(tr("&New maze"), QKeySequence::New, &MazeEditor::newMaze);
     add(tr("New from &template\u2026"), QKeySequence(), &MazeEditor::newFromTemplate);
+    add(tr("&Import maze\u2026"), QKeySequence(tr("Ctrl+I")), &MazeEditor::chooseAndImportMaze);
     if (first)
         fileMenu->insertSeparator(first);
     add(tr("Save &maze"), QKeySequence(tr("Ctrl+Alt+S")), &MazeEditor::saveMaze);
@@ -357,6 +361,46 @@ void MazeEditor::newFromTemplate() {
     } catch (const std::exception& e) {
         QMessageBox::warning(window_, tr("Cannot make the maze"), QString::fromUtf8(e.what()));
     }
+}
+
+bool MazeEditor::importMaze(const QString& path, const MazeImportOptions& options, QString* error) {
+    const MazeLoadResult result = importMazeFile(path.toStdString(), options);
+    if (!result.ok()) {
+        if (error)
+            *error =
+                QString::fromStdString(formatIssues(path.toStdString(), result.issues)).trimmed();
+        return false;
+    }
+    document_->undoStack()->push(new ReplaceMazeCommand(
+        document_, *result.maze, tr("import %1").arg(QFileInfo(path).fileName())));
+    document_->setPath(QString());  // not the source file: Save asks for a QNav maze file
+    setEditMode(true);
+    window_->mazeView()->fitToMaze();
+    const auto warnings =
+        std::count_if(result.issues.begin(), result.issues.end(),
+                      [](const auto& i) { return i.severity == MazeIssue::Severity::Warning; });
+    window_->statusBar()->showMessage(
+        tr("Imported %1 (%n warning(s); Save maze as\u2026 writes it as a QNav maze)", nullptr,
+           static_cast<int>(warnings))
+            .arg(QFileInfo(path).fileName()),
+        10000);
+    return true;
+}
+
+void MazeEditor::chooseAndImportMaze() {
+    const QString path = QFileDialog::getOpenFileName(
+        window_, tr("Import maze"), QString(),
+        tr("Mazes of other formats (*.txt *.maz *.map *.json);;Micromouse text mazes (*.txt);;"
+           "Binary micromouse mazes (*.maz);;ARIA maps (*.map);;QNav mazes (*.json);;"
+           "All files (*)"));
+    if (path.isEmpty())
+        return;
+    ImportDialog dialog(path, window_);
+    if (dialog.exec() != QDialog::Accepted)
+        return;
+    QString error;
+    if (!importMaze(path, dialog.options(), &error))
+        QMessageBox::warning(window_, tr("Cannot import the maze"), error);
 }
 
 bool MazeEditor::saveMazeAs(const QString& path, QString* error) {

@@ -4,6 +4,8 @@
 // Entering edit mode pauses the run; leaving it (or pressing Run) applies the edited maze if it
 // changed, keeping the Q-table. While the edited maze has errors, Run is blocked with the reason.
 
+#include "core/maze/MazeImporters.h"
+
 #include <QMessageBox>
 #include <QObject>
 #include <QPointer>
@@ -37,6 +39,12 @@ class MazeEditor : public QObject {
     QToolBar* toolBar() const { return toolBar_; }
     bool isEditing() const { return editing_; }
 
+    /// Imports `path` (micromouse text, .maz, ARIA .map or QNav JSON; see MazeImporters) as one
+    /// undoable replacement of the edited maze, with no file name yet (Save asks where), and
+    /// enters edit mode. When the file does not import: false, `error` names the file and the
+    /// place of each problem, and the document is unchanged.
+    bool importMaze(const QString& path, const MazeImportOptions& options,
+                    QString* error = nullptr);
     /// Saves the document to `path` (atomic); false and `error` on failure.
     bool saveMazeAs(const QString& path, QString* error = nullptr);
     /// Asks whether to save unsaved changes; false when the user cancels. Every way of replacing
@@ -52,6 +60,8 @@ class MazeEditor : public QObject {
     void setEditMode(bool on);
     void newMaze();
     void newFromTemplate();
+    /// File > Import maze: a file, then its cell size or scale (ImportDialog).
+    void chooseAndImportMaze();
     void saveMaze();
     void chooseAndSaveMazeAs();
 
