@@ -1,5 +1,7 @@
 #include "widgets/MainWindow.h"
 
+#include "core/maze/MazeImporters.h"
+
 #include "core/learning/RewardTables.h"
 #include "widgets/ClassroomMenus.h"
 #include "widgets/FigureExport.h"
@@ -438,10 +440,19 @@ void MainWindow::dropEvent(QDropEvent* event) {
     if (urls.isEmpty() || !urls.front().isLocalFile())
         return;
     event->acceptProposedAction();
-    // Opened once the drop is over: the unsaved-changes question must not hold the file
-    // manager's drag while it waits for an answer.
+    // Opened once the drop is over: the unsaved-changes question (or the import's size choice)
+    // must not hold the file manager's drag while it waits for an answer.
+    const QString path = urls.front().toLocalFile();
+    const auto format = mazeFileFormatFromExtension(path.toStdString());
+    const bool foreign = format && *format != MazeFileFormat::QnavJson;
     QMetaObject::invokeMethod(
-        this, [this, path = urls.front().toLocalFile()] { files_->openMazeAfterConfirm(path); },
+        this,
+        [this, path, foreign] {
+            if (foreign)
+                emit importRequested(path);
+            else
+                files_->openMazeAfterConfirm(path);
+        },
         Qt::QueuedConnection);
 }
 

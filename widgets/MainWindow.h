@@ -48,6 +48,11 @@ class MainWindow : public QMainWindow {
     void prepareForScreenshot();
     void setPresentationMode(bool on);
 
+  signals:
+    /// A maze of another format (micromouse text, .maz, ARIA map) was dropped on the window:
+    /// the editor imports it.
+    void importRequested(const QString& path);
+
   protected:
     void closeEvent(QCloseEvent* event) override;
     void dragEnterEvent(QDragEnterEvent* event) override;

@@ -436,6 +436,30 @@ class MazeEditorTest : public QObject {
         QCOMPARE(doc_->maze(), before);
     }
 
+    void droppingAMicromouseFileImportsItWithTheChosenCellSize() {
+        const QString sample =
+            QStringLiteral(QNAV_SHARED_DATA_DIR "/micromouse/maze-train-10x5-a.txt");
+        QString asked;
+        editor_->setImportOptionsPrompt([&asked](const QString& path) {
+            asked = path;
+            MazeImportOptions options;
+            options.cellMm = 700.0;
+            return std::optional<MazeImportOptions>(options);
+        });
+        const int entries = doc_->undoStack()->count();
+        dropFile(sample);
+        QCOMPARE(asked, sample);
+        QCOMPARE(doc_->undoStack()->count(), entries + 1);
+        MazeImportOptions options;
+        options.cellMm = 700.0;
+        QCOMPARE(doc_->maze(), *importMazeFile(sample.toStdString(), options).maze);
+        // Cancelling the size choice imports nothing.
+        editor_->setImportOptionsPrompt(
+            [](const QString&) { return std::optional<MazeImportOptions>(); });
+        dropFile(QStringLiteral(QNAV_SHARED_DATA_DIR "/micromouse/japan2008hef.txt"));
+        QCOMPARE(doc_->undoStack()->count(), entries + 1);
+    }
+
     void aFileThatDoesNotImportChangesNothing() {
         QTemporaryDir dir;
         const QString bad = dir.filePath("short.maz");

@@ -77,6 +77,7 @@ MazeEditor::MazeEditor(MainWindow* window)
             editAction_->setChecked(false);
     });
     window_->installEventFilter(this);  // to ask before closing over unsaved changes
+    connect(window_, &MainWindow::importRequested, this, &MazeEditor::askAndImportMaze);
     // Opening a maze (any way the user can) over unsaved edits asks first.
     window_->files()->setReplaceMazeGuard([this] { return confirmDiscardOrSave(); });
     updateRunBlocker();
@@ -393,14 +394,28 @@ void MazeEditor::chooseAndImportMaze() {
         tr("Mazes of other formats (*.txt *.maz *.map *.json);;Micromouse text mazes (*.txt);;"
            "Binary micromouse mazes (*.maz);;ARIA maps (*.map);;QNav mazes (*.json);;"
            "All files (*)"));
-    if (path.isEmpty())
-        return;
-    ImportDialog dialog(path, window_);
-    if (dialog.exec() != QDialog::Accepted)
+    if (!path.isEmpty())
+        askAndImportMaze(path);
+}
+
+void MazeEditor::askAndImportMaze(const QString& path) {
+    std::optional<MazeImportOptions> options;
+    if (importOptionsPrompt_) {
+        options = importOptionsPrompt_(path);
+    } else {
+        ImportDialog dialog(path, window_);
+        if (dialog.exec() == QDialog::Accepted)
+            options = dialog.options();
+    }
+    if (!options)
         return;
     QString error;
-    if (!importMaze(path, dialog.options(), &error))
+    if (!importMaze(path, *options, &error))
         QMessageBox::warning(window_, tr("Cannot import the maze"), error);
+}
+
+void MazeEditor::setImportOptionsPrompt(ImportOptionsPrompt prompt) {
+    importOptionsPrompt_ = std::move(prompt);
 }
 
 bool MazeEditor::saveMazeAs(const QString& path, QString* error) {

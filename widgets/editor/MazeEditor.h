@@ -12,6 +12,7 @@
 #include <QString>
 
 #include <functional>
+#include <optional>
 
 class QAction;
 class QDockWidget;
@@ -55,6 +56,10 @@ class MazeEditor : public QObject {
     /// unless replaced (tests answer it without a modal dialog).
     using UnsavedChangesPrompt = std::function<QMessageBox::StandardButton()>;
     void setUnsavedChangesPrompt(UnsavedChangesPrompt prompt);
+    /// The question askAndImportMaze asks: the import options for a file, or none to cancel.
+    /// An ImportDialog unless replaced (tests answer it without a modal dialog).
+    using ImportOptionsPrompt = std::function<std::optional<MazeImportOptions>(const QString&)>;
+    void setImportOptionsPrompt(ImportOptionsPrompt prompt);
 
   public slots:
     void setEditMode(bool on);
@@ -62,6 +67,9 @@ class MazeEditor : public QObject {
     void newFromTemplate();
     /// File > Import maze: a file, then its cell size or scale (ImportDialog).
     void chooseAndImportMaze();
+    /// Asks the cell size or scale for `path` (a file dropped on the window, or chosen), then
+    /// imports it; a file that does not import says why in a dialog.
+    void askAndImportMaze(const QString& path);
     void saveMaze();
     void chooseAndSaveMazeAs();
 
@@ -90,6 +98,7 @@ class MazeEditor : public QObject {
     std::vector<QDockWidget*> docks_;
     std::vector<QPointer<QDockWidget>> hiddenRunDocks_;
     UnsavedChangesPrompt unsavedChangesPrompt_;
+    ImportOptionsPrompt importOptionsPrompt_;
     bool editing_ = false;
     bool trailWasVisible_ = true;
     bool docksSized_ = false;
