@@ -35,7 +35,8 @@ using namespace qnav;
 
 void BM_FrameAtFastestSpeed(benchmark::State& state) {
     MainWindow window;
-    window.resize(1600, 1000);
+    const int width = static_cast<int>(state.range(1));
+    window.resize(width, width * 5 / 8);
     window.files()->openMaze(QString(QNAV_MAZE_DIR) + "/spiral.json", nullptr, true);
     window.show();
     QCoreApplication::processEvents();
@@ -47,8 +48,7 @@ void BM_FrameAtFastestSpeed(benchmark::State& state) {
     if (!withTrail)
         window.findChild<MazeScene*>()->trail()->setVisible(false);
     QWidget* viewport = window.mazeView()->viewport();
-    QImage canvas(viewport->size(), QImage::Format_ARGB32_Premultiplied);
-    double simulatingMs = 0, advanceMs = 0, renderMs = 0;
+    double simulatingMs = 0, advanceMs = 0, renderMs = 0, slowestMs = 0;
     std::size_t decisions = 0;
     for (auto _ : state) {
         const std::size_t before = controller->simulation().history().size();
@@ -56,11 +56,12 @@ void BM_FrameAtFastestSpeed(benchmark::State& state) {
         t.start();
         controller->advanceFrame(0.016);  // simulate within the budget; views update on its signals
         const auto a = t.nsecsElapsed();
-        QPainter painter(&canvas);
-        viewport->render(&painter);  // what the frame would paint
-        painter.end();
+        // The frame's paint event, into the window's backing store; the view reports its cost
+        // to the controller, whose simulating budget follows it (SimulationController).
+        viewport->repaint();
         advanceMs += static_cast<double>(a) / 1e6;
         renderMs += static_cast<double>(t.nsecsElapsed() - a) / 1e6;
+        slowestMs = std::max(slowestMs, static_cast<double>(t.nsecsElapsed()) / 1e6);
         simulatingMs += controller->lastFrameWorkMs();
         decisions += controller->simulation().history().size() - before;
     }
@@ -70,12 +71,17 @@ void BM_FrameAtFastestSpeed(benchmark::State& state) {
     state.counters["maze_repaint_ms"] = renderMs / static_cast<double>(state.iterations());
     state.counters["decisions_per_frame"] =
         static_cast<double>(decisions) / static_cast<double>(state.iterations());
+    state.counters["slowest_frame_ms"] = slowestMs;
+    state.counters["budget_ms"] = controller->frameBudgetMs();
 }
-// Argument: the trail shown (1, as the GUI starts) or hidden (0), to see what the trail costs.
+// Arguments: the trail shown (1, as the GUI starts) or hidden (0), to see what the trail costs;
+// the window's width (1600 x 1000 as the GUI starts; 2560 x 1600 as on a large monitor, where the
+// repaint costs more and the simulating budget shrinks).
 BENCHMARK(BM_FrameAtFastestSpeed)
-    ->ArgName("trail")
-    ->Arg(1)
-    ->Arg(0)
+    ->ArgNames({"trail", "width"})
+    ->Args({1, 1600})
+    ->Args({0, 1600})
+    ->Args({1, 2560})
     ->Unit(benchmark::kMillisecond)
     ->MinTime(3.0);
 

@@ -108,6 +108,7 @@ MainWindow::~MainWindow() = default;
 void MainWindow::buildCentral() {
     scene_ = new MazeScene(this);
     view_ = new MazeView(scene_);
+    connect(view_, &MazeView::repainted, controller_, &SimulationController::reportRepaintMs);
     auto* central = new QWidget;
     auto* layout = new QVBoxLayout(central);
     layout->setContentsMargins(0, 0, 0, 0);

@@ -2,6 +2,7 @@
 
 #include "widgets/MazeScene.h"
 
+#include <QElapsedTimer>
 #include <QMouseEvent>
 #include <QPainter>
 #include <QScrollBar>
@@ -96,6 +97,13 @@ void MazeView::resizeEvent(QResizeEvent* event) {
     QGraphicsView::resizeEvent(event);
     if (!userZoomed_)
         fitToMaze();
+}
+
+void MazeView::paintEvent(QPaintEvent* event) {
+    QElapsedTimer timer;
+    timer.start();
+    QGraphicsView::paintEvent(event);
+    emit repainted(static_cast<double>(timer.nsecsElapsed()) / 1e6);
 }
 
 void MazeView::drawBackground(QPainter* painter, const QRectF& rect) {

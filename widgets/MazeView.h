@@ -25,6 +25,8 @@ class MazeView : public QGraphicsView {
   signals:
     /// The cursor is over this world point (metres).
     void cursorMoved(QPointF worldM);
+    /// A repaint of the view took this long (the simulation's frame budget follows it).
+    void repainted(double milliseconds);
 
   protected:
     void wheelEvent(QWheelEvent* event) override;
@@ -33,6 +35,7 @@ class MazeView : public QGraphicsView {
     void mouseReleaseEvent(QMouseEvent* event) override;
     void drawBackground(QPainter* painter, const QRectF& rect) override;
     void resizeEvent(QResizeEvent* event) override;
+    void paintEvent(QPaintEvent* event) override;
 
   private:
     void zoomBy(double factor);

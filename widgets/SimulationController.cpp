@@ -1,5 +1,6 @@
 #include "widgets/SimulationController.h"
 
+#include <algorithm>
 #include <cmath>
 
 namespace qnav {
@@ -204,12 +205,33 @@ bool SimulationController::decide(bool animate) {
 void SimulationController::onFrameTimer() {
     const double wall = frameClock_.isValid() ? static_cast<double>(frameClock_.restart()) / 1000.0
                                               : kFrameIntervalMs / 1000.0;
-    advanceFrame(wall);
+    QElapsedTimer frame;
+    frame.start();
+    advanceFrame(wall);  // the views update on its signals, inside this call
+    viewsUpdateMs_ =
+        std::max(0.0, static_cast<double>(frame.nsecsElapsed()) / 1e6 - lastFrameWorkMs_);
+}
+
+double SimulationController::frameBudgetFor(double viewCostMs) {
+    return std::clamp(kFrameTargetMs - viewCostMs, kMinFrameBudgetMs,
+                      static_cast<double>(kFrameBudgetMs));
+}
+
+void SimulationController::reportRepaintMs(double milliseconds) {
+    if (!(milliseconds >= 0.0))
+        return;
+    // A moving average, so that one slow repaint (a resize) does not stall the run for long.
+    const double cost = std::min(milliseconds + viewsUpdateMs_, 100.0);
+    viewCostMs_ = 0.75 * viewCostMs_ + 0.25 * cost;
 }
 
 void SimulationController::advanceFrame(double wallSeconds) {
     QElapsedTimer work;
     work.start();
+    const double budgetMs = frameBudgetMs();
+    auto withinBudget = [&work, budgetMs] {
+        return static_cast<double>(work.nsecsElapsed()) / 1e6 < budgetMs;
+    };
     const double speed = speeds().at(static_cast<std::size_t>(speedIndex_));
     bool keepRunning = true;
     int decisions = 0;
@@ -217,7 +239,7 @@ void SimulationController::advanceFrame(double wallSeconds) {
         // As fast as possible: whole decisions until the frame's budget is spent.
         substepPoses_.clear();
         substepCursor_ = 0;
-        while (keepRunning && work.elapsed() < kFrameBudgetMs) {
+        while (keepRunning && withinBudget()) {
             keepRunning = decide(false);
             ++decisions;
         }
@@ -225,7 +247,7 @@ void SimulationController::advanceFrame(double wallSeconds) {
         // Real-time multiples: play the sub-steps of each move at their own pace.
         const double dt = 1.0 / params_.physicsHz;
         pendingSimSeconds_ += std::min(wallSeconds, 0.1) * speed;
-        while (keepRunning && pendingSimSeconds_ >= dt && work.elapsed() < kFrameBudgetMs) {
+        while (keepRunning && pendingSimSeconds_ >= dt && withinBudget()) {
             if (substepCursor_ < substepPoses_.size()) {
                 ++substepCursor_;
                 pendingSimSeconds_ -= dt;
@@ -236,7 +258,7 @@ void SimulationController::advanceFrame(double wallSeconds) {
             if (substepPoses_.empty())
                 pendingSimSeconds_ -= dt;  // a move that went nowhere
         }
-        if (work.elapsed() >= kFrameBudgetMs)
+        if (!withinBudget())
             pendingSimSeconds_ = 0.0;  // do not owe time
     }
     lastFrameWorkMs_ = static_cast<double>(work.nsecsElapsed()) / 1e6;

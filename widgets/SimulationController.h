@@ -30,6 +30,17 @@ class SimulationController : public QObject {
     /// view to repaint (about 1 and 5 ms measured), so that no event holds the GUI thread for a
     /// whole frame; chart refreshes run as events of their own (LiveView).
     static constexpr int kFrameBudgetMs = 6;
+    /// What a whole frame (simulating, the views' update, the repaint) should stay under. When
+    /// the views cost more (a full-screen window, presentation mode, zoomed-in cones), the
+    /// simulation's share shrinks to keep the frame under it, down to kMinFrameBudgetMs.
+    static constexpr double kFrameTargetMs = 12.0;
+    static constexpr double kMinFrameBudgetMs = 1.0;
+    /// The simulating budget left when the views cost `viewCostMs` a frame.
+    static double frameBudgetFor(double viewCostMs);
+    /// The maze view reports what its repaint cost; with the views' update after the last frame
+    /// (measured here) and smoothed over frames, it sets frameBudgetMs().
+    void reportRepaintMs(double milliseconds);
+    double frameBudgetMs() const { return frameBudgetFor(viewCostMs_); }
 
     explicit SimulationController(QObject* parent = nullptr);
     ~SimulationController() override;
@@ -137,6 +148,8 @@ class SimulationController : public QObject {
     int escapes_ = 0;
     double decisionsPerSecond_ = 0.0;
     double lastFrameWorkMs_ = 0.0;
+    double viewCostMs_ = 0.0;     ///< smoothed (see reportRepaintMs)
+    double viewsUpdateMs_ = 0.0;  ///< the views' update after the last timed frame
     int decisionsThisSecond_ = 0;
     QElapsedTimer rateClock_;
 };

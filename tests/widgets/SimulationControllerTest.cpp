@@ -101,6 +101,25 @@ class SimulationControllerTest : public QObject {
         QCOMPARE(c.displayPose().positionM, c.simulation().robotPose().positionM);
     }
 
+    void theSimulationBudgetShrinksWhenTheViewsCostMore() {
+        using C = SimulationController;
+        QCOMPARE(C::frameBudgetFor(0.0), double(C::kFrameBudgetMs));
+        QCOMPARE(C::frameBudgetFor(5.0), double(C::kFrameBudgetMs));  // 6 + 5 under 12
+        QCOMPARE(C::frameBudgetFor(8.0), C::kFrameTargetMs - 8.0);
+        QCOMPARE(C::frameBudgetFor(8.0), 4.0);
+        QCOMPARE(C::frameBudgetFor(40.0), C::kMinFrameBudgetMs);
+        SimulationController c;
+        QCOMPARE(c.frameBudgetMs(), double(C::kFrameBudgetMs));
+        for (int i = 0; i < 40; ++i)
+            c.reportRepaintMs(9.0);  // a full-screen repaint, say
+        QVERIFY(c.frameBudgetMs() < 3.5 && c.frameBudgetMs() > 2.5);
+        c.reportRepaintMs(-1.0);  // nonsense is ignored
+        QVERIFY(c.frameBudgetMs() < 3.5);
+        for (int i = 0; i < 40; ++i)
+            c.reportRepaintMs(2.0);
+        QCOMPARE(c.frameBudgetMs(), double(C::kFrameBudgetMs));
+    }
+
     void resetsKeepOrClearTheQTable() {
         SimulationController c;
         c.setMaze(testing::bundledMaze(), "spiral.json");
