@@ -11,6 +11,7 @@ add_library(qnav_widgets STATIC
   HistorySeries.h HistorySeries.cpp
   PlotLineLayer.h PlotLineLayer.cpp
   HistoryCharts.h HistoryCharts.cpp
+  StepRangeChartView.h StepRangeChartView.cpp
   QSeriesToggles.h QSeriesToggles.cpp
   ParametersPanel.h ParametersPanel.cpp
   DecisionText.h DecisionText.cpp

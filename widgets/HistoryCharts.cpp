@@ -356,18 +356,51 @@ std::uint64_t revisionOf(const MinMaxDownsampler* source) {
     return source ? source->revision() : kDrawnEmpty;
 }
 
-/// A line's points from its downsampler, and how many of them are final.
-using PointsOf = std::function<QList<QPointF>(const MinMaxDownsampler&, qsizetype* stable)>;
+/// The step axis of a figure: grown with headroom as the run goes on, or fixed to the step
+/// window the user zoomed into (HistorySeries::setStepWindow).
+struct StepAxis {
+    QValueAxis* axis = nullptr;
+    double first = 0.0, last = 1.0;
+    bool fixed = false;
+    double offset = 0.0;  ///< added to the series' sample numbers
+    void fit() const {
+        if (!axis)
+            return;
+        if (fixed) {
+            if (axis->min() != first || axis->max() != last) {
+                axis->setRange(first, last);
+                // Ticks at round step numbers inside the exact window (1000, 1200, ...).
+                const double rough = (last - first) / 5.0;
+                const double magnitude = std::pow(10.0, std::floor(std::log10(rough)));
+                const double step = rough / magnitude < 2.0   ? magnitude
+                                    : rough / magnitude < 5.0 ? 2.0 * magnitude
+                                                              : 5.0 * magnitude;
+                axis->setTickAnchor(0.0);
+                axis->setTickInterval(std::max(1.0, step));
+                axis->setTickType(QValueAxis::TicksDynamic);
+            }
+        } else {
+            if (axis->tickType() == QValueAxis::TicksDynamic)
+                axis->setTickType(QValueAxis::TicksFixed);
+            if (axisNeedsRange(axis, first, last))
+                applyRange(axis, first, last, true);
+        }
+    }
+};
 
-QList<QPointF> plainPoints(const MinMaxDownsampler& data, qsizetype* stable) {
-    return data.points(0.0, stable);
+/// A line's points from its downsampler, and how many of them are final.
+using PointsOf =
+    std::function<QList<QPointF>(const MinMaxDownsampler&, double xOffset, qsizetype* stable)>;
+
+QList<QPointF> plainPoints(const MinMaxDownsampler& data, double xOffset, qsizetype* stable) {
+    return data.points(xOffset, stable);
 }
 
 /// Fig. 9 as a step plot: each sample becomes a horizontal run to the next. Point k of the
 /// samples is point 2k of the steps, so the first `s` samples give 2s - 1 final points.
-QList<QPointF> steppedPoints(const MinMaxDownsampler& data, qsizetype* stable) {
+QList<QPointF> steppedPoints(const MinMaxDownsampler& data, double xOffset, qsizetype* stable) {
     qsizetype stableSamples = 0;
-    const QList<QPointF> samples = data.points(0.0, &stableSamples);
+    const QList<QPointF> samples = data.points(xOffset, &stableSamples);
     QList<QPointF> stepped;
     stepped.reserve(samples.size() * 2);
     for (qsizetype i = 0; i < samples.size(); ++i) {
@@ -383,11 +416,10 @@ QList<QPointF> steppedPoints(const MinMaxDownsampler& data, qsizetype* stable) {
 /// holds the source revisions drawn, 0 for never) its new points and how many are final. Axis
 /// changes cost nothing here: the layer redraws itself once at the new scale.
 void refill(PlotLineLayer& layer, const std::vector<const MinMaxDownsampler*>& sources,
-            std::vector<std::uint64_t>& drawn, const PointsOf& pointsOf, QValueAxis* x, double xLo,
-            double xHi, QValueAxis* y, double yLo, double yHi) {
+            std::vector<std::uint64_t>& drawn, const PointsOf& pointsOf, const StepAxis& x,
+            QValueAxis* y, double yLo, double yHi) {
     drawn.resize(layer.lineCount(), 0);
-    if (x && axisNeedsRange(x, xLo, xHi))
-        applyRange(x, xLo, xHi, true);
+    x.fit();
     if (y && axisNeedsRange(y, yLo, yHi))
         applyRange(y, yLo, yHi, false);
     for (std::size_t i = 0; i < layer.lineCount(); ++i) {
@@ -395,7 +427,7 @@ void refill(PlotLineLayer& layer, const std::vector<const MinMaxDownsampler*>& s
         if (drawn[i] == revisionOf(source))
             continue;
         qsizetype stable = 0;
-        QList<QPointF> points = source ? pointsOf(*source, &stable) : QList<QPointF>();
+        QList<QPointF> points = source ? pointsOf(*source, x.offset, &stable) : QList<QPointF>();
         layer.setPoints(i, std::move(points), stable, source ? source->layoutRevision() : 0);
         drawn[i] = revisionOf(source);
     }
@@ -419,7 +451,15 @@ void HistoryCharts::update(const HistorySeries& series, const StateEncoder& enco
         rebuildChosenSeries(encoder);
 
     auto wanted = [figures](Figure f) { return (figures & (1u << static_cast<unsigned>(f))) != 0; };
-    const double steps = std::max<double>(1.0, static_cast<double>(series.stepCount()));
+    auto stepAxis = [&series](QChart* c) {
+        StepAxis x;
+        x.axis = axisOf(c, Qt::Horizontal);
+        x.fixed = series.hasStepWindow();
+        x.first = static_cast<double>(series.windowFirst());
+        x.last = std::max(x.first + 1.0, static_cast<double>(series.windowLast()));
+        x.offset = x.first;
+        return x;
+    };
     const bool haveData = series.stepCount() > 0 && series.stateCount() == stateCount;
     // The Q-value lines' sources and the range of their values.
     auto qSources = [&](const std::vector<std::pair<int, int>>& cells, double& lo, double& hi) {
@@ -444,8 +484,8 @@ void HistoryCharts::update(const HistorySeries& series, const StateEncoder& enco
                 cells.emplace_back(s, a);
         const auto sources = qSources(cells, lo, hi);
         QChart* c = chart(Figure::AllQValues);
-        refill(*qLayer_, sources, qDrawn_, plainPoints, axisOf(c, Qt::Horizontal), 0, steps,
-               axisOf(c, Qt::Vertical), lo, hi);
+        refill(*qLayer_, sources, qDrawn_, plainPoints, stepAxis(c), axisOf(c, Qt::Vertical), lo,
+               hi);
     }
     if (wanted(Figure::StateQValues)) {
         double lo = 0, hi = 0;
@@ -454,12 +494,12 @@ void HistoryCharts::update(const HistorySeries& series, const StateEncoder& enco
             cells.emplace_back(chosenStates_[i / 3], static_cast<int>(i % 3));
         const auto sources = qSources(cells, lo, hi);
         QChart* c = chart(Figure::StateQValues);
-        refill(*chosenLayer_, sources, chosenDrawn_, plainPoints, axisOf(c, Qt::Horizontal), 0,
-               steps, axisOf(c, Qt::Vertical), lo, hi);
+        refill(*chosenLayer_, sources, chosenDrawn_, plainPoints, stepAxis(c),
+               axisOf(c, Qt::Vertical), lo, hi);
     }
     if (wanted(Figure::Actions))
         refill(*actionLayer_, {&series.actions()}, actionDrawn_, steppedPoints,
-               axisOf(chart(Figure::Actions), Qt::Horizontal), 0, steps, nullptr, 0, 0);
+               stepAxis(chart(Figure::Actions)), nullptr, 0, 0);
     if (wanted(Figure::LearningCurve)) {
         QList<QPointF> all, escaped, failed;
         double most = 1;
@@ -481,9 +521,11 @@ void HistoryCharts::update(const HistorySeries& series, const StateEncoder& enco
     }
     if (wanted(Figure::TauReward)) {
         QChart* c = chart(Figure::TauReward);
-        refill(*tauLayer_, {&series.tau()}, tauDrawn_, plainPoints, axisOf(c, Qt::Horizontal), 0,
-               steps, axisOf(c, Qt::Vertical, 0), 0, std::max(1e-3, series.tau().maximum()));
-        refill(*rewardLayer_, {&series.reward()}, rewardDrawn_, plainPoints, nullptr, 0, 0,
+        refill(*tauLayer_, {&series.tau()}, tauDrawn_, plainPoints, stepAxis(c),
+               axisOf(c, Qt::Vertical, 0), 0, std::max(1e-3, series.tau().maximum()));
+        StepAxis sameAxis = stepAxis(c);
+        sameAxis.axis = nullptr;  // fitted with tau's line
+        refill(*rewardLayer_, {&series.reward()}, rewardDrawn_, plainPoints, sameAxis,
                axisOf(c, Qt::Vertical, 1), std::min(0.0, series.reward().minimum()),
                std::max(0.0, series.reward().maximum()));
     }

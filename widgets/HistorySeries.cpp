@@ -1,5 +1,7 @@
 #include "widgets/HistorySeries.h"
 
+#include <algorithm>
+
 namespace qnav {
 
 HistorySeries::HistorySeries(std::size_t maxBuckets)
@@ -16,6 +18,30 @@ void HistorySeries::clear() {
     reward_.clear();
     episodes_.clear();
     ++revision_;
+}
+
+void HistorySeries::setStepWindow(std::size_t first, std::size_t last) {
+    windowed_ = true;
+    windowFirst_ = first;
+    windowLast_ = std::max(first + 1, last);
+    const int states = stateCount_;
+    clear();
+    stateCount_ = states;
+    q_.assign(static_cast<std::size_t>(states) * 3, MinMaxDownsampler(maxBuckets_));
+}
+
+void HistorySeries::clearStepWindow() {
+    if (!windowed_)
+        return;
+    windowed_ = false;
+    const int states = stateCount_;
+    clear();
+    stateCount_ = states;
+    q_.assign(static_cast<std::size_t>(states) * 3, MinMaxDownsampler(maxBuckets_));
+}
+
+std::size_t HistorySeries::windowLast() const {
+    return windowed_ ? std::min(windowLast_, processed_) : processed_;
 }
 
 void HistorySeries::consume(const History& history, int stateCount) {
@@ -41,13 +67,15 @@ void HistorySeries::consume(const History& history, int stateCount) {
         if (step.has(StepRecord::kLearned))
             table_[static_cast<std::size_t>(step.state) * 3 +
                    static_cast<std::size_t>(actionIndex(step.action))] = step.qAfter;
-        for (std::size_t i = 0; i < q_.size() && i < table_.size(); ++i)
-            q_[i].append(table_[i]);
-        actions_.append(actionIndex(step.action));
-        tau_.append(step.tau);
-        reward_.append(step.reward);
+        if (!windowed_ || (processed_ >= windowFirst_ && processed_ < windowLast_)) {
+            for (std::size_t i = 0; i < q_.size() && i < table_.size(); ++i)
+                q_[i].append(table_[i]);
+            actions_.append(actionIndex(step.action));
+            tau_.append(step.tau);
+            reward_.append(step.reward);
+            changed = true;
+        }
         ++processed_;
-        changed = true;
     }
     // Episode outcomes: finished episodes, plus the running one's progress.
     std::vector<EpisodePoint> points;

@@ -24,7 +24,18 @@ class HistorySeries {
 
     /// Takes the steps added since the last call (restarting if the history was cleared).
     void consume(const History& history, int stateCount);
+    /// Forgets the steps taken (the step window stays).
     void clear();
+
+    /// Keeps only steps [first, last) (0-based) in the step-indexed series, at full resolution
+    /// for that range: a chart zoomed into those steps. The Q-table is still followed from the
+    /// first step. Clears the series; the next consume() reads the history again.
+    void setStepWindow(std::size_t first, std::size_t last);
+    void clearStepWindow();
+    bool hasStepWindow() const { return windowed_; }
+    std::size_t windowFirst() const { return windowed_ ? windowFirst_ : 0; }
+    /// The last step (exclusive) the series can hold: the window's end, or the steps taken.
+    std::size_t windowLast() const;
 
     std::size_t stepCount() const { return processed_; }
     int stateCount() const { return stateCount_; }
@@ -48,6 +59,8 @@ class HistorySeries {
     MinMaxDownsampler actions_, tau_, reward_;
     std::vector<EpisodePoint> episodes_;
     std::uint64_t revision_ = 0;
+    bool windowed_ = false;
+    std::size_t windowFirst_ = 0, windowLast_ = 0;
 };
 
 }  // namespace qnav

@@ -10,6 +10,9 @@
 #include <QSlider>
 #include <QTextBrowser>
 
+#include <algorithm>
+#include <cmath>
+
 namespace qnav {
 
 LiveView::LiveView(const Parts& parts, QObject* parent) : QObject(parent), parts_(parts) {
@@ -72,8 +75,24 @@ void LiveView::refreshAll() {
     refreshCharts(true);
 }
 
+void LiveView::showStepRange(double firstStep, double lastStep) {
+    if (!(lastStep > firstStep) || firstStep < 0.0)
+        return;
+    // Steps are 1-based on the axis; the window holds 0-based indices [first, last).
+    const auto first = static_cast<std::size_t>(std::max(0.0, std::floor(firstStep) - 1.0));
+    const auto last = static_cast<std::size_t>(std::ceil(lastStep));
+    series_.setStepWindow(first, std::max(first + 2, last));
+    refreshCharts(true);
+}
+
+void LiveView::showWholeRun() {
+    series_.clearStepWindow();
+    refreshCharts(true);
+}
+
 void LiveView::onReset() {
     scrubIndex_ = -1;
+    series_.clearStepWindow();
     series_.clear();
     trailEpisode_ = static_cast<std::size_t>(-1);
     parts_.scene->trail()->clear();

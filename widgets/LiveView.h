@@ -55,6 +55,11 @@ class LiveView : public QObject {
     /// Time the last chart refresh took, milliseconds.
     double lastChartRefreshMs() const { return lastChartRefreshMs_; }
 
+    /// The step charts show only steps [firstStep, lastStep], at full resolution for that range
+    /// (a zoom); showWholeRun() goes back. A reset of the run shows the whole run again.
+    void showStepRange(double firstStep, double lastStep);
+    void showWholeRun();
+
   public slots:
     /// Shows recorded step `index` (0-based) instead of the live robot.
     void showStep(int index);

@@ -15,6 +15,7 @@
 #include "widgets/RewardTableModel.h"
 #include "widgets/SessionFiles.h"
 #include "widgets/SimulationController.h"
+#include "widgets/StepRangeChartView.h"
 #include "widgets/editor/MazeEditor.h"
 
 #include <QAction>
@@ -85,6 +86,13 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
     };
     liveView_ = new LiveView(parts, this);
     connect(chartTabs_, &QTabWidget::currentChanged, liveView_, &LiveView::refreshChartsNow);
+    for (QChartView* chartView : chartViews_)
+        if (auto* steps = qobject_cast<StepRangeChartView*>(chartView)) {
+            connect(steps, &StepRangeChartView::stepRangeChosen, liveView_,
+                    &LiveView::showStepRange);
+            connect(steps, &StepRangeChartView::wholeRunRequested, liveView_,
+                    &LiveView::showWholeRun);
+        }
 
     buildActions();
     connect(files_, &SessionFiles::statusMessage, this,
@@ -218,7 +226,11 @@ void MainWindow::buildDocks() {
     const std::array<QString, 5> tabNames{tr("All Q-values"), tr("Chosen states"), tr("Actions"),
                                           tr("Learning curve"), tr("tau and reward")};
     for (int f = 0; f < HistoryCharts::kFigureCount; ++f) {
-        auto* chartView = new QChartView(charts_->chart(static_cast<HistoryCharts::Figure>(f)));
+        const auto figure = static_cast<HistoryCharts::Figure>(f);
+        // Charts over steps zoom into a dragged step range; the learning curve is per episode.
+        auto* chartView = figure == HistoryCharts::Figure::LearningCurve
+                              ? new QChartView(charts_->chart(figure))
+                              : new StepRangeChartView(charts_->chart(figure));
         chartView->setRenderHint(QPainter::Antialiasing);
         chartViews_[static_cast<std::size_t>(f)] = chartView;
         if (f == 0) {

@@ -1,4 +1,5 @@
 // The parameter panel, the "This step" text and the whole window.
+#include "TestMaze.h"
 #include "core/sim/Presets.h"
 #include "widgets/DecisionText.h"
 #include "widgets/HistoryCharts.h"
@@ -7,12 +8,15 @@
 #include "widgets/ParametersPanel.h"
 #include "widgets/SessionFiles.h"
 #include "widgets/SimulationController.h"
+#include "widgets/StepRangeChartView.h"
 
+#include <QChart>
 #include <QComboBox>
 #include <QDoubleSpinBox>
 #include <QLineEdit>
 #include <QPushButton>
 #include <QSignalSpy>
+#include <QValueAxis>
 #include <QtTest>
 
 using namespace qnav;
@@ -125,6 +129,88 @@ class PanelsTest : public QObject {
         QVERIFY(window.liveView()->scrubbing());
         window.liveView()->goLive();
         QVERIFY(!window.liveView()->scrubbing());
+    }
+
+    void aStepWindowHoldsThoseStepsAtFullResolution() {
+        SimulationController c;
+        c.setMaze(testing::bundledMaze(), "spiral.json");
+        c.setPauseAtEpisodeEnd(false);
+        c.runSteps(3000);
+        const History& history = c.simulation().history();
+        QCOMPARE(history.size(), std::size_t(3000));
+        HistorySeries series(256);  // coarser than the window: the window must not be bucketed
+        series.setStepWindow(1000, 1200);
+        series.consume(history, 6);
+        QCOMPARE(series.stepCount(), std::size_t(3000));
+        QCOMPARE(series.windowFirst(), std::size_t(1000));
+        QCOMPARE(series.windowLast(), std::size_t(1200));
+        QCOMPARE(series.actions().sampleCount(), std::size_t(200));
+        QCOMPARE(series.q(3, 1).samplesPerBucket(), std::size_t(1));
+        // Every point is the Q-value after that step, replayed from the history.
+        for (int cell = 0; cell < 18; ++cell) {
+            const auto points = series.q(cell / 3, cell % 3).points(1000.0);
+            QVERIFY(!points.isEmpty());
+            for (const QPointF& p : points) {
+                QVERIFY(p.x() >= 1001 && p.x() <= 1200);
+                const auto index = static_cast<std::size_t>(p.x()) - 1;
+                QCOMPARE(p.y(), history.qTableAfter(index)[static_cast<std::size_t>(cell)]);
+            }
+        }
+        series.clearStepWindow();
+        series.consume(history, 6);
+        QCOMPARE(series.actions().sampleCount(), std::size_t(3000));
+    }
+
+    void draggingAcrossAChartZoomsIntoThoseSteps() {
+        MainWindow window;
+        window.resize(1500, 950);
+        QVERIFY(window.files()->openMaze(QString(QNAV_MAZE_DIR) + "/spiral.json", nullptr, true));
+        window.show();
+        QVERIFY(QTest::qWaitForWindowExposed(&window));
+        window.controller()->setPauseAtEpisodeEnd(false);
+        window.controller()->runSteps(4000);
+        window.liveView()->refreshChartsNow();
+        QCoreApplication::processEvents();
+        StepRangeChartView* view = nullptr;
+        for (auto* v : window.findChildren<StepRangeChartView*>())
+            if (v->chart() == window.charts()->chart(HistoryCharts::Figure::AllQValues))
+                view = v;
+        QVERIFY(view);
+        QChart* chart = view->chart();
+        auto* axis = qobject_cast<QValueAxis*>(chart->axes(Qt::Horizontal).front());
+        QVERIFY2(axis->max() >= 4000,
+                 qPrintable(QString("axis max %1, steps %2")
+                                .arg(axis->max())
+                                .arg(window.liveView()->series().stepCount())));
+        const QRect plot =
+            view->mapFromScene(chart->mapRectToScene(chart->plotArea())).boundingRect();
+        const double stepsPerPx = (axis->max() - axis->min()) / plot.width();
+        const QPoint from(plot.left() + plot.width() / 4, plot.center().y());
+        const QPoint to(plot.left() + plot.width() / 2, plot.center().y());
+        const double expectedFirst = axis->min() + (from.x() - plot.left()) * stepsPerPx;
+        const double expectedLast = axis->min() + (to.x() - plot.left()) * stepsPerPx;
+        QTest::mousePress(view->viewport(), Qt::LeftButton, {}, from);
+        QTest::mouseMove(view->viewport(), (from + to) / 2);
+        QTest::mouseMove(view->viewport(), to);
+        QTest::mouseRelease(view->viewport(), Qt::LeftButton, {}, to);
+        QCoreApplication::processEvents();
+        QVERIFY(window.liveView()->series().hasStepWindow());
+        QVERIFY2(std::abs(axis->min() - expectedFirst) < stepsPerPx + 2 &&
+                     std::abs(axis->max() - expectedLast) < stepsPerPx + 2,
+                 qPrintable(QString("%1..%2, expected %3..%4")
+                                .arg(axis->min())
+                                .arg(axis->max())
+                                .arg(expectedFirst)
+                                .arg(expectedLast)));
+        // The lines hold only the zoomed steps.
+        const auto& line = window.charts()->qLayer()->points(0);
+        QVERIFY(!line.isEmpty());
+        QVERIFY(line.front().x() >= axis->min() && line.back().x() <= axis->max() + 1);
+        // A right-click shows the whole run again.
+        QTest::mouseClick(view->viewport(), Qt::RightButton, {}, plot.center());
+        QCoreApplication::processEvents();
+        QVERIFY(!window.liveView()->series().hasStepWindow());
+        QVERIFY(axis->min() <= 0 && axis->max() >= 4000);
     }
 };
 
