@@ -25,7 +25,6 @@
 
 #include <QElapsedTimer>
 #include <algorithm>
-#include <cstdio>
 #include <memory>
 #include <random>
 
@@ -174,11 +173,6 @@ void chartRefresh(benchmark::State& state, const History& source, HistoryCharts:
         charts.update(series, encoder, HistoryCharts::figureBit(figure));
         const auto updated = t.nsecsElapsed();
         view.viewport()->repaint();  // a real paint event, into the window's backing store
-        if (qEnvironmentVariableIsSet("QNAV_BENCH_TRACE"))
-            std::fprintf(stderr, "refresh %zu: update %.2f ms, total %.2f ms, full redraws %d\n",
-                         refreshMs.size(), static_cast<double>(updated) / 1e6,
-                         static_cast<double>(t.nsecsElapsed()) / 1e6,
-                         charts.fullRedrawCount(figure));
         updateMs += static_cast<double>(updated) / 1e6;
         renderMs += static_cast<double>(t.nsecsElapsed() - updated) / 1e6;
         refreshMs.push_back(static_cast<double>(t.nsecsElapsed()) / 1e6);

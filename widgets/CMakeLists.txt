@@ -10,6 +10,7 @@ add_library(qnav_widgets STATIC
   MinMaxDownsampler.h MinMaxDownsampler.cpp
   HistorySeries.h HistorySeries.cpp
   PlotLineLayer.h PlotLineLayer.cpp
+  NiceNumbers.h
   HistoryCharts.h HistoryCharts.cpp
   StepRangeChartView.h StepRangeChartView.cpp
   QSeriesToggles.h QSeriesToggles.cpp

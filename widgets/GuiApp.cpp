@@ -134,14 +134,12 @@ int runGui(int argc, char** argv) {
     int speedIndex = -1;
     if (parser.isSet(speed)) {
         const QString wanted = parser.value(speed);
+        bool isNumber = false;
+        const double number = wanted.toDouble(&isNumber);
         const auto& values = SimulationController::speeds();
-        for (std::size_t i = 0; i < values.size(); ++i) {
-            bool ok = false;
-            const double number = wanted.toDouble(&ok);
-            if ((values[i] == 0.0 && wanted == "max") ||
-                (ok && values[i] != 0.0 && number == values[i]))
+        for (std::size_t i = 0; i < values.size(); ++i)
+            if (values[i] == 0.0 ? wanted == "max" : (isNumber && number == values[i]))
                 speedIndex = static_cast<int>(i);
-        }
         if (speedIndex < 0)
             return usageError("--speed: expected 0.25, 0.5, 1, 2, 5, 10, 50 or max, got \"" +
                               wanted + "\"");

@@ -1,6 +1,7 @@
 #include "widgets/HistoryCharts.h"
 
 #include "core/learning/Action.h"
+#include "widgets/NiceNumbers.h"
 #include "widgets/QTableModel.h"
 
 #include <QCategoryAxis>
@@ -35,17 +36,6 @@ void attach(QChart* chart, QAbstractSeries* series, QAbstractAxis* x, QAbstractA
     chart->addSeries(series);
     series->attachAxis(x);
     series->attachAxis(y);
-}
-
-/// Sets an axis to [lo, hi] with a little headroom; a flat range gets +-1 (the learning curve).
-void setRange(QValueAxis* axis, double lo, double hi, bool pad = true) {
-    if (!(hi > lo)) {
-        lo -= 1.0;
-        hi += 1.0;
-    }
-    const double margin = pad ? 0.05 * (hi - lo) : 0.0;
-    axis->setRange(lo - margin, hi + margin);
-    axis->applyNiceNumbers();
 }
 
 QValueAxis* axisOf(QChart* chart, Qt::Orientation orientation, int which = 0) {
@@ -370,13 +360,8 @@ struct StepAxis {
             if (axis->min() != first || axis->max() != last) {
                 axis->setRange(first, last);
                 // Ticks at round step numbers inside the exact window (1000, 1200, ...).
-                const double rough = (last - first) / 5.0;
-                const double magnitude = std::pow(10.0, std::floor(std::log10(rough)));
-                const double step = rough / magnitude < 2.0   ? magnitude
-                                    : rough / magnitude < 5.0 ? 2.0 * magnitude
-                                                              : 5.0 * magnitude;
                 axis->setTickAnchor(0.0);
-                axis->setTickInterval(std::max(1.0, step));
+                axis->setTickInterval(std::max(1.0, niceStep((last - first) / 8.0)));
                 axis->setTickType(QValueAxis::TicksDynamic);
             }
         } else {
@@ -517,7 +502,7 @@ void HistoryCharts::update(const HistorySeries& series, const StateEncoder& enco
         auto* x = axisOf(chart(Figure::LearningCurve), Qt::Horizontal);
         x->setRange(0.5, episodes + 0.5);
         x->setTickInterval(std::max(1.0, std::ceil(episodes / 10.0)));
-        setRange(axisOf(chart(Figure::LearningCurve), Qt::Vertical), 0, most);
+        applyRange(axisOf(chart(Figure::LearningCurve), Qt::Vertical), 0, most, false);
     }
     if (wanted(Figure::TauReward)) {
         QChart* c = chart(Figure::TauReward);

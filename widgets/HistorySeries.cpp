@@ -24,16 +24,17 @@ void HistorySeries::setStepWindow(std::size_t first, std::size_t last) {
     windowed_ = true;
     windowFirst_ = first;
     windowLast_ = std::max(first + 1, last);
-    const int states = stateCount_;
-    clear();
-    stateCount_ = states;
-    q_.assign(static_cast<std::size_t>(states) * 3, MinMaxDownsampler(maxBuckets_));
+    restartKeepingStates();
 }
 
 void HistorySeries::clearStepWindow() {
     if (!windowed_)
         return;
     windowed_ = false;
+    restartKeepingStates();
+}
+
+void HistorySeries::restartKeepingStates() {
     const int states = stateCount_;
     clear();
     stateCount_ = states;

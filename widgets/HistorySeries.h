@@ -50,6 +50,9 @@ class HistorySeries {
     std::uint64_t revision() const { return revision_; }
 
   private:
+    /// Empties the series for a new read of the history, keeping the state count.
+    void restartKeepingStates();
+
     std::size_t maxBuckets_;
     int stateCount_ = 0;
     std::size_t processed_ = 0;

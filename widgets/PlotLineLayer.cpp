@@ -18,7 +18,6 @@ constexpr qreal kLayerZ = 4.5;
 PlotLineLayer::PlotLineLayer(QChart* chart, QValueAxis* x, QValueAxis* y)
     : QGraphicsObject(chart), chart_(chart), x_(x), y_(y) {
     setZValue(kLayerZ);
-    setFlag(QGraphicsItem::ItemClipsToShape, false);
     setAcceptedMouseButtons(Qt::NoButton);  // clicks go to the chart, as with plain series
     connect(chart, &QChart::plotAreaChanged, this, [this] {
         prepareGeometryChange();

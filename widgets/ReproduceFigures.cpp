@@ -4,6 +4,7 @@
 #include "widgets/FigureExport.h"
 #include "widgets/HistoryCharts.h"
 #include "widgets/HistorySeries.h"
+#include "widgets/NiceNumbers.h"
 #include "widgets/QTableModel.h"
 #include "widgets/TrajectoryFigure.h"
 
@@ -22,15 +23,6 @@ namespace {
 
 /// Buckets of the exported series: every step of runs up to this long is drawn as it is.
 constexpr std::size_t kExportBuckets = 4096;
-
-/// 1, 2 or 5 times a power of ten, at least `rough`.
-double niceStep(double rough) {
-    const double power = std::pow(10.0, std::floor(std::log10(std::max(rough, 1e-9))));
-    for (double m : {1.0, 2.0, 5.0})
-        if (m * power >= rough)
-            return m * power;
-    return 10.0 * power;
-}
 
 /// The charts keep headroom on their step axis so that a live view rescales rarely; a figure
 /// of a finished run shows exactly steps 0 to the end, with about eight ticks.

@@ -21,13 +21,12 @@ SimulationController::SimulationController(QObject* parent) : QObject(parent) {
     frameTimer_.setTimerType(Qt::PreciseTimer);
     frameTimer_.setInterval(kFrameIntervalMs);
     connect(&frameTimer_, &QTimer::timeout, this, &SimulationController::onFrameTimer);
-    rebuildSimulation();
+    adoptSimulation(std::make_unique<Simulation>(maze_, params_));
 }
 
 SimulationController::~SimulationController() = default;
 
-void SimulationController::rebuildSimulation() {
-    adoptSimulation(std::make_unique<Simulation>(maze_, params_));
+void SimulationController::clearRunCounters() {
     escapes_ = 0;
     resetPending_ = false;
 }
@@ -58,8 +57,7 @@ void SimulationController::setMaze(const Maze& maze, const QString& path) {
     maze_ = maze;
     mazePath_ = path;
     adoptSimulation(std::move(next));
-    escapes_ = 0;
-    resetPending_ = false;
+    clearRunCounters();
     emit mazeChanged();
     announceRestart(true);
 }
@@ -153,8 +151,7 @@ void SimulationController::resetLearning() {
     simulation_->updateParams(params_);
     simulation_->resetLearning();
     clearAnimation();
-    escapes_ = 0;
-    resetPending_ = false;
+    clearRunCounters();
     announceRestart(true);
 }
 

@@ -117,8 +117,8 @@ class SimulationController : public QObject {
     void onFrameTimer();
 
   private:
-    /// A new simulation of maze_ and params_, with the run's counters cleared.
-    void rebuildSimulation();
+    /// A new run: no escapes counted, no parameter change waiting for a reset.
+    void clearRunCounters();
     /// Makes `next` the simulation, forgetting the last decision's animation.
     void adoptSimulation(std::unique_ptr<Simulation> next);
     /// Forgets the sub-step poses and pending time of the last decision.

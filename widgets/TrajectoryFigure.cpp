@@ -2,6 +2,7 @@
 
 #include "widgets/FigureExport.h"
 #include "widgets/MazeScene.h"
+#include "widgets/NiceNumbers.h"
 
 #include <QFontMetricsF>
 #include <QLinearGradient>
@@ -13,15 +14,6 @@
 namespace qnav {
 
 namespace {
-
-/// 1, 2 or 5 times a power of ten, near `rough`.
-double niceStep(double rough) {
-    const double power = std::pow(10.0, std::floor(std::log10(std::max(rough, 1e-9))));
-    for (double m : {1.0, 2.0, 5.0})
-        if (m * power >= rough)
-            return m * power;
-    return 10.0 * power;
-}
 
 QFont fontOfPixels(double pixels, bool bold = false) {
     QFont font;

@@ -81,20 +81,13 @@ ClassroomCommands::ClassroomCommands(CLI::App& app) {
 }
 
 std::optional<int> ClassroomCommands::runParsed() {
-    try {
-        if (reproduce_->parsed())
-            return runReproduceCommand(reproduceOptions_);
-        if (compare_->parsed())
-            return runCompareCommand(compareOptions_);
-        if (scenarios_->parsed())
-            return runScenarios();
-    } catch (const BadInput& e) {
-        std::cerr << "qnav-cli: error: " << e.what() << '\n';
-        return kExitBadInput;
-    } catch (const std::exception& e) {
-        std::cerr << "qnav-cli: error: " << e.what() << '\n';
-        return kExitFailure;
-    }
+    // Errors reach runCli's handler, which reports every sub-command's the same way.
+    if (reproduce_->parsed())
+        return runReproduceCommand(reproduceOptions_);
+    if (compare_->parsed())
+        return runCompareCommand(compareOptions_);
+    if (scenarios_->parsed())
+        return runScenarios();
     return std::nullopt;
 }
 

@@ -19,7 +19,7 @@ class ClassroomCommands {
     explicit ClassroomCommands(CLI::App& app);
 
     /// After app.parse(): the exit status of the sub-command that was parsed, if it is one of
-    /// these. Errors are reported on stderr as "qnav-cli: error: ..." (status 2 for bad input).
+    /// these. Throws BadInput (exit status 2) and other errors for runCli to report.
     std::optional<int> runParsed();
 
   private:
