@@ -29,6 +29,22 @@ StaticShapeIndex::StaticShapeIndex(std::vector<const b2Shape*> shapes, const b2T
         cellStart_.assign(2, 0);
         return;
     }
+    edges_.resize(shapes_.size());
+    isEdge_.assign(shapes_.size(), 0);
+    for (std::size_t i = 0; i < shapes_.size(); ++i) {
+        if (shapes_[i]->GetType() != b2Shape::e_edge)
+            continue;
+        const auto* edgeShape = static_cast<const b2EdgeShape*>(shapes_[i]);
+        EdgeForRays& edge = edges_[i];
+        edge.v1 = edgeShape->m_vertex1;
+        edge.v2 = edgeShape->m_vertex2;
+        edge.along = edge.v2 - edge.v1;
+        edge.normal.Set(edge.along.y, -edge.along.x);
+        edge.normal.Normalize();
+        edge.alongSquared = b2Dot(edge.along, edge.along);
+        edge.oneSided = edgeShape->m_oneSided;
+        isEdge_[i] = 1;
+    }
     std::vector<b2AABB>& boxes = boxes_;
     b2AABB bounds = shapeBox(*shapes_.front(), transform_);
     for (const b2Shape* shape : shapes_) {
@@ -66,12 +82,14 @@ StaticShapeIndex::StaticShapeIndex(std::vector<const b2Shape*> shapes, const b2T
 
 int StaticShapeIndex::cellX(float x) const {
     // Clamped before the conversion, so that points far outside cannot overflow an int.
-    const float cell = std::clamp((x - origin_.x) * inverseCellM_, 0.0f, static_cast<float>(columns_ - 1));
+    const float cell =
+        std::clamp((x - origin_.x) * inverseCellM_, 0.0f, static_cast<float>(columns_ - 1));
     return static_cast<int>(cell);
 }
 
 int StaticShapeIndex::cellY(float y) const {
-    const float cell = std::clamp((y - origin_.y) * inverseCellM_, 0.0f, static_cast<float>(rows_ - 1));
+    const float cell =
+        std::clamp((y - origin_.y) * inverseCellM_, 0.0f, static_cast<float>(rows_ - 1));
     return static_cast<int>(cell);
 }
 
@@ -83,6 +101,29 @@ const std::int32_t* StaticShapeIndex::cellEnd(int x, int y) const {
     return entries_.data() + cellStart_[static_cast<std::size_t>(y) * columns_ + x + 1];
 }
 
+bool StaticShapeIndex::edgeRayFraction(const EdgeForRays& edge, const b2Vec2& p1, const b2Vec2& d,
+                                       float* fraction) {
+    // The line through the edge: dot(normal, p1 + t d - v1) = 0.
+    const float numerator = b2Dot(edge.normal, edge.v1 - p1);
+    if (edge.oneSided && numerator > 0.0f)
+        return false;
+    const float denominator = b2Dot(edge.normal, d);
+    if (denominator == 0.0f)
+        return false;
+    const float t = numerator / denominator;
+    if (t < 0.0f || 1.0f < t)
+        return false;
+    // Where along the edge the ray meets that line: q = v1 + s (v2 - v1), s in [0, 1].
+    const b2Vec2 q = p1 + t * d;
+    if (edge.alongSquared == 0.0f)
+        return false;
+    const float s = b2Dot(q - edge.v1, edge.along) / edge.alongSquared;
+    if (s < 0.0f || 1.0f < s)
+        return false;
+    *fraction = t;
+    return true;
+}
+
 float StaticShapeIndex::rayCastFraction(const b2Vec2& p1, const b2Vec2& p2) const {
     if (shapes_.empty())
         return 1.0f;
@@ -92,6 +133,10 @@ float StaticShapeIndex::rayCastFraction(const b2Vec2& p1, const b2Vec2& p2) cons
     input.p2 = p2;
     input.maxFraction = 1.0f;
     float best = 1.0f;
+    // The ray in the shapes' frame, as b2EdgeShape::RayCast puts it there (the same for every
+    // edge).
+    const b2Vec2 localP1 = b2MulT(transform_.q, p1 - transform_.p);
+    const b2Vec2 localD = b2MulT(transform_.q, p2 - transform_.p) - localP1;
     // Amanatides and Woo's grid walk, in double precision over the segment's parameter t in
     // [0, 1]: the cells the segment passes through, in order, from where it enters the grid
     // (every shape lies inside the grid).
@@ -137,10 +182,16 @@ float StaticShapeIndex::rayCastFraction(const b2Vec2& p1, const b2Vec2& p2) cons
             if (testedStamp_[index] == stamp_)
                 continue;
             testedStamp_[index] = stamp_;
-            b2RayCastOutput output;
             // The fraction a shape reports does not depend on input.maxFraction (which only
             // decides whether it is reported), so the smallest one is what b2World::RayCast
             // would find.
+            if (isEdge_[index] != 0) {
+                float fraction;
+                if (edgeRayFraction(edges_[index], localP1, localD, &fraction))
+                    best = std::min(best, fraction);
+                continue;
+            }
+            b2RayCastOutput output;
             if (shapes_[index]->RayCast(&output, input, transform_, 0))
                 best = std::min(best, output.fraction);
         }

@@ -48,8 +48,25 @@ class StaticShapeIndex {
     const std::int32_t* cellBegin(int x, int y) const;
     const std::int32_t* cellEnd(int x, int y) const;
 
+    /// What b2EdgeShape::RayCast works out from the edge alone, once per edge instead of once per
+    /// ray (it normalises the edge's normal every time). The test itself is the same sequence of
+    /// single-precision operations as Box2D's, so the fractions are the same to the bit; other
+    /// shapes (boxes, circles) go through their own RayCast.
+    struct EdgeForRays {
+        b2Vec2 v1, v2;
+        b2Vec2 normal;       ///< (e.y, -e.x) normalised as b2Vec2::Normalize does
+        b2Vec2 along;        ///< v2 - v1
+        float alongSquared;  ///< dot(along, along)
+        bool oneSided;
+    };
+    /// Box2D's edge ray test on the ray p1 -> p1 + d already in the shapes' frame, maxFraction 1.
+    static bool edgeRayFraction(const EdgeForRays& edge, const b2Vec2& p1, const b2Vec2& d,
+                                float* fraction);
+
     std::vector<const b2Shape*> shapes_;
-    std::vector<b2AABB> boxes_;  ///< each shape's bounding box, widened by the filing margin
+    std::vector<EdgeForRays> edges_;    ///< per shape; meaningful where isEdge_ is set
+    std::vector<std::uint8_t> isEdge_;  ///< per shape: a b2EdgeShape, tested by edgeRayFraction
+    std::vector<b2AABB> boxes_;         ///< each shape's bounding box, widened by the filing margin
     b2Transform transform_;
     b2Vec2 origin_{0.0f, 0.0f};  ///< lower corner of cell (0, 0), metres
     float cellM_ = 1.0f;

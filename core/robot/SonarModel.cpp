@@ -32,12 +32,20 @@ SonarUnitReading SonarModel::readUnit(const RayCaster& world, const Pose2& pose,
     SonarUnitReading reading;
     reading.rayCount = settings_.raysPerCone;
     const Vec2 originM = frame.toWorld(Vec2{unit.xMm, unit.yMm} / 1000.0);
-    const auto& offsets = rayOffsetRad_[static_cast<std::size_t>(unit.index)];
+    const auto unitIndex = static_cast<std::size_t>(unit.index);
+    RayDirections& directions = rayDirections_[unitIndex];
+    // An equal heading gives equal directions; any other (or none yet: NaN) works them out anew.
+    if (!(directions.headingRad == pose.headingRad)) {
+        const auto& offsets = rayOffsetRad_[unitIndex];
+        for (std::size_t ray = 0; ray < static_cast<std::size_t>(reading.rayCount); ++ray)
+            directions.direction[ray] = unitVector(pose.headingRad + offsets[ray]);
+        directions.headingRad = pose.headingRad;
+    }
     const double maxRangeM = settings_.maxRangeMm / 1000.0;
     double closestM = maxRangeM;
     for (int ray = 0; ray < reading.rayCount; ++ray) {
-        const double angleRad = pose.headingRad + offsets[static_cast<std::size_t>(ray)];
-        const double rangeM = world.castRay(originM, unitVector(angleRad), maxRangeM);
+        const double rangeM =
+            world.castRay(originM, directions.direction[static_cast<std::size_t>(ray)], maxRangeM);
         reading.rayRangeMm[static_cast<std::size_t>(ray)] = static_cast<float>(rangeM * 1000.0);
         closestM = std::min(closestM, rangeM);
     }

@@ -10,6 +10,7 @@
 #include "core/robot/RayCaster.h"
 
 #include <array>
+#include <limits>
 
 namespace qnav {
 
@@ -60,6 +61,16 @@ class SonarModel {
     /// Per unit and ray, the ray's direction relative to the robot's heading, radians (worked out
     /// once: the same numbers for every scan).
     std::array<std::array<double, kMaxRaysPerCone>, amigo::kSonarUnitCount> rayOffsetRad_{};
+    /// The world directions of each unit's rays for the heading they were last worked out for:
+    /// a drive keeps the heading to the bit, and the cosines and sines of 30 rays were an eighth
+    /// of a decision's time. Recomputed whenever the heading differs in any bit, so the
+    /// directions are always exactly unitVector(heading + offset). One model per environment,
+    /// never shared between threads.
+    struct RayDirections {
+        double headingRad = std::numeric_limits<double>::quiet_NaN();  ///< NaN: not yet worked out
+        std::array<Vec2, kMaxRaysPerCone> direction{};
+    };
+    mutable std::array<RayDirections, amigo::kSonarUnitCount> rayDirections_{};
 };
 
 }  // namespace qnav
