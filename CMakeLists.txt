@@ -29,6 +29,22 @@ find_package(Threads REQUIRED)
 # Where the bundled mazes live, for tests and for programs run from the build tree.
 set(QNAV_MAZE_DIR ${CMAKE_SOURCE_DIR}/mazes)
 
+# What names the installed application (resources/CMakeLists.txt, the package, the window).
+# The reverse-DNS id of the menu entry, its icon and the AppStream component (resources/ holds
+# the desktop file under that name).
+set(QNAV_APP_ID "io.github.qnav.QNav")
+set(QNAV_HOMEPAGE_URL "https://github.com/qnav/qnav" CACHE STRING "QNav's home page")
+set(QNAV_SCREENSHOT_URL
+    "https://raw.githubusercontent.com/qnav/qnav/main/docs/screenshot-spiral-200-steps.png"
+    CACHE STRING "The screenshot the AppStream metadata shows")
+set(QNAV_MAINTAINER "QNav maintainers <qnav@example.org>" CACHE STRING
+    "Maintainer of the Debian package")
+set(QNAV_PACKAGE_RELEASE 1 CACHE STRING "Debian revision of the package")
+# The date of this version's release (AppStream and the Debian changelog want one).
+set(QNAV_RELEASE_DATE "2026-12-16")
+set(QNAV_RELEASE_DATE_RFC2822 "Wed, 16 Dec 2026 12:00:00 +0000")
+
+
 add_subdirectory(core)
 if(QNAV_BUILD_GUI)
   find_package(Qt6 6.4 REQUIRED COMPONENTS Core Gui Widgets Charts Svg Test)
@@ -37,6 +53,8 @@ if(QNAV_BUILD_GUI)
   add_subdirectory(widgets)
 endif()
 add_subdirectory(app)
+add_subdirectory(resources)
+include(cmake/QNavPackaging.cmake)
 
 if(QNAV_BUILD_TESTS)
   enable_testing()

@@ -10,10 +10,13 @@ target_compile_definitions(qnav_cli_commands PRIVATE QNAV_VERSION="${PROJECT_VER
 
 add_executable(qnav-cli cli/main.cpp)
 target_link_libraries(qnav-cli PRIVATE qnav_cli_commands qnav_warnings)
+# bin/, beside share/qnav (core/config/BundledMazes.cpp looks in ../share/qnav/mazes).
+install(TARGETS qnav-cli RUNTIME DESTINATION bin)
 
 if(QNAV_BUILD_GUI)
   add_executable(qnav gui/main.cpp)
   target_link_libraries(qnav PRIVATE qnav_shell qnav_warnings)
+  install(TARGETS qnav RUNTIME DESTINATION bin)
 endif()
 
 # The classroom commands: reproduce, compare and scenarios. reproduce and compare draw their

@@ -1,29 +1,63 @@
 # Tests mirror the source folders: one GoogleTest executable per core folder, Qt Test for widgets.
 include(GoogleTest)
 
+# The fixtures the tests read: all inside the repository (tests/data/README.md says what each is).
+set(QNAV_TEST_DATA_DIR ${PROJECT_SOURCE_DIR}/tests/data)
+
+# GoogleTest tests of the core and the CLI, one CTest test per test case:
+#   qnav_core_test(NAME source... [LABELS label...] [TIMEOUT seconds]).
+# Every test case gets a time limit well under the suite's (scripts/test.sh), 60 s unless told.
 function(qnav_core_test name)
-  add_executable(${name} ${ARGN})
+  cmake_parse_arguments(PARSE_ARGV 1 test "" "TIMEOUT" "LABELS")
+  if(NOT test_TIMEOUT)
+    set(test_TIMEOUT 60)
+  endif()
+  add_executable(${name} ${test_UNPARSED_ARGUMENTS})
   target_link_libraries(${name} PRIVATE qnav_experiments GTest::gtest GTest::gtest_main qnav_warnings)
   target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR})
   target_compile_definitions(${name} PRIVATE
     QNAV_MAZE_DIR="${QNAV_MAZE_DIR}"
-    QNAV_SHARED_DATA_DIR="${PROJECT_SOURCE_DIR}/../shared/data"
+    QNAV_TEST_DATA_DIR="${QNAV_TEST_DATA_DIR}"
     QNAV_CLI_PATH="$<TARGET_FILE:qnav-cli>")
-  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
+  set(properties TIMEOUT ${test_TIMEOUT})
+  if(test_LABELS)
+    list(APPEND properties LABELS "${test_LABELS}")
+  endif()
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES ${properties})
 endfunction()
 
 # Qt Test tests of the widgets, run on the offscreen platform (no display needed):
-#   qnav_widget_test(NAME SOURCES file... [LINKS target...]), each linking the narrowest targets.
+#   qnav_widget_test(NAME SOURCES file... [LINKS target...] [TIMEOUT seconds] [NO_TEST]), each
+# linking the narrowest targets. Each has the modal-dialog watchdog (tests/widgets/support): a
+# dialog it did not expect fails it within seconds with the dialog's text. Qt Test's own watchdog
+# (QTEST_FUNCTION_TIMEOUT) stops one test function that hangs otherwise, naming it, before CTest's
+# limit for the whole program (60 s unless told). NO_TEST builds a program another test runs.
+if(QNAV_BUILD_GUI)
+  add_library(qnav_test_modal_watchdog OBJECT widgets/support/ModalDialogWatchdog.cpp
+                                              widgets/support/ModalDialogWatchdog.h)
+  target_link_libraries(qnav_test_modal_watchdog PUBLIC Qt6::Widgets Qt6::Test)
+  target_include_directories(qnav_test_modal_watchdog PRIVATE ${PROJECT_SOURCE_DIR})
+  target_link_libraries(qnav_test_modal_watchdog PRIVATE qnav_warnings)
+endif()
 function(qnav_widget_test name)
-  cmake_parse_arguments(PARSE_ARGV 1 test "" "" "SOURCES;LINKS")
+  cmake_parse_arguments(PARSE_ARGV 1 test "NO_TEST" "TIMEOUT" "SOURCES;LINKS")
+  if(NOT test_TIMEOUT)
+    set(test_TIMEOUT 60)
+  endif()
   add_executable(${name} ${test_SOURCES})
-  target_link_libraries(${name} PRIVATE ${test_LINKS} Qt6::Test qnav_warnings)
+  target_link_libraries(${name} PRIVATE ${test_LINKS} qnav_test_modal_watchdog Qt6::Test
+                        qnav_warnings)
   target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR})
   target_compile_definitions(${name} PRIVATE QNAV_MAZE_DIR="${QNAV_MAZE_DIR}"
-                             QNAV_SHARED_DATA_DIR="${PROJECT_SOURCE_DIR}/../shared/data"
+                             QNAV_TEST_DATA_DIR="${QNAV_TEST_DATA_DIR}"
                              QNAV_CLI_PATH="$<TARGET_FILE:qnav-cli>")
+  if(test_NO_TEST)
+    return()
+  endif()
   add_test(NAME ${name} COMMAND ${name})
-  set_tests_properties(${name} PROPERTIES ENVIRONMENT "QT_QPA_PLATFORM=offscreen" TIMEOUT 300)
+  math(EXPR function_timeout_ms "(${test_TIMEOUT} - 5) * 1000")
+  set_tests_properties(${name} PROPERTIES TIMEOUT ${test_TIMEOUT} ENVIRONMENT
+                       "QT_QPA_PLATFORM=offscreen;QTEST_FUNCTION_TIMEOUT=${function_timeout_ms}")
 endfunction()
 
 add_subdirectory(core)

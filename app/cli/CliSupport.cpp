@@ -44,6 +44,19 @@ Maze mazeOrThrow(const std::string& file, const Result<Maze>& result) {
 }
 
 Maze loadMazeOrThrow(const std::string& file) {
+    // A bare name that is no file here is a bundled maze: `--maze spiral` wherever QNav is
+    // installed. The messages keep naming the argument as the user wrote it.
+    if (const auto bundled = bundledMazeNamed(file))
+        return mazeOrThrow(file, loadMazeFile(*bundled));
+    std::error_code error;
+    if (!file.empty() && !fs::path(file).has_parent_path() && !fs::exists(file, error)) {
+        std::string names;
+        for (const auto& name : bundledMazeNames())
+            names += (names.empty() ? "" : ", ") + name;
+        throw BadInput(file + ": no such file, nor a bundled maze of that name" +
+                       (names.empty() ? std::string(" (no bundled mazes found)")
+                                      : " (bundled: " + names + ")"));
+    }
     return mazeOrThrow(file, loadMazeFile(file));
 }
 

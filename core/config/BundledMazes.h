@@ -1,7 +1,8 @@
 #pragma once
 // Where the mazes that come with QNav are found, for the CLI, the GUI and the scenarios (which
-// name their maze by file name): the source tree's mazes/ when run from a build tree, else beside
-// the running program, ../../mazes (build/bin) or ../share/qnav/mazes (installed).
+// name their maze by file name): beside the running program first, ../share/qnav/mazes (installed,
+// wherever the prefix is), then the source tree's mazes/ (a build tree) and ../../mazes (build/bin
+// inside the source tree).
 
 #include <filesystem>
 #include <optional>
@@ -14,5 +15,11 @@ namespace qnav {
 std::vector<std::filesystem::path> bundledMazeDirs();
 /// `fileName` (e.g. "spiral.json") in the first of those folders that has it, or nothing.
 std::optional<std::filesystem::path> findBundledMaze(const std::string& fileName);
+/// The bundled maze a command-line argument names when it is not a file: a bare name with no
+/// folder in it ("spiral" or "spiral.json") for which no file of that name exists in the working
+/// folder. Nothing otherwise, so that every path keeps meaning the file it names.
+std::optional<std::filesystem::path> bundledMazeNamed(const std::string& argument);
+/// The names of the bundled mazes (file names without ".json"), sorted; empty when none is found.
+std::vector<std::string> bundledMazeNames();
 
 }  // namespace qnav

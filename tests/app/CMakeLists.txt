@@ -1,6 +1,10 @@
 # The programs as a user runs them: qnav-cli's commands, exit codes and files; qnav's command line.
 qnav_core_test(test_app_cli cli/CliTest.cpp cli/ClassroomCliTest.cpp)
 add_dependencies(test_app_cli qnav-cli)
+# Opt-in: QNAV_MAZEFILES_DIR names a folder of real micromouse text mazes; skipped without it.
+# A collection of some hundreds of mazes takes about a minute (two qnav-cli runs per file).
+qnav_core_test(test_real_mazes cli/RealMazesTest.cpp LABELS real-mazes TIMEOUT 300)
+add_dependencies(test_real_mazes qnav-cli)
 if(QNAV_BUILD_GUI)
   target_compile_definitions(test_app_cli PRIVATE QNAV_FIGURE_COMMANDS=1)
   qnav_widget_test(test_app_gui_command_line SOURCES gui/GuiCommandLineTest.cpp LINKS Qt6::Gui)

@@ -39,3 +39,12 @@ qnav_widget_test(test_widgets_shell_classroom_menus SOURCES shell/ClassroomMenus
                  LINKS qnav_shell)
 qnav_widget_test(test_widgets_shell_presentation_mode SOURCES shell/PresentationModeTest.cpp
                  LINKS qnav_shell)
+# The modal-dialog watchdog: a program whose test functions open dialogs nobody closes, run by
+# test_widgets_support_watchdog, which sees each fail within seconds with the dialog's text.
+qnav_widget_test(test_widgets_support_watchdog_provoked SOURCES support/WatchdogProvokedTest.cpp
+                 LINKS Qt6::Widgets NO_TEST)
+qnav_widget_test(test_widgets_support_watchdog SOURCES support/ModalDialogWatchdogTest.cpp
+                 LINKS Qt6::Widgets)
+target_compile_definitions(test_widgets_support_watchdog PRIVATE
+  QNAV_PROVOKED_PATH="$<TARGET_FILE:test_widgets_support_watchdog_provoked>")
+add_dependencies(test_widgets_support_watchdog test_widgets_support_watchdog_provoked)

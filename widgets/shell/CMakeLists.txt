@@ -11,5 +11,5 @@ add_library(qnav_shell STATIC
   GuiApp.h GuiApp.cpp
 )
 target_link_libraries(qnav_shell PUBLIC qnav_editor qnav_figures PRIVATE qnav_warnings)
-target_compile_definitions(qnav_shell PRIVATE QNAV_DEFAULT_MAZE="${QNAV_MAZE_DIR}/spiral.json"
-                           QNAV_VERSION="${PROJECT_VERSION}")
+target_compile_definitions(qnav_shell PRIVATE QNAV_VERSION="${PROJECT_VERSION}"
+                           QNAV_APP_ID="${QNAV_APP_ID}")

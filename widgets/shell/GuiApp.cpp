@@ -1,5 +1,6 @@
 #include "widgets/shell/GuiApp.h"
 
+#include "core/config/BundledMazes.h"
 #include "core/config/ParamSources.h"
 #include "core/config/Presets.h"
 #include "core/config/Scenarios.h"
@@ -30,17 +31,6 @@ namespace qnav {
 
 namespace {
 
-QString defaultMaze() {
-    const QStringList candidates{
-        QStringLiteral(QNAV_DEFAULT_MAZE),
-        QCoreApplication::applicationDirPath() + "/../../mazes/spiral.json",
-        QCoreApplication::applicationDirPath() + "/../share/qnav/mazes/spiral.json"};
-    for (const QString& c : candidates)
-        if (QFileInfo::exists(c))
-            return QFileInfo(c).absoluteFilePath();
-    return {};
-}
-
 int usageError(const QString& message) {
     std::cerr << "qnav: error: " << message.toStdString() << "\n(see qnav --help)\n";
     return 2;
@@ -65,6 +55,8 @@ int runGui(int argc, char** argv) {
     QApplication::setApplicationName("QNav");
     QApplication::setApplicationVersion(QNAV_VERSION);
     QApplication::setWindowIcon(QIcon(":/qnav/qnav.svg"));
+    // The installed menu entry's name, so that a desktop matches the window to it.
+    QGuiApplication::setDesktopFileName(QNAV_APP_ID);
 
     QCommandLineParser parser;
     parser.setApplicationDescription(
@@ -172,6 +164,9 @@ int runGui(int argc, char** argv) {
     }
 
     QString mazePath = parser.positionalArguments().value(0);
+    // A bare name that is no file here is a bundled maze, as in qnav-cli: `qnav spiral`.
+    if (const auto bundled = bundledMazeNamed(mazePath.toStdString()))
+        mazePath = QString::fromStdString(bundled->string());
     if (mazePath.isEmpty() && parser.isSet(preset))
         if (const Scenario* scenario = findScenario(parser.value(preset).toStdString())) {
             mazePath = bundledMazePath(QString::fromStdString(scenario->mazeFile));
@@ -188,7 +183,7 @@ int runGui(int argc, char** argv) {
             mazePath = last;
     }
     if (mazePath.isEmpty())
-        mazePath = defaultMaze();
+        mazePath = bundledMazePath("spiral.json");  // the paper's maze, wherever QNav is
     if (takeScreenshot)
         QSettings().clear();  // a screenshot shows the default layout, not the user's
 

@@ -343,9 +343,50 @@ TEST_F(CliTest, ValidateAcceptsEveryBundledMaze) {
     EXPECT_NE(r.out.find("spiral.json: ok"), std::string::npos) << r.out;
 }
 
+TEST_F(CliTest, ABareNameIsABundledMazeUnlessAFileHasThatName) {
+    // --maze spiral and --maze spiral.json are mazes/spiral.json: the same bytes as its path.
+    const fs::path byPath = fresh("by-path");
+    ASSERT_EQ(cli("run --maze " + quoted(kSpiral) + " --seed 5 --steps 120 --out " +
+                  quoted(byPath.string()))
+                  .status,
+              0);
+    const fs::path scratch = fresh("cwd");
+    fs::create_directories(scratch);
+    const std::string inScratch = "cd " + quoted(scratch.string()) + " &&";
+    for (const char* name : {"spiral", "spiral.json"}) {
+        SCOPED_TRACE(name);
+        const fs::path byName = fresh("by-name");
+        const auto r = cli(std::string("run --maze ") + name + " --seed 5 --steps 120 --out " +
+                               quoted(byName.string()),
+                           inScratch);
+        ASSERT_EQ(r.status, 0) << r.err;
+        EXPECT_EQ(readFile(byName / "steps.csv"), readFile(byPath / "steps.csv"));
+        EXPECT_EQ(json::parse(readFile(byName / "summary.json"))["maze"]["file"], name);
+    }
+    // A file of that name in the working folder is what it names (relative paths keep working).
+    writeFile(scratch / "spiral", readFile(fs::path(QNAV_MAZE_DIR) / "open-room.json"));
+    const fs::path local = fresh("local");
+    ASSERT_EQ(
+        cli("run --maze spiral --seed 5 --steps 120 --out " + quoted(local.string()), inScratch)
+            .status,
+        0);
+    EXPECT_EQ(json::parse(readFile(local / "summary.json"))["maze"]["name"],
+              loadMazeFile(fs::path(QNAV_MAZE_DIR) / "open-room.json").value->name);
+    // A name that is neither says so and lists the bundled mazes.
+    const auto unknown = cli("run --maze spirale --out " + quoted(fresh("x").string()), inScratch);
+    EXPECT_EQ(unknown.status, 2);
+    EXPECT_TRUE(startsWith(unknown.err,
+                           "qnav-cli: error: spirale: no such file, nor a bundled maze of that "
+                           "name (bundled: corridor-turns, field-test, long-spiral, open-room, "
+                           "spiral, tight-spiral)"))
+        << unknown.err;
+}
+
 // ---- convert ---------------------------------------------------------------------------------
 
-const fs::path kMicromouseSamples = fs::path(QNAV_SHARED_DATA_DIR) / "micromouse";
+/// The repository's fixtures (tests/data/README.md).
+const fs::path kTestData = QNAV_TEST_DATA_DIR;
+const fs::path kMicromouseSamples = kTestData / "micromouse";
 
 /// A small ARIA map: a 6 x 4 m room, the robot at its left, the goal at its right.
 const std::string kAriaRoom =
@@ -360,11 +401,11 @@ const std::string kAriaRoom =
     "0 4000 0 0\n"
     "DATA\n";
 
-TEST_F(CliTest, ConvertsEveryMicromouseSampleToAMazeThatValidates) {
+TEST_F(CliTest, ConvertsEveryFixtureToAMazeThatValidates) {
     int converted = 0;
     for (const auto& entry : fs::directory_iterator(kMicromouseSamples)) {
         if (entry.path().extension() != ".txt")
-            continue;
+            continue;  // the text mazes only: the .maz and .map fixtures are below
         SCOPED_TRACE(entry.path().filename().string());
         const fs::path out = fresh(entry.path().stem().string()).replace_extension(".json");
         const auto c = cli("convert " + quoted(entry.path().string()) + " " + quoted(out.string()));
@@ -382,7 +423,17 @@ TEST_F(CliTest, ConvertsEveryMicromouseSampleToAMazeThatValidates) {
         EXPECT_EQ(*saved.value, *direct.value);
         ++converted;
     }
-    EXPECT_EQ(converted, 4);
+    EXPECT_EQ(converted, 6);
+    // The .maz and ARIA fixtures, at their default cell size and scale.
+    for (const fs::path& file : {kTestData / "maz" / "competition-16x16.maz",
+                                 kTestData / "aria" / "room-with-inner-wall.map"}) {
+        SCOPED_TRACE(file.filename().string());
+        const fs::path out = fresh(file.stem().string()).replace_extension(".json");
+        ASSERT_EQ(cli("convert " + quoted(file.string()) + " " + quoted(out.string())).status, 0);
+        const auto v = cli("validate " + quoted(out.string()));
+        EXPECT_EQ(v.status, 0) << v.err;
+        EXPECT_EQ(*loadMazeFile(out).value, *importMazeFile(file, {}).value);
+    }
 }
 
 TEST_F(CliTest, ConvertReadsMazAndAriaWithTheirSizeOptions) {
@@ -416,8 +467,8 @@ TEST_F(CliTest, ConvertReadsMazAndAriaWithTheirSizeOptions) {
     EXPECT_EQ(ariaMaze.value->start.positionM, Vec2(1.0, 2.0));
 
     // --format overrides the extension; a QNav file is re-saved as it is.
-    const fs::path odd = root_ / "alljapan.dat";
-    writeFile(odd, readFile(kMicromouseSamples / "alljapan-001-1980.txt"));
+    const fs::path odd = root_ / "competition.dat";
+    writeFile(odd, readFile(kMicromouseSamples / "competition-16x16.txt"));
     const fs::path oddOut = fresh("odd").replace_extension(".json");
     EXPECT_EQ(cli("convert " + quoted(odd.string()) + " " + quoted(oddOut.string()) +
                   " --format micromouse")
@@ -439,7 +490,7 @@ TEST_F(CliTest, ConvertBadInputExitsTwoNamingFileAndPlace) {
     writeFile(badMap, "2D-Map\nCairn: Goal 0 0 0\nLINES\n0 0 1e400 0\n");
     const fs::path unknown = root_ / "maze.png";
     writeFile(unknown, "png");
-    const std::string sample = (kMicromouseSamples / "alljapan-001-1980.txt").string();
+    const std::string sample = (kMicromouseSamples / "competition-16x16.txt").string();
     const struct {
         std::string args;
         std::string stderrStart;

@@ -1,6 +1,7 @@
 #pragma once
-// The inputs the importer tests share: the micromouse sample files, a .maz layout built from its
-// walls, an ARIA map, and the shape of a hostile-input case.
+// The inputs the importer tests share: the fixture files of tests/data (micromouse text mazes, a
+// .maz file and an ARIA map, described in tests/data/README.md), a .maz layout built from its
+// walls, an ARIA map as text, and the shape of a hostile-input case.
 
 #include "core/maze/MazeImporters.h"
 #include "tests/core/maze/GridEdges.h"
@@ -15,8 +16,10 @@
 
 namespace qnav {
 
-inline const std::filesystem::path kMicromouseDir =
-    std::filesystem::path(QNAV_SHARED_DATA_DIR) / "micromouse";
+/// The repository's fixtures, tests/data.
+inline const std::filesystem::path kTestDataDir = QNAV_TEST_DATA_DIR;
+/// The micromouse text fixtures.
+inline const std::filesystem::path kMicromouseDir = kTestDataDir / "micromouse";
 
 /// The bytes of the file at `path`.
 inline std::string readFile(const std::filesystem::path& path) {
@@ -24,10 +27,11 @@ inline std::string readFile(const std::filesystem::path& path) {
     return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
 }
 
-/// The micromouse text samples, by name.
-inline std::vector<std::filesystem::path> micromouseSamples() {
+/// The micromouse text files of `dir` (the fixtures unless told), by name.
+inline std::vector<std::filesystem::path> micromouseSamples(
+    const std::filesystem::path& dir = kMicromouseDir) {
     std::vector<std::filesystem::path> files;
-    for (const auto& entry : std::filesystem::directory_iterator(kMicromouseDir))
+    for (const auto& entry : std::filesystem::directory_iterator(dir))
         if (entry.path().extension() == ".txt")
             files.push_back(entry.path());
     std::sort(files.begin(), files.end());

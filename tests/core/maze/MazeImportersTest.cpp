@@ -2,14 +2,17 @@
 // format, named after the file; files that cannot be read give errors.
 #include "core/maze/MazeImporters.h"
 
+#include "tests/core/maze/GridEdges.h"
 #include "tests/core/maze/ImportSamples.h"
 #include "tests/core/maze/LoadResultChecks.h"
+#include "tests/core/maze/TextGrid.h"
 
 #include <gtest/gtest.h>
 
 #include <filesystem>
 #include <fstream>
 #include <string>
+#include <vector>
 
 #include <unistd.h>
 
@@ -47,19 +50,25 @@ TEST_F(MazeImportFile, TheFormatFollowsTheExtension) {
 }
 
 TEST_F(MazeImportFile, ImportsEachFormatNamedAfterTheFile) {
-    const fs::path sample = kMicromouseDir / "alljapan-001-1980.txt";
+    const fs::path sample = kMicromouseDir / "competition-16x16.txt";
     const auto micromouse = importMazeFile(sample, {});
     ASSERT_TRUE(micromouse.ok()) << describe(micromouse);
-    EXPECT_EQ(micromouse.value->name, "alljapan-001-1980");
+    EXPECT_EQ(micromouse.value->name, "competition-16x16");
     EXPECT_EQ(micromouse.value->extraKeys.at("description"),
-              "Imported from alljapan-001-1980.txt: micromouse text maze, 16 x 16 cells of 900 mm");
+              "Imported from competition-16x16.txt: micromouse text maze, 16 x 16 cells of 900 mm");
+    const auto half = importMazeFile(kMicromouseDir / "half-size-32x32.txt", {});
+    ASSERT_TRUE(half.ok()) << describe(half);
+    EXPECT_EQ(half.value->extraKeys.at("description"),
+              "Imported from half-size-32x32.txt: micromouse text maze, 32 x 32 cells of 900 mm");
 
     const auto maz = importMazeFile(write("known.maz", mazBytes(knownMazLayout())), {});
     ASSERT_TRUE(maz.ok()) << describe(maz);
     EXPECT_EQ(maz.value->walls.size(), 6u);
 
-    const auto aria = importMazeFile(write("room.map", kAriaMap), {std::nullopt, 900.0, 0.5});
+    const auto aria = importMazeFile(kTestDataDir / "aria" / "room-with-inner-wall.map",
+                                     {std::nullopt, 900.0, 0.5});
     ASSERT_TRUE(aria.ok()) << describe(aria);
+    EXPECT_EQ(aria.value->name, "room-with-inner-wall");
     EXPECT_EQ(aria.value->walls[0], (Wall{{-1.0, -1.0}, {3.0, -1.0}}));
 
     // A named format overrides the extension.
@@ -75,6 +84,40 @@ TEST_F(MazeImportFile, ImportsEachFormatNamedAfterTheFile) {
     const auto reloaded = importMazeFile(saved, {});
     ASSERT_TRUE(reloaded.ok()) << describe(reloaded);
     EXPECT_EQ(*reloaded.value, *micromouse.value);
+}
+
+TEST_F(MazeImportFile, TheMazFixtureIsTheCompetitionMazeOfTheTextFixture) {
+    // tests/data/maz/competition-16x16.maz records the walls of micromouse/competition-16x16.txt
+    // (S in the corner, G the centre cells, which are also the .maz defaults): the same maze.
+    const fs::path mazFile = kTestDataDir / "maz" / "competition-16x16.maz";
+    ASSERT_EQ(fs::file_size(mazFile), kMazFileBytes);
+    const auto maz = importMazeFile(mazFile, {});
+    const auto text = importMazeFile(kMicromouseDir / "competition-16x16.txt", {});
+    ASSERT_TRUE(maz.ok()) << describe(maz);
+    ASSERT_TRUE(text.ok()) << describe(text);
+    EXPECT_TRUE(maz.issues.empty()) << describe(maz);  // every wall seen from both sides
+    EXPECT_EQ(unitEdgesOf(*maz.value, 0.9),
+              readTextGrid(readFile(kMicromouseDir / "competition-16x16.txt")).edges);
+    EXPECT_EQ(maz.value->walls, text.value->walls);
+    EXPECT_EQ(maz.value->start, text.value->start);
+    EXPECT_EQ(maz.value->exit, text.value->exit);
+}
+
+TEST_F(MazeImportFile, TheAriaFixtureHasItsLinesStartAndGoal) {
+    // tests/data/aria/room-with-inner-wall.map: an 8 x 6 m room (mm), a 4.5 m wall across from
+    // its south side at x = 2 m, the robot at the origin facing north, the goal at (5, 3) m.
+    const auto result = importMazeFile(kTestDataDir / "aria" / "room-with-inner-wall.map", {});
+    ASSERT_TRUE(result.ok()) << describe(result);
+    EXPECT_TRUE(result.issues.empty()) << describe(result);
+    const std::vector<Wall> expected{{{-2.0, -2.0}, {6.0, -2.0}},
+                                     {{6.0, -2.0}, {6.0, 4.0}},
+                                     {{6.0, 4.0}, {-2.0, 4.0}},
+                                     {{-2.0, 4.0}, {-2.0, -2.0}},
+                                     {{2.0, -2.0}, {2.0, 2.5}}};
+    EXPECT_EQ(result.value->walls, expected);
+    EXPECT_EQ(result.value->start, (StartPose{{0.0, 0.0}, 90.0}));
+    EXPECT_TRUE(result.value->exit.contains({5.0, 3.0}));
+    EXPECT_NEAR(result.value->exit.maxM.x() - result.value->exit.minM.x(), kAriaGoalSquareM, 1e-12);
 }
 
 TEST_F(MazeImportFile, UnreadableFilesGiveErrors) {

@@ -1,6 +1,6 @@
-// The micromouse text importer: the real samples convert to mazes with exactly the source's walls
-// (compared edge by edge with an independent reading of the text), the start in the S cell and
-// the exit over the G cells; hostile input gives located errors.
+// The micromouse text importer: the fixtures of tests/data/micromouse convert to mazes with
+// exactly the source's walls (compared edge by edge with an independent reading of the text), the
+// start in the S cell and the exit over the G cells; hostile input gives located errors.
 #include "core/maze/MazeImporters.h"
 
 #include "core/common/Rng.h"
@@ -8,6 +8,7 @@
 #include "tests/core/maze/GridEdges.h"
 #include "tests/core/maze/ImportSamples.h"
 #include "tests/core/maze/LoadResultChecks.h"
+#include "tests/core/maze/TextGrid.h"
 
 #include <gtest/gtest.h>
 
@@ -21,66 +22,12 @@
 namespace qnav {
 namespace {
 
-/// What the test reads from a micromouse text grid, independently of the importer.
-struct TextGrid {
-    int columns = 0;
-    int rows = 0;
-    std::set<UnitEdge> edges;
-    std::vector<std::pair<int, int>> startCells;
-    std::vector<std::pair<int, int>> goalCells;
-};
-
-TextGrid readTextGrid(const std::string& text) {
-    std::vector<std::string> lines;
-    std::string line;
-    for (char c : text) {
-        if (c == '\n') {
-            lines.push_back(line);
-            line.clear();
-        } else if (c != '\r') {
-            line += c;
-        }
-    }
-    if (!line.empty())
-        lines.push_back(line);
-    while (!lines.empty() && lines.back().find_first_not_of(' ') == std::string::npos)
-        lines.pop_back();
-    std::vector<std::size_t> posts;
-    for (std::size_t i = 0; i < lines[0].size(); ++i)
-        if (lines[0][i] == 'o')
-            posts.push_back(i);
-    TextGrid grid;
-    grid.columns = static_cast<int>(posts.size()) - 1;
-    grid.rows = static_cast<int>(lines.size() - 1) / 2;
-    auto at = [&](std::size_t row, std::size_t column) {
-        return column < lines[row].size() ? lines[row][column] : ' ';
-    };
-    for (std::size_t row = 0; row < lines.size(); ++row) {
-        const int fromTop = static_cast<int>(row / 2);
-        for (int x = 0; x <= grid.columns; ++x) {
-            if (row % 2 == 0 && x < grid.columns && at(row, posts[x] + 1) == '-')
-                grid.edges.insert({'h', x, grid.rows - fromTop});
-            if (row % 2 == 1 && at(row, posts[x]) == '|')
-                grid.edges.insert({'v', x, grid.rows - 1 - fromTop});
-            if (row % 2 == 1 && x < grid.columns) {
-                for (std::size_t i = posts[x] + 1; i < posts[x + 1]; ++i) {
-                    if (at(row, i) == 'S')
-                        grid.startCells.push_back({x, grid.rows - 1 - fromTop});
-                    if (at(row, i) == 'G')
-                        grid.goalCells.push_back({x, grid.rows - 1 - fromTop});
-                }
-            }
-        }
-    }
-    return grid;
-}
-
 std::pair<int, int> cellOf(const Vec2& pointM, double cellM) {
     return {static_cast<int>(std::floor(pointM.x() / cellM)),
             static_cast<int>(std::floor(pointM.y() / cellM))};
 }
 
-/// A sample file, the test's own reading of it and its import at the default cell size.
+/// A fixture file, the test's own reading of it and its import at the default cell size.
 struct ImportedSample {
     std::string name;
     TextGrid source;
@@ -97,10 +44,35 @@ std::vector<ImportedSample> importEverySample() {
     return samples;
 }
 
-// ---- Micromouse text: the real samples --------------------------------------------------------
+// ---- Micromouse text: the fixtures ------------------------------------------------------------
 
-TEST(MicromouseImport, TheSamplesAreThere) {
-    ASSERT_EQ(micromouseSamples().size(), 4u) << kMicromouseDir;
+TEST(MicromouseImport, TheFixturesAreThereAndCoverTheCases) {
+    ASSERT_EQ(micromouseSamples().size(), 6u) << kMicromouseDir;
+    // What the fixtures cover, read from the files themselves: a marked start and goal, no marks
+    // at all, odd and large grids, and walls on every border.
+    int withS = 0, withG = 0, withoutMarks = 0, oddSized = 0, beyond16 = 0;
+    for (const auto& file : micromouseSamples()) {
+        SCOPED_TRACE(file.filename().string());
+        const TextGrid grid = readTextGrid(readFile(file));
+        withS += !grid.startCells.empty();
+        withG += !grid.goalCells.empty();
+        withoutMarks += grid.startCells.empty() && grid.goalCells.empty();
+        oddSized += grid.columns % 2 == 1 || grid.rows % 2 == 1;
+        beyond16 += grid.columns > 16;
+        for (int x = 0; x < grid.columns; ++x) {
+            EXPECT_TRUE(grid.edges.count({'h', x, 0}));
+            EXPECT_TRUE(grid.edges.count({'h', x, grid.rows}));
+        }
+        for (int y = 0; y < grid.rows; ++y) {
+            EXPECT_TRUE(grid.edges.count({'v', 0, y}));
+            EXPECT_TRUE(grid.edges.count({'v', grid.columns, y}));
+        }
+    }
+    EXPECT_EQ(withS, 4);
+    EXPECT_EQ(withG, 4);
+    EXPECT_EQ(withoutMarks, 2);
+    EXPECT_EQ(oddSized, 2);  // 7 x 5 and 6 x 3
+    EXPECT_EQ(beyond16, 1);  // 32 x 32
 }
 
 TEST(MicromouseImport, EverySampleHasTheSourceWalls) {
@@ -169,24 +141,44 @@ TEST(MicromouseImport, EverySampleHasItsExitOverTheGCells) {
 }
 
 TEST(MicromouseImport, TheExitIsReachableWhereTheSourceAllowsIt) {
-    // The competition mazes lead from S to G; the 8 x 8 training maze, with no G, encloses the
-    // centre cells of its 16 x 16 field.
-    for (const char* name :
-         {"alljapan-001-1980.txt", "japan2008hef.txt", "training-8x8-test1.txt"}) {
+    // The competition mazes and the odd grid are perfect mazes (every cell reaches every other)
+    // from S to G; the 8 x 8 training maze, with no marks, opens into its 16 x 16 field, whose
+    // centre cells are the default goal.
+    for (const char* name : {"competition-16x16.txt", "half-size-32x32.txt", "odd-7x5.txt",
+                             "training-no-marks-16x16.txt"}) {
         SCOPED_TRACE(name);
         const auto result = importMicromouseText(readFile(kMicromouseDir / name));
         ASSERT_TRUE(result.ok()) << describe(result);
         EXPECT_FALSE(hasWarningContaining(result, "cannot be reached")) << describe(result);
     }
-    // The 10 x 5 training maze is closed in the bottom-left corner of its field and has no G: the
-    // default centre goal lies outside it, and the validator rightly warns.
-    const auto closed = importMicromouseText(readFile(kMicromouseDir / "maze-train-10x5-a.txt"));
-    ASSERT_TRUE(closed.ok()) << describe(closed);
-    EXPECT_TRUE(hasWarningContaining(closed, "cannot be reached")) << describe(closed);
+    // The 10 x 5 maze is closed in the bottom-left corner of its field and has no G: the default
+    // centre goal lies outside it; the 6 x 3 maze walls its G cell in on four sides. Both import,
+    // and the validator rightly warns.
+    for (const char* name : {"closed-corner-no-marks-16x16.txt", "unreachable-goal-6x3.txt"}) {
+        SCOPED_TRACE(name);
+        const auto closed = importMicromouseText(readFile(kMicromouseDir / name));
+        ASSERT_TRUE(closed.ok()) << describe(closed);
+        EXPECT_TRUE(hasWarningContaining(closed, "cannot be reached")) << describe(closed);
+    }
+}
+
+TEST(MicromouseImport, TheOddGridHasItsMarkedCells) {
+    // odd-7x5.txt: S in the middle of the bottom row, one G cell in the top-right corner.
+    const auto result = importMicromouseText(readFile(kMicromouseDir / "odd-7x5.txt"), 1000.0);
+    ASSERT_TRUE(result.ok()) << describe(result);
+    EXPECT_EQ(result.value->start.positionM, Vec2(3.5, 0.5));
+    EXPECT_NEAR(result.value->exit.minM.x(), 6.05, 1e-12);
+    EXPECT_NEAR(result.value->exit.minM.y(), 4.05, 1e-12);
+    EXPECT_NEAR(result.value->exit.maxM.x(), 6.95, 1e-12);
+    EXPECT_NEAR(result.value->exit.maxM.y(), 4.95, 1e-12);
+    Vec2 lo, hi;
+    result.value->bounds(lo, hi);
+    EXPECT_EQ(hi, Vec2(7.0, 5.0));
+    EXPECT_EQ(lo, Vec2(0.0, 0.0));
 }
 
 TEST(MicromouseImport, TheCellSizeScalesTheMaze) {
-    const std::string text = readFile(kMicromouseDir / "alljapan-001-1980.txt");
+    const std::string text = readFile(kMicromouseDir / "competition-16x16.txt");
     const auto standard = importMicromouseText(text);
     const auto large = importMicromouseText(text, 1200.0);
     ASSERT_TRUE(standard.ok()) << describe(standard);
@@ -203,7 +195,7 @@ TEST(MicromouseImport, TheCellSizeScalesTheMaze) {
 TEST(MicromouseImport, RealMicromouseCellsAreTooSmallForTheAmigoBot) {
     // 180 mm cells: the 330 x 279 mm robot does not fit, and the validator says so.
     const auto result =
-        importMicromouseText(readFile(kMicromouseDir / "alljapan-001-1980.txt"), 180.0);
+        importMicromouseText(readFile(kMicromouseDir / "competition-16x16.txt"), 180.0);
     const auto issue = firstError(result);
     EXPECT_EQ(issue.place, "/start/position");
 }
@@ -267,7 +259,10 @@ TEST(MicromouseImport, AnOddGridWithoutMarksUsesTheCentreCell) {
 // ---- Micromouse text: hostile input -------------------------------------------------------------
 
 TEST(MicromouseImport, BadTextGivesLocatedErrors) {
-    const std::string sample = readFile(kMicromouseDir / "alljapan-001-1980.txt");
+    // 33 lines of 65 characters and a newline: half of it ends on line 17 (a row of posts) after
+    // its 33rd character, a post; the next post, at column 37, is missing.
+    const std::string sample = readFile(kMicromouseDir / "competition-16x16.txt");
+    ASSERT_EQ(sample.size(), 33u * 66u);
     const BadText cases[] = {
         {"empty", "", "line 1, column 1", "empty"},
         {"blank", "\n   \n\n", "line 1, column 1", "empty"},

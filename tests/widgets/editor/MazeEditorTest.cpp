@@ -415,7 +415,7 @@ class MazeEditorTest : public QObject {
 
     void importingASampleIsOneUndoableReplacementWithNoFileName() {
         const QString sample =
-            QStringLiteral(QNAV_SHARED_DATA_DIR "/micromouse/training-8x8-test1.txt");
+            QStringLiteral(QNAV_TEST_DATA_DIR "/micromouse/training-no-marks-16x16.txt");
         const Maze before = doc_->maze();
         const int entries = doc_->undoStack()->count();
         MazeImportOptions options;
@@ -426,19 +426,19 @@ class MazeEditorTest : public QObject {
         QVERIFY(doc_->path().isEmpty());  // Save asks where: never over the source file
         QVERIFY(doc_->isDirty());
         QCOMPARE(doc_->undoStack()->count(), entries + 1);
-        QVERIFY(doc_->undoStack()->text(entries).contains("training-8x8-test1.txt"));
+        QVERIFY(doc_->undoStack()->text(entries).contains("training-no-marks-16x16.txt"));
         // The same maze as `qnav-cli convert --cell-mm 450` makes: the core importer's.
         const Result<Maze> direct = importMazeFile(sample.toStdString(), options);
         QVERIFY(direct.ok());
         QCOMPARE(doc_->maze(), *direct.value);
-        QCOMPARE(size(doc_->maze()).x(), 16 * 0.45);  // a 16 x 16 grid (despite its name)
+        QCOMPARE(size(doc_->maze()).x(), 16 * 0.45);  // a 16 x 16 field around its 8 x 8 maze
         doc_->undoStack()->undo();
         QCOMPARE(doc_->maze(), before);
     }
 
     void droppingAMicromouseFileImportsItWithTheChosenCellSize() {
         const QString sample =
-            QStringLiteral(QNAV_SHARED_DATA_DIR "/micromouse/maze-train-10x5-a.txt");
+            QStringLiteral(QNAV_TEST_DATA_DIR "/micromouse/closed-corner-no-marks-16x16.txt");
         QString asked;
         editor_->setImportOptionsPrompt([&asked](const QString& path) {
             asked = path;
@@ -456,7 +456,7 @@ class MazeEditorTest : public QObject {
         // Cancelling the size choice imports nothing.
         editor_->setImportOptionsPrompt(
             [](const QString&) { return std::optional<MazeImportOptions>(); });
-        dropFile(QStringLiteral(QNAV_SHARED_DATA_DIR "/micromouse/japan2008hef.txt"));
+        dropFile(QStringLiteral(QNAV_TEST_DATA_DIR "/micromouse/half-size-32x32.txt"));
         QCOMPARE(doc_->undoStack()->count(), entries + 1);
     }
 
@@ -940,9 +940,9 @@ class MazeEditorTest : public QObject {
         QCOMPARE(doc_->selection(), (MazeSelection{{Kind::Wall, 2}, {Kind::Box, 0}}));
         shot("editor-validation.png");
 
-        // File > Import maze: a real micromouse maze at 900 mm cells, and the dialog's choice.
+        // File > Import maze: a 16 x 16 micromouse maze at 900 mm cells, and the dialog's choice.
         const QString sample =
-            QStringLiteral(QNAV_SHARED_DATA_DIR "/micromouse/alljapan-001-1980.txt");
+            QStringLiteral(QNAV_TEST_DATA_DIR "/micromouse/competition-16x16.txt");
         {
             ImportDialog dialog(sample, window_.get());
             dialog.show();
