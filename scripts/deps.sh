@@ -7,19 +7,23 @@ QNAV_PACKAGES=(
   libbox2d-dev libeigen3-dev nlohmann-json3-dev libcli11-dev
   libgtest-dev libgmock-dev googletest libbenchmark-dev
   xvfb xauth xdotool fonts-dejavu-core
+  # the installed files: man pages from --help, PNG icons, and the validators the install test runs
+  help2man librsvg2-bin desktop-file-utils appstream
 )
 
+# qnav_missing_packages [EXTRA...]: the packages (QNav's and the extra ones a script needs) not installed.
 qnav_missing_packages() {
   local missing=()
-  for p in "${QNAV_PACKAGES[@]}"; do
+  for p in "${QNAV_PACKAGES[@]}" "$@"; do
     dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
   done
   echo "${missing[@]}"
 }
 
+# qnav_install_deps [EXTRA...]: installs what qnav_missing_packages lists.
 qnav_install_deps() {
   local missing
-  missing=$(qnav_missing_packages)
+  missing=$(qnav_missing_packages "$@")
   [ -z "$missing" ] && return 0
   echo "qnav: installing Debian packages: $missing"
   local sudo=""

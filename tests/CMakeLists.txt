@@ -65,3 +65,10 @@ add_subdirectory(app)
 if(QNAV_BUILD_GUI)
   add_subdirectory(widgets)
 endif()
+
+# The install rules, tried as a package would use them (tests/install/staged-install-test.sh).
+if(QNAV_BUILD_GUI)
+  add_test(NAME install_staged
+           COMMAND ${PROJECT_SOURCE_DIR}/tests/install/staged-install-test.sh ${PROJECT_BINARY_DIR})
+  set_tests_properties(install_staged PROPERTIES TIMEOUT 120 LABELS install)
+endif()
