@@ -17,4 +17,4 @@ deb="$(ls -t "$QNAV_BUILD_DIR"/qnav_*.deb | head -1)"
 echo "package: $deb"
 dpkg-deb --field "$deb" Package Version Architecture Depends
 echo "lintian:"
-lintian --no-tag-display-limit "$deb" || true
+lintian --tag-display-limit 0 "$deb" || true
