@@ -3,6 +3,7 @@
 #include "app/cli/ClassroomCommands.h"
 #include "app/cli/CliSupport.h"
 #include "app/cli/ProgressBar.h"
+#include "app/cli/SweepCommands.h"
 #include "core/common/AtomicFileSet.h"
 #include "core/config/ParamRegistry.h"
 #include "core/config/ParamSources.h"
@@ -335,6 +336,7 @@ int runCli(int argc, char** argv) {
     params->add_flag("--markdown", markdown, "As a Markdown table");
     CLI::App* presetList = app.add_subcommand("presets", "Lists the named parameter sets");
     ClassroomCommands classroom(app);  // reproduce, compare, scenarios
+    SweepCommands sweeps(app);         // sweep, merge
 
     try {
         app.parse(argc, argv);
@@ -360,6 +362,8 @@ int runCli(int argc, char** argv) {
         if (presetList->parsed())
             return commandPresets();
         if (auto status = classroom.runParsed())
+            return *status;
+        if (auto status = sweeps.runParsed())
             return *status;
     } catch (const BadInput& e) {
         std::cerr << "qnav-cli: error: " << e.what() << '\n';

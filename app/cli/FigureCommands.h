@@ -3,6 +3,8 @@
 // `reproduce` (the paper's Figs. 8 to 11 and report.md for one run) and `compare` (parameter sets
 // over the same seeds). Both throw BadInput for bad input.
 
+#include "core/experiments/SweepResults.h"
+
 #include <optional>
 #include <string>
 #include <vector>
@@ -32,6 +34,11 @@ struct CompareOptions {
     unsigned threads = 0;
     std::string out;
 };
+
+/// Writes the sweep's heat maps (escape rate, median steps; PNG and SVG) into `dir`. False and
+/// `error` on failure.
+bool writeSweepHeatMaps(const SweepSpec& spec, const std::vector<SweepCellSummary>& cells,
+                        const std::string& dir, std::string* error);
 
 /// True when this qnav-cli was built with the figure commands (Qt available).
 bool figureCommandsAvailable();

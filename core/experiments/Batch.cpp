@@ -2,11 +2,11 @@
 
 #include "core/common/NumberFormat.h"
 #include "core/config/ParamRegistry.h"
+#include "core/experiments/ParallelRuns.h"
 #include "core/experiments/Statistics.h"
 #include "core/runner/Simulation.h"
 
 #include <mutex>
-#include <thread>
 
 namespace qnav {
 
@@ -18,31 +18,19 @@ BatchResult runBatch(const Maze& maze, const SimulationParams& params, std::uint
     const std::size_t total = static_cast<std::size_t>(lastSeed - firstSeed) + 1;
     BatchResult result;
     result.runs.resize(total);
-    if (threads == 0)
-        threads = std::max(1u, std::thread::hardware_concurrency());
-    threads = static_cast<unsigned>(std::min<std::size_t>(threads, total));
-    std::atomic<std::size_t> next{0};
     std::size_t done = 0;
     std::mutex progressMutex;
-    auto worker = [&] {
-        for (std::size_t i = next++; i < total; i = next++) {
-            SimulationParams p = params;
-            p.seed = firstSeed + i;
-            Simulation simulation(maze, p);
-            simulation.runAll();
-            result.runs[i] = {p.seed, episodeOutcomes(simulation.history())};
-            if (onProgress) {
-                std::lock_guard lock(progressMutex);
-                onProgress(++done, total);
-            }
+    forEachInParallel(total, threads, [&](std::size_t i) {
+        SimulationParams p = params;
+        p.seed = firstSeed + i;
+        Simulation simulation(maze, p);
+        simulation.runAll();
+        result.runs[i] = {p.seed, episodeOutcomes(simulation.history())};
+        if (onProgress) {
+            std::lock_guard lock(progressMutex);
+            onProgress(++done, total);
         }
-    };
-    std::vector<std::thread> pool;
-    for (unsigned t = 1; t < threads; ++t)
-        pool.emplace_back(worker);
-    worker();
-    for (auto& t : pool)
-        t.join();
+    });
     return result;
 }
 
@@ -62,26 +50,27 @@ std::vector<EpisodeOutcome> episodeOutcomesOfRuns(const BatchResult& result, std
     return outcomes;
 }
 
-std::string batchRunsCsv(const BatchResult& result) {
-    std::string out =
-        "seed,escaped,steps_to_exit,steps,collisions,backward_moves,episodes_escaped,"
-        "steps_per_episode\n";
-    for (const auto& run : result.runs) {
-        const EpisodeOutcome first = run.firstEpisode();
-        int escapedCount = 0;
-        std::string perEpisode;
-        for (std::size_t e = 0; e < run.episodes.size(); ++e) {
-            escapedCount += run.episodes[e].escaped ? 1 : 0;
-            if (e)
-                perEpisode += ';';
-            perEpisode += std::to_string(run.episodes[e].steps);
-        }
-        out += std::to_string(run.seed) + ',' + (first.escaped ? "1" : "0") + ',' +
-               (first.escaped ? std::to_string(first.steps) : std::string()) + ',' +
-               std::to_string(first.steps) + ',' + std::to_string(first.collisions) + ',' +
-               std::to_string(first.backwardMoves) + ',' + std::to_string(escapedCount) + ',' +
-               perEpisode + '\n';
+std::string batchRunCsvRow(const BatchRun& run) {
+    const EpisodeOutcome first = run.firstEpisode();
+    int escapedCount = 0;
+    std::string perEpisode;
+    for (std::size_t e = 0; e < run.episodes.size(); ++e) {
+        escapedCount += run.episodes[e].escaped ? 1 : 0;
+        if (e)
+            perEpisode += ';';
+        perEpisode += std::to_string(run.episodes[e].steps);
     }
+    return std::to_string(run.seed) + ',' + (first.escaped ? "1" : "0") + ',' +
+           (first.escaped ? std::to_string(first.steps) : std::string()) + ',' +
+           std::to_string(first.steps) + ',' + std::to_string(first.collisions) + ',' +
+           std::to_string(first.backwardMoves) + ',' + std::to_string(escapedCount) + ',' +
+           perEpisode;
+}
+
+std::string batchRunsCsv(const BatchResult& result) {
+    std::string out = std::string(kBatchRunCsvColumns) + "\n";
+    for (const auto& run : result.runs)
+        out += batchRunCsvRow(run) + '\n';
     return out;
 }
 

@@ -39,8 +39,14 @@ std::vector<EpisodeOutcome> firstEpisodeOutcomes(const BatchResult& result);
 /// Episode `episode` (0-based) of every run that has one, in seed order.
 std::vector<EpisodeOutcome> episodeOutcomesOfRuns(const BatchResult& result, std::size_t episode);
 
-/// runs.csv: seed,escaped,steps_to_exit,steps,collisions,backward_moves,episodes_escaped,
-/// steps_per_episode (the last two over every episode, ';'-separated).
+/// The columns of one run in runs.csv (and sweep.csv): episode 1's outcome, then over every
+/// episode how many escaped and the steps of each (';'-separated).
+inline constexpr const char* kBatchRunCsvColumns =
+    "seed,escaped,steps_to_exit,steps,collisions,backward_moves,episodes_escaped,"
+    "steps_per_episode";
+/// One run as those columns (no newline).
+std::string batchRunCsvRow(const BatchRun& run);
+/// runs.csv: the header, then one row per run.
 std::string batchRunsCsv(const BatchResult& result);
 
 /// summary.json of a batch: params, maze, seeds, runs, escape_rate and median_steps_to_exit of

@@ -6,6 +6,7 @@ add_library(qnav_figures STATIC
   TrajectoryFigure.h TrajectoryFigure.cpp
   ReproduceFigures.h ReproduceFigures.cpp
   ComparisonFigure.h ComparisonFigure.cpp
+  SweepHeatMap.h SweepHeatMap.cpp
 )
 target_link_libraries(qnav_figures PUBLIC qnav_charts qnav_scene qnav_experiments Qt6::Svg
                       PRIVATE qnav_warnings)
