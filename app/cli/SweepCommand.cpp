@@ -98,7 +98,7 @@ SweepFile sweepFromOptions(const SweepOptions& o) {
     if (!grid.ok())
         throw BadInput("--grid: " + grid.errorText());
     file.spec.grid = std::move(*grid);
-    const auto [first, last] = parseSeedRange(o.seeds, "--seeds");
+    const auto [first, last] = parseSeedRange(o.seeds.empty() ? "1..100" : o.seeds, "--seeds");
     file.spec.firstSeed = first;
     file.spec.lastSeed = last;
     if (!o.shard.empty()) {
@@ -144,6 +144,8 @@ SweepCommands::SweepCommands(CLI::App& app) {
     sweep_->add_option("--resume", s.resume,
                        "Continue the sweep in this folder (its inputs are in its sweep.json)");
     sweep_->add_flag("--yes", s.yes, "Run a sweep of more than 10^6 runs");
+    sweep_->add_flag("--progress", s.progress,
+                     "Progress and ETA on stderr also when it is not a terminal (a line a second)");
 
     MergeOptions& m = mergeOptions_;
     merge_ = app.add_subcommand(
@@ -164,13 +166,13 @@ int runSweepCommand(const SweepOptions& o) {
     SweepFile file;
     fs::path dir;
     if (!o.resume.empty()) {
-        const bool others = !o.maze.empty() || !o.grid.empty() || o.episodes || o.steps ||
-                            !o.preset.empty() || !o.config.empty() || !o.settings.empty() ||
-                            !o.out.empty() || !o.shard.empty();
+        const bool others = !o.maze.empty() || !o.grid.empty() || !o.seeds.empty() || o.episodes ||
+                            o.steps || !o.preset.empty() || !o.config.empty() ||
+                            !o.settings.empty() || !o.out.empty() || !o.shard.empty() || o.yes;
         if (others)
             throw BadInput(
                 "--resume: the sweep's inputs are in its folder; give no other option "
-                "but --threads");
+                "but --threads and --progress");
         dir = o.resume;
         file = readSweepFile(dir);
     } else {
@@ -198,8 +200,11 @@ int runSweepCommand(const SweepOptions& o) {
             pending.push_back(unit);
     {
         SweepJournalWriter journal(dir / kJournalFile);
-        ProgressBar progress("sweep");
+        ProgressBar progress(
+            "sweep", o.progress ? ProgressBar::Show::Always : ProgressBar::Show::OnTerminal);
         std::size_t finished = range.size() - pending.size();
+        progress.startAt(finished);
+        progress.update(finished, range.size());
         runSweepUnits(spec, pending, o.threads, [&](const SweepUnitResult& result) {
             journal.append(result);
             done.emplace(result.unit, result);

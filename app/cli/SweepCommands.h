@@ -15,7 +15,7 @@ namespace qnav::cli {
 struct SweepOptions {
     std::string maze;
     std::vector<std::string> grid;  ///< KEY=A:B:STEP or KEY=v1,v2,...
-    std::string seeds = "1..100";
+    std::string seeds;              ///< A..B; empty: 1..100
     std::optional<int> episodes;
     std::optional<int> steps;
     std::string preset;
@@ -23,9 +23,10 @@ struct SweepOptions {
     std::vector<std::string> settings;
     unsigned threads = 0;
     std::string out;
-    std::string shard;   ///< "K/N", empty for the whole sweep
-    std::string resume;  ///< a sweep's output folder to continue
-    bool yes = false;    ///< run a sweep larger than kLargeSweepUnits
+    std::string shard;      ///< "K/N", empty for the whole sweep
+    std::string resume;     ///< a sweep's output folder to continue
+    bool yes = false;       ///< run a sweep larger than kLargeSweepUnits
+    bool progress = false;  ///< progress on stderr also when it is not a terminal
 };
 
 struct MergeOptions {

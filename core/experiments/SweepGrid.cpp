@@ -80,6 +80,8 @@ Result<SweepAxis> parseSweepAxis(const std::string& text) {
     const std::string spec = text.substr(equals + 1);
     if (!findParameter(axis.key))
         return errorAt("", "unknown parameter \"" + axis.key + "\" (see qnav-cli params)");
+    if (axis.key == "seed")  // every cell runs every seed of the range
+        return errorAt(axis.key, "the seeds are --seeds, not a grid key");
     const auto colonParts = splitOn(spec, ':');
     if (colonParts.size() == 3) {
         auto values = rangeValues(axis.key, colonParts);

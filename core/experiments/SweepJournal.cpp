@@ -106,11 +106,12 @@ std::map<std::size_t, SweepUnitResult> readSweepJournal(const std::filesystem::p
 }
 
 SweepJournalWriter::SweepJournalWriter(const std::filesystem::path& path) : path_(path) {
-    fd_ = ::open(path.c_str(), O_WRONLY | O_CREAT | O_APPEND | O_CLOEXEC, 0644);
+    fd_ = ::open(path.c_str(), O_RDWR | O_CREAT | O_APPEND | O_CLOEXEC, 0644);
     if (fd_ < 0)
         throw std::runtime_error(path.string() +
                                  ": cannot open the journal: " + std::strerror(errno));
-    // A line the last writer left unfinished would run into the next one: end it, so that it
+    // Opened for reading too, to look at the last byte. A line the last writer left unfinished
+    // would run into the next one: end it, so that it
     // stays one damaged line of its own.
     const off_t size = ::lseek(fd_, 0, SEEK_END);
     if (size > 0) {

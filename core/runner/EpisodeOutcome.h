@@ -13,6 +13,7 @@ struct EpisodeOutcome {
     int steps = 0;  ///< steps taken (the step limit when it did not escape)
     int collisions = 0;
     int backwardMoves = 0;
+    bool operator==(const EpisodeOutcome&) const = default;
 };
 
 /// One outcome per episode of the history, in order.

@@ -1,5 +1,5 @@
 # The programs as a user runs them: qnav-cli's commands, exit codes and files; qnav's command line.
-qnav_core_test(test_app_cli cli/CliTest.cpp cli/ClassroomCliTest.cpp)
+qnav_core_test(test_app_cli cli/CliTest.cpp cli/ClassroomCliTest.cpp cli/SweepCliTest.cpp)
 add_dependencies(test_app_cli qnav-cli)
 if(QNAV_BUILD_GUI)
   target_compile_definitions(test_app_cli PRIVATE QNAV_FIGURE_COMMANDS=1)

@@ -1,6 +1,6 @@
 qnav_core_test(test_core_common common/RngTest.cpp common/NumberFormatTest.cpp common/AtomicFileSetTest.cpp
                common/ChunkedLogTest.cpp common/TextPlaceTest.cpp common/JsonDomBuilderTest.cpp
-               common/JsonTextTest.cpp)
+               common/JsonTextTest.cpp common/ProgressEstimateTest.cpp)
 qnav_core_test(test_core_robot robot/SonarModelTest.cpp)
 qnav_core_test(test_core_maze maze/LoadResultChecks.h maze/GridEdges.h maze/ImportSamples.h
                maze/MazeJsonTest.cpp
@@ -17,4 +17,5 @@ qnav_core_test(test_core_config config/ParamRegistryTest.cpp config/ScenariosTes
 qnav_core_test(test_core_formats formats/StepsCsvReplayTest.cpp formats/GoldenStepsCsvTest.cpp
                formats/QTableFilesTest.cpp formats/ExperimentFileTest.cpp)
 qnav_core_test(test_core_experiments experiments/StatisticsTest.cpp experiments/RunAnalysisTest.cpp
-               experiments/PaperReportTest.cpp experiments/ComparisonTest.cpp experiments/BatchTest.cpp)
+               experiments/PaperReportTest.cpp experiments/ComparisonTest.cpp experiments/BatchTest.cpp
+               experiments/SweepTest.cpp)
