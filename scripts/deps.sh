@@ -7,6 +7,7 @@ QNAV_PACKAGES=(
   libbox2d-dev libeigen3-dev nlohmann-json3-dev libcli11-dev
   libgtest-dev libgmock-dev googletest libbenchmark-dev
   xvfb xauth xdotool fonts-dejavu-core
+  parallel
 )
 
 qnav_missing_packages() {

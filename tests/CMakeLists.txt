@@ -31,3 +31,9 @@ add_subdirectory(app)
 if(QNAV_BUILD_GUI)
   add_subdirectory(widgets)
 endif()
+
+# The scripts in scripts/ as a user runs them.
+add_test(NAME test_scripts_sweep_parallel
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/scripts/SweepParallelTest.sh
+                 $<TARGET_FILE:qnav-cli> ${QNAV_MAZE_DIR})
+set_tests_properties(test_scripts_sweep_parallel PROPERTIES TIMEOUT 300)
