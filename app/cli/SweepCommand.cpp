@@ -53,9 +53,8 @@ void writeOutputs(const fs::path& dir, const SweepSpec& spec,
                   const std::vector<SweepUnitResult>& results) {
     const auto cells = summariseSweep(spec, results);
     AtomicFileSet files;
-    files.stage(dir / "sweep.csv", sweepRowsCsv(spec, results));
-    files.stage(dir / "cells.csv", sweepCellsCsv(spec, cells));
-    files.stage(dir / "summary.json", sweepSummaryJson(spec, cells).dump(2) + "\n");
+    for (const auto& [name, bytes] : sweepResultFiles(spec, results, cells))
+        files.stage(dir / name, bytes);
     files.commit();
     std::string figures;
     if (figureCommandsAvailable()) {

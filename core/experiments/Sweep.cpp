@@ -42,6 +42,18 @@ UnitRange shardUnits(std::size_t unitCount, const SweepShard& shard) {
     return {unitCount * (shard.index - 1) / shard.count, unitCount * shard.index / shard.count};
 }
 
+Result<std::pair<std::uint64_t, std::uint64_t>> parseSweepSeeds(const std::string& text) {
+    const auto dots = text.find("..");
+    const auto first = parseCount(std::string_view(text).substr(0, dots));
+    const auto last =
+        dots == std::string::npos ? first : parseCount(std::string_view(text).substr(dots + 2));
+    if (!first || !last)
+        return errorAt("", "expected A..B with whole numbers, got \"" + text + "\"");
+    if (*last < *first)
+        return errorAt("", text + " is empty (B must not be below A)");
+    return std::pair<std::uint64_t, std::uint64_t>{*first, *last};
+}
+
 Result<SweepShard> parseSweepShard(const std::string& text) {
     const auto slash = text.find('/');
     const auto index = parseCount(std::string_view(text).substr(0, slash));

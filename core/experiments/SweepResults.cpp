@@ -29,41 +29,54 @@ std::string valuesPrefix(const std::vector<std::string>& values) {
 
 }  // namespace
 
+SweepCellSummary summariseSweepCell(const SweepSpec& spec, std::size_t cell,
+                                    const std::vector<SweepUnitResult>& seedResults) {
+    SweepCellSummary summary;
+    summary.cell = cell;
+    summary.values = spec.grid.cellValues(cell);
+    const std::size_t seeds = seedResults.size();
+    std::size_t escaped = 0;
+    std::vector<double> steps;
+    for (const SweepUnitResult& r : seedResults) {
+        const EpisodeOutcome o = r.episodes.empty() ? EpisodeOutcome{} : r.episodes.front();
+        escaped += o.escaped ? 1 : 0;
+        steps.push_back(o.steps);
+        summary.meanCollisions += o.collisions;
+        summary.meanBackwardMoves += o.backwardMoves;
+    }
+    summary.escape = wilsonInterval(escaped, seeds);
+    summary.steps = quartiles(steps);
+    summary.meanCollisions /= static_cast<double>(seeds);
+    summary.meanBackwardMoves /= static_cast<double>(seeds);
+    double bestDistance = std::numeric_limits<double>::infinity();
+    for (std::size_t s = 0; s < seeds; ++s) {
+        const double distance = std::abs(steps[s] - summary.steps.median);
+        if (distance < bestDistance) {  // seeds rise, so the first is the smallest on ties
+            bestDistance = distance;
+            summary.typicalSeed = seedResults[s].seed;
+        }
+    }
+    return summary;
+}
+
 std::vector<SweepCellSummary> summariseSweep(const SweepSpec& spec,
                                              const std::vector<SweepUnitResult>& results) {
     std::vector<SweepCellSummary> cells;
     const std::size_t seeds = spec.seedCount();
     for (std::size_t cell = 0; cell < spec.grid.cellCount(); ++cell) {
-        SweepCellSummary summary;
-        summary.cell = cell;
-        summary.values = spec.grid.cellValues(cell);
-        std::size_t escaped = 0;
-        std::vector<double> steps;
-        std::vector<std::uint64_t> seedOf;
-        for (std::size_t s = 0; s < seeds; ++s) {
-            const SweepUnitResult& r = results[cell * seeds + s];
-            const EpisodeOutcome o = r.episodes.empty() ? EpisodeOutcome{} : r.episodes.front();
-            escaped += o.escaped ? 1 : 0;
-            steps.push_back(o.steps);
-            seedOf.push_back(r.seed);
-            summary.meanCollisions += o.collisions;
-            summary.meanBackwardMoves += o.backwardMoves;
-        }
-        summary.escape = wilsonInterval(escaped, seeds);
-        summary.steps = quartiles(steps);
-        summary.meanCollisions /= static_cast<double>(seeds);
-        summary.meanBackwardMoves /= static_cast<double>(seeds);
-        double bestDistance = std::numeric_limits<double>::infinity();
-        for (std::size_t s = 0; s < seeds; ++s) {
-            const double distance = std::abs(steps[s] - summary.steps.median);
-            if (distance < bestDistance) {  // seeds rise, so the first is the smallest on ties
-                bestDistance = distance;
-                summary.typicalSeed = seedOf[s];
-            }
-        }
-        cells.push_back(std::move(summary));
+        const auto first = results.begin() + static_cast<std::ptrdiff_t>(cell * seeds);
+        cells.push_back(
+            summariseSweepCell(spec, cell, {first, first + static_cast<std::ptrdiff_t>(seeds)}));
     }
     return cells;
+}
+
+std::vector<std::pair<std::string, std::string>> sweepResultFiles(
+    const SweepSpec& spec, const std::vector<SweepUnitResult>& results,
+    const std::vector<SweepCellSummary>& cells) {
+    return {{"sweep.csv", sweepRowsCsv(spec, results)},
+            {"cells.csv", sweepCellsCsv(spec, cells)},
+            {"summary.json", sweepSummaryJson(spec, cells).dump(2) + "\n"}};
 }
 
 std::string sweepRowsCsv(const SweepSpec& spec, const std::vector<SweepUnitResult>& results) {

@@ -11,6 +11,7 @@
 
 #include <cstdint>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace qnav {
@@ -32,6 +33,9 @@ struct SweepCellSummary {
 /// `results` holds every unit's result, by unit (results[u].unit == u).
 std::vector<SweepCellSummary> summariseSweep(const SweepSpec& spec,
                                              const std::vector<SweepUnitResult>& results);
+/// One cell from its seeds' results, in seed order (the GUI fills its heat map cell by cell).
+SweepCellSummary summariseSweepCell(const SweepSpec& spec, std::size_t cell,
+                                    const std::vector<SweepUnitResult>& seedResults);
 
 /// sweep.csv: the keys, then runs.csv's columns (core/experiments/Batch.h), a row per unit.
 std::string sweepRowsCsv(const SweepSpec& spec, const std::vector<SweepUnitResult>& results);
@@ -41,6 +45,13 @@ std::string sweepRowsCsv(const SweepSpec& spec, const std::vector<SweepUnitResul
 std::string sweepCellsCsv(const SweepSpec& spec, const std::vector<SweepCellSummary>& cells);
 /// summary.json: the inputs, the id and every cell's numbers.
 nlohmann::json sweepSummaryJson(const SweepSpec& spec, const std::vector<SweepCellSummary>& cells);
+
+/// The files of a finished sweep made from its results (by unit): sweep.csv, cells.csv and
+/// summary.json with their bytes, for the CLI and the GUI's export alike (the heat maps are
+/// drawn by widgets/figures).
+std::vector<std::pair<std::string, std::string>> sweepResultFiles(
+    const SweepSpec& spec, const std::vector<SweepUnitResult>& results,
+    const std::vector<SweepCellSummary>& cells);
 
 /// The value a key takes in the default parameters (for the figures' marker on the defaults).
 std::string defaultValueOf(const std::string& key);

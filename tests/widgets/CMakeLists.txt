@@ -37,5 +37,8 @@ qnav_widget_test(test_widgets_editor_hooks SOURCES editor/MazeEditorHooksTest.cp
 qnav_widget_test(test_widgets_shell_main_window SOURCES shell/MainWindowTest.cpp LINKS qnav_shell)
 qnav_widget_test(test_widgets_shell_classroom_menus SOURCES shell/ClassroomMenusTest.cpp
                  LINKS qnav_shell)
+qnav_widget_test(test_widgets_shell_parameter_sweep SOURCES shell/ParameterSweepDialogTest.cpp
+                 LINKS qnav_shell)
+add_dependencies(test_widgets_shell_parameter_sweep qnav-cli)
 qnav_widget_test(test_widgets_shell_presentation_mode SOURCES shell/PresentationModeTest.cpp
                  LINKS qnav_shell)

@@ -7,6 +7,7 @@ add_library(qnav_figures STATIC
   ReproduceFigures.h ReproduceFigures.cpp
   ComparisonFigure.h ComparisonFigure.cpp
   SweepHeatMap.h SweepHeatMap.cpp
+  SweepHeatMapView.h SweepHeatMapView.cpp
 )
 target_link_libraries(qnav_figures PUBLIC qnav_charts qnav_scene qnav_experiments Qt6::Svg
                       PRIVATE qnav_warnings)

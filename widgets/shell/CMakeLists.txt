@@ -5,6 +5,8 @@ add_library(qnav_shell STATIC
   ${PROJECT_SOURCE_DIR}/resources/qnav.qrc
   BundledMazes.h BundledMazes.cpp
   ClassroomMenus.h ClassroomMenus.cpp
+  ExperimentsMenu.h ExperimentsMenu.cpp
+  ParameterSweepDialog.h ParameterSweepDialog.cpp
   FigureExportMenu.h FigureExportMenu.cpp
   PresentationMode.h PresentationMode.cpp
   MainWindow.h MainWindow.cpp

@@ -14,6 +14,7 @@
 #include "widgets/session/SessionFiles.h"
 #include "widgets/session/SimulationController.h"
 #include "widgets/shell/ClassroomMenus.h"
+#include "widgets/shell/ExperimentsMenu.h"
 #include "widgets/shell/FigureExportMenu.h"
 #include "widgets/shell/PresentationMode.h"
 
@@ -102,6 +103,11 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
                             .files = files_,
                             .parameters = parameterEditing_,
                             .chosenStates = chartsPanel_->charts()->chosenStatesChart()});
+    // Experiments > Parameter sweep.
+    experimentsMenu_ = new ExperimentsMenu({.window = this,
+                                            .menuBefore = helpMenuAction_,
+                                            .controller = controller_,
+                                            .parameters = parameterEditing_});
 }
 
 MainWindow::~MainWindow() = default;

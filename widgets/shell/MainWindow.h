@@ -2,7 +2,8 @@
 // The QNav window. It only assembles: the maze view with its timeline in the middle, docks for
 // the parameters (ParametersPanel), the Q-table (ActionValueTableModel), the reward tables
 // (RewardTablesPanel), "This step" and the charts (ChartsPanel), the menus and the tool bar, the
-// maze editor (MazeEditor) and the classroom menus (ClassroomMenus), each given what it needs.
+// maze editor (MazeEditor), the classroom menus (ClassroomMenus) and the Experiments menu
+// (ExperimentsMenu), each given what it needs.
 // The behaviour lives in those classes and in SimulationController (running), LiveView (keeping
 // the views current), ParameterEditing (edits to the run), SessionFiles (files) and
 // PresentationMode.
@@ -25,6 +26,7 @@ namespace qnav {
 class ActionValueTableModel;
 class ChartsPanel;
 class ClassroomMenus;
+class ExperimentsMenu;
 class LiveView;
 class MazeEditor;
 class MazeScene;
@@ -49,6 +51,7 @@ class MainWindow : public QMainWindow {
     MazeView* mazeView() const { return view_; }
     MazeEditor* mazeEditor() const { return editor_; }
     ClassroomMenus* classroomMenus() const { return classroomMenus_; }
+    ExperimentsMenu* experimentsMenu() const { return experimentsMenu_; }
     PresentationMode* presentationMode() const { return presentation_; }
 
     /// Puts every run-mode dock in view and refreshes all panels, for --screenshot.
@@ -93,6 +96,7 @@ class MainWindow : public QMainWindow {
     QLabel* speedLabel_ = nullptr;
     MazeEditor* editor_ = nullptr;
     ClassroomMenus* classroomMenus_ = nullptr;
+    ExperimentsMenu* experimentsMenu_ = nullptr;
 };
 
 }  // namespace qnav
