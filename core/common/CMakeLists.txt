@@ -6,6 +6,7 @@ add_library(qnav_common STATIC
   GroupedDistances.h
   Action.h Action.cpp
   ChunkedLog.h
+  Fingerprint.h
   NameTable.h
   Issues.h Issues.cpp
   TextPlace.h TextPlace.cpp

@@ -1,5 +1,6 @@
 #include "core/experiments/Sweep.h"
 
+#include "core/common/Fingerprint.h"
 #include "core/common/JsonText.h"
 #include "core/config/ParamRegistry.h"
 #include "core/config/ParamSources.h"
@@ -16,16 +17,6 @@ namespace qnav {
 using json = nlohmann::json;
 
 namespace {
-
-/// 64-bit FNV-1a: a stable fingerprint with no library (std::hash differs between libraries).
-std::uint64_t fnv1a64(std::string_view bytes) {
-    std::uint64_t hash = 0xcbf29ce484222325ULL;
-    for (unsigned char c : bytes) {
-        hash ^= c;
-        hash *= 0x100000001b3ULL;
-    }
-    return hash;
-}
 
 std::optional<std::size_t> parseCount(std::string_view text) {
     std::size_t value = 0;
@@ -99,10 +90,7 @@ json sweepSpecJson(const SweepSpec& spec) {
 }
 
 std::string sweepId(const SweepSpec& spec) {
-    char text[17];
-    std::snprintf(text, sizeof text, "%016llx",
-                  static_cast<unsigned long long>(fnv1a64(sweepSpecJson(spec).dump())));
-    return text;
+    return fingerprintHex(sweepSpecJson(spec).dump());
 }
 
 json sweepFileJson(const SweepSpec& spec, const SweepShard& shard) {

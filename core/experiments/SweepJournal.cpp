@@ -1,5 +1,7 @@
 #include "core/experiments/SweepJournal.h"
 
+#include "core/common/Fingerprint.h"
+
 #include <cerrno>
 #include <charconv>
 #include <cstring>
@@ -15,21 +17,6 @@ namespace {
 
 /// Lines between two flushes to the disk: a flush per line would cost more than the runs.
 constexpr std::size_t kLinesPerSync = 256;
-
-std::uint64_t fnv1a64(std::string_view bytes) {
-    std::uint64_t hash = 0xcbf29ce484222325ULL;
-    for (unsigned char c : bytes) {
-        hash ^= c;
-        hash *= 0x100000001b3ULL;
-    }
-    return hash;
-}
-
-std::string hex16(std::uint64_t value) {
-    char text[17];
-    std::snprintf(text, sizeof text, "%016llx", static_cast<unsigned long long>(value));
-    return text;
-}
 
 template <typename T>
 std::optional<T> parseWhole(std::string_view text) {
@@ -50,13 +37,13 @@ std::string sweepJournalLine(const SweepUnitResult& result) {
                 std::to_string(o.steps) + ":" + std::to_string(o.collisions) + ":" +
                 std::to_string(o.backwardMoves);
     }
-    return line + "," + hex16(fnv1a64(line)) + "\n";
+    return line + "," + fingerprintHex(line) + "\n";
 }
 
 std::optional<SweepUnitResult> parseSweepJournalLine(std::string_view line) {
     const auto lastComma = line.rfind(',');
     if (lastComma == std::string_view::npos ||
-        line.substr(lastComma + 1) != hex16(fnv1a64(line.substr(0, lastComma))))
+        line.substr(lastComma + 1) != fingerprintHex(line.substr(0, lastComma)))
         return std::nullopt;
     const std::string_view body = line.substr(0, lastComma);
     const auto first = body.find(','), second = body.find(',', first + 1);
