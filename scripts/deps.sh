@@ -9,6 +9,8 @@ QNAV_PACKAGES=(
   xvfb xauth xdotool fonts-dejavu-core
   # the installed files: man pages from --help, PNG icons, and the validators the install test runs
   help2man librsvg2-bin desktop-file-utils appstream
+  # GNU parallel: scripts/sweep-parallel.sh and its test
+  parallel
 )
 
 # qnav_missing_packages [EXTRA...]: the packages (QNav's and the extra ones a script needs) not installed.

@@ -72,3 +72,9 @@ if(QNAV_BUILD_GUI)
            COMMAND ${PROJECT_SOURCE_DIR}/tests/install/staged-install-test.sh ${PROJECT_BINARY_DIR})
   set_tests_properties(install_staged PROPERTIES TIMEOUT 120 LABELS install)
 endif()
+
+# The scripts in scripts/ as a user runs them.
+add_test(NAME test_scripts_sweep_parallel
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/scripts/SweepParallelTest.sh
+                 $<TARGET_FILE:qnav-cli> ${QNAV_MAZE_DIR})
+set_tests_properties(test_scripts_sweep_parallel PROPERTIES TIMEOUT 120)

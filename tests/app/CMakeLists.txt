@@ -1,5 +1,5 @@
 # The programs as a user runs them: qnav-cli's commands, exit codes and files; qnav's command line.
-qnav_core_test(test_app_cli cli/CliTest.cpp cli/ClassroomCliTest.cpp)
+qnav_core_test(test_app_cli cli/CliTest.cpp cli/ClassroomCliTest.cpp cli/SweepCliTest.cpp)
 add_dependencies(test_app_cli qnav-cli)
 # Opt-in: QNAV_MAZEFILES_DIR names a folder of real micromouse text mazes; skipped without it.
 # A collection of some hundreds of mazes takes about a minute (two qnav-cli runs per file).
