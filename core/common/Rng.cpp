@@ -1,8 +1,30 @@
 #include "core/common/Rng.h"
 
 #include <cmath>
+#include <sstream>
 
 namespace qnav {
+
+Rng::State Rng::state() const {
+    std::ostringstream out;
+    out << engine_;
+    return {out.str(), hasSpareNormal_, spareNormal_};
+}
+
+bool Rng::setState(const State& state) {
+    std::istringstream in(state.engine);
+    std::mt19937_64 engine;
+    in >> engine;
+    if (in.fail())
+        return false;
+    in >> std::ws;
+    if (!in.eof())
+        return false;
+    engine_ = engine;
+    hasSpareNormal_ = state.hasSpareNormal;
+    spareNormal_ = state.spareNormal;
+    return true;
+}
 
 double Rng::standardNormal() {
     if (hasSpareNormal_) {

@@ -7,6 +7,7 @@
 #include <cstdint>
 #include <random>
 #include <span>
+#include <string>
 
 namespace qnav {
 
@@ -18,6 +19,20 @@ class Rng {
         engine_.seed(seed);
         hasSpareNormal_ = false;
     }
+
+    /// Everything the generator will draw from: the engine's state as the C++ standard library
+    /// writes a std::mt19937_64 (operator<<: its 312 state words in decimal), and the spare
+    /// normal variate. A run's checkpoints keep it, so that the run goes on from there exactly.
+    struct State {
+        std::string engine;
+        bool hasSpareNormal = false;
+        double spareNormal = 0.0;
+        bool operator==(const State&) const = default;
+    };
+    State state() const;
+    /// Puts back a state() (of the same standard library); false, and nothing changes, when
+    /// `state.engine` is not one.
+    bool setState(const State& state);
 
     /// Raw 64 bits.
     std::uint64_t next() { return engine_(); }

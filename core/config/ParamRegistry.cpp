@@ -38,20 +38,35 @@ bool withinBounds(const ParamSpec& spec, double v) {
     return lowOk && highOk;
 }
 
-ParamSpec real(std::string key, std::string unit, std::string group, std::string description,
-               double lo, bool loIn, double hi, bool hiIn, double SimulationParams::*member,
-               bool needsReset = false) {
+/// What every kind of key shares: its names, group, meaning and when it acts.
+struct Names {
+    std::string key;
+    std::string displayName;
+    std::string group;
+    std::string description;
+    ParamTiming timing = ParamTiming::Now;
+};
+
+ParamSpec named(Names names, ParamSpec::Kind kind) {
     ParamSpec spec;
-    spec.key = std::move(key);
-    spec.kind = ParamSpec::Kind::Real;
+    spec.key = std::move(names.key);
+    spec.displayName = std::move(names.displayName);
+    spec.group = std::move(names.group);
+    spec.description = std::move(names.description);
+    spec.timing = names.timing;
+    spec.kind = kind;
+    return spec;
+}
+
+ParamSpec real(Names names, std::string unit, int decimals, double lo, bool loIn, double hi,
+               bool hiIn, double SimulationParams::*member) {
+    ParamSpec spec = named(std::move(names), ParamSpec::Kind::Real);
     spec.unit = std::move(unit);
-    spec.group = std::move(group);
-    spec.description = std::move(description);
+    spec.decimals = decimals;
     spec.minimum = lo;
     spec.minimumInclusive = loIn;
     spec.maximum = hi;
     spec.maximumInclusive = hiIn;
-    spec.needsReset = needsReset;
     spec.get = [member](const SimulationParams& p) { return formatNumber(p.*member); };
     spec.toJson = [member](const SimulationParams& p) { return json(p.*member); };
     spec.set = [member, spec](SimulationParams p,
@@ -68,17 +83,12 @@ ParamSpec real(std::string key, std::string unit, std::string group, std::string
 }
 
 template <typename Int>
-ParamSpec integer(std::string key, std::string unit, std::string group, std::string description,
-                  double lo, double hi, Int SimulationParams::*member, bool needsReset = false) {
-    ParamSpec spec;
-    spec.key = std::move(key);
-    spec.kind = ParamSpec::Kind::Integer;
+ParamSpec integer(Names names, std::string unit, double lo, double hi,
+                  Int SimulationParams::*member) {
+    ParamSpec spec = named(std::move(names), ParamSpec::Kind::Integer);
     spec.unit = std::move(unit);
-    spec.group = std::move(group);
-    spec.description = std::move(description);
     spec.minimum = lo;
     spec.maximum = hi;
-    spec.needsReset = needsReset;
     spec.get = [member](const SimulationParams& p) { return std::to_string(p.*member); };
     spec.toJson = [member](const SimulationParams& p) { return json(p.*member); };
     spec.set = [member, spec](SimulationParams p,
@@ -105,15 +115,9 @@ ParamSpec integer(std::string key, std::string unit, std::string group, std::str
 }
 
 template <typename Enum>
-ParamSpec choice(std::string key, std::string group, std::string description,
-                 std::vector<Enum> values, std::string_view (*nameOf)(Enum),
-                 Enum SimulationParams::*member, bool needsReset) {
-    ParamSpec spec;
-    spec.key = std::move(key);
-    spec.kind = ParamSpec::Kind::Choice;
-    spec.group = std::move(group);
-    spec.description = std::move(description);
-    spec.needsReset = needsReset;
+ParamSpec choice(Names names, std::vector<Enum> values, std::string_view (*nameOf)(Enum),
+                 Enum SimulationParams::*member) {
+    ParamSpec spec = named(std::move(names), ParamSpec::Kind::Choice);
     for (Enum v : values)
         spec.choices.emplace_back(nameOf(v));
     spec.get = [member, nameOf](const SimulationParams& p) {
@@ -134,13 +138,8 @@ ParamSpec choice(std::string key, std::string group, std::string description,
     return spec;
 }
 
-ParamSpec boolean(std::string key, std::string group, std::string description,
-                  bool SimulationParams::*member) {
-    ParamSpec spec;
-    spec.key = std::move(key);
-    spec.kind = ParamSpec::Kind::Boolean;
-    spec.group = std::move(group);
-    spec.description = std::move(description);
+ParamSpec boolean(Names names, bool SimulationParams::*member) {
+    ParamSpec spec = named(std::move(names), ParamSpec::Kind::Boolean);
     spec.choices = {"0", "1"};
     spec.get = [member](const SimulationParams& p) { return std::string(p.*member ? "1" : "0"); };
     spec.toJson = [member](const SimulationParams& p) { return json(p.*member); };
@@ -157,106 +156,121 @@ ParamSpec boolean(std::string key, std::string group, std::string description,
     return spec;
 }
 
+// Each key's timing is what the code does (Agent::setSettings keeps the run's encoding, far_mm
+// and tau0; NavigationEnv builds each episode's physics world with the physics settings of its
+// start; everything else is read at the next decision, sensing or move), and
+// tests/core/config/ParamTimingTest.cpp checks each one by running a simulation.
 std::vector<ParamSpec> buildSpecs() {
     using P = SimulationParams;
+    using T = ParamTiming;
     const double inf = std::numeric_limits<double>::infinity();
     const std::string learning = "learning", states = "states and rewards", actions = "actions",
                       sensing = "sensing and physics", episodes = "episodes";
     std::vector<ParamSpec> specs;
-    specs.push_back(real("eta", "", learning,
-                         "Learning rate eta in Q <- (1-eta) Q + eta (r + beta max Q'). The paper "
-                         "requires 0 < eta <= 1 and gives no value.",
-                         0, false, 1, true, &P::eta));
+    specs.push_back(real({"eta", "Learning rate \u03B7", learning,
+                          "Learning rate eta in Q <- (1-eta) Q + eta (r + beta max Q'). The paper "
+                          "requires 0 < eta <= 1 and gives no value."},
+                         "", 2, 0, false, 1, true, &P::eta));
     specs.push_back(
-        real("beta", "", learning,
-             "Discount factor beta. The paper requires 0 < beta <= 1 and gives no value; "
-             "a large beta lets turning in place collect reward forever.",
-             0, true, 1, true, &P::beta));
-    specs.push_back(real("tau0", "", learning, "Initial Boltzmann temperature tau (paper: 0.9).", 0,
-                         false, 1e6, true, &P::tau0, true));
-    specs.push_back(real("tau_decay", "", learning,
-                         "tau is multiplied by this after every learning step (paper: 0.9).", 0,
-                         false, 1, true, &P::tauDecay, true));
-    specs.push_back(real("tau_min", "", learning,
-                         "Floor of tau. 0 is the paper taken literally: after ~50 steps the choice "
-                         "is greedy.",
-                         0, true, 1e6, true, &P::tauMin));
+        real({"beta", "Discount \u03B2", learning,
+              "Discount factor beta. The paper requires 0 < beta <= 1 and gives no value; "
+              "a large beta lets turning in place collect reward forever."},
+             "", 2, 0, true, 1, true, &P::beta));
+    specs.push_back(real({"tau0", "Initial temperature \u03C4\u2080", learning,
+                          "Initial Boltzmann temperature tau (paper: 0.9).", T::AfterReset},
+                         "", 2, 0, false, 1e6, true, &P::tau0));
+    specs.push_back(real({"tau_decay", "Temperature decay", learning,
+                          "tau is multiplied by this after every learning step (paper: 0.9)."},
+                         "", 2, 0, false, 1, true, &P::tauDecay));
+    specs.push_back(real({"tau_min", "Temperature floor \u03C4min", learning,
+                          "Floor of tau. 0 is the paper taken literally: after ~50 steps the "
+                          "choice is greedy."},
+                         "", 2, 0, true, 1e6, true, &P::tauMin));
     specs.push_back(choice<ExplorationKind>(
-        "exploration", learning,
-        "How the learned policy explores: boltzmann (the paper's softmax over Q/tau) or "
-        "epsilon_greedy.",
+        {"exploration", "Exploration", learning,
+         "How the learned policy explores: boltzmann (the paper's softmax over Q/tau) or "
+         "epsilon_greedy."},
         {ExplorationKind::Boltzmann, ExplorationKind::EpsilonGreedy}, explorationName,
-        &P::exploration, false));
-    specs.push_back(real("epsilon", "", learning,
-                         "Exploration probability of epsilon_greedy (not in the paper).", 0, true,
-                         1, true, &P::epsilon));
+        &P::exploration));
+    specs.push_back(real({"epsilon", "Exploration rate \u03B5", learning,
+                          "Exploration probability of epsilon_greedy (not in the paper)."},
+                         "", 2, 0, true, 1, true, &P::epsilon));
     specs.push_back(choice<LearnerKind>(
-        "learner", learning, "Update rule: q_learning (the paper), sarsa or expected_sarsa.",
+        {"learner", "Update rule", learning,
+         "Update rule: q_learning (the paper), sarsa or expected_sarsa."},
         {LearnerKind::QLearning, LearnerKind::Sarsa, LearnerKind::ExpectedSarsa}, learnerName,
-        &P::learner, false));
+        &P::learner));
     specs.push_back(choice<PolicyKind>(
-        "policy", learning,
-        "learned (Q-learning as in the paper) or a non-learning baseline: random, or "
-        "largest_distance (head toward the largest distance, the behaviour-based rule the paper "
-        "contrasts).",
+        {"policy", "Policy", learning,
+         "learned (Q-learning as in the paper) or a non-learning baseline: random, or "
+         "largest_distance (head toward the largest distance, the behaviour-based rule the paper "
+         "contrasts)."},
         {PolicyKind::Learned, PolicyKind::Random, PolicyKind::LargestDistance}, policyName,
-        &P::policy, false));
+        &P::policy));
     specs.push_back(choice<StateEncoding>(
-        "encoding", states,
-        "State: rank (the paper's [left right front] ranks, 6 states), rank_health (12: rank and "
-        "health), binned (27: three absolute levels per direction).",
+        {"encoding", "State encoding", states,
+         "State: rank (the paper's [left right front] ranks, 6 states), rank_health (12: rank and "
+         "health), binned (27: three absolute levels per direction).",
+         T::AfterReset},
         {StateEncoding::Rank, StateEncoding::RankHealth, StateEncoding::Binned}, encodingName,
-        &P::encoding, true));
-    specs.push_back(real("far_mm", "mm", states,
-                         "binned encoding: distances from this up are 'far' (below it and from "
-                         "subhealth_mm up, 'mid').",
-                         0, false, 1e5, true, &P::farMm, true));
-    specs.push_back(real("protect_mm", "mm", states,
-                         "Below this distance the robot backs up instead of choosing (paper: 170 "
-                         "mm, the robot's rear length).",
-                         0, true, 1e5, true, &P::protectMm));
-    specs.push_back(real("subhealth_mm", "mm", states,
-                         "A step is sub-health when any distance after it is below this (paper: "
-                         "300 mm).",
-                         0, true, 1e5, true, &P::subHealthMm));
-    specs.push_back(boolean("protection", states,
-                            "1: the paper's protective backward move; 0: none (the robot may hit "
-                            "walls).",
+        &P::encoding));
+    specs.push_back(real({"far_mm", "Far distance (binned)", states,
+                          "binned encoding: distances from this up are 'far' (below it and from "
+                          "subhealth_mm up, 'mid').",
+                          T::AfterReset},
+                         "mm", 0, 0, false, 1e5, true, &P::farMm));
+    specs.push_back(real({"protect_mm", "Protection distance", states,
+                          "Below this distance the robot backs up instead of choosing (paper: 170 "
+                          "mm, the robot's rear length)."},
+                         "mm", 0, 0, true, 1e5, true, &P::protectMm));
+    specs.push_back(real({"subhealth_mm", "Sub-health distance", states,
+                          "A step is sub-health when any distance after it is below this (paper: "
+                          "300 mm)."},
+                         "mm", 0, 0, true, 1e5, true, &P::subHealthMm));
+    specs.push_back(boolean({"protection", "Protective backward move", states,
+                             "1: the paper's protective backward move; 0: none (the robot may hit "
+                             "walls)."},
                             &P::protection));
-    specs.push_back(real("forward_mm", "mm", actions, "Length of action F (paper: 100 mm).", 0,
-                         false, 1e4, true, &P::forwardMm));
-    specs.push_back(real("backward_mm", "mm", actions,
-                         "Length of the protective backward move (paper: 100 mm).", 0, false, 1e4,
-                         true, &P::backwardMm));
-    specs.push_back(real("turn_deg", "deg", actions, "Angle of actions L and R (paper: 15 deg).", 0,
-                         false, 180, true, &P::turnDeg));
-    specs.push_back(real("sonar_noise_mm", "mm", sensing,
-                         "Standard deviation of Gaussian noise on each front sonar reading (the "
-                         "paper's real sonar is noisy; 0 is ideal).",
-                         0, true, 1e4, true, &P::sonarNoiseMm));
-    specs.push_back(integer<int>(
-        "sonar_rays", "", sensing,
-        "Rays cast across each 30 deg sonar cone; the closest echo counts.", 1, 15, &P::sonarRays));
-    specs.push_back(real("drive_speed_mm_s", "mm/s", sensing,
-                         "Speed of forward and backward moves (MobileSim's AmigoBot: 500; max "
-                         "1000).",
-                         0, false, 5000, true, &P::driveSpeedMmPerS));
-    specs.push_back(real("turn_speed_deg_s", "deg/s", sensing,
-                         "Turn-in-place rate (AmigoBot max 300).", 0, false, 2000, true,
-                         &P::turnSpeedDegPerS));
-    specs.push_back(real("physics_hz", "Hz", sensing,
-                         "Fixed physics sub-step rate; never varies during a run.", 10, true, 2000,
-                         true, &P::physicsHz, true));
-    specs.push_back(integer<int>("max_steps", "steps", episodes,
-                                 "Step limit of each episode (protection moves count).", 1, 1e8,
-                                 &P::maxSteps));
-    specs.push_back(integer<int>("episodes", "", episodes,
-                                 "Episodes per run; the Q-table is kept from one to the next.", 1,
-                                 1e6, &P::episodes));
-    specs.push_back(integer<std::uint64_t>("seed", "", episodes,
-                                           "Seed of the run's one random generator: same seed, "
-                                           "same bytes.",
-                                           0, inf, &P::seed, true));
+    specs.push_back(
+        real({"forward_mm", "Forward move F", actions, "Length of action F (paper: 100 mm)."}, "mm",
+             0, 0, false, 1e4, true, &P::forwardMm));
+    specs.push_back(real({"backward_mm", "Backward move", actions,
+                          "Length of the protective backward move (paper: 100 mm)."},
+                         "mm", 0, 0, false, 1e4, true, &P::backwardMm));
+    specs.push_back(
+        real({"turn_deg", "Turn L and R", actions, "Angle of actions L and R (paper: 15 deg)."},
+             "deg", 0, 0, false, 180, true, &P::turnDeg));
+    specs.push_back(real({"sonar_noise_mm", "Sonar noise \u03C3", sensing,
+                          "Standard deviation of Gaussian noise on each front sonar reading (the "
+                          "paper's real sonar is noisy; 0 is ideal)."},
+                         "mm", 0, 0, true, 1e4, true, &P::sonarNoiseMm));
+    specs.push_back(integer<int>({"sonar_rays", "Rays per sonar cone", sensing,
+                                  "Rays cast across each 30 deg sonar cone; the closest echo "
+                                  "counts."},
+                                 "", 1, 15, &P::sonarRays));
+    specs.push_back(real({"drive_speed_mm_s", "Drive speed", sensing,
+                          "Speed of forward and backward moves (MobileSim's AmigoBot: 500; max "
+                          "1000).",
+                          T::NextEpisode},
+                         "mm/s", 0, 0, false, 5000, true, &P::driveSpeedMmPerS));
+    specs.push_back(real({"turn_speed_deg_s", "Turn speed", sensing,
+                          "Turn-in-place rate (AmigoBot max 300).", T::NextEpisode},
+                         "deg/s", 0, 0, false, 2000, true, &P::turnSpeedDegPerS));
+    specs.push_back(
+        real({"physics_hz", "Physics rate", sensing,
+              "Fixed physics sub-step rate; never varies during a run.", T::NextEpisode},
+             "Hz", 0, 10, true, 2000, true, &P::physicsHz));
+    specs.push_back(integer<int>({"max_steps", "Step limit per episode", episodes,
+                                  "Step limit of each episode (protection moves count)."},
+                                 "steps", 1, 1e8, &P::maxSteps));
+    specs.push_back(integer<int>({"episodes", "Episodes", episodes,
+                                  "Episodes per run; the Q-table is kept from one to the next."},
+                                 "", 1, 1e6, &P::episodes));
+    specs.push_back(integer<std::uint64_t>({"seed", "Random seed", episodes,
+                                            "Seed of the run's one random generator: same seed, "
+                                            "same bytes.",
+                                            T::AfterReset},
+                                           "", 0, inf, &P::seed));
     return specs;
 }
 
@@ -281,16 +295,65 @@ std::string ParamSpec::boundsText() const {
     }
 }
 
+namespace {
+/// A bound as a reader writes it: whole numbers in plain digits ("1000000", not "1e+06").
+std::string readableNumber(double v) {
+    if (std::isfinite(v) && v == std::floor(v) && std::abs(v) < 1e15)
+        return std::to_string(static_cast<long long>(v));
+    return formatNumber(v);
+}
+}  // namespace
+
+std::string ParamSpec::rangeText() const {
+    const std::string suffix = unit.empty() ? "" : " " + unit;
+    switch (kind) {
+        case Kind::Choice: {
+            std::string out = "one of ";
+            for (std::size_t i = 0; i < choices.size(); ++i)
+                out += (i ? ", " : "") + choices[i];
+            return out;
+        }
+        case Kind::Boolean:
+            return "on or off";
+        case Kind::Integer:
+            if (std::isinf(maximum))
+                return "a whole number from " + readableNumber(minimum);
+            return "a whole number from " + readableNumber(minimum) + " to " +
+                   readableNumber(maximum) + suffix;
+        case Kind::Real:
+            break;
+    }
+    const std::string low = readableNumber(minimum), high = readableNumber(maximum);
+    if (minimumInclusive && maximumInclusive)
+        return low + " to " + high + suffix;
+    return std::string(minimumInclusive ? "from " : "above ") + low + suffix +
+           (maximumInclusive ? ", up to " : ", below ") + high + suffix;
+}
+
+std::string timingText(ParamTiming timing) {
+    switch (timing) {
+        case ParamTiming::Now:
+            return "now";
+        case ParamTiming::NextEpisode:
+            return "from the next episode";
+        case ParamTiming::AfterReset:
+            return "after Reset learning";
+    }
+    return {};
+}
+
 const std::vector<ParamSpec>& parameterSpecs() {
     static const std::vector<ParamSpec> specs = buildSpecs();
     return specs;
 }
 
-bool resetNeededToApply(const SimulationParams& learningRun, const SimulationParams& edited) {
+std::vector<const ParamSpec*> changedKeys(const SimulationParams& applied,
+                                          const SimulationParams& edited, ParamTiming timing) {
+    std::vector<const ParamSpec*> changed;
     for (const auto& spec : parameterSpecs())
-        if (spec.needsReset && spec.get(edited) != spec.get(learningRun))
-            return true;
-    return false;
+        if (spec.timing == timing && spec.get(edited) != spec.get(applied))
+            changed.push_back(&spec);
+    return changed;
 }
 
 const ParamSpec* findParameter(const std::string& key) {

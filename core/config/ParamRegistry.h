@@ -16,9 +16,20 @@
 
 namespace qnav {
 
+/// When a change of a parameter acts on a running simulation (Simulation::updateParams). Each key
+/// declares its own, and tests/core/config/ParamTimingTest.cpp checks every key's by running a
+/// simulation with and without the change.
+enum class ParamTiming {
+    Now,          ///< from the next decision, sensing or move
+    NextEpisode,  ///< from the next episode's fresh physics world (the current one keeps its own)
+    AfterReset,   ///< only a new learning run reads it (Reset learning)
+};
+
 struct ParamSpec {
     enum class Kind { Real, Integer, Choice, Boolean };
     std::string key;
+    /// The name a student reads, e.g. "Learning rate η" (UTF-8).
+    std::string displayName;
     Kind kind = Kind::Real;
     std::string unit;   ///< "mm", "deg", "" ...
     std::string group;  ///< "learning", "states and rewards", "actions", "sensing", "episodes"
@@ -28,19 +39,30 @@ struct ParamSpec {
     bool minimumInclusive = true;
     bool maximumInclusive = true;
     std::vector<std::string> choices;  ///< for Choice
-    bool needsReset = false;           ///< takes effect only when learning is reset (GUI)
+    /// Digits after the decimal point that show a Real's usual values (0 for millimetres).
+    int decimals = 0;
+    ParamTiming timing = ParamTiming::Now;
     std::function<std::string(const SimulationParams&)> get;
     /// `params` with `text` parsed and stored, or an error placed at the key.
     std::function<Result<SimulationParams>(SimulationParams params, const std::string& text)> set;
     /// The value as JSON (number, string or boolean).
     std::function<nlohmann::json(const SimulationParams&)> toJson;
+    /// The bounds as an interval or set, "(0, 1]" (the CLI's form).
     std::string boundsText() const;
+    /// The bounds in words, with the unit: "above 0, up to 1", "0 to 100000 mm",
+    /// "a whole number from 1 to 15", "one of boltzmann, epsilon_greedy".
+    std::string rangeText() const;
 };
 
+/// The words of a timing: "now", "from the next episode", "after Reset learning".
+std::string timingText(ParamTiming timing);
+
 const std::vector<ParamSpec>& parameterSpecs();
-/// True when `edited` differs from `learningRun` (Simulation::learningRunParams()) in a key that
-/// acts only after "Reset learning" (ParamSpec::needsReset).
-bool resetNeededToApply(const SimulationParams& learningRun, const SimulationParams& edited);
+/// The keys of `timing` in which `edited` differs from `applied`, in registry order: e.g. the
+/// AfterReset keys edited since the learning run began (Simulation::learningRunParams()), or the
+/// NextEpisode keys edited since the episode began (Simulation::episodeParams()).
+std::vector<const ParamSpec*> changedKeys(const SimulationParams& applied,
+                                          const SimulationParams& edited, ParamTiming timing);
 const ParamSpec* findParameter(const std::string& key);
 
 /// `params` with `key` set from `text`, or the error: "unknown parameter ..." (no place), or the

@@ -29,6 +29,7 @@ const Observation& NavigationEnv::reset(std::optional<std::uint64_t> seed) {
 void NavigationEnv::endRun() {
     world_.reset();
     retiredCounters_ = {};
+    observation_ = {};
     stepCount_ = 0;
     episodeTimeS_ = 0.0;
 }

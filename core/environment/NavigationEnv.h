@@ -71,8 +71,9 @@ class NavigationEnv {
     /// robot's pose after every physics sub-step. Needs a reset() first.
     EnvironmentStep step(Action action, const std::function<void(const Pose2&)>& onSubstep = {});
 
-    /// Ends the run: drops the episode's world (robotPose() is the start pose again) and the
-    /// Box2D counters. The last observation stays until the next reset().
+    /// Ends the run: drops the episode's world (robotPose() is the start pose again), the Box2D
+    /// counters and the last observation, which is empty until the next reset() senses again:
+    /// nothing sensed elsewhere can be taken for a reading at the start.
     void endRun();
     bool hasEpisode() const { return world_ != nullptr; }
     /// The last observation (of reset() or step()); empty before the first reset().

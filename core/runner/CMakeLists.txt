@@ -6,6 +6,8 @@ add_library(qnav_runner STATIC
   History.h History.cpp
   EpisodeOutcome.h EpisodeOutcome.cpp
   QTableCursor.h QTableCursor.cpp
+  RunJournal.h RunJournal.cpp
   Simulation.h Simulation.cpp
+  StepReplay.h StepReplay.cpp
 )
 target_link_libraries(qnav_runner PUBLIC qnav_environment qnav_learning PRIVATE qnav_warnings)

@@ -23,6 +23,19 @@ void History::append(const StepRecord& step) {
     ++episodes_.back().stepCount;
 }
 
+void History::discardEmptyEpisode() {
+    if (!episodes_.empty() && episodes_.back().stepCount == 0)
+        episodes_.pop_back();
+}
+
+void History::restoreEpisode(EpisodeRecord episode, std::span<const StepRecord> steps) {
+    episode.firstStep = steps_.size();
+    episode.stepCount = steps.size();
+    for (const StepRecord& step : steps)
+        steps_.push_back(step);
+    episodes_.push_back(std::move(episode));
+}
+
 std::size_t History::memoryBytes() const {
     std::size_t bytes = steps_.memoryBytes() + episodes_.capacity() * sizeof(EpisodeRecord);
     for (const auto& e : episodes_)

@@ -9,6 +9,7 @@
 
 #include <cstddef>
 #include <cstdint>
+#include <span>
 #include <vector>
 
 namespace qnav {
@@ -37,6 +38,11 @@ class History {
     void beginEpisode(int episode, const std::vector<double>& initialQ);
     void append(const StepRecord& step);
     EpisodeRecord& currentEpisode() { return episodes_.back(); }
+    /// Drops the last episode if it has no step (an episode restarted before its first step).
+    void discardEmptyEpisode();
+    /// Puts back a recorded episode and its steps as they were (reading a saved session): its
+    /// firstStep and stepCount become those of `steps` appended here.
+    void restoreEpisode(EpisodeRecord episode, std::span<const StepRecord> steps);
 
     /// Bytes held, for the memory budget.
     std::size_t memoryBytes() const;

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <stdexcept>
 
 namespace qnav {
 
@@ -52,15 +53,41 @@ EnvironmentSettings environmentSettingsOf(const SimulationParams& p) {
 Simulation::Simulation(Maze maze, SimulationParams params)
     : params_(params),
       learningRunParams_(params),
+      episodeParams_(params),
       rng_(params.seed),
       env_(std::move(maze), environmentSettingsOf(params), rng_),
       agent_(agentSettingsOf(params)) {
     resetLearning();
 }
 
+Simulation::Simulation(Maze maze, const SimulationParams& learningRun, RestoreTag)
+    : params_(learningRun),
+      learningRunParams_(learningRun),
+      episodeParams_(learningRun),
+      rng_(learningRun.seed),
+      env_(std::move(maze), environmentSettingsOf(learningRun), rng_),
+      agent_(agentSettingsOf(learningRun)) {
+    journal_.learningRun = learningRun;
+}
+
 Simulation::~Simulation() = default;
 
+void Simulation::record(RunInput input) {
+    input.step = stepIndex();
+    journal_.inputs.push_back(std::move(input));
+}
+
 void Simulation::updateParams(const SimulationParams& params) {
+    if (params == params_)
+        return;
+    RunInput input;
+    input.kind = RunInput::Kind::Params;
+    input.params = params;
+    record(std::move(input));
+    applyParams(params);
+}
+
+void Simulation::applyParams(const SimulationParams& params) {
     params_ = params;
     agent_.setSettings(agentSettingsOf(params_));
     env_.setSettings(environmentSettingsOf(params_));
@@ -74,23 +101,60 @@ void Simulation::resetLearning() {
     rng_.reseed(params_.seed);
     history_.clear();
     env_.endRun();
+    journal_ = RunJournal{};
+    journal_.learningRun = learningRunParams_;
+    stepsBefore_ = 0;
     episodeRunning_ = false;
     episodeNumber_ = 0;
+    // The robot senses where it stands as the run begins: the same random numbers, in the same
+    // order, as sensing at the first step would draw.
+    beginEpisode();
 }
 
 void Simulation::setQTable(const QTable& table) {
+    if (table.stateCount() != agent_.encoder().stateCount())
+        agent_.setQTable(table);  // throws, before anything is recorded
+    RunInput input;
+    input.kind = RunInput::Kind::QTable;
+    input.qTable = table.values();
+    record(std::move(input));
+    doSetQTable(table);
+}
+
+void Simulation::doSetQTable(const QTable& table) {
     agent_.setQTable(table);
     if (episodeRunning_)
         history_.currentEpisode().initialQ = table.values();
     // Steps already recorded in this episode would replay from the wrong table: start afresh.
     if (episodeRunning_ && history_.currentEpisode().stepCount > 0)
-        restartEpisode();
+        doRestartEpisode();
+}
+
+void Simulation::setTau(double tau) {
+    RunInput input;
+    input.kind = RunInput::Kind::Tau;
+    input.tau = tau;
+    record(std::move(input));
+    agent_.setTau(tau);
 }
 
 void Simulation::restartEpisode() {
+    RunInput input;
+    input.kind = RunInput::Kind::RestartEpisode;
+    record(std::move(input));
+    doRestartEpisode();
+}
+
+void Simulation::doRestartEpisode() {
     if (episodeRunning_) {
-        history_.currentEpisode().finished = true;
-        history_.currentEpisode().finalPose = robotPose();
+        if (history_.currentEpisode().stepCount == 0) {
+            // Not a single step: begin the same episode again on a fresh world.
+            history_.discardEmptyEpisode();
+            --episodeNumber_;
+        } else {
+            history_.currentEpisode().finished = true;
+            history_.currentEpisode().finalPose = robotPose();
+        }
     }
     episodeRunning_ = false;
     beginEpisode();
@@ -100,11 +164,98 @@ bool Simulation::allEpisodesDone() const {
     return !episodeRunning_ && episodeNumber_ >= params_.episodes;
 }
 
+void Simulation::checkpointIfDue() {
+    const std::size_t step = stepIndex();
+    if (!journal_.checkpoints.empty() &&
+        step - journal_.checkpoints.back().step < RunJournal::kCheckpointSteps)
+        return;
+    journal_.checkpoints.push_back({.step = step,
+                                    .episode = episodeNumber_ + 1,
+                                    .inputs = journal_.inputs.size(),
+                                    .params = params_,
+                                    .pose = env_.maze().start.pose(),
+                                    .qTable = agent_.qTable().values(),
+                                    .tau = agent_.tau(),
+                                    .rng = rng_.state()});
+}
+
 void Simulation::beginEpisode() {
+    checkpointIfDue();
     ++episodeNumber_;
+    episodeParams_ = params_;
     history_.beginEpisode(episodeNumber_, agent_.qTable().values());
     episodeRunning_ = true;
     agent_.startEpisode(env_.reset().distances);  // step 1: sense on a fresh world
+}
+
+std::unique_ptr<Simulation> Simulation::restore(Maze maze, const RunJournal& journal,
+                                                std::size_t checkpoint, History before) {
+    if (checkpoint >= journal.checkpoints.size())
+        throw std::invalid_argument("no checkpoint " + std::to_string(checkpoint));
+    const RunCheckpoint& at = journal.checkpoints[checkpoint];
+    if (before.size() > at.step || at.inputs > journal.inputs.size() || at.episode < 1)
+        throw std::invalid_argument("the checkpoint does not fit its run");
+    std::unique_ptr<Simulation> sim(new Simulation(std::move(maze), journal.learningRun, {}));
+    sim->applyParams(at.params);
+    QTable table(sim->agent_.encoder().stateCount());
+    if (at.qTable.size() != table.values().size())
+        throw std::invalid_argument("the checkpoint's Q-table does not fit the encoding");
+    table.mutableValues() = at.qTable;
+    sim->agent_.setQTable(table);
+    sim->agent_.setTau(at.tau);
+    if (!sim->rng_.setState(at.rng))
+        throw std::invalid_argument("the checkpoint's generator state is not one");
+    sim->stepsBefore_ = at.step - before.size();
+    sim->history_ = std::move(before);
+    sim->journal_.checkpoints.assign(
+        journal.checkpoints.begin(),
+        journal.checkpoints.begin() + static_cast<std::ptrdiff_t>(checkpoint) + 1);
+    sim->journal_.inputs.assign(journal.inputs.begin(),
+                                journal.inputs.begin() + static_cast<std::ptrdiff_t>(at.inputs));
+    sim->episodeNumber_ = at.episode - 1;
+    sim->beginEpisode();  // the checkpoint is the journal's last: no new one is due
+    return sim;
+}
+
+bool Simulation::replayInputs(const RunJournal& source, std::size_t untilStep,
+                              const ReplayObserver& onStep) {
+    // This journal mirrors the source's: its inputs so far are the source's first ones.
+    for (std::size_t next = journal_.inputs.size();;) {
+        while (next < source.inputs.size() && source.inputs[next].step == stepIndex()) {
+            const RunInput& input = source.inputs[next++];
+            switch (input.kind) {
+                case RunInput::Kind::Params:
+                    updateParams(input.params);
+                    break;
+                case RunInput::Kind::RestartEpisode:
+                    restartEpisode();
+                    break;
+                case RunInput::Kind::QTable: {
+                    QTable table(agent_.encoder().stateCount());
+                    if (input.qTable.size() != table.values().size())
+                        return false;
+                    table.mutableValues() = input.qTable;
+                    setQTable(table);
+                    break;
+                }
+                case RunInput::Kind::Tau:
+                    setTau(input.tau);
+                    break;
+            }
+        }
+        if (next < source.inputs.size() && source.inputs[next].step < stepIndex())
+            return false;
+        if (stepIndex() >= untilStep)
+            return true;
+        if (onStep) {
+            const SonarScan before = currentScan();
+            DecisionDetail detail;
+            step({}, &detail);
+            onStep(detail, before);
+        } else {
+            step();
+        }
+    }
 }
 
 StepRecord Simulation::recordBefore(const AgentDecision& decision) const {

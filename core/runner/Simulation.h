@@ -6,15 +6,22 @@
 // action and senses again (steps 6-7), the agent learns from that (steps 7-10), and the step goes
 // into the history. It owns one run: the parameters, the run's one random generator (shared by
 // the sonar noise and the agent's draws, in that order), the environment, the agent and the
-// history.
+// history. It also keeps the run's journal (core/runner/RunJournal.h), its inputs plus
+// checkpoints, from which the same run can be restored and re-created step by step.
+//
+// A run's first episode begins with the run (at construction and at every resetLearning()): the
+// robot senses at its start pose at once, so that what is shown before the first step is that
+// reading, never an old one. The random sequence is the same as sensing at the first step.
 
 #include "core/environment/NavigationEnv.h"
 #include "core/learning/Agent.h"
 #include "core/maze/Maze.h"
 #include "core/runner/History.h"
+#include "core/runner/RunJournal.h"
 #include "core/runner/SimulationParams.h"
 
 #include <functional>
+#include <memory>
 
 namespace qnav {
 
@@ -49,21 +56,46 @@ class Simulation {
 
     /// Changes parameters that take effect at once (rates, distances, rewards, policy...).
     /// Those that only a fresh learning run reads (seed, encoding, tau0, ...) are stored but act
-    /// only from the next resetLearning(), and the physics settings from the next episode; see
-    /// resetNeededToApply() in core/config/ParamRegistry.h.
+    /// only from the next resetLearning(), and the physics settings from the next episode; each
+    /// key's ParamSpec::timing in core/config/ParamRegistry.h says which.
     void updateParams(const SimulationParams& params);
     /// The parameters the current learning run was started with (at the last resetLearning()).
     const SimulationParams& learningRunParams() const { return learningRunParams_; }
+    /// The parameters the current (or last) episode began with: its physics world's.
+    const SimulationParams& episodeParams() const { return episodeParams_; }
 
-    /// Fresh start: zero Q-table, tau = tau0, generator reseeded, history cleared.
+    /// Fresh start: zero Q-table, tau = tau0, generator reseeded, history cleared; the first
+    /// episode begins (the robot senses at its start pose).
     void resetLearning();
     /// Abandons the current episode (if any) and starts the next one on a fresh physics world,
-    /// keeping the Q-table and tau.
+    /// keeping the Q-table and tau. An episode with no step yet is begun again in its place.
     void restartEpisode();
     /// Replaces the Q-table (e.g. imported); must have the encoding's state count.
     void setQTable(const QTable& table);
     /// Replaces the Boltzmann temperature (e.g. carried over to a rebuilt simulation).
-    void setTau(double tau) { agent_.setTau(tau); }
+    void setTau(double tau);
+
+    /// The run's inputs and checkpoints so far (see core/runner/RunJournal.h).
+    const RunJournal& journal() const { return journal_; }
+    /// Steps made in this learning run: the history's, plus those before it when the history
+    /// was restored without them (a replay from a checkpoint).
+    std::size_t stepIndex() const { return stepsBefore_ + history_.size(); }
+    /// The run of `journal` on `maze` as it was where its checkpoint `checkpoint` began an
+    /// episode: that episode begun, `before` as the history up to there (the steps before the
+    /// checkpoint, or none at all for a replay that needs only what comes after). Throws
+    /// std::invalid_argument when the checkpoint does not fit (its Q-table, its generator state,
+    /// `before` longer than it).
+    static std::unique_ptr<Simulation> restore(Maze maze, const RunJournal& journal,
+                                               std::size_t checkpoint, History before = {});
+    /// What a replay shows of each step: its decision, and the scan it was decided on.
+    using ReplayObserver =
+        std::function<void(const DecisionDetail& detail, const SonarScan& scanBefore)>;
+    /// Goes on as `source` went after this simulation's state (restored from one of its
+    /// checkpoints): applies its inputs in order and steps until stepIndex() is `untilStep`, with
+    /// the inputs that came at that step applied too. False when `source` does not follow from
+    /// here (an input before the current step).
+    bool replayInputs(const RunJournal& source, std::size_t untilStep,
+                      const ReplayObserver& onStep = {});
 
     /// One decision step. Starts the next episode first if none is running. `onSubstep` sees the
     /// robot's pose after every physics sub-step; `detail` receives the whole decision.
@@ -78,7 +110,7 @@ class Simulation {
     bool episodeRunning() const { return episodeRunning_; }
     /// True when params().episodes episodes have ended.
     bool allEpisodesDone() const;
-    int episodeNumber() const { return episodeNumber_; }  ///< 1-based; 0 before the first
+    int episodeNumber() const { return episodeNumber_; }  ///< 1-based
     int stepInEpisode() const { return env_.stepCount(); }
     double tau() const { return agent_.tau(); }
     const QTable& qTable() const { return agent_.qTable(); }
@@ -96,7 +128,16 @@ class Simulation {
     SonarScan idealScanAt(const Pose2& pose) const { return env_.idealScanAt(pose); }
 
   private:
+    struct RestoreTag {};
+    /// The run's simulation before anything is begun (restore() takes it from there).
+    Simulation(Maze maze, const SimulationParams& learningRun, RestoreTag);
     void beginEpisode();
+    /// The checkpoint of an episode about to begin, when one is due.
+    void checkpointIfDue();
+    void record(RunInput input);
+    void applyParams(const SimulationParams& params);
+    void doRestartEpisode();
+    void doSetQTable(const QTable& table);
     /// The decision's context as the history keeps it: pose, clock, readings, state, tau.
     StepRecord recordBefore(const AgentDecision& decision) const;
     void recordAfter(const AgentDecision& decision, const EnvironmentStep& outcome,
@@ -104,10 +145,13 @@ class Simulation {
 
     SimulationParams params_;
     SimulationParams learningRunParams_;  ///< what the current learning run was started with
+    SimulationParams episodeParams_;      ///< what the current episode began with
     Rng rng_;                             ///< the run's one generator; declared before its users
     NavigationEnv env_;
     Agent agent_;
     History history_;
+    RunJournal journal_;
+    std::size_t stepsBefore_ = 0;  ///< steps of the run before history_'s first
     bool episodeRunning_ = false;
     int episodeNumber_ = 0;
 };

@@ -39,3 +39,5 @@ qnav_widget_test(test_widgets_shell_classroom_menus SOURCES shell/ClassroomMenus
                  LINKS qnav_shell)
 qnav_widget_test(test_widgets_shell_presentation_mode SOURCES shell/PresentationModeTest.cpp
                  LINKS qnav_shell)
+qnav_widget_test(test_widgets_shell_classroom_window SOURCES shell/ClassroomWindowTest.cpp
+                 LINKS qnav_shell)

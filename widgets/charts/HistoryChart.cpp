@@ -6,7 +6,9 @@
 #include "widgets/charts/PlotLineLayer.h"
 
 #include <QChart>
+#include <QGraphicsLineItem>
 #include <QLegendMarker>
+#include <QPen>
 #include <QValueAxis>
 
 #include <algorithm>
@@ -29,6 +31,49 @@ HistoryChart::HistoryChart(const QString& title, QObject* parent)
     chart_->setAnimationOptions(QChart::NoAnimation);
     chart_->legend()->setAlignment(Qt::AlignRight);
     chart_->setMargins(QMargins(4, 4, 4, 4));
+    cursorItem_ = new QGraphicsLineItem(chart_);
+    QPen pen(QColor(200, 40, 40, 200), 1.5, Qt::DashLine);
+    pen.setCosmetic(true);
+    cursorItem_->setPen(pen);
+    cursorItem_->setZValue(1000);  // over the lines
+    cursorItem_->hide();
+    connect(chart_, &QChart::plotAreaChanged, this, [this] { placeCursor(); });
+}
+
+double HistoryChart::cursorX(double stepNumber, int /*episode*/) const {
+    return stepNumber;
+}
+
+void HistoryChart::setCursor(std::optional<std::pair<double, int>> stepAndEpisode) {
+    if (stepAndEpisode)
+        cursorX_ = cursorX(stepAndEpisode->first, stepAndEpisode->second);
+    else
+        cursorX_.reset();
+    placeCursor();
+}
+
+void HistoryChart::placeCursor() {
+    if (!chart_ || !cursorItem_)
+        return;
+    const std::optional<QLineF> line = cursorLine();
+    if (!line) {
+        cursorItem_->hide();
+        return;
+    }
+    cursorItem_->setLine(*line);
+    cursorItem_->show();
+}
+
+std::optional<QLineF> HistoryChart::cursorLine() const {
+    const QValueAxis* x = chart_ ? valueAxis(Qt::Horizontal) : nullptr;
+    if (!cursorX_ || !x || !(x->max() > x->min()))
+        return std::nullopt;
+    const double fraction = (*cursorX_ - x->min()) / (x->max() - x->min());
+    if (fraction < 0.0 || fraction > 1.0)
+        return std::nullopt;
+    const QRectF plot = chart_->plotArea();
+    const double px = plot.left() + fraction * plot.width();
+    return QLineF(px, plot.top(), px, plot.bottom());
 }
 
 HistoryChart::~HistoryChart() {

@@ -9,6 +9,7 @@
 
 #include <QChart>
 #include <QFont>
+#include <QLineF>
 #include <QList>
 #include <QObject>
 #include <QPointF>
@@ -21,6 +22,7 @@
 #include <vector>
 
 class QAbstractAxis;
+class QGraphicsLineItem;
 class QAbstractSeries;
 class QValueAxis;
 
@@ -47,6 +49,18 @@ class HistoryChart : public QObject {
     virtual void setPresentationScale(double scale);
     /// How often the figure's lines were redrawn from scratch on screen (benchmark, tests).
     virtual int fullRedrawCount() const { return 0; }
+
+    /// A vertical cursor line at the replayed step `stepNumber` (1-based) of episode `episode`
+    /// (the timeline's), or none; it follows resizes and axis changes.
+    void setCursor(std::optional<std::pair<double, int>> stepAndEpisode);
+    /// Where the cursor is drawn on the horizontal axis: the step number; the learning curve,
+    /// whose axis counts episodes, the episode.
+    virtual double cursorX(double stepNumber, int episode) const;
+    /// The cursor's line in chart coordinates, or none when there is no cursor or it lies
+    /// outside the axis' range (for tests).
+    std::optional<QLineF> cursorLine() const;
+    /// Puts the cursor where its step now is (after the axes changed).
+    void placeCursor();
 
     /// Lets a click on a legend entry hide or show its series (the entry stays, greyed).
     static void makeLegendToggleable(QChart* chart);
@@ -96,6 +110,8 @@ class HistoryChart : public QObject {
     };
 
     QPointer<QChart> chart_;
+    QGraphicsLineItem* cursorItem_ = nullptr;  ///< a child of the chart
+    std::optional<double> cursorX_;
     double scale_ = 1.0;
     std::optional<Fonts> ownFonts_;
 };

@@ -63,6 +63,13 @@ void HistoryCharts::update(const HistorySeries& series, const StateEncoder& enco
     for (int f = 0; f < kFigureCount; ++f)
         if ((figures & figureBit(static_cast<Figure>(f))) != 0)
             figures_[static_cast<std::size_t>(f)]->update(series, encoder);
+    for (HistoryChart* f : figures_)
+        f->placeCursor();  // the axes may have moved
+}
+
+void HistoryCharts::setCursor(std::optional<std::pair<double, int>> stepAndEpisode) {
+    for (HistoryChart* f : figures_)
+        f->setCursor(stepAndEpisode);
 }
 
 void HistoryCharts::setPresentationScale(double scale) {

@@ -8,6 +8,8 @@
 #include <QString>
 
 #include <array>
+#include <optional>
+#include <utility>
 
 class QChart;
 
@@ -52,6 +54,9 @@ class HistoryCharts : public QObject {
     /// two points per bucket per series, only for the series that changed. Hidden charts need
     /// not be updated; the Q-value figures' lines follow the state count all the same, so that
     /// their toggles and state pickers stay current.
+    /// The replayed step's cursor line on every chart (step number 1-based, its episode), or
+    /// none when live.
+    void setCursor(std::optional<std::pair<double, int>> stepAndEpisode);
     void update(const HistorySeries& series, const StateEncoder& encoder,
                 unsigned figures = kAllFigures);
     /// Larger fonts and lines for presentation mode (see HistoryChart::setPresentationScale).

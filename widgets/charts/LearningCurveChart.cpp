@@ -62,4 +62,8 @@ void LearningCurveChart::update(const HistorySeries& series, const StateEncoder&
     applyAxisRange(valueAxis(Qt::Vertical), 0, most, false);
 }
 
+double LearningCurveChart::cursorX(double /*stepNumber*/, int episode) const {
+    return episode;
+}
+
 }  // namespace qnav

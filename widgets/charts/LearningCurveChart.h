@@ -19,6 +19,7 @@ class LearningCurveChart : public HistoryChart {
 
     /// Redraws every episode (a run has few enough that a QLineSeries holds them).
     void update(const HistorySeries& series, const StateEncoder& encoder) override;
+    double cursorX(double stepNumber, int episode) const override;
 
   private:
     // Owned by the chart.

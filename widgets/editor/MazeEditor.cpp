@@ -128,7 +128,8 @@ void MazeEditor::buildActions() {
     add(tr("&Import maze\u2026"), QKeySequence(tr("Ctrl+I")), &MazeEditor::chooseAndImportMaze);
     if (first)
         fileMenu->insertSeparator(first);
-    add(tr("Save &maze"), QKeySequence(tr("Ctrl+Alt+S")), &MazeEditor::saveMaze);
+    // Ctrl+S too while editing (the window gives it to the maze then; see MainWindow).
+    saveMazeAction_ = add(tr("Save &maze"), QKeySequence(tr("Ctrl+Alt+S")), &MazeEditor::saveMaze);
     add(tr("Save maze &as\u2026"), QKeySequence(), &MazeEditor::chooseAndSaveMazeAs);
     if (first)
         fileMenu->insertSeparator(first);
@@ -159,7 +160,11 @@ void MazeEditor::buildActions() {
     QAction* undo = stack->createUndoAction(this, tr("Undo"));
     undo->setShortcut(QKeySequence::Undo);
     QAction* redo = stack->createRedoAction(this, tr("Redo"));
-    redo->setShortcut(QKeySequence::Redo);
+    // Ctrl+Y as well as the platform's redo key (Ctrl+Shift+Z here): both are what people try.
+    QList<QKeySequence> redoKeys = QKeySequence::keyBindings(QKeySequence::Redo);
+    if (!redoKeys.contains(QKeySequence(tr("Ctrl+Y"))))
+        redoKeys.append(QKeySequence(tr("Ctrl+Y")));
+    redo->setShortcuts(redoKeys);
     toolBar_->addAction(undo);
     toolBar_->addAction(redo);
     toolBar_->addSeparator();

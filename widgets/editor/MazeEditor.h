@@ -62,6 +62,7 @@ class MazeEditor : public QObject {
     EditorTools* tools() const { return tools_; }
     ValidationPanel* validationPanel() const { return validation_; }
     QAction* editAction() const { return editAction_; }
+    QAction* saveMazeAction() const { return saveMazeAction_; }
     QToolBar* toolBar() const { return toolBar_; }
     bool isEditing() const { return editing_; }
 
@@ -123,6 +124,7 @@ class MazeEditor : public QObject {
     std::vector<QPointer<QDockWidget>> hiddenRunDocks_;
     UnsavedChangesPrompt unsavedChangesPrompt_;
     ImportOptionsPrompt importOptionsPrompt_;
+    QAction* saveMazeAction_ = nullptr;
     bool editing_ = false;
     bool trailWasVisible_ = true;
     bool docksSized_ = false;

@@ -57,6 +57,9 @@ QVariant ActionValueTableModel::data(const QModelIndex& index, int role) const {
     const int row = index.row(), column = index.column();
     const bool isQ = column <= QForward;
     const auto probability = [&] {
+        // A model with no snapshot yet has rows but no probabilities (a view sizing itself).
+        if (static_cast<std::size_t>(row) >= snapshot_.probabilities.size())
+            return 0.0;
         return snapshot_
             .probabilities[static_cast<std::size_t>(row)][static_cast<std::size_t>(column - PLeft)];
     };

@@ -3,17 +3,20 @@
 #include "core/config/ParamRegistry.h"
 #include "core/config/Presets.h"
 
+#include <QAbstractSpinBox>
 #include <QCheckBox>
 #include <QComboBox>
 #include <QDoubleSpinBox>
 #include <QFormLayout>
 #include <QGroupBox>
 #include <QHBoxLayout>
+#include <QKeyEvent>
 #include <QLabel>
 #include <QLineEdit>
 #include <QPushButton>
 #include <QScrollArea>
 #include <QSpinBox>
+#include <QStringList>
 #include <QVBoxLayout>
 
 #include <cmath>
@@ -21,10 +24,24 @@
 namespace qnav {
 
 namespace {
-constexpr const char* kResetMark = " \u27F2";  // marks keys that act after "Reset learning"
-
 double boundFor(double v) {
     return std::isfinite(v) ? v : (v > 0 ? 1e9 : -1e9);
+}
+
+/// Digits after the point that show `value` whole, from the key's usual `decimals` up to 6 (a
+/// value set elsewhere, 0.125 in a 2-decimal field, is shown as it is, not rounded).
+int decimalsShowing(double value, int decimals) {
+    for (int d = decimals; d < 6; ++d)
+        if (std::abs(value * std::pow(10.0, d) - std::round(value * std::pow(10.0, d))) < 1e-9)
+            return d;
+    return 6;
+}
+
+QString namesOf(const std::vector<const ParamSpec*>& keys) {
+    QStringList names;
+    for (const ParamSpec* spec : keys)
+        names << QString::fromStdString(spec->displayName);
+    return names.join(", ");
 }
 }  // namespace
 
@@ -53,18 +70,26 @@ ParametersPanel::ParametersPanel(QWidget* parent) : QWidget(parent) {
             applyPreset(presetBox_->currentText());
     });
 
-    resetBanner_ = new QWidget;
-    auto* bannerLayout = new QHBoxLayout(resetBanner_);
+    auto* legend = new QLabel(
+        tr("%1 acts from the next episode   %2 acts after Reset learning")
+            .arg(timingMark(ParamTiming::NextEpisode), timingMark(ParamTiming::AfterReset)));
+    legend->setObjectName("timingLegend");
+    legend->setWordWrap(true);
+    outer->addWidget(legend);
+
+    pendingBanner_ = new QWidget;
+    pendingBanner_->setObjectName("pendingBanner");
+    auto* bannerLayout = new QHBoxLayout(pendingBanner_);
     bannerLayout->setContentsMargins(6, 4, 6, 4);
-    auto* bannerText = new QLabel(tr("Changed parameters marked %1 act after Reset learning.")
-                                      .arg(QString::fromUtf8(kResetMark).trimmed()));
-    bannerText->setWordWrap(true);
-    bannerLayout->addWidget(bannerText, 1);
+    pendingLabel_ = new QLabel;
+    pendingLabel_->setWordWrap(true);
+    bannerLayout->addWidget(pendingLabel_, 1);
     auto* resetButton = new QPushButton(tr("Reset learning"));
+    resetButton_ = resetButton;
     bannerLayout->addWidget(resetButton);
-    resetBanner_->setStyleSheet("background: #fff2c0; border-radius: 4px;");
-    resetBanner_->hide();
-    outer->addWidget(resetBanner_);
+    pendingBanner_->setStyleSheet("background: #fff2c0; border-radius: 4px;");
+    pendingBanner_->hide();
+    outer->addWidget(pendingBanner_);
     connect(resetButton, &QPushButton::clicked, this, &ParametersPanel::resetLearningRequested);
 
     errorLabel_ = new QLabel;
@@ -89,22 +114,28 @@ ParametersPanel::ParametersPanel(QWidget* parent) : QWidget(parent) {
             innerLayout->addWidget(box);
             groups[spec.group] = form;
         }
-        QString labelText = QString::fromStdString(spec.key);
-        if (!spec.unit.empty())
-            labelText += QStringLiteral(" (%1)").arg(QString::fromStdString(spec.unit));
-        if (spec.needsReset)
-            labelText += QString::fromUtf8(kResetMark);
+        QString labelText = QString::fromStdString(spec.displayName);
+        if (spec.timing != ParamTiming::Now)
+            labelText += " " + timingMark(spec.timing);
         auto* label = new QLabel(labelText);
-        const QString tip = QString::fromStdString(spec.description) + "\n" +
-                            tr("Allowed: %1").arg(QString::fromStdString(spec.boundsText())) +
-                            (spec.needsReset ? "\n" + tr("Acts after Reset learning.") : QString());
+        label->setObjectName(QString::fromStdString("label_" + spec.key));
+        const QString tip =
+            QStringLiteral("<b>%1</b> (<tt>%2</tt>)<br>%3<br>%4<br>%5")
+                .arg(QString::fromStdString(spec.displayName).toHtmlEscaped(),
+                     QString::fromStdString(spec.key),
+                     QString::fromStdString(spec.description).toHtmlEscaped(),
+                     tr("Range: %1").arg(QString::fromStdString(spec.rangeText())).toHtmlEscaped(),
+                     tr("Acts %1.").arg(QString::fromStdString(timingText(spec.timing))));
         label->setToolTip(tip);
+        const QString unitSuffix =
+            spec.unit.empty() ? QString() : " " + QString::fromStdString(spec.unit);
         QWidget* editor = nullptr;
         const std::string key = spec.key;
         switch (spec.kind) {
             case ParamSpec::Kind::Real: {
                 auto* box = new QDoubleSpinBox;
-                box->setDecimals(4);
+                box->setDecimals(spec.decimals);
+                box->setSuffix(unitSuffix);
                 box->setRange(boundFor(spec.minimum), boundFor(spec.maximum));
                 box->setSingleStep(spec.maximum <= 1.0 ? 0.05 : (spec.unit == "mm" ? 10 : 1));
                 box->setKeyboardTracking(false);
@@ -121,6 +152,7 @@ ParametersPanel::ParametersPanel(QWidget* parent) : QWidget(parent) {
                     editor = line;
                 } else {
                     auto* box = new QSpinBox;
+                    box->setSuffix(unitSuffix);
                     box->setRange(static_cast<int>(spec.minimum),
                                   static_cast<int>(std::min(spec.maximum, 2e9)));
                     box->setKeyboardTracking(false);
@@ -149,6 +181,10 @@ ParametersPanel::ParametersPanel(QWidget* parent) : QWidget(parent) {
         }
         editor->setToolTip(tip);
         editor->setObjectName(QString::fromStdString("param_" + key));
+        if (qobject_cast<QAbstractSpinBox*>(editor) || qobject_cast<QLineEdit*>(editor))
+            editor->installEventFilter(this);
+        else
+            editor->setFocusPolicy(Qt::TabFocus);  // a click does not take Space from the run
         editors_[key] = editor;
         groups[spec.group]->addRow(label, editor);
     }
@@ -156,6 +192,23 @@ ParametersPanel::ParametersPanel(QWidget* parent) : QWidget(parent) {
     scroll->setWidget(inner);
     outer->addWidget(scroll, 1);
     refreshEditors();
+}
+
+bool ParametersPanel::eventFilter(QObject* watched, QEvent* event) {
+    if (event->type() != QEvent::KeyPress)
+        return QWidget::eventFilter(watched, event);
+    auto* editor = qobject_cast<QWidget*>(watched);
+    const int key = static_cast<QKeyEvent*>(event)->key();
+    if (!editor || (key != Qt::Key_Return && key != Qt::Key_Enter && key != Qt::Key_Escape))
+        return QWidget::eventFilter(watched, event);
+    if (key == Qt::Key_Escape) {
+        refreshEditors();  // the value the run has, not the half-typed one
+        errorLabel_->hide();
+    } else if (auto* spin = qobject_cast<QAbstractSpinBox*>(editor)) {
+        spin->interpretText();  // commits the text (valueChanged) before the focus goes
+    }
+    editor->clearFocus();  // a line edit commits on losing the focus (editingFinished)
+    return true;
 }
 
 QWidget* ParametersPanel::editorFor(const std::string& key) const {
@@ -168,8 +221,34 @@ void ParametersPanel::setParams(const SimulationParams& params) {
     refreshEditors();
 }
 
-void ParametersPanel::setResetPending(bool pending) {
-    resetBanner_->setVisible(pending);
+QString ParametersPanel::timingMark(ParamTiming timing) {
+    switch (timing) {
+        case ParamTiming::Now:
+            return {};
+        case ParamTiming::NextEpisode:
+            return QString::fromUtf8(kNextEpisodeMark);
+        case ParamTiming::AfterReset:
+            return QString::fromUtf8(kResetMark);
+    }
+    return {};
+}
+
+void ParametersPanel::setPendingKeys(const std::vector<const ParamSpec*>& nextEpisode,
+                                     const std::vector<const ParamSpec*>& afterReset) {
+    QStringList lines;
+    if (!nextEpisode.empty())
+        lines << tr("%1 %2: from the next episode.")
+                     .arg(timingMark(ParamTiming::NextEpisode), namesOf(nextEpisode));
+    if (!afterReset.empty())
+        lines << tr("%1 %2: after Reset learning.")
+                     .arg(timingMark(ParamTiming::AfterReset), namesOf(afterReset));
+    pendingLabel_->setText(lines.join("\n"));
+    resetButton_->setVisible(!afterReset.empty());
+    pendingBanner_->setVisible(!lines.isEmpty());
+}
+
+QString ParametersPanel::pendingText() const {
+    return pendingBanner_->isHidden() ? QString() : pendingLabel_->text();
 }
 
 void ParametersPanel::refreshEditors() {
@@ -177,9 +256,10 @@ void ParametersPanel::refreshEditors() {
     for (const auto& spec : parameterSpecs()) {
         QWidget* editor = editors_[spec.key];
         const QString value = QString::fromStdString(spec.get(params_));
-        if (auto* d = qobject_cast<QDoubleSpinBox*>(editor))
+        if (auto* d = qobject_cast<QDoubleSpinBox*>(editor)) {
+            d->setDecimals(decimalsShowing(value.toDouble(), spec.decimals));
             d->setValue(value.toDouble());
-        else if (auto* i = qobject_cast<QSpinBox*>(editor))
+        } else if (auto* i = qobject_cast<QSpinBox*>(editor))
             i->setValue(value.toInt());
         else if (auto* c = qobject_cast<QComboBox*>(editor))
             c->setCurrentText(value);

@@ -1,9 +1,60 @@
 #include "widgets/panels/TableViews.h"
 
+#include <QEvent>
 #include <QHeaderView>
 #include <QTableView>
 
+#include <algorithm>
+
 namespace qnav {
+
+namespace {
+
+/// Keeps a view's minimum size at wholeContentsSize() when the font changes.
+class WholeContentsKeeper : public QObject {
+  public:
+    explicit WholeContentsKeeper(QTableView* view) : QObject(view), view_(view) {
+        view->installEventFilter(this);
+    }
+    void refit() const {
+        const QSize whole = wholeContentsSize(*view_);
+        if (view_->minimumSize() != whole)
+            view_->setMinimumSize(whole);
+    }
+
+  protected:
+    bool eventFilter(QObject* watched, QEvent* event) override {
+        if (watched == view_ &&
+            (event->type() == QEvent::FontChange || event->type() == QEvent::StyleChange ||
+             event->type() == QEvent::Polish))
+            refit();
+        return QObject::eventFilter(watched, event);
+    }
+
+  private:
+    QTableView* view_;
+};
+
+}  // namespace
+
+QSize wholeContentsSize(const QTableView& view) {
+    const QAbstractItemModel* model = view.model();
+    if (!model)
+        return {0, 0};
+    const QHeaderView* top = view.horizontalHeader();
+    const QHeaderView* side = view.verticalHeader();
+    const QAbstractItemView& items = view;  // the size hints are public there
+    int widest = 0;
+    for (int c = 0; c < model->columnCount(); ++c)
+        widest = std::max({widest, items.sizeHintForColumn(c), top->sectionSizeHint(c)});
+    int rows = 0;
+    for (int r = 0; r < model->rowCount(); ++r)
+        rows += std::max(items.sizeHintForRow(r), side->sectionSizeHint(r));
+    const int frame = 2 * view.frameWidth();
+    const int sideWidth = side->isHidden() ? 0 : side->sizeHint().width();
+    const int topHeight = top->isHidden() ? 0 : top->sizeHint().height();
+    return {frame + sideWidth + widest * model->columnCount() + 2, frame + topHeight + rows + 2};
+}
 
 QTableView* makeTableView(QAbstractItemModel* model) {
     auto* view = new QTableView;
@@ -11,6 +62,15 @@ QTableView* makeTableView(QAbstractItemModel* model) {
     view->horizontalHeader()->setSectionResizeMode(QHeaderView::Stretch);
     view->verticalHeader()->setSectionResizeMode(QHeaderView::ResizeToContents);
     view->setSelectionMode(QAbstractItemView::SingleSelection);
+    view->setWordWrap(false);
+    view->setTextElideMode(Qt::ElideNone);
+    auto* keeper = new WholeContentsKeeper(view);
+    auto refit = [keeper] { keeper->refit(); };
+    QObject::connect(model, &QAbstractItemModel::modelReset, keeper, refit);
+    QObject::connect(model, &QAbstractItemModel::dataChanged, keeper, refit);
+    QObject::connect(model, &QAbstractItemModel::headerDataChanged, keeper, refit);
+    QObject::connect(model, &QAbstractItemModel::layoutChanged, keeper, refit);
+    keeper->refit();
     return view;
 }
 

@@ -30,6 +30,8 @@ class RobotItem : public QGraphicsItem {
     void paint(QPainter* painter, const QStyleOptionGraphicsItem* option, QWidget* widget) override;
 
     void setSnapshot(const RobotSnapshot& snapshot);
+    /// What is drawn now.
+    const RobotSnapshot& snapshot() const { return snapshot_; }
     /// Starts a short flash of `color` (red: collision, orange: backward move).
     void flash(const QColor& color);
     /// True while a flash is fading (the view keeps repainting until it ends).

@@ -1,6 +1,7 @@
 #include "widgets/session/LiveView.h"
 
 #include "core/runner/QTableCursor.h"
+#include "core/runner/StepReplay.h"
 #include "widgets/panels/ActionValueTableModel.h"
 #include "widgets/panels/DecisionText.h"
 #include "widgets/scene/MazeScene.h"
@@ -30,7 +31,22 @@ LiveView::LiveView(const Parts& parts, QObject* parent) : QObject(parent), parts
         if (running)
             goLive();
         refreshCharts(true);
+        updateStatus();  // no decisions per second when paused
+        updateRunIndicator();
     });
+    connect(c, &SimulationController::speedChanged, this, [this] { updateRunIndicator(); });
+    connect(c, &SimulationController::message, this, &LiveView::showMessage);
+    messageTimer_ = new QTimer(this);
+    messageTimer_->setSingleShot(true);
+    messageTimer_->setInterval(kMessageMs);
+    connect(messageTimer_, &QTimer::timeout, this, [this] {
+        if (parts_.message) {
+            parts_.message->clear();
+            parts_.message->hide();
+        }
+    });
+    if (parts_.message)
+        parts_.message->hide();
     connect(c, &SimulationController::episodeFinished, this,
             [this] { trailEpisode_ = static_cast<std::size_t>(-1); });
     if (parts_.timeline) {
@@ -60,6 +76,80 @@ LiveView::LiveView(const Parts& parts, QObject* parent) : QObject(parent), parts
     chartTimer_->start();
     parts_.scene->setMaze(c->maze());
     onReset();
+}
+
+LiveView::~LiveView() = default;
+
+QString LiveView::messageText() const {
+    return parts_.message && !parts_.message->isHidden() ? parts_.message->text() : QString();
+}
+
+void LiveView::showMessage(const QString& text) {
+    if (!parts_.message)
+        return;
+    parts_.message->setText(text);
+    parts_.message->setVisible(!text.isEmpty());
+    messageTimer_->start();
+}
+
+void LiveView::updateRunIndicator() {
+    if (!parts_.runIndicator)
+        return;
+    const auto* c = parts_.controller;
+    QString text, style;
+    if (scrubbing()) {
+        text = tr("\u23EA Replaying step %1").arg(scrubIndex_ + 1);
+        style = "background: #ffe0b0; color: #5a3000;";
+    } else if (c->isRunning()) {
+        text = tr("\u25B6 Running, %1").arg(SimulationController::speedLabel(c->speedIndex()));
+        style = "background: #c8f0c8; color: #0a4010;";
+    } else {
+        text = tr("\u23F8 Paused");
+        style = "background: #e4e4e4; color: #303030;";
+    }
+    parts_.runIndicator->setText(text);
+    parts_.runIndicator->setStyleSheet(
+        "QLabel { " + style + " padding: 1px 8px; border-radius: 3px; font-weight: bold; }");
+}
+
+void LiveView::runKey() {
+    if (scrubbing()) {
+        const int shown = scrubIndex_ + 1;
+        goLive();
+        showMessage(tr("Left the replay of step %1: back to live, running").arg(shown));
+    }
+    parts_.controller->toggleRun();
+}
+
+void LiveView::stepKey() {
+    if (!scrubbing()) {
+        parts_.controller->stepOnce();
+        return;
+    }
+    const int size = static_cast<int>(parts_.controller->simulation().history().size());
+    if (scrubIndex_ + 1 < size) {
+        showStep(scrubIndex_ + 1);
+        return;
+    }
+    goLive();
+    showMessage(tr("That was the last recorded step: back to live; N makes the next decision"));
+}
+
+void LiveView::previousStep() {
+    const int size = static_cast<int>(parts_.controller->simulation().history().size());
+    if (size == 0)
+        return;
+    showStep(scrubbing() ? std::max(0, scrubIndex_ - 1) : size - 1);
+}
+
+void LiveView::nextStep() {
+    if (!scrubbing())
+        return;
+    const int size = static_cast<int>(parts_.controller->simulation().history().size());
+    if (scrubIndex_ + 1 < size)
+        showStep(scrubIndex_ + 1);
+    else
+        goLive();
 }
 
 void LiveView::setShowTrail(bool on) {
@@ -93,13 +183,36 @@ void LiveView::showWholeRun() {
 
 void LiveView::onReset() {
     scrubIndex_ = -1;
+    replay_.reset();
+    replaySource_ = nullptr;
+    if (parts_.charts)
+        parts_.charts->setCursor(std::nullopt);
     series_.clearStepWindow();
     series_.clear();
     trailEpisode_ = static_cast<std::size_t>(-1);
     parts_.scene->trail()->clear();
-    if (parts_.decisionText)
-        parts_.decisionText->setHtml(tr("<i>No decision yet. Press Run (Space) or Step (N).</i>"));
     refreshAll();
+}
+
+void LiveView::showLiveDecision() {
+    if (!parts_.decisionText)
+        return;
+    const auto* c = parts_.controller;
+    const auto& sim = c->simulation();
+    if (!c->hasDecision()) {
+        // A reset or a new maze: the robot has sensed at its start, nothing is decided yet.
+        parts_.decisionText->setHtml(
+            tr("<i>Episode %1: no decision yet. The robot senses at its start (state %2). "
+               "Press Run (Space) or Step (N).</i>")
+                .arg(std::max(1, sim.episodeNumber()))
+                .arg(QString::fromStdString(stateVectorText(
+                    sim.encoder().label(sim.encoder().encode(sim.currentScan().grouped()))))));
+        return;
+    }
+    const auto& episode = sim.history().episodes().back();
+    parts_.decisionText->setHtml(decisionHtml(c->lastDecision(), c->lastDecisionScan(),
+                                              sim.encoder(), c->params(), episode.episode,
+                                              static_cast<int>(episode.stepCount)));
 }
 
 void LiveView::onFrame() {
@@ -119,14 +232,8 @@ void LiveView::onStepped() {
             parts_.scene->robot()->flash(QColor(230, 30, 30));
         else if (r.action == Action::Backward)
             parts_.scene->robot()->flash(QColor(255, 150, 0));
-        if (parts_.decisionText) {
-            const auto& sim = c->simulation();
-            const auto& episode = sim.history().episodes().back();
-            parts_.decisionText->setHtml(decisionHtml(c->lastDecision(), c->lastDecisionScan(),
-                                                      sim.encoder(), c->params(), episode.episode,
-                                                      static_cast<int>(episode.stepCount)));
-        }
     }
+    showLiveDecision();
     updateTables();
     updateStatus();
     updateTimeline();
@@ -145,7 +252,10 @@ void LiveView::updateRobot() {
     if (scrubbing()) {
         const auto& step = c->simulation().history().steps()[static_cast<std::size_t>(scrubIndex_)];
         snapshot.pose = {{step.xM, step.yM}, degToRad(step.headingDeg)};
-        snapshot.scan = c->simulation().idealScanAt(snapshot.pose);
+        // The scan the decision was taken from, noise and all, when the run can re-create it.
+        const auto replayed = replayedStep();
+        snapshot.scan =
+            replayed ? replayed->scanBefore : c->simulation().idealScanAt(snapshot.pose);
         // The logged readings decide the rings, not the noise-free redraw.
         const double minimum =
             std::min({step.readingsMm[0], step.readingsMm[1], step.readingsMm[2]});
@@ -219,6 +329,27 @@ void LiveView::updateStatus() {
         return;
     const auto* c = parts_.controller;
     const auto& sim = c->simulation();
+    updateRunIndicator();
+    if (scrubbing()) {
+        // Everything about the replayed step, nothing of the live one.
+        const auto index = static_cast<std::size_t>(scrubIndex_);
+        const auto& history = sim.history();
+        const auto& step = history.steps()[index];
+        const auto& episode = history.episodes()[history.episodeOfStep(index)];
+        parts_.status->setText(
+            tr("Replaying step %1 of %2 (episode %3 \u00B7 step %4) \u00B7 \u03C4 %5 \u00B7 "
+               "state %6 \u00B7 action %7 \u00B7 reward %8 \u2014 Left/Right step, Live "
+               "returns")
+                .arg(index + 1)
+                .arg(history.size())
+                .arg(episode.episode)
+                .arg(index - episode.firstStep + 1)
+                .arg(step.tau, 0, 'f', 3)
+                .arg(QString::fromStdString(stateVectorText(sim.encoder().label(step.state))))
+                .arg(QString::fromUtf8(actionLetter(step.action).data()))
+                .arg(step.reward));
+        return;
+    }
     QString text = tr("Episode %1 \u00B7 step %2 \u00B7 \u03C4 %3")
                        .arg(std::max(1, sim.episodeNumber()))
                        .arg(sim.stepInEpisode())
@@ -235,11 +366,6 @@ void LiveView::updateStatus() {
     text += tr(" \u00B7 escapes %1").arg(c->escapes());
     if (c->isRunning() && c->decisionsPerSecond() > 0)
         text += tr(" \u00B7 %1 decisions/s").arg(c->decisionsPerSecond(), 0, 'f', 0);
-    if (scrubbing())
-        text = tr("Replaying step %1 of %2 \u2014 press Live to return \u00B7 ")
-                   .arg(scrubIndex_ + 1)
-                   .arg(sim.history().size()) +
-               text;
     parts_.status->setText(text);
 }
 
@@ -284,6 +410,42 @@ void LiveView::showStep(int index) {
     updateTables();
     updateStatus();
     updateTimeline();
+    showReplayedDecision();
+    if (parts_.charts) {
+        const std::size_t episode = history.episodeOfStep(static_cast<std::size_t>(index));
+        parts_.charts->setCursor(
+            std::make_pair(static_cast<double>(index + 1), history.episodes()[episode].episode));
+    }
+}
+
+std::optional<ReplayedStep> LiveView::replayedStep() {
+    if (!scrubbing())
+        return std::nullopt;
+    const Simulation& sim = parts_.controller->simulation();
+    if (!replay_ || replaySource_ != &sim) {
+        replay_ = std::make_unique<StepReplay>(sim);
+        replaySource_ = &sim;
+    }
+    return replay_->at(static_cast<std::size_t>(scrubIndex_));
+}
+
+void LiveView::showReplayedDecision() {
+    if (!parts_.decisionText)
+        return;
+    const auto replayed = replayedStep();
+    if (!replayed) {
+        parts_.decisionText->setHtml(
+            tr("<i>Step %1 cannot be re-created here (the run was restored without the steps "
+               "before it).</i>")
+                .arg(scrubIndex_ + 1));
+        return;
+    }
+    parts_.decisionText->setHtml(
+        tr("<p style=\"background:#ffe0b0\"><b>Replaying</b> step %1 of the run</p>")
+            .arg(scrubIndex_ + 1) +
+        decisionHtml(replayed->detail, replayed->scanBefore,
+                     parts_.controller->simulation().encoder(), replayed->params, replayed->episode,
+                     static_cast<int>(replayed->stepInEpisode)));
 }
 
 void LiveView::goLive() {
@@ -291,6 +453,9 @@ void LiveView::goLive() {
         return;
     scrubIndex_ = -1;
     trailEpisode_ = static_cast<std::size_t>(-1);
+    if (parts_.charts)
+        parts_.charts->setCursor(std::nullopt);
+    showLiveDecision();
     refreshAll();
 }
 

@@ -4,6 +4,7 @@
 // status line; and the timeline, which scrubs back through the recorded steps and shows the robot,
 // cones and Q-table as they were, until "Live" returns to the running simulation.
 
+#include "core/runner/StepReplay.h"
 #include "widgets/charts/HistoryCharts.h"
 #include "widgets/charts/HistorySeries.h"
 
@@ -13,6 +14,8 @@
 #include <QPointer>
 #include <QTimer>
 #include <functional>
+#include <memory>
+#include <optional>
 
 class QLabel;
 class QPushButton;
@@ -22,6 +25,7 @@ class QTextBrowser;
 namespace qnav {
 
 class MazeScene;
+class Simulation;
 class ActionValueTableModel;
 class SimulationController;
 
@@ -38,14 +42,24 @@ class LiveView : public QObject {
         QPushButton* liveButton = nullptr;
         QLabel* timelineLabel = nullptr;
         QLabel* status = nullptr;
+        /// "Running" / "Paused" / "Replaying", always in view (the status bar's left end).
+        QLabel* runIndicator = nullptr;
+        /// The last thing an action said ("Saved ...", "Cannot run: ..."), for kMessageMs.
+        QLabel* message = nullptr;
         /// Which charts are on screen (bits of HistoryCharts::figureBit); only those refresh.
         std::function<unsigned()> visibleFigures;
     };
     static constexpr int kChartRefreshMs = 250;
+    static constexpr int kMessageMs = 10000;
 
     LiveView(const Parts& parts, QObject* parent = nullptr);
+    ~LiveView() override;
 
     bool scrubbing() const { return scrubIndex_ >= 0; }
+    /// The replayed step (0-based), -1 when live.
+    int scrubIndex() const { return scrubIndex_; }
+    /// The message shown now, empty when none.
+    QString messageText() const;
     const HistorySeries& series() const { return series_; }
     void setShowTrail(bool on);
     /// Redraws everything now (charts included), e.g. before a screenshot.
@@ -62,6 +76,18 @@ class LiveView : public QObject {
     /// Shows recorded step `index` (0-based) instead of the live robot.
     void showStep(int index);
     void goLive();
+    /// Shows `text` where the user looks (the status bar's message), for kMessageMs.
+    void showMessage(const QString& text);
+
+    // The run keys, which act on the replay while one is shown and never make a hidden step.
+    /// Space: run / pause; during a replay, back to live and run (and says so).
+    void runKey();
+    /// N: one decision; during a replay, the next recorded step, or back to live after the last.
+    void stepKey();
+    /// Left / Right: the previous / next recorded step (Left from live replays the last one;
+    /// Right after the last returns to live).
+    void previousStep();
+    void nextStep();
 
   private slots:
     void onFrame();
@@ -75,12 +101,23 @@ class LiveView : public QObject {
     void updateStatus();
     void updateTimeline();
     void refreshCharts(bool force);
+    void updateRunIndicator();
+    /// "This step" for the replayed step, re-created whole from the run's journal.
+    void showReplayedDecision();
+    /// "This step" for the live run: its last decision, or "no decision yet" after a reset.
+    void showLiveDecision();
+    /// The replayed step re-created, or none (live, or the run cannot re-create it).
+    std::optional<ReplayedStep> replayedStep();
 
     Parts parts_;
     HistorySeries series_;
     QElapsedTimer chartClock_;
     QTimer* chartTimer_ = nullptr;  ///< refreshes the charts as an event of its own
     int scrubIndex_ = -1;
+    /// Re-creates replayed steps; made for the controller's current simulation.
+    std::unique_ptr<StepReplay> replay_;
+    const Simulation* replaySource_ = nullptr;
+    QTimer* messageTimer_ = nullptr;
     std::size_t trailEpisode_ = static_cast<std::size_t>(-1);
     std::size_t trailSteps_ = 0;
     bool showTrail_ = true;

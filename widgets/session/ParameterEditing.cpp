@@ -10,14 +10,15 @@ ParameterEditing::ParameterEditing(SimulationController* controller, ParametersP
                                    RewardTablesPanel* rewards, QObject* parent)
     : QObject(parent), controller_(controller), parameters_(parameters), rewards_(rewards) {
     connect(parameters_, &ParametersPanel::paramsEdited, controller_,
-            [this](const SimulationParams& p) {
-                controller_->setParams(p);
-                parameters_->setResetPending(controller_->resetPending());
-            });
+            [this](const SimulationParams& p) { controller_->setParams(p); });
     connect(parameters_, &ParametersPanel::resetLearningRequested, controller_,
             &SimulationController::resetLearning);
-    connect(controller_, &SimulationController::learningReset, parameters_,
-            [this] { parameters_->setResetPending(false); });
+    // What waits changes with an edit, a new episode (stepped) and a reset.
+    connect(controller_, &SimulationController::paramsChanged, this,
+            &ParameterEditing::showPending);
+    connect(controller_, &SimulationController::stepped, this, &ParameterEditing::showPending);
+    connect(controller_, &SimulationController::learningReset, this,
+            &ParameterEditing::showPending);
 
     connect(rewards_, &RewardTablesPanel::rewardsEdited, controller_,
             [this](const RewardTables& edited) {
@@ -33,12 +34,18 @@ ParameterEditing::ParameterEditing(SimulationController* controller, ParametersP
                 SimulationParams p = controller_->params();
                 p.rewards = paper;
                 controller_->setParams(p);
+                parameters_->setParams(p);
             });
+}
+
+void ParameterEditing::showPending() {
+    parameters_->setPendingKeys(controller_->pendingKeys(ParamTiming::NextEpisode),
+                                controller_->pendingKeys(ParamTiming::AfterReset));
 }
 
 void ParameterEditing::showParams(const SimulationParams& params) {
     parameters_->setParams(params);
-    parameters_->setResetPending(false);
+    parameters_->setPendingKeys({}, {});
     rewards_->setTables(params.rewards);
 }
 

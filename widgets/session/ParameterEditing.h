@@ -25,6 +25,9 @@ class ParameterEditing : public QObject {
     void showParams(const SimulationParams& params);
 
   private:
+    /// The parameter panel's banner: what waits for the next episode or a reset.
+    void showPending();
+
     SimulationController* controller_;
     ParametersPanel* parameters_;
     RewardTablesPanel* rewards_;

@@ -1,7 +1,5 @@
 #include "widgets/session/SimulationController.h"
 
-#include "core/config/ParamRegistry.h"
-
 #include <algorithm>
 #include <cmath>
 
@@ -30,7 +28,6 @@ SimulationController::~SimulationController() = default;
 
 void SimulationController::clearRunCounters() {
     escapes_ = 0;
-    resetPending_ = false;
 }
 
 void SimulationController::adoptSimulation(std::unique_ptr<Simulation> next) {
@@ -81,8 +78,19 @@ void SimulationController::replaceMazeKeepingLearning(const Maze& maze, const QS
 void SimulationController::setParams(const SimulationParams& params) {
     params_ = params;
     simulation_->updateParams(params);
-    resetPending_ = resetNeededToApply(simulation_->learningRunParams(), params);
     emit paramsChanged();
+}
+
+std::vector<const ParamSpec*> SimulationController::pendingKeys(ParamTiming timing) const {
+    switch (timing) {
+        case ParamTiming::Now:
+            return {};
+        case ParamTiming::NextEpisode:
+            return changedKeys(simulation_->episodeParams(), params_, timing);
+        case ParamTiming::AfterReset:
+            return changedKeys(simulation_->learningRunParams(), params_, timing);
+    }
+    return {};
 }
 
 void SimulationController::setRunBlocker(const QString& reason) {
@@ -96,6 +104,7 @@ void SimulationController::run() {
         return;
     if (!runBlocker_.isEmpty()) {
         emit message(tr("Cannot run: %1").arg(runBlocker_));
+        emit runRefused();
         return;
     }
     running_ = true;
@@ -165,6 +174,16 @@ void SimulationController::setSpeedIndex(int index) {
     emit speedChanged(index);
 }
 
+bool SimulationController::animatingMove() const {
+    return !substepPoses_.empty() && substepCursor_ < substepPoses_.size();
+}
+
+SonarScan SimulationController::displayScan() const {
+    if (animatingMove())
+        return simulation_->idealScanAt(displayPose());
+    return simulation_->currentScan();
+}
+
 Pose2 SimulationController::displayPose() const {
     if (substepCursor_ > 0 && substepCursor_ <= substepPoses_.size())
         return substepPoses_[substepCursor_ - 1];
@@ -194,11 +213,29 @@ bool SimulationController::decide(bool animate) {
             ++escapes_;
         const auto& episode = simulation_->history().episodes().back();
         emit episodeFinished(episode.episode, episode.escaped, static_cast<int>(episode.stepCount));
-        if (pauseAtEpisodeEnd_ && simulation_->episodeNumber() >= params_.episodes)
+        const bool pausing = pauseAtEpisodeEnd_ && simulation_->episodeNumber() >= params_.episodes;
+        announceEpisodeEnd(pausing);
+        if (pausing)
             return false;
     }
     (void)record;
     return true;
+}
+
+void SimulationController::announceEpisodeEnd(bool pausing) {
+    const auto& episode = simulation_->history().episodes().back();
+    const QString how =
+        episode.escaped
+            ? tr("Episode %1: escaped in %2 steps.").arg(episode.episode).arg(episode.stepCount)
+            : tr("Episode %1: step limit reached (%2 steps).")
+                  .arg(episode.episode)
+                  .arg(episode.stepCount);
+    const QString next = pausing
+                             ? tr("All %1 episode(s) done; paused. Space runs episode %2.")
+                                   .arg(params_.episodes)
+                                   .arg(episode.episode + 1)
+                             : tr("Episode %1 begins at the next step.").arg(episode.episode + 1);
+    emit message(how + " " + next);
 }
 
 void SimulationController::onFrameTimer() {
@@ -269,11 +306,8 @@ void SimulationController::advanceFrame(double wallSeconds) {
     if (decisions > 0)
         emit stepped();
     emit frameAdvanced();
-    if (!keepRunning) {
-        pause();
-        emit message(tr("All %1 episode(s) done. Press Run to continue with another episode.")
-                         .arg(params_.episodes));
-    }
+    if (!keepRunning)
+        pause();  // decide() has said why
 }
 
 }  // namespace qnav

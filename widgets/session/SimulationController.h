@@ -6,6 +6,7 @@
 // the GUI thread on purpose: a run stays one deterministic sequence, and the views read it without
 // locks or copies.
 
+#include "core/config/ParamRegistry.h"
 #include "core/maze/Maze.h"
 #include "core/runner/Simulation.h"
 
@@ -54,10 +55,13 @@ class SimulationController : public QObject {
     void replaceMazeKeepingLearning(const Maze& maze, const QString& path);
     const Maze& maze() const { return maze_; }
     QString mazePath() const { return mazePath_; }
-    /// New parameters. Those that need a reset are kept pending until resetLearning().
+    /// New parameters. Each acts when its ParamSpec::timing says: at once, from the next
+    /// episode, or after resetLearning(); until then it is pending.
     void setParams(const SimulationParams& params);
     const SimulationParams& params() const { return params_; }
-    bool resetPending() const { return resetPending_; }
+    /// The edited keys of `timing` that the run does not use yet (registry order).
+    std::vector<const ParamSpec*> pendingKeys(ParamTiming timing) const;
+    bool resetPending() const { return !pendingKeys(ParamTiming::AfterReset).empty(); }
     Simulation& simulation() { return *simulation_; }
     const Simulation& simulation() const { return *simulation_; }
 
@@ -76,8 +80,12 @@ class SimulationController : public QObject {
     // --- what to draw -----------------------------------------------------------------------
     /// The robot pose to draw now: mid-motion while a move is being animated.
     Pose2 displayPose() const;
-    /// The scan that goes with displayPose() (the last one taken).
-    const SonarScan& displayScan() const { return simulation_->currentScan(); }
+    /// The scan that goes with displayPose(): the last one taken, or while a move is being
+    /// animated, the noise-free scan at the pose drawn (the robot senses only between moves, but
+    /// cones must never reach through walls the drawn robot has come close to).
+    SonarScan displayScan() const;
+    /// True while a move's sub-steps are being shown (displayPose() is between two decisions).
+    bool animatingMove() const;
     bool hasDecision() const { return hasDecision_; }
     const DecisionDetail& lastDecision() const { return lastDecision_; }
     /// The scan the last decision was taken from (before its move).
@@ -111,13 +119,15 @@ class SimulationController : public QObject {
     void paramsChanged();
     void speedChanged(int index);
     void episodeFinished(int episode, bool escaped, int steps);
+    /// Running was asked for and refused (runBlocker()); message() says why.
+    void runRefused();
     void message(const QString& text);
 
   private slots:
     void onFrameTimer();
 
   private:
-    /// A new run: no escapes counted, no parameter change waiting for a reset.
+    /// A new run: no escapes counted.
     void clearRunCounters();
     /// Makes `next` the simulation, forgetting the last decision's animation.
     void adoptSimulation(std::unique_ptr<Simulation> next);
@@ -127,11 +137,12 @@ class SimulationController : public QObject {
     void announceRestart(bool learningToo);
     /// One decision; records its sub-step poses when `animate`. Returns false at a pause point.
     bool decide(bool animate);
+    /// Says how the episode that just ended ended, and what Space does next.
+    void announceEpisodeEnd(bool pausing);
 
     Maze maze_;
     QString mazePath_;
     SimulationParams params_;
-    bool resetPending_ = false;
     std::unique_ptr<Simulation> simulation_;
     QTimer frameTimer_;
     QElapsedTimer frameClock_;

@@ -22,12 +22,14 @@
 #include <QCloseEvent>
 #include <QDockWidget>
 #include <QFileInfo>
+#include <QGuiApplication>
 #include <QHBoxLayout>
 #include <QLabel>
 #include <QMenuBar>
 #include <QMessageBox>
 #include <QMimeData>
 #include <QPushButton>
+#include <QScreen>
 #include <QSettings>
 #include <QSlider>
 #include <QStatusBar>
@@ -35,6 +37,8 @@
 #include <QTextBrowser>
 #include <QToolBar>
 #include <QVBoxLayout>
+
+#include <algorithm>
 
 namespace qnav {
 
@@ -49,7 +53,18 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
     buildCentral();
     buildDocks();
 
+    // The status bar: the run's state, then what the last action said, then the numbers. All
+    // permanent widgets, so that a message never hides the numbers, nor they the message.
+    runIndicator_ = new QLabel;
+    runIndicator_->setObjectName("runIndicator");
+    statusBar()->addPermanentWidget(runIndicator_);
+    messageLabel_ = new QLabel;
+    messageLabel_->setObjectName("statusMessage");
+    messageLabel_->setStyleSheet(
+        "QLabel { background: #fff2c0; color: #202020; padding: 1px 6px; border-radius: 3px; }");
+    statusBar()->addPermanentWidget(messageLabel_);
     statusLabel_ = new QLabel;
+    statusLabel_->setObjectName("statusText");
     statusBar()->addPermanentWidget(statusLabel_, 1);
     LiveView::Parts parts;
     parts.controller = controller_;
@@ -61,6 +76,8 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
     parts.liveButton = liveButton_;
     parts.timelineLabel = timelineLabel_;
     parts.status = statusLabel_;
+    parts.runIndicator = runIndicator_;
+    parts.message = messageLabel_;
     parts.visibleFigures = [this] { return chartsPanel_->visibleFigures(); };
     liveView_ = new LiveView(parts, this);
     connect(chartsPanel_, &QTabWidget::currentChanged, liveView_, &LiveView::refreshChartsNow);
@@ -71,10 +88,7 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
     presentation_ = new PresentationMode(this, scene_, chartsPanel_->charts(), liveView_);
 
     buildActions();
-    connect(files_, &SessionFiles::statusMessage, this,
-            [this](const QString& m) { statusBar()->showMessage(m, 5000); });
-    connect(controller_, &SimulationController::message, this,
-            [this](const QString& m) { statusBar()->showMessage(m, 8000); });
+    connect(files_, &SessionFiles::statusMessage, liveView_, &LiveView::showMessage);
     connect(controller_, &SimulationController::mazeChanged, this, [this] {
         const QString name = QString::fromStdString(controller_->maze().name);
         setWindowTitle(
@@ -102,6 +116,16 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
                             .files = files_,
                             .parameters = parameterEditing_,
                             .chosenStates = chartsPanel_->charts()->chosenStatesChart()});
+    // In edit mode the arrow keys nudge the selection.
+    connect(editor_->editAction(), &QAction::toggled, this, [this](bool editing) {
+        for (QAction* a : historyKeys_)
+            a->setEnabled(!editing);
+        // Ctrl+S saves what is being edited: the maze in edit mode, else the experiment.
+        const QKeySequence save(QKeySequence::Save), mazeOnly(tr("Ctrl+Alt+S"));
+        saveExperimentAction_->setShortcut(editing ? QKeySequence() : save);
+        editor_->saveMazeAction()->setShortcuts(editing ? QList<QKeySequence>{save, mazeOnly}
+                                                        : QList<QKeySequence>{mazeOnly});
+    });
 }
 
 MainWindow::~MainWindow() = default;
@@ -128,6 +152,7 @@ void MainWindow::buildCentral() {
     liveButton_ = new QPushButton(tr("Live"));
     liveButton_->setObjectName("liveButton");
     liveButton_->setToolTip(tr("Back to the running simulation"));
+    liveButton_->setFocusPolicy(Qt::NoFocus);  // Space stays the run key after a click
     timelineRow->addWidget(timelineTitle);
     timelineRow->addWidget(timeline_, 1);
     timelineRow->addWidget(timelineLabel_);
@@ -180,6 +205,34 @@ void MainWindow::buildDocks() {
     resizeDocks({chartsDock}, {300}, Qt::Vertical);
     resizeDocks({paramsDock, qDock}, {330, 470}, Qt::Horizontal);
     resizeDocks({qDock, rewardsDock, decisionDock}, {200, 190, 260}, Qt::Vertical);
+    paramsDock_ = paramsDock;
+    qDock_ = qDock;
+    rewardsDock_ = rewardsDock;
+    decisionDock_ = decisionDock;
+    chartsDock_ = chartsDock;
+}
+
+void MainWindow::arrangeDocksFor(const QSize& available) {
+    // Below these sizes the docks of the full layout do not all fit whole: some share a place as
+    // tabs (each one click away) rather than be cut off or squeezed until numbers wrap.
+    const bool narrow = available.width() < 1300;
+    const bool low = available.height() < 850;
+    if (narrow) {
+        addDockWidget(Qt::RightDockWidgetArea, paramsDock_);
+        tabifyDockWidget(rewardsDock_, paramsDock_);
+    }
+    if (low || narrow) {
+        tabifyDockWidget(rewardsDock_, decisionDock_);
+        decisionDock_->raise();  // This step is what a class reads while the robot runs
+    }
+    const int chartsHeight = low ? std::max(200, available.height() / 4) : 300;
+    resizeDocks({chartsDock_}, {chartsHeight}, Qt::Vertical);
+    const int rightWidth = std::max(qDock_->widget()->minimumSizeHint().width() + 12,
+                                    narrow ? available.width() / 2 : 470);
+    if (narrow)
+        resizeDocks({qDock_}, {rightWidth}, Qt::Horizontal);
+    else
+        resizeDocks({paramsDock_, qDock_}, {330, rightWidth}, Qt::Horizontal);
 }
 
 void MainWindow::buildActions() {
@@ -192,8 +245,8 @@ void MainWindow::buildActions() {
     file->addSeparator();
     file->addAction(tr("Open e&xperiment\u2026"), QKeySequence(tr("Ctrl+Shift+O")), files_,
                     &SessionFiles::chooseAndOpenExperiment);
-    file->addAction(tr("&Save experiment\u2026"), QKeySequence::Save, files_,
-                    &SessionFiles::chooseAndSaveExperiment);
+    saveExperimentAction_ = file->addAction(tr("&Save experiment\u2026"), QKeySequence::Save,
+                                            files_, &SessionFiles::chooseAndSaveExperiment);
     file->addSeparator();
     file->addAction(tr("Export &steps.csv\u2026"), QKeySequence(tr("Ctrl+E")), files_,
                     &SessionFiles::chooseAndExportStepsCsv);
@@ -204,12 +257,22 @@ void MainWindow::buildActions() {
     file->addAction(tr("&Quit"), QKeySequence::Quit, this, &QWidget::close);
 
     QMenu* runMenu = menuBar()->addMenu(tr("&Run"));
-    runAction_ = runMenu->addAction(tr("&Run / Pause"), QKeySequence(Qt::Key_Space), controller_,
-                                    &SimulationController::toggleRun);
+    // Space and N go through the live view, which knows whether a replay is shown.
+    runAction_ = runMenu->addAction(tr("&Run / Pause"), QKeySequence(Qt::Key_Space), liveView_,
+                                    &LiveView::runKey);
     runAction_->setCheckable(true);
     connect(controller_, &SimulationController::runningChanged, runAction_, &QAction::setChecked);
-    QAction* step = runMenu->addAction(tr("&Step one decision"), QKeySequence(Qt::Key_N),
-                                       controller_, &SimulationController::stepOnce);
+    // A refused run leaves the button up (the toggle checked it).
+    connect(controller_, &SimulationController::runRefused, this,
+            [this] { runAction_->setChecked(controller_->isRunning()); });
+    QAction* step = runMenu->addAction(tr("&Step one decision"), QKeySequence(Qt::Key_N), liveView_,
+                                       &LiveView::stepKey);
+    QAction* previous =
+        runMenu->addAction(tr("Replay the &previous step"), QKeySequence(Qt::Key_Left), liveView_,
+                           &LiveView::previousStep);
+    QAction* next = runMenu->addAction(tr("Replay the ne&xt step"), QKeySequence(Qt::Key_Right),
+                                       liveView_, &LiveView::nextStep);
+    historyKeys_ = {previous, next};
     QAction* resetEpisode = runMenu->addAction(tr("Reset &episode"), QKeySequence(tr("Ctrl+R")),
                                                controller_, &SimulationController::resetEpisode);
     QAction* resetLearning = runMenu->addAction(tr("Reset &learning (clear the Q-table)"),
@@ -255,6 +318,8 @@ void MainWindow::buildActions() {
         viewMenu->addAction(d->toggleViewAction());
 
     QMenu* help = menuBar()->addMenu(tr("&Help"));
+    help->addAction(tr("&Keyboard shortcuts"), QKeySequence(Qt::Key_F1), this,
+                    &MainWindow::showShortcuts);
     help->addAction(tr("&About QNav"), this, &MainWindow::showAbout);
     help->addAction(tr("About &Qt"), qApp, &QApplication::aboutQt);
     helpMenuAction_ = help->menuAction();
@@ -303,9 +368,41 @@ void MainWindow::rebuildRecentMenu() {
 void MainWindow::restoreSettings() {
     QSettings settings;
     resize(1500, 950);
-    restoreGeometry(settings.value("geometry").toByteArray());
-    restoreState(settings.value("windowState").toByteArray());
-    controller_->setSpeedIndex(settings.value("speed", controller_->speedIndex()).toInt());
+    const QScreen* screen = this->screen() ? this->screen() : QGuiApplication::primaryScreen();
+    const QSize available = screen ? screen->availableGeometry().size() : QSize(1500, 950);
+    const bool restored = restoreGeometry(settings.value("geometry").toByteArray());
+    // A layout saved on a larger screen does not fit this one: lay the docks out afresh.
+    const bool fits = restored && frameGeometry().width() <= available.width() &&
+                      frameGeometry().height() <= available.height();
+    if (!fits || !restoreState(settings.value("windowState").toByteArray()))
+        arrangeDocksFor(available);
+    fitToScreen();
+    // "As fast as possible" is a choice for one run, not a way to start the next session.
+    const int fastest = static_cast<int>(SimulationController::speeds().size()) - 1;
+    controller_->setSpeedIndex(
+        std::min(settings.value("speed", controller_->speedIndex()).toInt(), fastest - 1));
+}
+
+void MainWindow::fitToScreen() {
+    const QScreen* screen = this->screen() ? this->screen() : QGuiApplication::primaryScreen();
+    if (!screen)
+        return;
+    const QRect available = screen->availableGeometry();
+    // The frame (title bar, borders) comes on top of the client size, so leave room for it.
+    const QSize frame = frameGeometry().size() - geometry().size();
+    const QSize room =
+        available.size() - QSize(std::max(frame.width(), 0), std::max(frame.height(), 32));
+    if (width() > room.width() || height() > room.height())
+        resize(std::min(width(), room.width()), std::min(height(), room.height()));
+    QRect placed = frameGeometry();
+    if (!available.contains(placed)) {
+        placed.moveTopLeft(
+            {std::clamp(placed.left(), available.left(),
+                        std::max(available.left(), available.right() - placed.width())),
+             std::clamp(placed.top(), available.top(),
+                        std::max(available.top(), available.bottom() - placed.height()))});
+        move(placed.topLeft());
+    }
 }
 
 void MainWindow::closeEvent(QCloseEvent* event) {
@@ -353,19 +450,53 @@ void MainWindow::prepareForScreenshot() {
     view_->fitToMaze();
 }
 
+QString MainWindow::shortcutsHtml() const {
+    // Read from the actions themselves, so the list is the keys that work.
+    QString rows;
+    QStringList seen;
+    for (const QAction* action : findChildren<QAction*>()) {
+        if (action->shortcuts().isEmpty())
+            continue;
+        QStringList keys;
+        for (const QKeySequence& k : action->shortcuts())
+            keys << k.toString(QKeySequence::NativeText).toHtmlEscaped();
+        const QString what = action->text().remove('&').remove(QChar(0x2026));
+        const QString row = QStringLiteral("<tr><td><b>%1</b></td><td>%2</td></tr>")
+                                .arg(keys.join(", "), what.toHtmlEscaped());
+        if (!seen.contains(row)) {
+            seen << row;
+            rows += row;
+        }
+    }
+    return tr("<table cellspacing=6>%1</table><p>Space, N and the arrow keys work whenever no "
+              "text is being typed; Enter or Esc in a field gives them back.</p>")
+        .arg(rows);
+}
+
+void MainWindow::showShortcuts() {
+    QMessageBox box(this);
+    box.setWindowTitle(tr("Keyboard shortcuts"));
+    box.setTextFormat(Qt::RichText);
+    box.setText(shortcutsHtml());
+    box.exec();
+}
+
 void MainWindow::showAbout() {
     QMessageBox::about(this, tr("About QNav"),
-                       tr("<h3>QNav</h3><p>A teaching lab for reinforcement learning in robot "
+                       tr("<h3>QNav %1</h3><p>A teaching lab for reinforcement learning in robot "
                           "navigation. It reimplements "
                           "<i>A Reinforcement Learning Based Robotic Navigation System</i>: an "
                           "AmigoBot with sonar learns by "
                           "Q-learning, with no map, to drive out of a spiral maze.</p>"
+                          "<p>Reimplemented paper: <i>A Reinforcement Learning Based Robotic "
+                          "Navigation System</i> (cite it, not QNav, for the method).</p>"
                           "<p>States are the ranks of the left, right and front sonar distances; "
                           "rewards come from the "
                           "paper's health and sub-health tables (Figs. 5 and 6); actions are L, R "
                           "(15\u00B0) and F (100 mm), "
                           "with a protective backward move below 170 mm.</p><p>Physics: Box2D. "
-                          "Charts: Qt Charts.</p>"));
+                          "Charts: Qt Charts.</p>")
+                           .arg(QApplication::applicationVersion()));
 }
 
 }  // namespace qnav

@@ -47,6 +47,8 @@ class MainWindow : public QMainWindow {
     ParameterEditing* parameterEditing() const { return parameterEditing_; }
     ChartsPanel* chartsPanel() const { return chartsPanel_; }
     MazeView* mazeView() const { return view_; }
+    MazeScene* mazeScene() const { return scene_; }
+    ActionValueTableModel* actionValueModel() const { return actionValueModel_; }
     MazeEditor* mazeEditor() const { return editor_; }
     ClassroomMenus* classroomMenus() const { return classroomMenus_; }
     PresentationMode* presentationMode() const { return presentation_; }
@@ -65,7 +67,17 @@ class MainWindow : public QMainWindow {
     void buildActions();
     void rebuildRecentMenu();
     void restoreSettings();
+    /// Shrinks and moves the window into its screen's available geometry (a saved geometry of a
+    /// larger screen, or the default size on a projector).
+    void fitToScreen();
+    /// Lays the docks out for a screen of `available` size (tabs where they would not fit whole).
+    void arrangeDocksFor(const QSize& available);
     void showAbout();
+    void showShortcuts();
+
+  public:
+    /// Help > Keyboard shortcuts: every action's keys, read from the actions.
+    QString shortcutsHtml() const;
 
     SimulationController* controller_ = nullptr;
     SessionFiles* files_ = nullptr;
@@ -80,6 +92,11 @@ class MainWindow : public QMainWindow {
     ChartsPanel* chartsPanel_ = nullptr;
     /// The docks of run mode, in the order they were made (the editor hides them while editing).
     std::vector<QDockWidget*> runDocks_;
+    QDockWidget* paramsDock_ = nullptr;
+    QDockWidget* qDock_ = nullptr;
+    QDockWidget* rewardsDock_ = nullptr;
+    QDockWidget* decisionDock_ = nullptr;
+    QDockWidget* chartsDock_ = nullptr;
     LiveView* liveView_ = nullptr;
     PresentationMode* presentation_ = nullptr;
     QMenu* fileMenu_ = nullptr;
@@ -88,7 +105,11 @@ class MainWindow : public QMainWindow {
     QAction* helpMenuAction_ = nullptr;
     QToolBar* simulationToolBar_ = nullptr;
     QAction* runAction_ = nullptr;
+    QAction* saveExperimentAction_ = nullptr;
     QLabel* statusLabel_ = nullptr;
+    QLabel* runIndicator_ = nullptr;
+    QLabel* messageLabel_ = nullptr;
+    std::vector<QAction*> historyKeys_;  ///< Left / Right through the history (not in edit mode)
     QSlider* speedSlider_ = nullptr;
     QLabel* speedLabel_ = nullptr;
     MazeEditor* editor_ = nullptr;

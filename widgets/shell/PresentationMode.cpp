@@ -5,7 +5,11 @@
 #include "widgets/session/LiveView.h"
 
 #include <QApplication>
+#include <QDockWidget>
 #include <QMainWindow>
+#include <QScreen>
+
+#include <algorithm>
 
 namespace qnav {
 
@@ -20,6 +24,8 @@ void PresentationMode::setOn(bool on) {
     if (on) {
         savedFont_ = QApplication::font();
         savedWindowState_ = window_->windowState();
+        savedDocks_ = window_->saveState();
+        savedGeometry_ = window_->saveGeometry();
         QFont large = savedFont_;
         large.setPointSizeF(14.0);
         QApplication::setFont(large);
@@ -30,12 +36,49 @@ void PresentationMode::setOn(bool on) {
     scene_->setLineScale(scale);
     charts_->setPresentationScale(scale);  // 1: the charts' own fonts and pens again
     liveView_->refreshAll();
-    if (on)
+    if (on) {
         window_->showFullScreen();
-    else if (savedWindowState_.testFlag(Qt::WindowMaximized))
+        arrangeDocks();
+        return;
+    }
+    if (savedWindowState_.testFlag(Qt::WindowMaximized))
         window_->showMaximized();
     else
         window_->showNormal();
+    window_->restoreState(savedDocks_);
+    if (!savedWindowState_.testFlag(Qt::WindowMaximized))
+        window_->restoreGeometry(savedGeometry_);
+}
+
+void PresentationMode::arrangeDocks() {
+    QDockWidget *qTable = nullptr, *decision = nullptr, *charts = nullptr;
+    for (QDockWidget* dock : window_->findChildren<QDockWidget*>()) {
+        const QString name = dock->objectName();
+        if (name == "qTableDock")
+            qTable = dock;
+        else if (name == "decisionDock")
+            decision = dock;
+        else if (name == "chartsDock")
+            charts = dock;
+        else
+            dock->hide();  // still in the View menu
+    }
+    if (!qTable || !decision || !charts)
+        return;
+    for (QDockWidget* dock : {qTable, decision, charts})
+        dock->show();
+    window_->addDockWidget(Qt::RightDockWidgetArea, qTable);
+    window_->splitDockWidget(qTable, decision, Qt::Vertical);
+    window_->addDockWidget(Qt::BottomDockWidgetArea, charts);
+    const QSize screen = window_->screen() ? window_->screen()->geometry().size() : window_->size();
+    // The Q-table whole (its minimum), the rest of the right column for This step; the maze
+    // view keeps most of the screen, the charts a third of its height.
+    const int rightWidth =
+        std::max(qTable->widget()->minimumSizeHint().width() + 16, screen.width() * 2 / 5);
+    window_->resizeDocks({qTable}, {rightWidth}, Qt::Horizontal);
+    window_->resizeDocks({qTable}, {qTable->widget()->minimumSizeHint().height() + 8},
+                         Qt::Vertical);
+    window_->resizeDocks({charts}, {screen.height() / 3}, Qt::Vertical);
 }
 
 }  // namespace qnav

@@ -1,8 +1,10 @@
 #pragma once
-// Presentation mode for a classroom projector: the window full screen, larger fonts everywhere,
-// thicker lines in the maze view and the charts; and back to exactly the fonts, lines and window
-// state it found.
+// Presentation mode for a classroom projector: the window full screen with a layout of its own
+// (a large maze view, the whole Q-table, This step and the charts, one chart at a time; the other
+// docks folded away, each still in the View menu), larger fonts everywhere, thicker lines in the
+// maze view and the charts; and back to exactly the fonts, lines, docks and window state it found.
 
+#include <QByteArray>
 #include <QFont>
 #include <QObject>
 
@@ -38,6 +40,11 @@ class PresentationMode : public QObject {
     // What turning the mode on found, to be put back.
     QFont savedFont_;
     Qt::WindowStates savedWindowState_;
+    QByteArray savedDocks_;     ///< QMainWindow::saveState()
+    QByteArray savedGeometry_;  ///< QWidget::saveGeometry()
+
+    /// The projector's docks: the Q-table and This step at the right, the charts below.
+    void arrangeDocks();
 };
 
 }  // namespace qnav

@@ -129,5 +129,28 @@ TEST(Rng, CategoricalDrawsExactlyOneNumber) {
     EXPECT_EQ(a.next(), b.next());
 }
 
+TEST(Rng, AStateGoesOnExactlyWhereItWasTaken) {
+    Rng a(37);
+    for (int i = 0; i < 1000; ++i)
+        (void)a.next();
+    (void)a.standardNormal();  // leaves a spare normal variate behind
+    const Rng::State saved = a.state();
+    EXPECT_TRUE(saved.hasSpareNormal);
+    Rng b(1);
+    ASSERT_TRUE(b.setState(saved));
+    EXPECT_EQ(b.state(), saved);
+    for (int i = 0; i < 100; ++i)
+        EXPECT_EQ(a.standardNormal(), b.standardNormal());
+    EXPECT_EQ(a.next(), b.next());
+}
+
+TEST(Rng, ABadStateChangesNothing) {
+    Rng a(41);
+    const Rng::State before = a.state();
+    EXPECT_FALSE(a.setState({"not a state", false, 0.0}));
+    EXPECT_FALSE(a.setState({before.engine + " 7 extra", false, 0.0}));
+    EXPECT_EQ(a.state(), before);
+}
+
 }  // namespace
 }  // namespace qnav

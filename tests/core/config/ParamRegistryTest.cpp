@@ -244,14 +244,33 @@ TEST(ParamRegistry, EveryPresetApplies) {
     EXPECT_FALSE(testing::apply(p, applyPreset(p, "no-such-preset")).empty());
 }
 
-TEST(ParamRegistry, ResetNeededToApplyFollowsTheRegistrysMarks) {
-    const SimulationParams learningRun;
+TEST(ParamRegistry, ChangedKeysListTheEditedKeysOfOneTiming) {
+    const SimulationParams applied;
     SimulationParams edited;
-    edited.eta = 0.3;
-    EXPECT_FALSE(resetNeededToApply(learningRun, edited));
+    edited.eta = 0.3;  // now
+    EXPECT_TRUE(changedKeys(applied, edited, ParamTiming::AfterReset).empty());
     edited.seed = 99;
-    EXPECT_TRUE(resetNeededToApply(learningRun, edited));
-    EXPECT_FALSE(resetNeededToApply(edited, edited));
+    edited.physicsHz = 120;
+    const auto afterReset = changedKeys(applied, edited, ParamTiming::AfterReset);
+    ASSERT_EQ(afterReset.size(), 1u);
+    EXPECT_EQ(afterReset[0]->key, "seed");
+    const auto nextEpisode = changedKeys(applied, edited, ParamTiming::NextEpisode);
+    ASSERT_EQ(nextEpisode.size(), 1u);
+    EXPECT_EQ(nextEpisode[0]->key, "physics_hz");
+    EXPECT_TRUE(changedKeys(edited, edited, ParamTiming::AfterReset).empty());
+}
+
+TEST(ParamRegistry, EveryKeyHasANameARangeInWordsAndADigitCount) {
+    for (const ParamSpec& spec : parameterSpecs()) {
+        EXPECT_FALSE(spec.displayName.empty()) << spec.key;
+        EXPECT_NE(spec.displayName, spec.key) << spec.key;
+        EXPECT_FALSE(spec.rangeText().empty()) << spec.key;
+        EXPECT_EQ(spec.rangeText().find("e+"), std::string::npos) << spec.key;
+        EXPECT_GE(spec.decimals, 0) << spec.key;
+    }
+    EXPECT_EQ(findParameter("eta")->rangeText(), "above 0, up to 1");
+    EXPECT_EQ(findParameter("sonar_rays")->rangeText(), "a whole number from 1 to 15");
+    EXPECT_EQ(timingText(findParameter("seed")->timing), "after Reset learning");
 }
 
 }  // namespace

@@ -104,8 +104,10 @@ TEST(NavigationEnv, EndRunPutsTheRobotBackAtTheStart) {
     env.step(Action::Forward);
     const PhysicsCounters counters = env.physicsCounters();
     EXPECT_GT(counters.worldSteps + counters.clearSubsteps, 0u);
+    EXPECT_GT(env.observation().distances.frontMm, 0.0);
     env.endRun();
     EXPECT_FALSE(env.hasEpisode());
+    EXPECT_EQ(env.observation().distances.frontMm, 0.0);  // no reading from where it was
     EXPECT_EQ(env.robotPose().positionM, Vec2(0.0, 0.0));
     EXPECT_EQ(env.physicsCounters().worldSteps, 0u);
     EXPECT_EQ(env.physicsCounters().clearSubsteps, 0u);

@@ -1,10 +1,12 @@
 // The parameter panel: edits reach the parameters, bad text is refused, every key has an editor,
 // and the preset box names the preset in use.
+#include "core/config/ParamRegistry.h"
 #include "core/config/Presets.h"
 #include "widgets/panels/ParametersPanel.h"
 
 #include <QComboBox>
 #include <QDoubleSpinBox>
+#include <QLabel>
 #include <QLineEdit>
 #include <QPushButton>
 #include <QSignalSpy>
@@ -75,6 +77,42 @@ class ParametersPanelTest : public QObject {
         QCOMPARE(panel.params().learner, LearnerKind::Sarsa);
         QCOMPARE(panel.params().seed, std::uint64_t(9));
         QCOMPARE(box->currentText(), QString("sarsa"));
+    }
+
+    void eachKeyIsNamedAndMarkedByItsTiming() {
+        ParametersPanel panel;
+        for (const ParamSpec& spec : parameterSpecs()) {
+            auto* label = panel.findChild<QLabel*>(QString::fromStdString("label_" + spec.key));
+            QVERIFY2(label, spec.key.c_str());
+            const QString mark = ParametersPanel::timingMark(spec.timing);
+            QCOMPARE(label->text(),
+                     QString::fromStdString(spec.displayName) + (mark.isEmpty() ? "" : " " + mark));
+            QVERIFY(label->toolTip().contains(QString::fromStdString(spec.key)));
+            QVERIFY(label->toolTip().contains(
+                QString::fromStdString("Acts " + timingText(spec.timing))));
+        }
+        // Millimetres in whole numbers with their unit, rates with two decimals.
+        auto* far = qobject_cast<QDoubleSpinBox*>(panel.editorFor("far_mm"));
+        QCOMPARE(far->text(), QString("1000 mm"));
+        auto* eta = qobject_cast<QDoubleSpinBox*>(panel.editorFor("eta"));
+        QCOMPARE(eta->text(), QString("0.50"));
+        // A value set elsewhere is shown whole, not rounded to the usual digits.
+        SimulationParams p;
+        p.eta = 0.125;
+        panel.setParams(p);
+        QCOMPARE(eta->value(), 0.125);
+    }
+
+    void theBannerNamesWhatWaits() {
+        ParametersPanel panel;
+        panel.show();
+        QVERIFY(panel.pendingText().isEmpty());
+        panel.setPendingKeys({findParameter("physics_hz")}, {findParameter("seed")});
+        QVERIFY2(panel.pendingText().contains("Physics rate: from the next episode."),
+                 qPrintable(panel.pendingText()));
+        QVERIFY(panel.pendingText().contains("Random seed: after Reset learning."));
+        panel.setPendingKeys({}, {});
+        QVERIFY(panel.pendingText().isEmpty());
     }
 };
 

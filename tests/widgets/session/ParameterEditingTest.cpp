@@ -8,6 +8,8 @@
 
 #include <QComboBox>
 #include <QDoubleSpinBox>
+#include "tests/support/TestMazes.h"
+
 #include <QtTest>
 
 using namespace qnav;
@@ -34,9 +36,23 @@ class ParameterEditingTest : public QObject {
         qobject_cast<QComboBox*>(p.parameters.editorFor("encoding"))->setCurrentText("binned");
         QCOMPARE(p.controller.params().encoding, StateEncoding::Binned);
         QVERIFY(p.controller.resetPending());
+        QVERIFY(p.parameters.pendingText().contains("State encoding: after Reset learning."));
         p.controller.resetLearning();
         QVERIFY(!p.controller.resetPending());
+        QVERIFY(p.parameters.pendingText().isEmpty());
         QCOMPARE(p.controller.simulation().params().encoding, StateEncoding::Binned);
+    }
+
+    void aNextEpisodeKeyWaitsForTheNextEpisode() {
+        Panels p;
+        p.parameters.show();
+        p.controller.setMaze(testing::bundledMaze(), "spiral.json");
+        p.controller.runSteps(5);
+        qobject_cast<QDoubleSpinBox*>(p.parameters.editorFor("drive_speed_mm_s"))->setValue(800);
+        QVERIFY2(p.parameters.pendingText().contains("Drive speed: from the next episode."),
+                 qPrintable(p.parameters.pendingText()));
+        p.controller.resetEpisode();
+        QVERIFY(p.parameters.pendingText().isEmpty());
     }
 
     void aRewardEditKeepsTheOtherTableAndShowsInTheParameterPanel() {
@@ -59,8 +75,10 @@ class ParameterEditingTest : public QObject {
         params = p.controller.params();
         params.rewards = changed;
         p.controller.setParams(params);
+        p.parameters.setParams(params);
         emit p.rewards.paperValuesRestored(RewardTables::paper());
         QCOMPARE(p.controller.params().rewards, RewardTables::paper());
+        QCOMPARE(p.parameters.params().rewards, RewardTables::paper());  // not the old ones
     }
 
     void parametersFromElsewhereShowInBothPanels() {

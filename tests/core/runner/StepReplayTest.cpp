@@ -1,0 +1,124 @@
+// Re-creating past steps from the run's journal: every step of a run with parameter changes,
+// episode restarts, a Q-table put in and several checkpoints comes back exactly as it was made
+// (the whole decision and the scan it was taken from), in any order of asking; and a restored
+// checkpoint goes on as the run did.
+#include "core/runner/StepReplay.h"
+
+#include "tests/support/TestMazes.h"
+
+#include <gtest/gtest.h>
+
+#include <vector>
+
+namespace qnav {
+namespace {
+
+bool sameRecord(const StepRecord& a, const StepRecord& b) {
+    return a.tau == b.tau && a.reward == b.reward && a.qAfter == b.qAfter && a.xM == b.xM &&
+           a.yM == b.yM && a.headingDeg == b.headingDeg && a.tEpisodeS == b.tEpisodeS &&
+           a.readingsMm == b.readingsMm && a.nextReadingsMm == b.nextReadingsMm &&
+           a.state == b.state && a.nextState == b.nextState && a.action == b.action &&
+           a.flags == b.flags;
+}
+
+struct Made {
+    DecisionDetail detail;
+    SonarScan scanBefore;
+};
+
+/// A run that exercises every kind of journal input; `made` gets each step as it happened.
+void runWithInputs(Simulation& sim, std::vector<Made>& made, int steps) {
+    sim.setScanRear(true);
+    for (int i = 0; i < steps; ++i) {
+        if (i == 300) {
+            SimulationParams p = sim.params();
+            p.eta = 0.25;              // acts now
+            p.driveSpeedMmPerS = 800;  // from the next episode
+            sim.updateParams(p);
+        }
+        if (i == 700)
+            sim.restartEpisode();
+        if (i == 900) {
+            QTable q = sim.qTable();
+            q.mutableValues()[0] += 1.0;
+            sim.setQTable(q);
+        }
+        if (i == 1100)
+            sim.setTau(0.5);
+        if (!sim.episodeRunning())
+            sim.restartEpisode();
+        Made m;
+        m.scanBefore = sim.currentScan();
+        sim.step({}, &m.detail);
+        made.push_back(m);
+    }
+}
+
+bool sameScan(const SonarScan& a, const SonarScan& b) {
+    for (std::size_t u = 0; u < a.units.size(); ++u) {
+        const SonarUnitReading &x = a.units[u], &y = b.units[u];
+        if (x.rangeMm != y.rangeMm || x.echoRangeMm != y.echoRangeMm || x.rayCount != y.rayCount ||
+            x.rayRangeMm != y.rayRangeMm)
+            return false;
+    }
+    return true;
+}
+
+TEST(StepReplay, EveryStepComesBackAsItWasMade) {
+    SimulationParams params;
+    params.maxSteps = 500;
+    params.episodes = 100;
+    Simulation sim(testing::bundledMaze(), params);
+    std::vector<Made> made;
+    const int steps = 2 * static_cast<int>(RunJournal::kCheckpointSteps) + 700;
+    runWithInputs(sim, made, steps);
+    ASSERT_GE(sim.journal().checkpoints.size(), 3u);
+
+    StepReplay replay(sim);
+    // Out of order: backwards over a checkpoint, forwards, at random places.
+    std::vector<std::size_t> asked;
+    for (std::size_t i = made.size(); i-- > made.size() - 50;)
+        asked.push_back(i);
+    for (std::size_t i = 0; i < made.size(); i += 97)
+        asked.push_back(i);
+    asked.insert(asked.end(), {4100, 4095, 4096, 0, 1, 299, 300, 301, 699, 700, 8191, 8200});
+    for (std::size_t index : asked) {
+        SCOPED_TRACE(index);
+        const auto step = replay.at(index);
+        ASSERT_TRUE(step.has_value());
+        EXPECT_TRUE(sameRecord(step->detail.record, sim.history().steps()[index]));
+        EXPECT_TRUE(sameRecord(step->detail.record, made[index].detail.record));
+        EXPECT_EQ(step->detail.probabilities, made[index].detail.probabilities);
+        EXPECT_EQ(step->detail.qBefore, made[index].detail.qBefore);
+        EXPECT_EQ(step->detail.target, made[index].detail.target);
+        EXPECT_TRUE(sameScan(step->scanBefore, made[index].scanBefore));
+        EXPECT_EQ(step->episode,
+                  sim.history().episodes()[sim.history().episodeOfStep(index)].episode);
+    }
+    EXPECT_FALSE(replay.at(made.size()).has_value());
+}
+
+TEST(StepReplay, ARestoredCheckpointGoesOnAsTheRunDid) {
+    SimulationParams params;
+    params.maxSteps = 400;
+    params.episodes = 100;
+    Simulation sim(testing::bundledMaze(), params);
+    std::vector<Made> made;
+    runWithInputs(sim, made, static_cast<int>(RunJournal::kCheckpointSteps) + 1500);
+    const RunJournal& journal = sim.journal();
+    const std::size_t last = journal.checkpoints.size() - 1;
+    ASSERT_GT(last, 0u);
+    auto restored = Simulation::restore(sim.maze(), journal, last);
+    ASSERT_TRUE(restored->replayInputs(journal, sim.stepIndex()));
+    EXPECT_EQ(restored->stepIndex(), sim.stepIndex());
+    EXPECT_EQ(restored->qTable(), sim.qTable());
+    EXPECT_EQ(restored->tau(), sim.tau());
+    // Both go on the same way.
+    for (int i = 0; i < 300; ++i) {
+        const StepRecord a = sim.step(), b = restored->step();
+        ASSERT_TRUE(sameRecord(a, b)) << "step " << i;
+    }
+}
+
+}  // namespace
+}  // namespace qnav

@@ -1,0 +1,247 @@
+// The window as a class sees it on a projector (issue 10, points 3-6): after every kind of reset
+// and a scenario load, what is shown belongs to one moment (the robot's sensing at its start
+// pose); replaying a step shows that step in This step, the Q-table, the status bar and a cursor
+// on the charts; N and Space during a replay never make a hidden step; a refused Run says why;
+// the end of an episode is announced; the run keys work again after editing a field.
+#include "core/config/Scenarios.h"
+#include "tests/widgets/TestSupport.h"
+#include "widgets/charts/HistoryChart.h"
+#include "widgets/charts/HistoryCharts.h"
+#include "widgets/panels/ActionValueTableModel.h"
+#include "widgets/panels/ChartsPanel.h"
+#include "widgets/panels/DecisionText.h"
+#include "widgets/scene/MazeScene.h"
+#include "widgets/scene/RobotItem.h"
+#include "widgets/session/LiveView.h"
+#include "widgets/session/SessionFiles.h"
+#include "widgets/session/SimulationController.h"
+#include "widgets/shell/ClassroomMenus.h"
+#include "widgets/shell/MainWindow.h"
+
+#include <QAction>
+#include <QDoubleSpinBox>
+#include <QLabel>
+#include <QLineEdit>
+#include <QTextBrowser>
+#include <QTextDocument>
+#include <QValueAxis>
+#include <QtTest>
+
+using namespace qnav;
+
+namespace {
+
+QString textOf(MainWindow& window, const char* name) {
+    auto* label = window.findChild<QLabel*>(name);
+    return label ? label->text() : QString();
+}
+
+QString plainText(const QString& html) {
+    QTextDocument doc;
+    doc.setHtml(html);
+    return doc.toPlainText();
+}
+
+QAction* actionWithShortcut(MainWindow& window, const QKeySequence& keys) {
+    for (QAction* a : window.findChildren<QAction*>())
+        if (a->shortcut() == keys)
+            return a;
+    return nullptr;
+}
+
+/// Everything shown at a reset is the simulation's sensing at the start pose, and nothing is
+/// explained as decided.
+void expectOneMomentAtTheStart(MainWindow& window, const char* after) {
+    const Simulation& sim = window.controller()->simulation();
+    const Pose2 start = sim.maze().start.pose();
+    QVERIFY2(sim.robotPose().positionM == start.positionM, after);
+    const SonarScan& sensed = sim.currentScan();
+    QVERIFY2(sensed.grouped().minimumMm() > 0.0, after);  // sensed, not an empty reading
+    const RobotSnapshot& drawn = window.mazeScene()->robot()->snapshot();
+    QVERIFY2(drawn.pose.positionM == start.positionM, after);
+    for (std::size_t u = 0; u < sensed.units.size(); ++u) {
+        QVERIFY2(drawn.scan.units[u].rangeMm == sensed.units[u].rangeMm, after);
+        QVERIFY2(drawn.scan.units[u].rayRangeMm == sensed.units[u].rayRangeMm, after);
+    }
+    const int state = sim.encoder().encode(sensed.grouped());
+    QCOMPARE(window.actionValueModel()->snapshot().currentState, state);
+    const QString label = QString::fromStdString(stateVectorText(sim.encoder().label(state)));
+    QVERIFY2(textOf(window, "statusText").contains("state " + label),
+             qPrintable(QString(after) + ": " + textOf(window, "statusText")));
+    const QString explained = window.findChild<QTextBrowser*>("decisionText")->toPlainText();
+    QVERIFY2(explained.contains("no decision yet") && explained.contains(label),
+             qPrintable(QString(after) + ": " + explained));
+}
+
+}  // namespace
+
+class ClassroomWindowTest : public QObject {
+    Q_OBJECT
+  private slots:
+    void everyResetShowsTheSensingAtTheStart() {
+        MainWindow window;
+        QVERIFY(window.files()->openMaze(QString(QNAV_MAZE_DIR) + "/spiral.json", nullptr, true));
+        window.show();
+        expectOneMomentAtTheStart(window, "opening a maze");
+        window.controller()->runSteps(169);
+        window.controller()->resetEpisode();
+        expectOneMomentAtTheStart(window, "reset episode");
+        window.controller()->runSteps(40);
+        window.controller()->resetLearning();
+        expectOneMomentAtTheStart(window, "reset learning");
+        window.controller()->runSteps(40);
+        QString error;
+        QVERIFY2(window.classroomMenus()->loadScenario(scenarios().front(), &error),
+                 qPrintable(error));
+        expectOneMomentAtTheStart(window, "loading a scenario");
+    }
+
+    void replayingAStepShowsItEverywhere() {
+        MainWindow window;
+        QVERIFY(window.files()->openMaze(QString(QNAV_MAZE_DIR) + "/spiral.json", nullptr, true));
+        window.show();
+        // The same run made by hand, to know what step 63 was.
+        Simulation twin(window.controller()->maze(), window.controller()->params());
+        twin.setScanRear(true);
+        DecisionDetail detail63;
+        SonarScan scan63;
+        for (int i = 0; i < 63; ++i) {
+            scan63 = twin.currentScan();
+            twin.step({}, &detail63);
+        }
+        window.controller()->runSteps(169);
+        window.liveView()->showStep(62);
+        QVERIFY(window.liveView()->scrubbing());
+        const QString explained = window.findChild<QTextBrowser*>("decisionText")->toPlainText();
+        const QString expected =
+            plainText(decisionHtml(detail63, scan63, twin.encoder(), twin.params(), 1, 63));
+        QVERIFY2(explained.contains(expected), qPrintable(explained));
+        QCOMPARE(window.actionValueModel()->snapshot().currentState,
+                 static_cast<int>(detail63.record.state));
+        QVERIFY2(textOf(window, "statusText").startsWith("Replaying step 63 of 169"),
+                 qPrintable(textOf(window, "statusText")));
+        QVERIFY(textOf(window, "runIndicator").contains("Replaying step 63"));
+        // A cursor line on the step charts at step 63, and on the learning curve at episode 1.
+        window.prepareForScreenshot();  // every chart tab drawn, as when each comes into view
+        QCoreApplication::processEvents();
+        QVERIFY(window.liveView()->scrubbing());
+        HistoryCharts* charts = window.chartsPanel()->charts();
+        for (auto figure : {HistoryCharts::Figure::AllQValues, HistoryCharts::Figure::Actions,
+                            HistoryCharts::Figure::TauReward}) {
+            HistoryChart* chart = charts->figure(figure);
+            const auto line = chart->cursorLine();
+            const auto* xAxis = qobject_cast<QValueAxis*>(chart->chart()->axes(Qt::Horizontal)[0]);
+            QVERIFY2(line.has_value(), qPrintable(QString("figure %1 axis %2..%3 plot %4x%5")
+                                                      .arg(int(figure))
+                                                      .arg(xAxis->min())
+                                                      .arg(xAxis->max())
+                                                      .arg(chart->chart()->plotArea().width())
+                                                      .arg(chart->chart()->plotArea().height())));
+            const auto* axis = qobject_cast<QValueAxis*>(chart->chart()->axes(Qt::Horizontal)[0]);
+            const QRectF plot = chart->chart()->plotArea();
+            const double step = axis->min() + (line->x1() - plot.left()) / plot.width() *
+                                                  (axis->max() - axis->min());
+            QVERIFY2(std::abs(step - 63.0) < 1e-6, qPrintable(QString::number(step)));
+        }
+        // The scan drawn is the one step 63 was decided on.
+        const RobotSnapshot& drawn = window.mazeScene()->robot()->snapshot();
+        QCOMPARE(drawn.scan.units[2].rangeMm, scan63.units[2].rangeMm);
+        // Left / Right step through the history; Live takes the cursor away.
+        window.liveView()->previousStep();
+        QCOMPARE(window.liveView()->scrubIndex(), 61);
+        window.liveView()->nextStep();
+        window.liveView()->nextStep();
+        QCOMPARE(window.liveView()->scrubIndex(), 63);
+        window.liveView()->goLive();
+        QVERIFY(!charts->figure(HistoryCharts::Figure::AllQValues)->cursorLine().has_value());
+    }
+
+    void theRunKeysNeverMakeAHiddenStepDuringAReplay() {
+        MainWindow window;
+        QVERIFY(window.files()->openMaze(QString(QNAV_MAZE_DIR) + "/spiral.json", nullptr, true));
+        window.show();
+        QVERIFY(QTest::qWaitForWindowActive(&window));
+        window.controller()->runSteps(50);
+        window.liveView()->showStep(10);
+        QTest::keyClick(&window, Qt::Key_N);
+        QCOMPARE(window.controller()->simulation().history().size(), std::size_t(50));
+        QCOMPARE(window.liveView()->scrubIndex(), 11);  // N acts on the replay
+        window.liveView()->showStep(49);
+        QTest::keyClick(&window, Qt::Key_N);  // after the last: back to live, said so
+        QCOMPARE(window.controller()->simulation().history().size(), std::size_t(50));
+        QVERIFY(!window.liveView()->scrubbing());
+        QVERIFY(window.liveView()->messageText().contains("back to live"));
+        QTest::keyClick(&window, Qt::Key_Left);
+        QCOMPARE(window.liveView()->scrubIndex(), 49);
+        QTest::keyClick(&window, Qt::Key_Space);  // leaves the replay and runs, said so
+        QVERIFY(!window.liveView()->scrubbing());
+        QVERIFY(window.controller()->isRunning());
+        QVERIFY(window.liveView()->messageText().contains("back to live"));
+        QVERIFY(textOf(window, "runIndicator").contains("Running"));
+        QTest::keyClick(&window, Qt::Key_Space);
+        QVERIFY(!window.controller()->isRunning());
+        QVERIFY(textOf(window, "runIndicator").contains("Paused"));
+        QVERIFY(!textOf(window, "statusText").contains("decisions/s"));
+    }
+
+    void aRefusedRunSaysWhyAndLeavesTheButtonUp() {
+        MainWindow window;
+        QVERIFY(window.files()->openMaze(QString(QNAV_MAZE_DIR) + "/spiral.json", nullptr, true));
+        window.show();
+        QVERIFY(QTest::qWaitForWindowActive(&window));
+        window.controller()->setRunBlocker("wall 3 is zero-length");
+        QTest::keyClick(&window, Qt::Key_Space);
+        QVERIFY(!window.controller()->isRunning());
+        QVERIFY(window.liveView()->messageText().contains("Cannot run: wall 3 is zero-length"));
+        QVERIFY(!actionWithShortcut(window, QKeySequence(Qt::Key_Space))->isChecked());
+        QVERIFY(textOf(window, "statusMessage") == window.liveView()->messageText());
+        QVERIFY(window.findChild<QLabel*>("statusMessage")->isVisible());
+    }
+
+    void theEndOfAnEpisodeIsAnnounced() {
+        MainWindow window;
+        QVERIFY(window.files()->openMaze(QString(QNAV_MAZE_DIR) + "/spiral.json", nullptr, true));
+        SimulationParams p = window.controller()->params();
+        p.maxSteps = 30;
+        window.controller()->setParams(p);
+        window.controller()->resetLearning();
+        window.controller()->runSteps(100);
+        QVERIFY2(window.liveView()->messageText().contains(
+                     "Episode 1: step limit reached (30 steps). All 1 episode(s) done; paused. "
+                     "Space runs episode 2."),
+                 qPrintable(window.liveView()->messageText()));
+    }
+
+    void theRunKeysWorkAfterEditingAField() {
+        MainWindow window;
+        QVERIFY(window.files()->openMaze(QString(QNAV_MAZE_DIR) + "/spiral.json", nullptr, true));
+        window.show();
+        QVERIFY(QTest::qWaitForWindowActive(&window));
+        auto* eta = window.findChild<QDoubleSpinBox*>("param_eta");
+        QVERIFY(eta);
+        auto* etaText = eta->findChild<QLineEdit*>();
+        QVERIFY(etaText);
+        eta->setFocus();
+        QVERIFY(eta->hasFocus());
+        etaText->selectAll();
+        QTest::keyClicks(etaText, "0.3");
+        QTest::keyClick(etaText, Qt::Key_Return);
+        QCOMPARE(window.controller()->params().eta, 0.3);
+        QVERIFY(!eta->hasFocus());
+        QTest::keyClick(&window, Qt::Key_N);
+        QCOMPARE(window.controller()->simulation().history().size(), std::size_t(1));
+        // Esc puts the value back and gives the keys back too.
+        eta->setFocus();
+        etaText->selectAll();
+        QTest::keyClicks(etaText, "0.9");
+        QTest::keyClick(etaText, Qt::Key_Escape);
+        QCOMPARE(window.controller()->params().eta, 0.3);
+        QCOMPARE(eta->value(), 0.3);
+        QVERIFY(!eta->hasFocus());
+        QTest::keyClick(&window, Qt::Key_N);
+        QCOMPARE(window.controller()->simulation().history().size(), std::size_t(2));
+    }
+};
+
+QTEST_MAIN(ClassroomWindowTest)
+#include "ClassroomWindowTest.moc"
