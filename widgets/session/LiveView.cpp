@@ -98,13 +98,13 @@ void LiveView::updateRunIndicator() {
     const auto* c = parts_.controller;
     QString text, style;
     if (scrubbing()) {
-        text = tr("\u23EA Replaying step %1").arg(scrubIndex_ + 1);
+        text = tr("\u25C0\u25C0 Replaying step %1").arg(scrubIndex_ + 1);
         style = "background: #ffe0b0; color: #5a3000;";
     } else if (c->isRunning()) {
         text = tr("\u25B6 Running, %1").arg(SimulationController::speedLabel(c->speedIndex()));
         style = "background: #c8f0c8; color: #0a4010;";
     } else {
-        text = tr("\u23F8 Paused");
+        text = tr("\u2016 Paused");
         style = "background: #e4e4e4; color: #303030;";
     }
     parts_.runIndicator->setText(text);

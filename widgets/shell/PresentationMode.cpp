@@ -8,6 +8,7 @@
 #include <QDockWidget>
 #include <QMainWindow>
 #include <QScreen>
+#include <QTimer>
 
 #include <algorithm>
 
@@ -45,9 +46,13 @@ void PresentationMode::setOn(bool on) {
         window_->showMaximized();
     else
         window_->showNormal();
-    window_->restoreState(savedDocks_);
     if (!savedWindowState_.testFlag(Qt::WindowMaximized))
         window_->restoreGeometry(savedGeometry_);
+    window_->restoreState(savedDocks_);
+    // The dock sizes are kept relative to the window: once the window manager has given the
+    // window its old size back (after this event), put them back again, exactly.
+    QTimer::singleShot(0, window_,
+                       [window = window_, docks = savedDocks_] { window->restoreState(docks); });
 }
 
 void PresentationMode::arrangeDocks() {
