@@ -41,3 +41,5 @@ qnav_widget_test(test_widgets_shell_presentation_mode SOURCES shell/Presentation
                  LINKS qnav_shell)
 qnav_widget_test(test_widgets_shell_classroom_window SOURCES shell/ClassroomWindowTest.cpp
                  LINKS qnav_shell)
+qnav_widget_test(test_widgets_shell_window_geometry SOURCES shell/WindowGeometryTest.cpp
+                 LINKS qnav_shell)

@@ -53,6 +53,9 @@ class MainWindow : public QMainWindow {
     ClassroomMenus* classroomMenus() const { return classroomMenus_; }
     PresentationMode* presentationMode() const { return presentation_; }
 
+    /// Lays the docks out for a screen of `available` size (tabs where they would not fit whole);
+    /// done at start-up for the window's screen (public for the geometry tests).
+    void arrangeDocksFor(const QSize& available);
     /// Puts every run-mode dock in view and refreshes all panels, for --screenshot.
     void prepareForScreenshot();
 
@@ -70,8 +73,7 @@ class MainWindow : public QMainWindow {
     /// Shrinks and moves the window into its screen's available geometry (a saved geometry of a
     /// larger screen, or the default size on a projector).
     void fitToScreen();
-    /// Lays the docks out for a screen of `available` size (tabs where they would not fit whole).
-    void arrangeDocksFor(const QSize& available);
+
     void showAbout();
     void showShortcuts();
 
