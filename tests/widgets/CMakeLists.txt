@@ -42,6 +42,10 @@ qnav_widget_test(test_widgets_shell_parameter_sweep SOURCES shell/ParameterSweep
 add_dependencies(test_widgets_shell_parameter_sweep qnav-cli)
 qnav_widget_test(test_widgets_shell_presentation_mode SOURCES shell/PresentationModeTest.cpp
                  LINKS qnav_shell)
+qnav_widget_test(test_widgets_shell_classroom_window SOURCES shell/ClassroomWindowTest.cpp
+                 LINKS qnav_shell)
+qnav_widget_test(test_widgets_shell_window_geometry SOURCES shell/WindowGeometryTest.cpp
+                 LINKS qnav_shell)
 # The modal-dialog watchdog: a program whose test functions open dialogs nobody closes, run by
 # test_widgets_support_watchdog, which sees each fail within seconds with the dialog's text.
 qnav_widget_test(test_widgets_support_watchdog_provoked SOURCES support/WatchdogProvokedTest.cpp
