@@ -14,6 +14,38 @@ set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
 option(QNAV_BUILD_GUI "Build the Qt GUI and widgets" ON)
 option(QNAV_BUILD_TESTS "Build the tests" ON)
 option(QNAV_BUILD_BENCHMARKS "Build the Google Benchmark programs" ON)
+# Sanitizers for every target, as -fsanitize takes them: "address,undefined" or "thread"
+# (scripts/build.sh --sanitize LIST builds with them in a folder of its own).
+set(QNAV_SANITIZE "" CACHE STRING "Sanitizers for every target, e.g. address,undefined or thread")
+# The fuzz targets of tests/fuzz with libFuzzer (clang only; scripts/fuzz.sh). Off: they are built
+# with a plain main that runs them over their corpus, as a test.
+option(QNAV_FUZZ "Build the fuzz targets with libFuzzer (needs clang's -fsanitize=fuzzer)" OFF)
+
+if(QNAV_SANITIZE)
+  # Every report stops the program, so that a test with one fails; frame pointers for readable
+  # stacks.
+  add_compile_options(-fsanitize=${QNAV_SANITIZE} -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=${QNAV_SANITIZE})
+  if(QNAV_SANITIZE MATCHES "undefined")
+    add_compile_options(-fno-sanitize-recover=undefined)
+  endif()
+endif()
+if(QNAV_FUZZ)
+  include(CheckCXXSourceCompiles)
+  set(CMAKE_REQUIRED_LINK_OPTIONS -fsanitize=fuzzer)
+  check_cxx_source_compiles([[
+    #include <cstddef>
+    #include <cstdint>
+    extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t*, std::size_t) { return 0; }
+  ]] QNAV_HAVE_LIBFUZZER)
+  unset(CMAKE_REQUIRED_LINK_OPTIONS)
+  if(NOT QNAV_HAVE_LIBFUZZER)
+    message(FATAL_ERROR "QNAV_FUZZ needs a compiler with -fsanitize=fuzzer: clang with "
+                        "libclang-rt-dev (-DCMAKE_CXX_COMPILER=clang++)")
+  endif()
+  # Coverage feedback from all of QNav's code, not only from the targets' own files.
+  add_compile_options(-fsanitize=fuzzer-no-link)
+endif()
 
 # Warnings for our own targets only (not for the imported libraries).
 add_library(qnav_warnings INTERFACE)

@@ -11,6 +11,7 @@ add_library(qnav_common STATIC
   TextPlace.h TextPlace.cpp
   JsonDomBuilder.h JsonDomBuilder.cpp
   JsonText.h JsonText.cpp
+  FileBytes.h FileBytes.cpp
 )
 target_include_directories(qnav_common PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(qnav_common PUBLIC Eigen3::Eigen nlohmann_json::nlohmann_json PRIVATE qnav_warnings)

@@ -1,11 +1,9 @@
 #include "core/config/ParamSources.h"
 
+#include "core/common/FileBytes.h"
 #include "core/common/JsonText.h"
 #include "core/config/ParamRegistry.h"
 #include "core/config/Presets.h"
-
-#include <fstream>
-#include <iterator>
 
 namespace qnav {
 
@@ -45,11 +43,13 @@ Result<SimulationParams> applyConfigJson(SimulationParams params, const json& co
 
 Result<SimulationParams> applyConfigFile(SimulationParams params,
                                          const std::filesystem::path& path) {
-    std::ifstream stream(path, std::ios::binary);
-    if (!stream)
+    const auto text = readFileBytes(path, kMaxConfigFileBytes);
+    if (!text)
         return errorAt("", "cannot open the config file");
-    const std::string text((std::istreambuf_iterator<char>(stream)),
-                           std::istreambuf_iterator<char>());
+    return applyConfigText(std::move(params), *text);
+}
+
+Result<SimulationParams> applyConfigText(SimulationParams params, std::string_view text) {
     if (text.size() > kMaxConfigFileBytes)
         return errorAt("", "config file larger than 1 MiB");
     auto config = parseJsonText(text);

@@ -14,6 +14,7 @@
 #include <filesystem>
 #include <optional>
 #include <string>
+#include <string_view>
 
 namespace qnav {
 
@@ -23,6 +24,8 @@ inline constexpr std::size_t kMaxConfigFileBytes = 1u << 20;
 /// `params` with a config JSON value applied, or the first error placed by JSON pointer
 /// ("/eta", "/rewards/health/123/1"); nothing is half-applied.
 Result<SimulationParams> applyConfigJson(SimulationParams params, const nlohmann::json& config);
+/// The same from the text of a config file (syntax errors at their line and column).
+Result<SimulationParams> applyConfigText(SimulationParams params, std::string_view text);
 /// The same from a config file; errors are placed inside the file (the caller names the file).
 Result<SimulationParams> applyConfigFile(SimulationParams params,
                                          const std::filesystem::path& path);

@@ -1,13 +1,11 @@
 #include "core/formats/ExperimentFile.h"
 
+#include "core/common/FileBytes.h"
 #include "core/common/JsonText.h"
 #include "core/config/ParamRegistry.h"
 #include "core/config/ParamSources.h"
 #include "core/formats/QTableFiles.h"
 #include "core/maze/MazeJson.h"
-
-#include <fstream>
-#include <iterator>
 
 namespace qnav {
 
@@ -27,6 +25,10 @@ std::string experimentToJson(const Experiment& experiment) {
 }
 
 Result<Experiment> experimentFromJson(std::string_view text) {
+    if (text.size() > kMaxExperimentFileBytes)
+        return errorAt("", "the file is larger than " +
+                               std::to_string(kMaxExperimentFileBytes / (1024 * 1024)) +
+                               " MiB; no experiment is that large");
     auto parsed = parseJsonText(text);
     if (!parsed.ok())
         return Result<Experiment>::nestedIn("", parsed);
@@ -59,12 +61,10 @@ Result<Experiment> experimentFromJson(std::string_view text) {
 }
 
 Result<Experiment> loadExperimentFile(const std::filesystem::path& path) {
-    std::ifstream stream(path, std::ios::binary);
-    if (!stream)
+    const auto text = readFileBytes(path, kMaxExperimentFileBytes);
+    if (!text)
         return errorAt("", "cannot open the file");
-    const std::string text((std::istreambuf_iterator<char>(stream)),
-                           std::istreambuf_iterator<char>());
-    return experimentFromJson(text);
+    return experimentFromJson(*text);
 }
 
 }  // namespace qnav

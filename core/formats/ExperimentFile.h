@@ -16,6 +16,9 @@
 
 namespace qnav {
 
+/// Largest experiment file read, in bytes: the largest maze file and room for the rest.
+inline constexpr std::size_t kMaxExperimentFileBytes = 16 * 1024 * 1024;
+
 struct Experiment {
     Maze maze;
     SimulationParams params;

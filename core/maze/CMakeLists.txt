@@ -4,6 +4,7 @@ add_library(qnav_maze STATIC
   MazeValidator.h MazeValidator.cpp
   ReachabilityGrid.h ReachabilityGrid.cpp
   NarrowPassages.h NarrowPassages.cpp
+  SparseCellIndex.h SparseCellIndex.cpp
   MazeGenerators.h MazeGenerators.cpp
   # Importers of other formats: the public API, one file per format, their shared support.
   MazeImporters.h MazeImporters.cpp

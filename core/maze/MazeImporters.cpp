@@ -1,9 +1,9 @@
 // importMazeFile: a maze file of any format QNav reads, read and handed to its importer.
 
 #include "core/maze/MazeImporters.h"
+#include "core/common/FileBytes.h"
 #include "core/maze/ImportIssueList.h"
 
-#include <fstream>
 #include <string>
 
 namespace qnav {
@@ -13,8 +13,8 @@ namespace {
 using importing::ImportIssueList;
 
 /// Reads at most kMaxMazeFileBytes + 1 bytes of `path` (enough to tell that it is too large).
-std::optional<std::string> readFileBytes(const std::filesystem::path& path,
-                                         ImportIssueList& issues) {
+std::optional<std::string> readMazeFileBytes(const std::filesystem::path& path,
+                                             ImportIssueList& issues) {
     std::error_code error;
     if (!std::filesystem::exists(path, error)) {
         issues.error("", "no such file");
@@ -24,18 +24,9 @@ std::optional<std::string> readFileBytes(const std::filesystem::path& path,
         issues.error("", "is a directory, not a maze file");
         return std::nullopt;
     }
-    std::ifstream stream(path, std::ios::binary);
-    if (!stream) {
+    auto bytes = readFileBytes(path, kMaxMazeFileBytes);
+    if (!bytes)
         issues.error("", "cannot open the file for reading");
-        return std::nullopt;
-    }
-    std::string bytes(kMaxMazeFileBytes + 1, '\0');
-    stream.read(bytes.data(), static_cast<std::streamsize>(bytes.size()));
-    bytes.resize(static_cast<std::size_t>(stream.gcount()));
-    if (stream.bad()) {
-        issues.error("", "cannot read the file");
-        return std::nullopt;
-    }
     return bytes;
 }
 
@@ -52,7 +43,7 @@ Result<Maze> importMazeFile(const std::filesystem::path& path, const MazeImportO
                              "\" (.json, .txt micromouse, .maz, .map ARIA)");
         return issues.failed();
     }
-    const auto bytes = readFileBytes(path, issues);
+    const auto bytes = readMazeFileBytes(path, issues);
     if (!bytes)
         return issues.failed();
     Result<Maze> result;

@@ -98,7 +98,10 @@ void checkStartClear(const Maze& maze, Issues& issues) {
 
 void checkExitReachable(const Maze& maze, Issues& issues) {
     const ReachabilityGrid grid(maze, amigo::kWidthM / 2.0);
-    if (!grid.exitReachable())
+    if (!grid.checked())
+        issues.push_back({Issue::Severity::Warning, "/exit",
+                          "the maze is too large to check whether the exit can be reached"});
+    else if (!grid.exitReachable())
         issues.push_back({Issue::Severity::Warning, "/exit",
                           "the exit cannot be reached from the start by the robot's 279 mm "
                           "wide body"});

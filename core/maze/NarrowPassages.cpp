@@ -1,5 +1,7 @@
 #include "core/maze/NarrowPassages.h"
 
+#include "core/maze/SparseCellIndex.h"
+
 #include <algorithm>
 #include <limits>
 #include <numeric>
@@ -14,6 +16,8 @@ constexpr double kBlockingDistanceM = 1e-3;
 /// The ends of a passage sit on its two obstacles; an obstacle joined to one of them there (a
 /// wall meeting it at a corner) touches the gap's end without blocking the gap.
 constexpr double kPassageEndMarginM = 5e-3;
+/// The shapes are filed a little farther out than any query looks, against rounding.
+constexpr double kFilingSlackM = 1e-3;
 
 struct Segment {
     Vec2 a;
@@ -151,53 +155,79 @@ bool boxesApart(const Vec2& lowA, const Vec2& highA, const Vec2& lowB, const Vec
 }
 
 /// The distance from `pointM` to the nearest obstacle surface (0 inside a box), or something
-/// above `enoughM` when every obstacle is farther than that.
-double clearanceAt(const Vec2& pointM, const std::vector<Shape>& shapes, double enoughM) {
+/// above `enoughM` when every obstacle is farther than that. `enoughM` must not exceed the reach
+/// the shapes were filed with.
+double clearanceAt(const Vec2& pointM, const std::vector<Shape>& shapes,
+                   const SparseCellIndex& near, double enoughM) {
     double nearest = std::numeric_limits<double>::infinity();
-    for (const Shape& shape : shapes) {
-        if (boxesApart(pointM, pointM, shape.lowM, shape.highM, std::min(nearest, enoughM)))
-            continue;
-        if (shape.hasOutline && pointInConvex(pointM, shape.outline))
-            return 0.0;
+    bool inside = false;
+    near.forEachItemNear(pointM, pointM, [&](std::int32_t k) {
+        const Shape& shape = shapes[static_cast<std::size_t>(k)];
+        if (inside || boxesApart(pointM, pointM, shape.lowM, shape.highM, enoughM))
+            return;
+        if (shape.hasOutline && pointInConvex(pointM, shape.outline)) {
+            inside = true;
+            return;
+        }
         for (const Segment& s : shape.segments)
             nearest = std::min(nearest, pointSegmentDistance(pointM, s.a, s.b) - shape.radiusM);
-    }
-    return nearest;
+    });
+    return inside ? 0.0 : nearest;
 }
 
 /// The two points `roomM` off the middle of the gap, across it; empty when one has no room.
 std::optional<std::array<Vec2, 2>> sidesWithRoom(const Gap& gap, const std::vector<Shape>& shapes,
-                                                 double roomM) {
+                                                 const SparseCellIndex& near, double roomM) {
     const Vec2 along = (gap.onSecondM - gap.onFirstM) / gap.widthM;
     const Vec2 across{-along.y(), along.x()};
     const Vec2 middle = (gap.onFirstM + gap.onSecondM) / 2.0;
     const std::array<Vec2, 2> sides{middle + roomM * across, middle - roomM * across};
     for (const Vec2& side : sides)
-        if (clearanceAt(side, shapes, roomM) < roomM)
+        if (clearanceAt(side, shapes, near, roomM) < roomM)
             return std::nullopt;
     return sides;
 }
 
 /// True when an obstacle other than the two the gap joins lies on or across it.
 bool gapBlocked(const Gap& gap, std::size_t first, std::size_t second,
-                const std::vector<Shape>& shapes) {
+                const std::vector<Shape>& shapes, const SparseCellIndex& near) {
     const Vec2 along = (gap.onSecondM - gap.onFirstM) / gap.widthM;
     const double margin = std::min(kPassageEndMarginM, gap.widthM / 4.0);
     const Segment inner{gap.onFirstM + margin * along, gap.onSecondM - margin * along};
     const Vec2 low = inner.a.cwiseMin(inner.b), high = inner.a.cwiseMax(inner.b);
-    for (std::size_t k = 0; k < shapes.size(); ++k) {
+    bool blocked = false;
+    near.forEachItemNear(low, high, [&](std::int32_t item) {
+        const auto k = static_cast<std::size_t>(item);
         const Shape& shape = shapes[k];
-        if (k == first || k == second ||
+        if (blocked || k == first || k == second ||
             boxesApart(low, high, shape.lowM, shape.highM, kBlockingDistanceM))
-            continue;
-        if (shape.hasOutline && pointInConvex(inner.a, shape.outline))
-            return true;
+            return;
+        if (shape.hasOutline && pointInConvex(inner.a, shape.outline)) {
+            blocked = true;
+            return;
+        }
         for (const Segment& s : shape.segments)
             if (segmentSegmentDistance(inner.a, inner.b, s.a, s.b) - shape.radiusM <
                 kBlockingDistanceM)
-                return true;
+                blocked = true;
+    });
+    return blocked;
+}
+
+/// The shapes filed by where they reach: every point within `reachM` of a shape's surface (and
+/// inside a box) is in a cell that lists it.
+SparseCellIndex shapeIndex(const std::vector<Shape>& shapes, double reachM) {
+    SparseCellIndex index(2.0 * reachM);
+    for (std::size_t k = 0; k < shapes.size(); ++k) {
+        const auto item = static_cast<std::int32_t>(k);
+        const Shape& shape = shapes[k];
+        for (const Segment& s : shape.segments)
+            index.addSegment(item, s.a, s.b, reachM + shape.radiusM);
+        if (shape.hasOutline)
+            index.addArea(item, shape.lowM, shape.highM);
     }
-    return false;
+    index.finish();
+    return index;
 }
 
 }  // namespace
@@ -205,36 +235,52 @@ bool gapBlocked(const Gap& gap, std::size_t first, std::size_t second,
 std::vector<Passage> findNarrowPassages(const Maze& maze, double minWidthM, double maxWidthM,
                                         double roomM) {
     const std::vector<Shape> shapes = shapesOf(maze);
+    // Two shapes less than maxWidthM apart are both within maxWidthM / 2 of a point between
+    // them, so both are filed under its cell; the queries below look no farther than roomM or
+    // kBlockingDistanceM.
+    const double reachM = std::max({maxWidthM / 2.0, roomM, kBlockingDistanceM}) + kFilingSlackM;
+    const SparseCellIndex near = shapeIndex(shapes, reachM);
+    // The passages are listed narrowest first, and those of one width in the order of a sweep
+    // over the shapes by their left edge (the order of the first version, kept so that the
+    // warnings do not change).
     std::vector<std::size_t> byLeft(shapes.size());
     std::iota(byLeft.begin(), byLeft.end(), std::size_t{0});
     std::sort(byLeft.begin(), byLeft.end(), [&shapes](std::size_t a, std::size_t b) {
         return shapes[a].lowM.x() < shapes[b].lowM.x();
     });
-    std::vector<Passage> passages;
-    for (std::size_t k = 0; k < byLeft.size(); ++k) {
-        const Shape& a = shapes[byLeft[k]];
-        for (std::size_t m = k + 1; m < byLeft.size(); ++m) {
-            const Shape& b = shapes[byLeft[m]];
-            if (b.lowM.x() >= a.highM.x() + maxWidthM)
-                break;  // sorted by left edge: every later shape is as far away
-            if (boxesApart(a.lowM, a.highM, b.lowM, b.highM, maxWidthM))
-                continue;
-            // The first obstacle of a passage is the one earlier in the shape (file) order.
-            const std::size_t first = std::min(byLeft[k], byLeft[m]);
-            const std::size_t second = std::max(byLeft[k], byLeft[m]);
-            const Gap gap = surfaceGap(shapes[first], shapes[second]);
-            if (gap.widthM < minWidthM || gap.widthM >= maxWidthM ||
-                gapBlocked(gap, first, second, shapes))
-                continue;
-            const auto sides = sidesWithRoom(gap, shapes, roomM);
-            if (!sides)
-                continue;
-            passages.push_back(
-                {shapes[first].place, shapes[second].place, gap.onFirstM, gap.onSecondM, *sides});
-        }
+    std::vector<std::size_t> sweepRank(shapes.size());
+    for (std::size_t k = 0; k < byLeft.size(); ++k)
+        sweepRank[byLeft[k]] = k;
+    struct Found {
+        Passage passage;
+        std::pair<std::size_t, std::size_t> sweepOrder;
+    };
+    std::vector<Found> found;
+    for (const auto& [i, j] : near.pairsSharingACell()) {
+        // The first obstacle of a passage is the one earlier in the shape (file) order.
+        const auto first = static_cast<std::size_t>(i), second = static_cast<std::size_t>(j);
+        const Shape& a = shapes[first];
+        const Shape& b = shapes[second];
+        if (boxesApart(a.lowM, a.highM, b.lowM, b.highM, maxWidthM))
+            continue;
+        const Gap gap = surfaceGap(a, b);
+        if (gap.widthM < minWidthM || gap.widthM >= maxWidthM ||
+            gapBlocked(gap, first, second, shapes, near))
+            continue;
+        const auto sides = sidesWithRoom(gap, shapes, near, roomM);
+        if (!sides)
+            continue;
+        found.push_back({{a.place, b.place, gap.onFirstM, gap.onSecondM, *sides},
+                         std::minmax(sweepRank[first], sweepRank[second])});
     }
-    std::stable_sort(passages.begin(), passages.end(),
-                     [](const Passage& x, const Passage& y) { return x.widthM() < y.widthM(); });
+    std::sort(found.begin(), found.end(), [](const Found& x, const Found& y) {
+        const double wx = x.passage.widthM(), wy = y.passage.widthM();
+        return wx != wy ? wx < wy : x.sweepOrder < y.sweepOrder;
+    });
+    std::vector<Passage> passages;
+    passages.reserve(found.size());
+    for (Found& f : found)
+        passages.push_back(std::move(f.passage));
     return passages;
 }
 

@@ -28,8 +28,9 @@ struct Passage {
 };
 
 /// Every free passage at least `minWidthM` wide and narrower than `maxWidthM` with room for a
-/// disc of radius `roomM` on both sides, narrowest first. Sort-and-sweep on bounding boxes keeps
-/// it near-linear for mazes of thousands of walls.
+/// disc of radius `roomM` on both sides, narrowest first. The shapes are filed on a sparse grid
+/// (SparseCellIndex), so that only neighbours are compared: O(n log n) for n obstacles of bounded
+/// length, for a maze of any extent.
 std::vector<Passage> findNarrowPassages(const Maze& maze, double minWidthM, double maxWidthM,
                                         double roomM);
 

@@ -282,12 +282,58 @@ TEST(MazeValidator, EmptyExitRegion) {
     EXPECT_TRUE(hasErrors(validateMaze(maze)));
 }
 
-TEST(MazeValidator, ReachabilityGridStaysBoundedForHugeMazes) {
+/// A 0.5 m corridor from the start at the origin to an exit `lengthM` away along x, closed at
+/// both ends, inside a square of side `extentM` (so that the maze is that wide); `gapM` > 0 puts
+/// a wall across the corridor halfway with a gap of that width.
+Maze corridorInWideSquare(double extentM, double lengthM, double gapM = 0.0) {
+    Maze maze;
+    maze.name = "wide";
+    const double h = extentM / 2.0;
+    maze.walls = {{{-h, -h}, {h, -h}}, {{h, -h}, {h, h}}, {{h, h}, {-h, h}}, {{-h, h}, {-h, -h}}};
+    maze.walls.push_back({{-1.0, -0.25}, {lengthM + 0.5, -0.25}});
+    maze.walls.push_back({{-1.0, 0.25}, {lengthM + 0.5, 0.25}});
+    maze.walls.push_back({{-1.0, -0.25}, {-1.0, 0.25}});
+    maze.walls.push_back({{lengthM + 0.5, -0.25}, {lengthM + 0.5, 0.25}});
+    if (gapM > 0.0) {
+        const double x = lengthM / 2.0;
+        maze.walls.push_back({{x, -0.25}, {x, 0.25 - gapM}});
+    }
+    maze.start = {{0.0, 0.0}, 0.0};
+    maze.exit = {{lengthM - 0.5, -0.2}, {lengthM, 0.2}};
+    return maze;
+}
+
+TEST(MazeValidator, ReachabilityIsRightForMazesOfAnyExtent) {
+    // Over ~150 m the grid once coarsened to cells wider than such a corridor and called its exit
+    // unreachable; it now keeps its 5 cm cells at any extent.
+    for (const double extentM : {10.0, 400.0, 1998.0}) {
+        const Maze open = corridorInWideSquare(extentM, 4.0);
+        const ReachabilityGrid grid(open, amigo::kWidthM / 2);
+        EXPECT_TRUE(grid.checked()) << extentM;
+        EXPECT_DOUBLE_EQ(grid.cellSizeM(), 0.05) << extentM;
+        EXPECT_TRUE(grid.exitReachable()) << extentM;
+        EXPECT_FALSE(hasErrors(validateMaze(open))) << extentM;
+        for (const Issue& issue : validateMaze(open))
+            EXPECT_EQ(issue.message.find("cannot be reached"), std::string::npos) << extentM;
+        // A 0.2 m gap across the corridor stops the 279 mm robot, at any extent.
+        EXPECT_FALSE(ReachabilityGrid(corridorInWideSquare(extentM, 4.0, 0.2), amigo::kWidthM / 2)
+                         .exitReachable())
+            << extentM;
+        EXPECT_TRUE(ReachabilityGrid(corridorInWideSquare(extentM, 4.0, 0.45), amigo::kWidthM / 2)
+                        .exitReachable())
+            << extentM;
+    }
+}
+
+TEST(MazeValidator, AMazeTooLargeToCheckSaysSoInsteadOfCallingTheExitUnreachable) {
+    // The editor lets an item be dragged arbitrarily far; the grid does not try 10^12 cells.
     Maze maze = closedRoom();
-    maze.walls.push_back({{-999.0, -999.0}, {999.0, 999.0}});
-    const ReachabilityGrid grid(maze, amigo::kWidthM / 2);
-    EXPECT_LE(static_cast<long long>(grid.columns()) * grid.rows(), 1'200'000LL);
-    EXPECT_GT(grid.cellSizeM(), 0.05);
+    maze.walls.push_back({{-1e9, 5.0}, {1e9, 5.0}});
+    EXPECT_FALSE(ReachabilityGrid(maze, amigo::kWidthM / 2).checked());
+    const Issues issues = validateMaze(maze);
+    ASSERT_EQ(issues.size(), 1u);
+    EXPECT_EQ(issues[0].severity, Issue::Severity::Warning);
+    EXPECT_NE(issues[0].message.find("too large to check"), std::string::npos);
 }
 
 }  // namespace
