@@ -7,6 +7,8 @@ QNAV_PACKAGES=(
   libbox2d-dev libeigen3-dev nlohmann-json3-dev libcli11-dev
   libgtest-dev libgmock-dev googletest libbenchmark-dev
   xvfb xauth xdotool fonts-dejavu-core
+  # scripts/fuzz.sh: clang's libFuzzer and sanitizer runtimes
+  clang-14 libclang-rt-14-dev
 )
 
 qnav_missing_packages() {

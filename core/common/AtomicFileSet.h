@@ -4,6 +4,11 @@
 // a crash right after the rename cannot leave an empty file in place), and renamed into place only
 // when every file of the set has been written. On any failure (or destruction before commit) the
 // temporaries are removed and nothing at the destinations changes.
+//
+// Like QSaveFile, and beyond it: a destination that is a symbolic link is written through to the
+// file it names (the link stays a link); a file replaced keeps its permission bits (a 600 file
+// stays 600); the directory is flushed after the renames; and temporaries a killed process left
+// beside a destination (".NAME.tmp-PID-N" of a process that is gone) are removed on the next save.
 
 #include <filesystem>
 #include <functional>
@@ -32,6 +37,8 @@ class AtomicFileSet {
     void commit();
 
   private:
+    /// Numbers the temporaries of every set of this process, so that two sets never share one.
+    static std::string nextTemporarySuffix();
     struct Staged {
         std::filesystem::path temporary;
         std::filesystem::path destination;

@@ -35,5 +35,6 @@ foreach(name IN LISTS QNAV_FUZZ_TARGETS)
     target_sources(fuzz_${name} PRIVATE FuzzRegressionMain.cpp)
     add_test(NAME fuzz_regression_${name} COMMAND fuzz_${name} ${inputs})
   endif()
-  set_tests_properties(fuzz_regression_${name} PROPERTIES TIMEOUT 120 LABELS fuzz)
+  set_tests_properties(fuzz_regression_${name} PROPERTIES TIMEOUT 120 LABELS fuzz
+                        ENVIRONMENT "${QNAV_TEST_ENVIRONMENT}")
 endforeach()

@@ -28,6 +28,10 @@ qnav_widget_test(test_widgets_session_controller SOURCES session/SimulationContr
 qnav_widget_test(test_widgets_session_files SOURCES session/SessionFilesTest.cpp
                  LINKS qnav_session)
 add_dependencies(test_widgets_session_files qnav-cli)
+qnav_widget_test(test_widgets_session_settings_isolation SOURCES session/SettingsIsolationTest.cpp
+                 LINKS qnav_session)
+target_compile_definitions(test_widgets_session_settings_isolation
+                           PRIVATE QNAV_TEST_HOME="${QNAV_TEST_HOME}")
 qnav_widget_test(test_widgets_session_parameter_editing SOURCES session/ParameterEditingTest.cpp
                  LINKS qnav_session)
 # The editor in QNav's window (the snapshot script takes the editor screenshots with this one).

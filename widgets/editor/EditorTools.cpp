@@ -35,10 +35,14 @@ QPointF toQt(const Vec2& v) {
 }  // namespace
 
 EditorTools::EditorTools(MazeView* view, MazeDocument* document, QObject* parent)
-    : QObject(parent), view_(view), document_(document), overlay_(new EditorOverlayItem(document)) {
+    : QObject(parent),
+      view_(view),
+      viewport_(view->viewport()),
+      document_(document),
+      overlay_(new EditorOverlayItem(document)) {
     view_->scene()->addItem(overlay_);
     overlay_->setVisible(false);
-    view_->viewport()->installEventFilter(this);
+    viewport_->installEventFilter(this);
     view_->installEventFilter(this);  // keys arrive at the view when it has the focus
     connect(document_, &MazeDocument::changed, this, [this] { overlay_->update(); });
     connect(document_, &MazeDocument::selectionChanged, this, [this] { overlay_->update(); });
@@ -160,7 +164,7 @@ void EditorTools::updatePolylinePreview(const Vec2& cursorM) {
 bool EditorTools::eventFilter(QObject* watched, QEvent* event) {
     if (!active_)
         return false;
-    const bool onViewport = watched == view_->viewport();
+    const bool onViewport = watched == viewport_;
     switch (event->type()) {
         case QEvent::MouseButtonPress:
         case QEvent::MouseButtonDblClick: {

@@ -10,6 +10,7 @@
 #include <QObject>
 #include <QPointF>
 #include <QPolygonF>
+#include <QWidget>
 
 #include <optional>
 
@@ -72,6 +73,9 @@ class EditorTools : public QObject {
     void updatePolylinePreview(const Vec2& cursorM);
 
     MazeView* view_;
+    /// The view's viewport, kept from the start: while the view is being destroyed its children
+    /// still send events here, and asking the half-destroyed view for its viewport is undefined.
+    QWidget* viewport_;
     MazeDocument* document_;
     EditorOverlayItem* overlay_;
     bool active_ = false;

@@ -3,6 +3,7 @@
 #include "core/config/ParamSources.h"
 #include "core/config/Presets.h"
 #include "core/config/Scenarios.h"
+#include "widgets/session/AppIdentity.h"
 #include "widgets/session/ParameterEditing.h"
 #include "widgets/session/SessionFiles.h"
 #include "widgets/session/SimulationController.h"
@@ -61,8 +62,7 @@ int runGui(int argc, char** argv) {
         qputenv("QT_QPA_PLATFORM", "offscreen");
     QApplication app(argc, argv);
     initQnavResources();  // the icon lives in the static widgets library
-    QApplication::setOrganizationName("QNav");
-    QApplication::setApplicationName("QNav");
+    setApplicationIdentity();
     QApplication::setApplicationVersion(QNAV_VERSION);
     QApplication::setWindowIcon(QIcon(":/qnav/qnav.svg"));
 

@@ -9,6 +9,8 @@
 #include <stdexcept>
 #include <string>
 
+#include <sys/stat.h>
+#include <sys/wait.h>
 #include <unistd.h>
 
 namespace qnav {
@@ -37,6 +39,22 @@ class AtomicFileSetTest : public ::testing::Test {
     std::size_t entryCount() const {
         return static_cast<std::size_t>(
             std::distance(fs::directory_iterator(dir_), fs::directory_iterator()));
+    }
+
+    /// The permission bits of `path` (of the file a link names).
+    static unsigned modeOf(const fs::path& path) {
+        struct stat info {};
+        EXPECT_EQ(::stat(path.c_str(), &info), 0) << path;
+        return info.st_mode & 07777;
+    }
+    /// The id of a process that has ended (a child reaped at once).
+    static pid_t endedProcessId() {
+        const pid_t child = ::fork();
+        if (child == 0)
+            ::_exit(0);
+        int status = 0;
+        ::waitpid(child, &status, 0);
+        return child;
     }
 
     fs::path dir_;
@@ -116,6 +134,77 @@ TEST_F(AtomicFileSetTest, WriteFileAtomically) {
     EXPECT_EQ(read(dir_ / "maze.json"), "{\"a\": 1}\n");
     EXPECT_EQ(entryCount(), 1u);
     EXPECT_THROW(writeFileAtomically(dir_ / "nope" / "maze.json", "{}"), std::runtime_error);
+}
+
+TEST_F(AtomicFileSetTest, AReplacedFileKeepsItsPermissions) {
+    write(dir_ / "private.json", "old");
+    fs::permissions(dir_ / "private.json", fs::perms::owner_read | fs::perms::owner_write);
+    writeFileAtomically(dir_ / "private.json", "new");
+    EXPECT_EQ(read(dir_ / "private.json"), "new");
+    EXPECT_EQ(modeOf(dir_ / "private.json"), 0600u);
+    fs::permissions(dir_ / "private.json", fs::perms::owner_all | fs::perms::group_read);
+    writeFileAtomically(dir_ / "private.json", "newer");
+    EXPECT_EQ(modeOf(dir_ / "private.json"), 0740u);
+    EXPECT_EQ(entryCount(), 1u);
+}
+
+TEST_F(AtomicFileSetTest, ASymbolicLinkIsWrittenThroughToItsTarget) {
+    fs::create_directories(dir_ / "real");
+    write(dir_ / "real" / "maze.json", "old");
+    fs::permissions(dir_ / "real" / "maze.json", fs::perms::owner_read | fs::perms::owner_write);
+    fs::create_symlink("real/maze.json", dir_ / "link.json");            // relative
+    fs::create_symlink(dir_ / "link.json", dir_ / "link-to-link.json");  // absolute, a chain
+    writeFileAtomically(dir_ / "link-to-link.json", "new");
+    EXPECT_TRUE(fs::is_symlink(dir_ / "link.json"));
+    EXPECT_TRUE(fs::is_symlink(dir_ / "link-to-link.json"));
+    EXPECT_EQ(read(dir_ / "real" / "maze.json"), "new");
+    EXPECT_EQ(modeOf(dir_ / "real" / "maze.json"), 0600u);
+    EXPECT_EQ(entryCount(), 3u);
+    EXPECT_EQ(std::distance(fs::directory_iterator(dir_ / "real"), fs::directory_iterator()), 1);
+    // A link to a file not there yet creates that file.
+    fs::create_symlink("real/new.json", dir_ / "dangling.json");
+    writeFileAtomically(dir_ / "dangling.json", "created");
+    EXPECT_TRUE(fs::is_symlink(dir_ / "dangling.json"));
+    EXPECT_EQ(read(dir_ / "real" / "new.json"), "created");
+}
+
+TEST_F(AtomicFileSetTest, ALoopOfLinksThrowsNamingTheFile) {
+    fs::create_symlink("b.json", dir_ / "a.json");
+    fs::create_symlink("a.json", dir_ / "b.json");
+    try {
+        writeFileAtomically(dir_ / "a.json", "x");
+        FAIL() << "a loop of links should have thrown";
+    } catch (const std::runtime_error& e) {
+        EXPECT_NE(std::string(e.what()).find("symbolic links"), std::string::npos) << e.what();
+    }
+}
+
+TEST_F(AtomicFileSetTest, TemporariesOfAKilledSaveAreRemovedByTheNextSave) {
+    const std::string ended = std::to_string(endedProcessId());
+    const std::string running = std::to_string(::getppid());  // our parent: running
+    write(dir_ / (".steps.csv.tmp-" + ended + "-0"), "half a file");
+    write(dir_ / (".steps.csv.tmp-" + ended + "-12"), "half a file");
+    write(dir_ / (".steps.csv.tmp-" + running + "-0"), "a save in progress");
+    write(dir_ / (".steps.csv.tmp-" + ended + "-x"), "not a temporary's name");
+    write(dir_ / (".other.csv.tmp-" + ended + "-0"), "another file's");
+    writeFileAtomically(dir_ / "steps.csv", "rows");
+    EXPECT_EQ(read(dir_ / "steps.csv"), "rows");
+    EXPECT_FALSE(fs::exists(dir_ / (".steps.csv.tmp-" + ended + "-0")));
+    EXPECT_FALSE(fs::exists(dir_ / (".steps.csv.tmp-" + ended + "-12")));
+    EXPECT_TRUE(fs::exists(dir_ / (".steps.csv.tmp-" + running + "-0")));
+    EXPECT_TRUE(fs::exists(dir_ / (".steps.csv.tmp-" + ended + "-x")));
+    EXPECT_TRUE(fs::exists(dir_ / (".other.csv.tmp-" + ended + "-0")));
+}
+
+TEST_F(AtomicFileSetTest, TwoSetsStagingTheSameFileDoNotShareATemporary) {
+    AtomicFileSet first, second;
+    first.stage(dir_ / "out.csv", "first");
+    second.stage(dir_ / "out.csv", "second");
+    EXPECT_EQ(entryCount(), 2u);
+    first.commit();
+    second.commit();
+    EXPECT_EQ(read(dir_ / "out.csv"), "second");
+    EXPECT_EQ(entryCount(), 1u);
 }
 
 }  // namespace
