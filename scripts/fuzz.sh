@@ -7,6 +7,7 @@
 #
 #   scripts/fuzz.sh                    # every target, 300 s each
 #   scripts/fuzz.sh 60 maze_json aria_map
+#   QNAV_BUILD_DIR=build-asan scripts/fuzz.sh     # a build configured with -DQNAV_FUZZ=ON already
 #
 # Prints each target's executions; exit 1 when one found a crash, a leak or a timeout.
 set -euo pipefail
@@ -25,7 +26,9 @@ if [ ! -f "$build_dir/build.ninja" ]; then
     -DQNAV_FUZZ=ON -DQNAV_SANITIZE=address,undefined \
     -DQNAV_BUILD_GUI=OFF -DQNAV_BUILD_BENCHMARKS=OFF
 fi
-cmake --build "$build_dir" -j "${QNAV_JOBS:-2}" --target "${targets[@]/#/fuzz_}"
+# QNAV_FUZZ_SKIP_BUILD=1: the targets are built already (several runs of this script at once).
+[ -n "${QNAV_FUZZ_SKIP_BUILD:-}" ] ||
+  cmake --build "$build_dir" -j "${QNAV_JOBS:-2}" --target "${targets[@]/#/fuzz_}"
 
 export UBSAN_OPTIONS="${UBSAN_OPTIONS:-print_stacktrace=1:halt_on_error=1}"
 failed=0

@@ -1,6 +1,6 @@
 qnav_core_test(test_core_common common/RngTest.cpp common/NumberFormatTest.cpp common/AtomicFileSetTest.cpp
                common/ChunkedLogTest.cpp common/TextPlaceTest.cpp common/JsonDomBuilderTest.cpp
-               common/JsonTextTest.cpp)
+               common/JsonTextTest.cpp common/FileBytesTest.cpp)
 qnav_core_test(test_core_robot robot/SonarModelTest.cpp)
 qnav_core_test(test_core_maze maze/LoadResultChecks.h maze/GridEdges.h maze/ImportSamples.h
                maze/MazeJsonTest.cpp
