@@ -1,6 +1,18 @@
 # Tests mirror the source folders: one GoogleTest executable per core folder, Qt Test for widgets.
 include(GoogleTest)
 
+# Every test runs with a HOME and XDG folders of its own in the build tree, so that nothing the
+# suite runs (QSettings, a child qnav, a standard location) reads or writes the user's real
+# ~/.config, ~/.local or ~/.cache. The widget tests also switch on Qt's standard-paths test mode
+# (widgets/SettingsIsolation.cpp).
+set(QNAV_TEST_HOME ${CMAKE_BINARY_DIR}/test-home)
+file(MAKE_DIRECTORY ${QNAV_TEST_HOME})
+set(QNAV_TEST_ENVIRONMENT HOME=${QNAV_TEST_HOME} XDG_CONFIG_HOME=${QNAV_TEST_HOME}/.config
+    XDG_DATA_HOME=${QNAV_TEST_HOME}/.local/share XDG_CACHE_HOME=${QNAV_TEST_HOME}/.cache
+    XDG_STATE_HOME=${QNAV_TEST_HOME}/.local/state)
+# The same list with its separators escaped, for gtest_discover_tests' PROPERTIES.
+string(REPLACE ";" "\\;" QNAV_TEST_ENVIRONMENT_ESCAPED "${QNAV_TEST_ENVIRONMENT}")
+
 # The fixtures the tests read: all inside the repository (tests/data/README.md says what each is).
 set(QNAV_TEST_DATA_DIR ${PROJECT_SOURCE_DIR}/tests/data)
 
@@ -19,7 +31,7 @@ function(qnav_core_test name)
     QNAV_MAZE_DIR="${QNAV_MAZE_DIR}"
     QNAV_TEST_DATA_DIR="${QNAV_TEST_DATA_DIR}"
     QNAV_CLI_PATH="$<TARGET_FILE:qnav-cli>")
-  set(properties TIMEOUT ${test_TIMEOUT})
+  set(properties TIMEOUT ${test_TIMEOUT} ENVIRONMENT "${QNAV_TEST_ENVIRONMENT_ESCAPED}")
   if(test_LABELS)
     list(APPEND properties LABELS "${test_LABELS}")
   endif()
@@ -44,7 +56,7 @@ function(qnav_widget_test name)
   if(NOT test_TIMEOUT)
     set(test_TIMEOUT 60)
   endif()
-  add_executable(${name} ${test_SOURCES})
+  add_executable(${name} ${test_SOURCES} ${PROJECT_SOURCE_DIR}/tests/widgets/SettingsIsolation.cpp)
   target_link_libraries(${name} PRIVATE ${test_LINKS} qnav_test_modal_watchdog Qt6::Test
                         qnav_warnings)
   target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR})
@@ -57,7 +69,7 @@ function(qnav_widget_test name)
   add_test(NAME ${name} COMMAND ${name})
   math(EXPR function_timeout_ms "(${test_TIMEOUT} - 5) * 1000")
   set_tests_properties(${name} PROPERTIES TIMEOUT ${test_TIMEOUT} ENVIRONMENT
-                       "QT_QPA_PLATFORM=offscreen;QTEST_FUNCTION_TIMEOUT=${function_timeout_ms}")
+                       "QT_QPA_PLATFORM=offscreen;QTEST_FUNCTION_TIMEOUT=${function_timeout_ms};${QNAV_TEST_ENVIRONMENT}")
 endfunction()
 
 add_subdirectory(core)
@@ -78,3 +90,5 @@ add_test(NAME test_scripts_sweep_parallel
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/scripts/SweepParallelTest.sh
                  $<TARGET_FILE:qnav-cli> ${QNAV_MAZE_DIR})
 set_tests_properties(test_scripts_sweep_parallel PROPERTIES TIMEOUT 120)
+
+add_subdirectory(fuzz)
