@@ -10,8 +10,10 @@ file(MAKE_DIRECTORY ${QNAV_TEST_HOME})
 set(QNAV_TEST_ENVIRONMENT HOME=${QNAV_TEST_HOME} XDG_CONFIG_HOME=${QNAV_TEST_HOME}/.config
     XDG_DATA_HOME=${QNAV_TEST_HOME}/.local/share XDG_CACHE_HOME=${QNAV_TEST_HOME}/.cache
     XDG_STATE_HOME=${QNAV_TEST_HOME}/.local/state)
-# The same list with its separators escaped, for gtest_discover_tests' PROPERTIES.
-string(REPLACE ";" "\\;" QNAV_TEST_ENVIRONMENT_ESCAPED "${QNAV_TEST_ENVIRONMENT}")
+# GoogleTest's discovery (CMake 3.25) splits a list-valued property into separate arguments of
+# set_tests_properties, so the core and CLI tests get HOME alone: they read no Qt settings or
+# standard locations, and every XDG default lies under HOME.
+set(QNAV_TEST_HOME_ENVIRONMENT HOME=${QNAV_TEST_HOME})
 
 # The fixtures the tests read: all inside the repository (tests/data/README.md says what each is).
 set(QNAV_TEST_DATA_DIR ${PROJECT_SOURCE_DIR}/tests/data)
@@ -31,11 +33,11 @@ function(qnav_core_test name)
     QNAV_MAZE_DIR="${QNAV_MAZE_DIR}"
     QNAV_TEST_DATA_DIR="${QNAV_TEST_DATA_DIR}"
     QNAV_CLI_PATH="$<TARGET_FILE:qnav-cli>")
-  set(properties TIMEOUT ${test_TIMEOUT} ENVIRONMENT "${QNAV_TEST_ENVIRONMENT_ESCAPED}")
-  if(test_LABELS)
-    list(APPEND properties LABELS "${test_LABELS}")
+  if(NOT test_LABELS)
+    set(test_LABELS core)
   endif()
-  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES ${properties})
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT ${test_TIMEOUT}
+                       LABELS "${test_LABELS}" ENVIRONMENT "${QNAV_TEST_HOME_ENVIRONMENT}")
 endfunction()
 
 # Qt Test tests of the widgets, run on the offscreen platform (no display needed):
