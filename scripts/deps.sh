@@ -11,8 +11,6 @@ QNAV_PACKAGES=(
   help2man librsvg2-bin desktop-file-utils appstream
   # GNU parallel: scripts/sweep-parallel.sh and its test
   parallel
-  # scripts/fuzz.sh: clang's libFuzzer and sanitizer runtimes
-  clang-14 libclang-rt-14-dev
 )
 
 # qnav_missing_packages [EXTRA...]: the packages (QNav's and the extra ones a script needs) not installed.

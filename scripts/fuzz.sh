@@ -17,6 +17,10 @@ shift || true
 targets=("$@")
 [ ${#targets[@]} -eq 0 ] &&
   targets=(maze_json micromouse_text maz_binary aria_map config_json experiment_file qtable_csv qtable_json)
+# shellcheck source=deps.sh
+source "$root/scripts/deps.sh"
+# clang's libFuzzer and sanitizer runtimes: only this script needs them, not the tests.
+qnav_install_deps clang-14 libclang-rt-14-dev
 build_dir="${QNAV_BUILD_DIR:-$root/build-fuzz}"
 if [ ! -f "$build_dir/build.ninja" ]; then
   launcher=()
