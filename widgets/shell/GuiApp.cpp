@@ -222,8 +222,8 @@ int runGui(int argc, char** argv) {
         const double seconds = static_cast<double>(clock.elapsed()) / 1000.0;
         const auto decisions = static_cast<double>(history.size() - stepsBefore);
         std::cout << "qnav: " << history.size() - stepsBefore << " decisions in " << seconds
-                  << " s live (" << static_cast<long long>(decisions / seconds)
-                  << " per second), " << history.episodes().size() << " episodes\n";
+                  << " s live (" << static_cast<long long>(decisions / seconds) << " per second), "
+                  << history.episodes().size() << " episodes\n";
     }
 
     if (takeScreenshot) {
