@@ -4,8 +4,8 @@
 #include "core/config/ParamRegistry.h"
 #include "core/config/ParamSources.h"
 #include "core/config/Scenarios.h"
+#include "core/experiments/Sweep.h"
 
-#include <charconv>
 #include <iostream>
 #include <sstream>
 #include <string_view>
@@ -88,23 +88,11 @@ SimulationParams resolveParams(const ParamSources& sources) {
 }
 
 std::pair<std::uint64_t, std::uint64_t> parseSeedRange(const std::string& text, const char* flag) {
-    auto parse = [&](std::string_view part) {
-        std::uint64_t value = 0;
-        const auto result = std::from_chars(part.data(), part.data() + part.size(), value);
-        if (part.empty() || result.ec != std::errc() || result.ptr != part.data() + part.size())
-            throw BadInput(std::string(flag) + ": expected A..B with whole numbers, got \"" + text +
-                           "\"");
-        return value;
-    };
-    const auto dots = text.find("..");
-    if (dots == std::string::npos) {
-        const auto seed = parse(text);
-        return {seed, seed};
-    }
-    const auto first = parse(std::string_view(text).substr(0, dots));
-    const auto last = parse(std::string_view(text).substr(dots + 2));
-    if (last < first)
-        throw BadInput(std::string(flag) + ": " + text + " is empty (B must not be below A)");
+    // The A..B syntax is the core's (the GUI's sweep dialog reads it too); the CLI adds its cap.
+    const auto range = parseSweepSeeds(text);
+    if (!range.ok())
+        throw BadInput(std::string(flag) + ": " + range.errorText());
+    const auto [first, last] = *range.value;
     if (last - first >= 10'000'000)
         throw BadInput(std::string(flag) + ": " + text + " is more than 10^7 seeds");
     return {first, last};

@@ -259,7 +259,8 @@ void ParameterSweepDialog::onWorkerDone() {
     status_->setText(complete
                          ? tr("Done: %1 runs in %2. Click a cell to watch a typical run of it.")
                                .arg(spec_.unitCount())
-                               .arg(QString::fromStdString(durationText(clock_.elapsed() / 1000.0)))
+                               .arg(QString::fromStdString(
+                                   durationText(static_cast<double>(clock_.elapsed()) / 1000.0)))
                          : tr("Cancelled after %1 of %2 runs; the finished cells stay.")
                                .arg(results_.size())
                                .arg(spec_.unitCount()));
@@ -269,11 +270,13 @@ void ParameterSweepDialog::onWorkerDone() {
 void ParameterSweepDialog::updateProgress() {
     const std::size_t done = results_.size(), total = spec_.unitCount();
     progress_->setValue(static_cast<int>(done));
-    const auto remaining = remainingSeconds(0, done, total, clock_.elapsed() / 1000.0);
+    const auto remaining =
+        remainingSeconds(0, done, total, static_cast<double>(clock_.elapsed()) / 1000.0);
     status_->setText(tr("%1 of %2 runs, %3; ETA %4")
                          .arg(done)
                          .arg(total)
-                         .arg(QString::fromStdString(durationText(clock_.elapsed() / 1000.0)))
+                         .arg(QString::fromStdString(
+                             durationText(static_cast<double>(clock_.elapsed()) / 1000.0)))
                          .arg(remaining ? QString::fromStdString(durationText(*remaining))
                                         : QStringLiteral("\u2026")));
 }
