@@ -326,10 +326,10 @@ bool ParameterSweepDialog::exportTo(const QString& dir, QString* error) const {
         *error = QString::fromStdString(failure.what());
         return false;
     }
-    const SweepHeatMapData data = heatMapData(spec_, cells);
+    const SweepHeatMapData heatMap = heatMapData(spec_, cells);
     for (SweepMeasure measure : {SweepMeasure::EscapeRate, SweepMeasure::MedianSteps})
         for (const char* suffix : {".png", ".svg"})
-            if (!saveSweepHeatMap(data, measure,
+            if (!saveSweepHeatMap(heatMap, measure,
                                   QDir(dir).filePath(sweepHeatMapName(measure) + suffix), error))
                 return false;
     return true;
