@@ -79,7 +79,7 @@ set(QNAV_RELEASE_DATE_RFC2822 "Wed, 16 Dec 2026 12:00:00 +0000")
 
 add_subdirectory(core)
 if(QNAV_BUILD_GUI)
-  find_package(Qt6 6.4 REQUIRED COMPONENTS Core Gui Widgets Charts Svg Test)
+  find_package(Qt6 6.4 REQUIRED COMPONENTS Core Gui Widgets Charts Svg Test LinguistTools)
   set(CMAKE_AUTOMOC ON)
   set(CMAKE_AUTORCC ON)
   add_subdirectory(widgets)

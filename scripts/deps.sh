@@ -11,6 +11,8 @@ QNAV_PACKAGES=(
   help2man librsvg2-bin desktop-file-utils appstream
   # GNU parallel: scripts/sweep-parallel.sh and its test
   parallel
+  # the GUI's translations: lupdate/lrelease (qt_add_translations) and Qt's own catalogues
+  qt6-tools-dev qt6-l10n-tools qt6-translations-l10n
 )
 
 # qnav_missing_packages [EXTRA...]: the packages (QNav's and the extra ones a script needs) not installed.

@@ -1,6 +1,7 @@
 #include "app/cli/HeadlessQt.h"
 
 #include <QApplication>
+#include <QLocale>
 
 namespace qnav::cli {
 
@@ -10,6 +11,9 @@ HeadlessQt::HeadlessQt() {
         qputenv("QT_QPA_PLATFORM", "offscreen");
     if (!QCoreApplication::instance())
         app_ = std::make_unique<QApplication>(argc_, argv_);
+    // The CLI's figures are files: their numbers never follow the user's locale ("0.5", not
+    // "0,5" under LANG=de_DE), as the GUI's do.
+    QLocale::setDefault(QLocale::c());
 }
 
 HeadlessQt::~HeadlessQt() = default;

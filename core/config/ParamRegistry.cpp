@@ -1,6 +1,7 @@
 #include "core/config/ParamRegistry.h"
 
 #include "core/common/NumberFormat.h"
+#include "core/common/Translatable.h"
 
 #include <charconv>
 #include <cmath>
@@ -164,113 +165,154 @@ std::vector<ParamSpec> buildSpecs() {
     using P = SimulationParams;
     using T = ParamTiming;
     const double inf = std::numeric_limits<double>::infinity();
-    const std::string learning = "learning", states = "states and rewards", actions = "actions",
-                      sensing = "sensing and physics", episodes = "episodes";
+    const std::string learning = QNAV_TRANSLATABLE("Parameters", "learning"),
+                      states = QNAV_TRANSLATABLE("Parameters", "states and rewards"),
+                      actions = QNAV_TRANSLATABLE("Parameters", "actions"),
+                      sensing = QNAV_TRANSLATABLE("Parameters", "sensing and physics"),
+                      episodes = QNAV_TRANSLATABLE("Parameters", "episodes");
     std::vector<ParamSpec> specs;
-    specs.push_back(real({"eta", "Learning rate \u03B7", learning,
-                          "Learning rate eta in Q <- (1-eta) Q + eta (r + beta max Q'). The paper "
-                          "requires 0 < eta <= 1 and gives no value."},
-                         "", 2, 0, false, 1, true, &P::eta));
     specs.push_back(
-        real({"beta", "Discount \u03B2", learning,
-              "Discount factor beta. The paper requires 0 < beta <= 1 and gives no value; "
-              "a large beta lets turning in place collect reward forever."},
-             "", 2, 0, true, 1, true, &P::beta));
-    specs.push_back(real({"tau0", "Initial temperature \u03C4\u2080", learning,
-                          "Initial Boltzmann temperature tau (paper: 0.9).", T::AfterReset},
-                         "", 2, 0, false, 1e6, true, &P::tau0));
-    specs.push_back(real({"tau_decay", "Temperature decay", learning,
-                          "tau is multiplied by this after every learning step (paper: 0.9)."},
-                         "", 2, 0, false, 1, true, &P::tauDecay));
-    specs.push_back(real({"tau_min", "Temperature floor \u03C4min", learning,
-                          "Floor of tau. 0 is the paper taken literally: after ~50 steps the "
-                          "choice is greedy."},
-                         "", 2, 0, true, 1e6, true, &P::tauMin));
+        real({"eta", QNAV_TRANSLATABLE("Parameters", "Learning rate \u03B7"), learning,
+              QNAV_TRANSLATABLE("Parameters",
+                                "Learning rate eta in Q <- (1-eta) Q + eta (r + beta max Q'). The "
+                                "paper requires 0 < eta <= 1 and gives no value.")},
+             "", 2, 0, false, 1, true, &P::eta));
+    specs.push_back(real(
+        {"beta", QNAV_TRANSLATABLE("Parameters", "Discount \u03B2"), learning,
+         QNAV_TRANSLATABLE("Parameters",
+                           "Discount factor beta. The paper requires 0 < beta <= 1 and gives no "
+                           "value; a large beta lets turning in place collect reward forever.")},
+        "", 2, 0, true, 1, true, &P::beta));
+    specs.push_back(
+        real({"tau0", QNAV_TRANSLATABLE("Parameters", "Initial temperature \u03C4\u2080"), learning,
+              QNAV_TRANSLATABLE("Parameters", "Initial Boltzmann temperature tau (paper: 0.9)."),
+              T::AfterReset},
+             "", 2, 0, false, 1e6, true, &P::tau0));
+    specs.push_back(real(
+        {"tau_decay", QNAV_TRANSLATABLE("Parameters", "Temperature decay"), learning,
+         QNAV_TRANSLATABLE("Parameters",
+                           "tau is multiplied by this after every learning step (paper: 0.9).")},
+        "", 2, 0, false, 1, true, &P::tauDecay));
+    specs.push_back(
+        real({"tau_min", QNAV_TRANSLATABLE("Parameters", "Temperature floor \u03C4min"), learning,
+              QNAV_TRANSLATABLE("Parameters",
+                                "Floor of tau. 0 is the paper taken literally: after ~50 steps the "
+                                "choice is greedy.")},
+             "", 2, 0, true, 1e6, true, &P::tauMin));
     specs.push_back(choice<ExplorationKind>(
-        {"exploration", "Exploration", learning,
-         "How the learned policy explores: boltzmann (the paper's softmax over Q/tau) or "
-         "epsilon_greedy."},
+        {"exploration", QNAV_TRANSLATABLE("Parameters", "Exploration"), learning,
+         QNAV_TRANSLATABLE("Parameters",
+                           "How the learned policy explores: boltzmann (the paper's softmax over "
+                           "Q/tau) or epsilon_greedy.")},
         {ExplorationKind::Boltzmann, ExplorationKind::EpsilonGreedy}, explorationName,
         &P::exploration));
-    specs.push_back(real({"epsilon", "Exploration rate \u03B5", learning,
-                          "Exploration probability of epsilon_greedy (not in the paper)."},
-                         "", 2, 0, true, 1, true, &P::epsilon));
+    specs.push_back(
+        real({"epsilon", QNAV_TRANSLATABLE("Parameters", "Exploration rate \u03B5"), learning,
+              QNAV_TRANSLATABLE("Parameters",
+                                "Exploration probability of epsilon_greedy (not in the paper).")},
+             "", 2, 0, true, 1, true, &P::epsilon));
     specs.push_back(choice<LearnerKind>(
-        {"learner", "Update rule", learning,
-         "Update rule: q_learning (the paper), sarsa or expected_sarsa."},
+        {"learner", QNAV_TRANSLATABLE("Parameters", "Update rule"), learning,
+         QNAV_TRANSLATABLE("Parameters",
+                           "Update rule: q_learning (the paper), sarsa or expected_sarsa.")},
         {LearnerKind::QLearning, LearnerKind::Sarsa, LearnerKind::ExpectedSarsa}, learnerName,
         &P::learner));
     specs.push_back(choice<PolicyKind>(
-        {"policy", "Policy", learning,
-         "learned (Q-learning as in the paper) or a non-learning baseline: random, or "
-         "largest_distance (head toward the largest distance, the behaviour-based rule the paper "
-         "contrasts)."},
+        {"policy", QNAV_TRANSLATABLE("Parameters", "Policy"), learning,
+         QNAV_TRANSLATABLE("Parameters",
+                           "learned (Q-learning as in the paper) or a non-learning baseline: "
+                           "random, or largest_distance (head toward the largest distance, the "
+                           "behaviour-based rule the paper contrasts).")},
         {PolicyKind::Learned, PolicyKind::Random, PolicyKind::LargestDistance}, policyName,
         &P::policy));
     specs.push_back(choice<StateEncoding>(
-        {"encoding", "State encoding", states,
-         "State: rank (the paper's [left right front] ranks, 6 states), rank_health (12: rank and "
-         "health), binned (27: three absolute levels per direction).",
+        {"encoding", QNAV_TRANSLATABLE("Parameters", "State encoding"), states,
+         QNAV_TRANSLATABLE(
+             "Parameters",
+             "State: rank (the paper's [left right front] ranks, 6 states), rank_health (12: rank "
+             "and health), binned (27: three absolute levels per direction)."),
          T::AfterReset},
         {StateEncoding::Rank, StateEncoding::RankHealth, StateEncoding::Binned}, encodingName,
         &P::encoding));
-    specs.push_back(real({"far_mm", "Far distance (binned)", states,
-                          "binned encoding: distances from this up are 'far' (below it and from "
-                          "subhealth_mm up, 'mid').",
-                          T::AfterReset},
-                         "mm", 0, 0, false, 1e5, true, &P::farMm));
-    specs.push_back(real({"protect_mm", "Protection distance", states,
-                          "Below this distance the robot backs up instead of choosing (paper: 170 "
-                          "mm, the robot's rear length)."},
-                         "mm", 0, 0, true, 1e5, true, &P::protectMm));
-    specs.push_back(real({"subhealth_mm", "Sub-health distance", states,
-                          "A step is sub-health when any distance after it is below this (paper: "
-                          "300 mm)."},
-                         "mm", 0, 0, true, 1e5, true, &P::subHealthMm));
-    specs.push_back(boolean({"protection", "Protective backward move", states,
-                             "1: the paper's protective backward move; 0: none (the robot may hit "
-                             "walls)."},
-                            &P::protection));
     specs.push_back(
-        real({"forward_mm", "Forward move F", actions, "Length of action F (paper: 100 mm)."}, "mm",
-             0, 0, false, 1e4, true, &P::forwardMm));
-    specs.push_back(real({"backward_mm", "Backward move", actions,
-                          "Length of the protective backward move (paper: 100 mm)."},
-                         "mm", 0, 0, false, 1e4, true, &P::backwardMm));
+        real({"far_mm", QNAV_TRANSLATABLE("Parameters", "Far distance (binned)"), states,
+              QNAV_TRANSLATABLE("Parameters",
+                                "binned encoding: distances from this up are 'far' (below it and "
+                                "from subhealth_mm up, 'mid')."),
+              T::AfterReset},
+             "mm", 0, 0, false, 1e5, true, &P::farMm));
     specs.push_back(
-        real({"turn_deg", "Turn L and R", actions, "Angle of actions L and R (paper: 15 deg)."},
+        real({"protect_mm", QNAV_TRANSLATABLE("Parameters", "Protection distance"), states,
+              QNAV_TRANSLATABLE("Parameters",
+                                "Below this distance the robot backs up instead of choosing "
+                                "(paper: 170 mm, the robot's rear length).")},
+             "mm", 0, 0, true, 1e5, true, &P::protectMm));
+    specs.push_back(real(
+        {"subhealth_mm", QNAV_TRANSLATABLE("Parameters", "Sub-health distance"), states,
+         QNAV_TRANSLATABLE(
+             "Parameters",
+             "A step is sub-health when any distance after it is below this (paper: 300 mm).")},
+        "mm", 0, 0, true, 1e5, true, &P::subHealthMm));
+    specs.push_back(boolean(
+        {"protection", QNAV_TRANSLATABLE("Parameters", "Protective backward move"), states,
+         QNAV_TRANSLATABLE(
+             "Parameters",
+             "1: the paper's protective backward move; 0: none (the robot may hit walls).")},
+        &P::protection));
+    specs.push_back(real({"forward_mm", QNAV_TRANSLATABLE("Parameters", "Forward move F"), actions,
+                          QNAV_TRANSLATABLE("Parameters", "Length of action F (paper: 100 mm).")},
+                         "mm", 0, 0, false, 1e4, true, &P::forwardMm));
+    specs.push_back(
+        real({"backward_mm", QNAV_TRANSLATABLE("Parameters", "Backward move"), actions,
+              QNAV_TRANSLATABLE("Parameters",
+                                "Length of the protective backward move (paper: 100 mm).")},
+             "mm", 0, 0, false, 1e4, true, &P::backwardMm));
+    specs.push_back(
+        real({"turn_deg", QNAV_TRANSLATABLE("Parameters", "Turn L and R"), actions,
+              QNAV_TRANSLATABLE("Parameters", "Angle of actions L and R (paper: 15 deg).")},
              "deg", 0, 0, false, 180, true, &P::turnDeg));
-    specs.push_back(real({"sonar_noise_mm", "Sonar noise \u03C3", sensing,
-                          "Standard deviation of Gaussian noise on each front sonar reading (the "
-                          "paper's real sonar is noisy; 0 is ideal)."},
-                         "mm", 0, 0, true, 1e4, true, &P::sonarNoiseMm));
-    specs.push_back(integer<int>({"sonar_rays", "Rays per sonar cone", sensing,
-                                  "Rays cast across each 30 deg sonar cone; the closest echo "
-                                  "counts."},
-                                 "", 1, 15, &P::sonarRays));
-    specs.push_back(real({"drive_speed_mm_s", "Drive speed", sensing,
-                          "Speed of forward and backward moves (MobileSim's AmigoBot: 500; max "
-                          "1000).",
-                          T::NextEpisode},
-                         "mm/s", 0, 0, false, 5000, true, &P::driveSpeedMmPerS));
-    specs.push_back(real({"turn_speed_deg_s", "Turn speed", sensing,
-                          "Turn-in-place rate (AmigoBot max 300).", T::NextEpisode},
-                         "deg/s", 0, 0, false, 2000, true, &P::turnSpeedDegPerS));
     specs.push_back(
-        real({"physics_hz", "Physics rate", sensing,
-              "Fixed physics sub-step rate; never varies during a run.", T::NextEpisode},
-             "Hz", 0, 10, true, 2000, true, &P::physicsHz));
-    specs.push_back(integer<int>({"max_steps", "Step limit per episode", episodes,
-                                  "Step limit of each episode (protection moves count)."},
-                                 "steps", 1, 1e8, &P::maxSteps));
-    specs.push_back(integer<int>({"episodes", "Episodes", episodes,
-                                  "Episodes per run; the Q-table is kept from one to the next."},
-                                 "", 1, 1e6, &P::episodes));
-    specs.push_back(integer<std::uint64_t>({"seed", "Random seed", episodes,
-                                            "Seed of the run's one random generator: same seed, "
-                                            "same bytes.",
-                                            T::AfterReset},
-                                           "", 0, inf, &P::seed));
+        real({"sonar_noise_mm", QNAV_TRANSLATABLE("Parameters", "Sonar noise \u03C3"), sensing,
+              QNAV_TRANSLATABLE("Parameters",
+                                "Standard deviation of Gaussian noise on each front sonar reading "
+                                "(the paper's real sonar is noisy; 0 is ideal).")},
+             "mm", 0, 0, true, 1e4, true, &P::sonarNoiseMm));
+    specs.push_back(integer<int>(
+        {"sonar_rays", QNAV_TRANSLATABLE("Parameters", "Rays per sonar cone"), sensing,
+         QNAV_TRANSLATABLE("Parameters",
+                           "Rays cast across each 30 deg sonar cone; the closest echo counts.")},
+        "", 1, 15, &P::sonarRays));
+    specs.push_back(
+        real({"drive_speed_mm_s", QNAV_TRANSLATABLE("Parameters", "Drive speed"), sensing,
+              QNAV_TRANSLATABLE(
+                  "Parameters",
+                  "Speed of forward and backward moves (MobileSim's AmigoBot: 500; max 1000)."),
+              T::NextEpisode},
+             "mm/s", 0, 0, false, 5000, true, &P::driveSpeedMmPerS));
+    specs.push_back(real(
+        {"turn_speed_deg_s", QNAV_TRANSLATABLE("Parameters", "Turn speed"), sensing,
+         QNAV_TRANSLATABLE("Parameters", "Turn-in-place rate (AmigoBot max 300)."), T::NextEpisode},
+        "deg/s", 0, 0, false, 2000, true, &P::turnSpeedDegPerS));
+    specs.push_back(real(
+        {"physics_hz", QNAV_TRANSLATABLE("Parameters", "Physics rate"), sensing,
+         QNAV_TRANSLATABLE("Parameters", "Fixed physics sub-step rate; never varies during a run."),
+         T::NextEpisode},
+        "Hz", 0, 10, true, 2000, true, &P::physicsHz));
+    specs.push_back(integer<int>(
+        {"max_steps", QNAV_TRANSLATABLE("Parameters", "Step limit per episode"), episodes,
+         QNAV_TRANSLATABLE("Parameters", "Step limit of each episode (protection moves count).")},
+        "steps", 1, 1e8, &P::maxSteps));
+    specs.push_back(integer<int>(
+        {"episodes", QNAV_TRANSLATABLE("Parameters", "Episodes"), episodes,
+         QNAV_TRANSLATABLE("Parameters",
+                           "Episodes per run; the Q-table is kept from one to the next.")},
+        "", 1, 1e6, &P::episodes));
+    specs.push_back(integer<std::uint64_t>(
+        {"seed", QNAV_TRANSLATABLE("Parameters", "Random seed"), episodes,
+         QNAV_TRANSLATABLE("Parameters",
+                           "Seed of the run's one random generator: same seed, same bytes."),
+         T::AfterReset},
+        "", 0, inf, &P::seed));
     return specs;
 }
 
@@ -333,11 +375,11 @@ std::string ParamSpec::rangeText() const {
 std::string timingText(ParamTiming timing) {
     switch (timing) {
         case ParamTiming::Now:
-            return "now";
+            return QNAV_TRANSLATABLE("Parameters", "now");
         case ParamTiming::NextEpisode:
-            return "from the next episode";
+            return QNAV_TRANSLATABLE("Parameters", "from the next episode");
         case ParamTiming::AfterReset:
-            return "after Reset learning";
+            return QNAV_TRANSLATABLE("Parameters", "after Reset learning");
     }
     return {};
 }

@@ -1,5 +1,6 @@
 #include "core/config/Presets.h"
 
+#include "core/common/Translatable.h"
 #include "core/config/ParamRegistry.h"
 
 namespace qnav {
@@ -24,61 +25,76 @@ std::vector<std::pair<std::string, std::string>> paperWith(
 std::vector<Preset> buildPresets() {
     return {
         {"default",
-         "QNav defaults",
-         "The paper's method with QNav's defaults for what the paper leaves open (eta, beta, a "
-         "temperature floor, sonar noise).",
+         QNAV_TRANSLATABLE("Presets", "QNav defaults"),
+         QNAV_TRANSLATABLE("Presets",
+                           "The paper's method with QNav's defaults for what the paper leaves open "
+                           "(eta, beta, a temperature floor, sonar noise)."),
          {}},
-        {"paper", "The paper's numbers",
-         "Q-learning with the paper's numbers (tau0 0.9 decaying by 0.9 a step, 170 mm "
-         "protection, 300 mm sub-health, 100 mm and 15 deg actions); QNav's defaults elsewhere.",
+        {"paper", QNAV_TRANSLATABLE("Presets", "The paper's numbers"),
+         QNAV_TRANSLATABLE("Presets",
+                           "Q-learning with the paper's numbers (tau0 0.9 decaying by 0.9 a step, "
+                           "170 mm protection, 300 mm sub-health, 100 mm and 15 deg actions); "
+                           "QNav's defaults elsewhere."),
          kPaperNumbers},
-        {"paper-literal", "The paper taken literally",
-         "tau decays to 0 (no floor) and the sonar is noiseless: after about 50 steps the choice "
-         "is greedy and the robot soon locks into a two-step loop (L, R, L, R in place, or F into "
-         "a wall and backed off by the protection move); about one run in ten gets out within "
-         "1000 steps (see the tau-to-zero scenario).",
+        {"paper-literal", QNAV_TRANSLATABLE("Presets", "The paper taken literally"),
+         QNAV_TRANSLATABLE(
+             "Presets",
+             "tau decays to 0 (no floor) and the sonar is noiseless: after about 50 steps the "
+             "choice is greedy and the robot soon locks into a two-step loop (L, R, L, R in place, "
+             "or F into a wall and backed off by the protection move); about one run in ten gets "
+             "out within 1000 steps (see the tau-to-zero scenario)."),
          paperWith({{"tau_min", "0"}, {"sonar_noise_mm", "0"}})},
         {"sarsa",
-         "SARSA",
-         "On-policy SARSA instead of Q-learning; everything else as the defaults.",
+         QNAV_TRANSLATABLE("Presets", "SARSA"),
+         QNAV_TRANSLATABLE(
+             "Presets", "On-policy SARSA instead of Q-learning; everything else as the defaults."),
          {{"learner", "sarsa"}}},
         {"expected-sarsa",
-         "Expected SARSA",
-         "Expected SARSA instead of Q-learning.",
+         QNAV_TRANSLATABLE("Presets", "Expected SARSA"),
+         QNAV_TRANSLATABLE("Presets", "Expected SARSA instead of Q-learning."),
          {{"learner", "expected_sarsa"}}},
         {"epsilon-greedy",
-         "Epsilon-greedy Q-learning",
-         "Q-learning exploring epsilon-greedily (epsilon 0.1) instead of by Boltzmann selection.",
+         QNAV_TRANSLATABLE("Presets", "Epsilon-greedy Q-learning"),
+         QNAV_TRANSLATABLE("Presets",
+                           "Q-learning exploring epsilon-greedily (epsilon 0.1) instead of by "
+                           "Boltzmann selection."),
          {{"exploration", "epsilon_greedy"}, {"epsilon", "0.1"}}},
         {"largest-distance",
-         "Head toward the largest distance",
-         "No learning: F when the front distance is largest, else turn toward the larger side. The "
-         "behaviour-based approach the paper's introduction contrasts.",
+         QNAV_TRANSLATABLE("Presets", "Head toward the largest distance"),
+         QNAV_TRANSLATABLE(
+             "Presets",
+             "No learning: F when the front distance is largest, else turn toward the larger side. "
+             "The behaviour-based approach the paper's introduction contrasts."),
          {{"policy", "largest_distance"}}},
         {"random",
-         "Random policy",
-         "No learning: L, R and F with equal probability.",
+         QNAV_TRANSLATABLE("Presets", "Random policy"),
+         QNAV_TRANSLATABLE("Presets", "No learning: L, R and F with equal probability."),
          {{"policy", "random"}}},
         {"noiseless",
-         "Noiseless sonar",
-         "Ideal sonar: the rank state flips on tiny differences and the robot can dither in place.",
+         QNAV_TRANSLATABLE("Presets", "Noiseless sonar"),
+         QNAV_TRANSLATABLE("Presets",
+                           "Ideal sonar: the rank state flips on tiny differences and the robot "
+                           "can dither in place."),
          {{"sonar_noise_mm", "0"}}},
         {"large-discount",
-         "Large discount",
-         "beta = 0.95: turning in place between two rewarded states collects reward forever.",
+         QNAV_TRANSLATABLE("Presets", "Large discount"),
+         QNAV_TRANSLATABLE(
+             "Presets",
+             "beta = 0.95: turning in place between two rewarded states collects reward forever."),
          {{"beta", "0.95"}}},
         {"no-protection",
-         "No protection move",
-         "The protective backward move is off: the robot hits walls and must learn from "
-         "sub-health punishment alone.",
+         QNAV_TRANSLATABLE("Presets", "No protection move"),
+         QNAV_TRANSLATABLE("Presets",
+                           "The protective backward move is off: the robot hits walls and must "
+                           "learn from sub-health punishment alone."),
          {{"protection", "0"}}},
         {"rank-health",
-         "Rank and health state",
-         "12 states: the rank state and whether it is sub-health.",
+         QNAV_TRANSLATABLE("Presets", "Rank and health state"),
+         QNAV_TRANSLATABLE("Presets", "12 states: the rank state and whether it is sub-health."),
          {{"encoding", "rank_health"}}},
         {"binned",
-         "Binned distances",
-         "27 states: near/mid/far per direction.",
+         QNAV_TRANSLATABLE("Presets", "Binned distances"),
+         QNAV_TRANSLATABLE("Presets", "27 states: near/mid/far per direction."),
          {{"encoding", "binned"}}},
     };
 }

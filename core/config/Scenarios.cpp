@@ -1,5 +1,6 @@
 #include "core/config/Scenarios.h"
 
+#include "core/common/Translatable.h"
 #include "core/config/ParamSources.h"
 #include "core/config/Presets.h"
 #include "core/learning/StateEncoder.h"
@@ -24,83 +25,98 @@ std::vector<RewardEdit> forwardRewardedWhenSubHealth(double reward) {
 std::vector<Scenario> buildScenarios() {
     return {
         {"paper-run",
-         "The paper's run",
+         QNAV_TRANSLATABLE("Scenarios", "The paper's run"),
          "spiral.json",
          "paper",
          {},
          {},
-         "The spiral of Fig. 1 with the paper's numbers (tau0 0.9 decaying by 0.9 a step, 170 mm "
-         "protection, 300 mm sub-health, 100 mm and 15 degree actions) and QNav's defaults for "
-         "what the paper leaves open. Nearly every run gets out, the median run in about 240 "
-         "steps (the paper's maze allowed about 300). Watch the action history (Fig. 9): in most "
-         "runs the robot backs up (code 3) less often after step 150 than before it, and in most "
-         "it never backs up after step 150 at all, as the paper reports."},
+         QNAV_TRANSLATABLE(
+             "Scenarios",
+             "The spiral of Fig. 1 with the paper's numbers (tau0 0.9 decaying by 0.9 a step, 170 "
+             "mm protection, 300 mm sub-health, 100 mm and 15 degree actions) and QNav's defaults "
+             "for what the paper leaves open. Nearly every run gets out, the median run in about "
+             "240 steps (the paper's maze allowed about 300). Watch the action history (Fig. 9): "
+             "in most runs the robot backs up (code 3) less often after step 150 than before it, "
+             "and in most it never backs up after step 150 at all, as the paper reports.")},
         {"tau-to-zero",
-         "The paper taken literally: tau decays to 0",
+         QNAV_TRANSLATABLE("Scenarios", "The paper taken literally: tau decays to 0"),
          "spiral.json",
          "paper-literal",
          {},
          {},
-         "tau keeps shrinking by 0.9 a step with no floor, and the sonar is noiseless: after "
-         "about 50 steps the robot always takes the action with the largest Q-value. It soon "
-         "locks into a two-step loop, turning L, R, L, R in place or driving F into a wall and "
-         "being backed off by the protection move, over and over. Only about one run in ten "
-         "gets out within 1000 steps, against nearly all with the defaults."},
+         QNAV_TRANSLATABLE(
+             "Scenarios",
+             "tau keeps shrinking by 0.9 a step with no floor, and the sonar is noiseless: after "
+             "about 50 steps the robot always takes the action with the largest Q-value. It soon "
+             "locks into a two-step loop, turning L, R, L, R in place or driving F into a wall and "
+             "being backed off by the protection move, over and over. Only about one run in ten "
+             "gets out within 1000 steps, against nearly all with the defaults.")},
         {"noiseless-dither",
-         "Noiseless sonar: the robot dithers",
+         QNAV_TRANSLATABLE("Scenarios", "Noiseless sonar: the robot dithers"),
          "spiral.json",
          "noiseless",
          {},
          {},
-         "Ideal sonar, everything else as the defaults. Between walls the rank state flips on a "
-         "few millimetres of difference, and where both flips pay (R in 132 and L in 312 both "
-         "earn 5 in Fig. 5) the robot swings L, R, L, R in place. Compared with the defaults' 50 "
-         "mm of noise, L-R alternations are about three times as frequent and only about half "
-         "the runs get out within 1000 steps: a little noise breaks the ties."},
+         QNAV_TRANSLATABLE("Scenarios",
+                           "Ideal sonar, everything else as the defaults. Between walls the rank "
+                           "state flips on a few millimetres of difference, and where both flips "
+                           "pay (R in 132 and L in 312 both earn 5 in Fig. 5) the robot swings L, "
+                           "R, L, R in place. Compared with the defaults' 50 mm of noise, L-R "
+                           "alternations are about three times as frequent and only about half the "
+                           "runs get out within 1000 steps: a little noise breaks the ties.")},
         {"large-discount-spin",
-         "A large discount: turning in place pays forever",
+         QNAV_TRANSLATABLE("Scenarios", "A large discount: turning in place pays forever"),
          "spiral.json",
          "large-discount",
          {},
          {},
-         "beta = 0.95: the value of the next state counts almost as much as the reward itself, "
-         "so turning in place between two states whose turns are rewarded (R in 123 pays 1, then "
-         "L in 312 pays 5 and leads back to 123) looks as good as driving on. Watch the robot "
-         "stop in a corridor and spin: most of its steps become turns, and only about half the "
-         "runs get out within 1000 steps, against nearly all with beta = 0.2."},
+         QNAV_TRANSLATABLE(
+             "Scenarios",
+             "beta = 0.95: the value of the next state counts almost as much as the reward itself, "
+             "so turning in place between two states whose turns are rewarded (R in 123 pays 1, "
+             "then L in 312 pays 5 and leads back to 123) looks as good as driving on. Watch the "
+             "robot stop in a corridor and spin: most of its steps become turns, and only about "
+             "half the runs get out within 1000 steps, against nearly all with beta = 0.2.")},
         {"no-protection-bumps",
-         "No protection move",
+         QNAV_TRANSLATABLE("Scenarios", "No protection move"),
          "spiral.json",
          "no-protection",
          {},
          {},
-         "The protective backward move is off: nothing stops the robot at 170 mm, so it drives "
-         "into walls (each blocked move counts as a collision) and learns to keep off them from "
-         "the sub-health punishments of Fig. 6 alone. Watch the collisions: more than twice as "
-         "many as with protection, and more than half the runs hit a wall at least once (about a "
-         "quarter with protection). Yet it gets out just as often and a little sooner, since "
-         "backing up costs steps too."},
+         QNAV_TRANSLATABLE(
+             "Scenarios",
+             "The protective backward move is off: nothing stops the robot at 170 mm, so it drives "
+             "into walls (each blocked move counts as a collision) and learns to keep off them "
+             "from the sub-health punishments of Fig. 6 alone. Watch the collisions: more than "
+             "twice as many as with protection, and more than half the runs hit a wall at least "
+             "once (about a quarter with protection). Yet it gets out just as often and a little "
+             "sooner, since backing up costs steps too.")},
         {"field-test-cones",
-         "The field test: a maze of cones and boxes",
+         QNAV_TRANSLATABLE("Scenarios", "The field test: a maze of cones and boxes"),
          "field-test.json",
          "paper",
          {},
          {},
-         "The maze of the paper's field test (Fig. 7): the inner wall of the spiral is a line of "
-         "plastic cones, the outer loop a row of boxes, and sonar rays can slip between the "
-         "cones. With the paper's numbers nearly every run gets out, the median run in about 220 "
-         "steps, with only a few backward moves."},
+         QNAV_TRANSLATABLE(
+             "Scenarios",
+             "The maze of the paper's field test (Fig. 7): the inner wall of the spiral is a line "
+             "of plastic cones, the outer loop a row of boxes, and sonar rays can slip between the "
+             "cones. With the paper's numbers nearly every run gets out, the median run in about "
+             "220 steps, with only a few backward moves.")},
         {"wrong-habit",
-         "Teaching a wrong habit: F rewarded in sub-health",
+         QNAV_TRANSLATABLE("Scenarios", "Teaching a wrong habit: F rewarded in sub-health"),
          "spiral.json",
          "default",
          {},
          forwardRewardedWhenSubHealth(5.0),
-         "The sub-health table (Fig. 6) is edited so that F earns +5 in every state instead of a "
-         "punishment. The robot learns to drive at the walls: F into sub-health, the protection "
-         "move backs it off, F again. Watch the backward moves (code 3 in Fig. 9) pile up into "
-         "the hundreds and the collisions multiply; only about one run in three gets out within "
-         "1000 steps. \"Restore the paper's values\" in the Reward tables dock undoes it."},
+         QNAV_TRANSLATABLE(
+             "Scenarios",
+             "The sub-health table (Fig. 6) is edited so that F earns +5 in every state instead of "
+             "a punishment. The robot learns to drive at the walls: F into sub-health, the "
+             "protection move backs it off, F again. Watch the backward moves (code 3 in Fig. 9) "
+             "pile up into the hundreds and the collisions multiply; only about one run in three "
+             "gets out within 1000 steps. \"Restore the paper's values\" in the Reward tables dock "
+             "undoes it.")},
     };
 }
 

@@ -1,5 +1,7 @@
 #include "core/maze/MazeValidator.h"
 
+#include "core/common/Translatable.h"
+
 #include "core/maze/NarrowPassages.h"
 #include "core/maze/ReachabilityGrid.h"
 #include "core/robot/AmigoBot.h"
@@ -69,21 +71,27 @@ bool robotOverlapsObstacle(const Maze& maze, const Pose2& pose, std::string* wha
 void checkDegenerateItems(const Maze& maze, Issues& issues) {
     for (std::size_t i = 0; i < maze.walls.size(); ++i)
         if ((maze.walls[i].toM - maze.walls[i].fromM).norm() < kMinWallLengthM)
-            error(issues, item("walls", i), "the wall has zero length (from and to coincide)");
+            error(issues, item("walls", i),
+                  QNAV_TRANSLATABLE("MazeProblems",
+                                    "the wall has zero length (from and to coincide)"));
     for (std::size_t i = 0; i < maze.boxes.size(); ++i) {
         const Vec2& size = maze.boxes[i].sizeM;
         if (!(size.x() > 0.0) || !(size.y() > 0.0))
-            error(issues, item("boxes", i) + "/size", "box sizes must be positive");
+            error(issues, item("boxes", i) + "/size",
+                  QNAV_TRANSLATABLE("MazeProblems", "box sizes must be positive"));
     }
     for (std::size_t i = 0; i < maze.cones.size(); ++i)
         if (!(maze.cones[i].radiusM > 0.0))
-            error(issues, item("cones", i) + "/radius", "the cone radius must be positive");
+            error(issues, item("cones", i) + "/radius",
+                  QNAV_TRANSLATABLE("MazeProblems", "the cone radius must be positive"));
 }
 
 void checkExitRegion(const Maze& maze, Issues& issues) {
     const Vec2 size = maze.exit.maxM - maze.exit.minM;
     if (!(size.x() > 0.0) || !(size.y() > 0.0))
-        error(issues, "/exit", "the exit region is empty: max must exceed min in x and in y");
+        error(issues, "/exit",
+              QNAV_TRANSLATABLE("MazeProblems",
+                                "the exit region is empty: max must exceed min in x and in y"));
 }
 
 void checkStartClear(const Maze& maze, Issues& issues) {
@@ -92,19 +100,25 @@ void checkStartClear(const Maze& maze, Issues& issues) {
         error(issues, "/start/position",
               "the robot (330 x 279 mm) at the start overlaps the obstacle " + obstacle);
     if (maze.exit.contains(maze.start.positionM))
-        issues.push_back({Issue::Severity::Warning, "/start/position",
-                          "the start is inside the exit region: every episode ends at once"});
+        issues.push_back(
+            {Issue::Severity::Warning, "/start/position",
+             QNAV_TRANSLATABLE("MazeProblems",
+                               "the start is inside the exit region: every episode ends at once")});
 }
 
 void checkExitReachable(const Maze& maze, Issues& issues) {
     const ReachabilityGrid grid(maze, amigo::kWidthM / 2.0);
     if (!grid.checked())
-        issues.push_back({Issue::Severity::Warning, "/exit",
-                          "the maze is too large to check whether the exit can be reached"});
+        issues.push_back(
+            {Issue::Severity::Warning, "/exit",
+             QNAV_TRANSLATABLE("MazeProblems",
+                               "the maze is too large to check whether the exit can be reached")});
     else if (!grid.exitReachable())
-        issues.push_back({Issue::Severity::Warning, "/exit",
-                          "the exit cannot be reached from the start by the robot's 279 mm "
-                          "wide body"});
+        issues.push_back(
+            {Issue::Severity::Warning, "/exit",
+             QNAV_TRANSLATABLE(
+                 "MazeProblems",
+                 "the exit cannot be reached from the start by the robot's 279 mm wide body")});
 }
 
 void checkNarrowPassages(const Maze& maze, Issues& issues, double protectMm) {

@@ -7,6 +7,7 @@
 
 #include <QChart>
 #include <QGraphicsLineItem>
+#include <QLocale>
 #include <QLegendMarker>
 #include <QPen>
 #include <QValueAxis>
@@ -29,6 +30,9 @@ HistoryChart::HistoryChart(const QString& title, QObject* parent)
     : QObject(parent), chart_(new QChart) {
     chart_->setTitle(title);
     chart_->setAnimationOptions(QChart::NoAnimation);
+    // Axis numbers in the user's format ("0,5" in German); exported figures keep theirs.
+    chart_->setLocale(QLocale());
+    chart_->setLocalizeNumbers(true);
     chart_->legend()->setAlignment(Qt::AlignRight);
     chart_->setMargins(QMargins(4, 4, 4, 4));
     cursorItem_ = new QGraphicsLineItem(chart_);

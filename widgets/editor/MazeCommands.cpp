@@ -5,9 +5,6 @@
 namespace qnav {
 
 namespace {
-QString tr(const char* text) {
-    return QCoreApplication::translate("MazeEditor", text);
-}
 QString capitalised(QString text) {
     if (!text.isEmpty())
         text[0] = text[0].toUpper();
@@ -87,12 +84,14 @@ AddItemsCommand::AddItemsCommand(MazeDocument* document, const Maze& additions, 
 
 DeleteItemsCommand::DeleteItemsCommand(MazeDocument* document, const MazeSelection& items)
     : MazeEditCommand(document, withoutItems(document->maze(), items), {},
-                      tr("Delete %1").arg(describeItems(listItemsOnly(items)))) {}
+                      QCoreApplication::translate("MazeEdits", "Delete %1")
+                          .arg(describeItems(listItemsOnly(items)))) {}
 
 MoveItemsCommand::MoveItemsCommand(MazeDocument* document, const MazeSelection& items,
                                    const Vec2& offsetM, int dragSerial)
-    : MazeEditCommand(document, moved(document->maze(), items, offsetM), items,
-                      tr("Move %1").arg(describeItems(items))),
+    : MazeEditCommand(
+          document, moved(document->maze(), items, offsetM), items,
+          QCoreApplication::translate("MazeEdits", "Move %1").arg(describeItems(items))),
       items_(items),
       dragSerial_(dragSerial) {}
 
@@ -106,7 +105,9 @@ bool MoveItemsCommand::mergeWith(const QUndoCommand* other) {
 
 EditItemCommand::EditItemCommand(MazeDocument* document, const MazeItemRef& item, const Maze& after,
                                  const QString& field)
-    : MazeEditCommand(document, after, {item}, tr("Edit %1 %2").arg(describeItems({item}), field)),
+    : MazeEditCommand(
+          document, after, {item},
+          QCoreApplication::translate("MazeEdits", "Edit %1 %2").arg(describeItems({item}), field)),
       item_(item),
       field_(field) {}
 
@@ -131,11 +132,11 @@ Maze withExit(Maze maze, const ExitRegion& exit) {
 
 SetStartCommand::SetStartCommand(MazeDocument* document, const StartPose& start)
     : MazeEditCommand(document, withStart(document->maze(), start), {{MazeItemRef::Kind::Start, 0}},
-                      tr("Set start pose")) {}
+                      QCoreApplication::translate("MazeEdits", "Set start pose")) {}
 
 SetExitCommand::SetExitCommand(MazeDocument* document, const ExitRegion& exit)
     : MazeEditCommand(document, withExit(document->maze(), exit), {{MazeItemRef::Kind::Exit, 0}},
-                      tr("Set exit region")) {}
+                      QCoreApplication::translate("MazeEdits", "Set exit region")) {}
 
 ReplaceMazeCommand::ReplaceMazeCommand(MazeDocument* document, const Maze& maze,
                                        const QString& text)

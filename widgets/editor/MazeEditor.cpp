@@ -334,7 +334,7 @@ void MazeEditor::newMaze() {
     if (!confirmDiscardOrSave())
         return;
     Maze blank;
-    blank.name = "New maze";
+    blank.name = tr("New maze").toStdString();
     blank.exit = {{1.0, -0.5}, {1.5, 0.5}};
     document_->resetTo(blank, QString());
     setEditMode(true);

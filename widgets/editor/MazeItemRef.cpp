@@ -76,26 +76,28 @@ std::optional<MazeItemRef> MazeItemRef::fromPointer(const std::string& place) {
 }
 
 QString describeItems(const MazeSelection& items) {
-    auto tr = [](const char* text) { return QCoreApplication::translate("MazeEditor", text); };
     if (items.empty())
-        return tr("nothing");
+        return QCoreApplication::translate("MazeEdits", "nothing");
     const auto kind = items.front().kind;
     const bool sameKind = std::all_of(items.begin(), items.end(),
                                       [kind](const MazeItemRef& r) { return r.kind == kind; });
     const int n = static_cast<int>(items.size());
     if (!sameKind)
-        return tr("%1 items").arg(n);
+        return QCoreApplication::translate("MazeEdits", "%n items", nullptr, n);
     switch (kind) {
         case MazeItemRef::Kind::Wall:
-            return n == 1 ? tr("wall") : tr("%1 walls").arg(n);
+            return n == 1 ? QCoreApplication::translate("MazeEdits", "wall")
+                          : QCoreApplication::translate("MazeEdits", "%n walls", nullptr, n);
         case MazeItemRef::Kind::Box:
-            return n == 1 ? tr("box") : tr("%1 boxes").arg(n);
+            return n == 1 ? QCoreApplication::translate("MazeEdits", "box")
+                          : QCoreApplication::translate("MazeEdits", "%n boxes", nullptr, n);
         case MazeItemRef::Kind::Cone:
-            return n == 1 ? tr("cone") : tr("%1 cones").arg(n);
+            return n == 1 ? QCoreApplication::translate("MazeEdits", "cone")
+                          : QCoreApplication::translate("MazeEdits", "%n cones", nullptr, n);
         case MazeItemRef::Kind::Start:
-            return tr("start pose");
+            return QCoreApplication::translate("MazeEdits", "start pose");
         case MazeItemRef::Kind::Exit:
-            return tr("exit region");
+            return QCoreApplication::translate("MazeEdits", "exit region");
     }
     return {};
 }

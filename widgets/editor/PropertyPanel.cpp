@@ -26,31 +26,48 @@ std::vector<ItemField> fieldsOf(const MazeItemRef& item) {
     const QString mm = QStringLiteral(" mm"), deg = QStringLiteral(" \u00B0");
     switch (item.kind) {
         case MazeItemRef::Kind::Wall:
-            return {{"from x", [i](Maze& m) -> double& { return m.walls[i].fromM.x(); }, 1000, mm},
-                    {"from y", [i](Maze& m) -> double& { return m.walls[i].fromM.y(); }, 1000, mm},
-                    {"to x", [i](Maze& m) -> double& { return m.walls[i].toM.x(); }, 1000, mm},
-                    {"to y", [i](Maze& m) -> double& { return m.walls[i].toM.y(); }, 1000, mm}};
+            return {{PropertyPanel::tr("from x"),
+                     [i](Maze& m) -> double& { return m.walls[i].fromM.x(); }, 1000, mm},
+                    {PropertyPanel::tr("from y"),
+                     [i](Maze& m) -> double& { return m.walls[i].fromM.y(); }, 1000, mm},
+                    {PropertyPanel::tr("to x"),
+                     [i](Maze& m) -> double& { return m.walls[i].toM.x(); }, 1000, mm},
+                    {PropertyPanel::tr("to y"),
+                     [i](Maze& m) -> double& { return m.walls[i].toM.y(); }, 1000, mm}};
         case MazeItemRef::Kind::Box:
-            return {
-                {"centre x", [i](Maze& m) -> double& { return m.boxes[i].centerM.x(); }, 1000, mm},
-                {"centre y", [i](Maze& m) -> double& { return m.boxes[i].centerM.y(); }, 1000, mm},
-                {"width", [i](Maze& m) -> double& { return m.boxes[i].sizeM.x(); }, 1000, mm},
-                {"height", [i](Maze& m) -> double& { return m.boxes[i].sizeM.y(); }, 1000, mm},
-                {"angle", [i](Maze& m) -> double& { return m.boxes[i].angleDeg; }, 1, deg}};
+            return {{PropertyPanel::tr("centre x"),
+                     [i](Maze& m) -> double& { return m.boxes[i].centerM.x(); }, 1000, mm},
+                    {PropertyPanel::tr("centre y"),
+                     [i](Maze& m) -> double& { return m.boxes[i].centerM.y(); }, 1000, mm},
+                    {PropertyPanel::tr("width"),
+                     [i](Maze& m) -> double& { return m.boxes[i].sizeM.x(); }, 1000, mm},
+                    {PropertyPanel::tr("height"),
+                     [i](Maze& m) -> double& { return m.boxes[i].sizeM.y(); }, 1000, mm},
+                    {PropertyPanel::tr("angle"),
+                     [i](Maze& m) -> double& { return m.boxes[i].angleDeg; }, 1, deg}};
         case MazeItemRef::Kind::Cone:
-            return {
-                {"centre x", [i](Maze& m) -> double& { return m.cones[i].centerM.x(); }, 1000, mm},
-                {"centre y", [i](Maze& m) -> double& { return m.cones[i].centerM.y(); }, 1000, mm},
-                {"radius", [i](Maze& m) -> double& { return m.cones[i].radiusM; }, 1000, mm}};
+            return {{PropertyPanel::tr("centre x"),
+                     [i](Maze& m) -> double& { return m.cones[i].centerM.x(); }, 1000, mm},
+                    {PropertyPanel::tr("centre y"),
+                     [i](Maze& m) -> double& { return m.cones[i].centerM.y(); }, 1000, mm},
+                    {PropertyPanel::tr("radius"),
+                     [i](Maze& m) -> double& { return m.cones[i].radiusM; }, 1000, mm}};
         case MazeItemRef::Kind::Start:
-            return {{"x", [](Maze& m) -> double& { return m.start.positionM.x(); }, 1000, mm},
-                    {"y", [](Maze& m) -> double& { return m.start.positionM.y(); }, 1000, mm},
-                    {"heading", [](Maze& m) -> double& { return m.start.headingDeg; }, 1, deg}};
+            return {{PropertyPanel::tr("x"),
+                     [](Maze& m) -> double& { return m.start.positionM.x(); }, 1000, mm},
+                    {PropertyPanel::tr("y"),
+                     [](Maze& m) -> double& { return m.start.positionM.y(); }, 1000, mm},
+                    {PropertyPanel::tr("heading"),
+                     [](Maze& m) -> double& { return m.start.headingDeg; }, 1, deg}};
         case MazeItemRef::Kind::Exit:
-            return {{"min x", [](Maze& m) -> double& { return m.exit.minM.x(); }, 1000, mm},
-                    {"min y", [](Maze& m) -> double& { return m.exit.minM.y(); }, 1000, mm},
-                    {"max x", [](Maze& m) -> double& { return m.exit.maxM.x(); }, 1000, mm},
-                    {"max y", [](Maze& m) -> double& { return m.exit.maxM.y(); }, 1000, mm}};
+            return {{PropertyPanel::tr("min x"), [](Maze& m) -> double& { return m.exit.minM.x(); },
+                     1000, mm},
+                    {PropertyPanel::tr("min y"), [](Maze& m) -> double& { return m.exit.minM.y(); },
+                     1000, mm},
+                    {PropertyPanel::tr("max x"), [](Maze& m) -> double& { return m.exit.maxM.x(); },
+                     1000, mm},
+                    {PropertyPanel::tr("max y"), [](Maze& m) -> double& { return m.exit.maxM.y(); },
+                     1000, mm}};
     }
     return {};
 }

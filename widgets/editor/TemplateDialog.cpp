@@ -103,7 +103,7 @@ Maze TemplateDialog::maze() const {
             Maze maze = makeOpenRoom({m(room_.width), m(room_.height)}, m(room_.door), 1);
             maze.boxes.clear();
             maze.cones.clear();
-            maze.name = "Empty room";
+            maze.name = tr("Empty room").toStdString();
             maze.extraKeys = nlohmann::json::object();
             return maze;
         }
@@ -127,7 +127,7 @@ Maze TemplateDialog::maze() const {
                 direction = k % 2 == 0 ? Vec2{-direction.y(), direction.x()}
                                        : Vec2{direction.y(), -direction.x()};
             }
-            return makeCorridor(path, m(corridor_.width), "Corridor with turns");
+            return makeCorridor(path, m(corridor_.width), tr("Corridor with turns").toStdString());
         }
         default: {
             GridMazeSpec spec;

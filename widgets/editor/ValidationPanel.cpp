@@ -2,6 +2,7 @@
 
 #include "core/maze/MazeValidator.h"
 #include "widgets/editor/MazeDocument.h"
+#include "widgets/panels/CoreText.h"
 
 #include <QListWidget>
 #include <QRegularExpression>
@@ -51,7 +52,7 @@ void ValidationPanel::revalidate() {
         auto* item = new QListWidgetItem(QStringLiteral("%1 %2%3").arg(
             error ? tr("Error:") : tr("Warning:"),
             place.isEmpty() ? QString() : place + QStringLiteral(": "),
-            QString::fromStdString(issue.message)));
+            coreText("MazeProblems", issue.message)));
         item->setForeground(error ? QColor(180, 20, 20) : QColor(150, 100, 0));
         // "The start overlaps the obstacle /walls/3": the obstacle is what needs moving; "the
         // passage between /walls/2 and /cones/0": both obstacles make it narrow.

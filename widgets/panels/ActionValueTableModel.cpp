@@ -3,6 +3,7 @@
 #include <QBrush>
 #include <QColor>
 #include <QFont>
+#include <QLocale>
 
 #include <algorithm>
 #include <cmath>
@@ -67,10 +68,10 @@ QVariant ActionValueTableModel::data(const QModelIndex& index, int role) const {
         case Qt::DisplayRole:
             if (isQ) {
                 const double v = snapshot_.q.value(row, static_cast<Action>(column));
-                return QString::number(v, 'f', 2) +
+                return QLocale().toString(v, 'f', 2) +
                        (isGreedy(row, column) ? QStringLiteral(" \u2605") : QString());
             }
-            return QString::number(probability(), 'f', 3);
+            return QLocale().toString(probability(), 'f', 3);
         case Qt::BackgroundRole:
             if (isQ)
                 return QBrush(
@@ -89,11 +90,11 @@ QVariant ActionValueTableModel::data(const QModelIndex& index, int role) const {
             if (isQ)
                 return tr("Q(%1, %2) = %3%4")
                     .arg(snapshot_.stateLabels.value(row), QString("LRF")[column])
-                    .arg(snapshot_.q.value(row, static_cast<Action>(column)), 0, 'g', 10)
+                    .arg(QLocale().toString(snapshot_.q.value(row, static_cast<Action>(column)), 'g', 10))
                     .arg(isGreedy(row, column) ? tr(" (greedy)") : QString());
             return tr("Probability of choosing %1 in state %2 at tau = %3")
                 .arg(QString("LRF")[column - PLeft], snapshot_.stateLabels.value(row))
-                .arg(snapshot_.tau, 0, 'g', 4);
+                .arg(QLocale().toString(snapshot_.tau, 'g', 4));
         default:
             return {};
     }

@@ -10,5 +10,6 @@ add_library(qnav_panels STATIC
   ParametersPanel.h ParametersPanel.cpp
   ChartsPanel.h ChartsPanel.cpp
   DecisionText.h DecisionText.cpp
+  CoreText.h
 )
 target_link_libraries(qnav_panels PUBLIC qnav_charts qnav_config Qt6::Widgets PRIVATE qnav_warnings)

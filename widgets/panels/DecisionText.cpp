@@ -2,22 +2,41 @@
 
 #include "widgets/panels/ActionValueTableModel.h"
 
+#include <QLocale>
+
 namespace qnav {
 
 namespace {
+/// A number in the user's format (QLocale's default, set at start-up: "0,25" in German).
 QString num(double v, int decimals = 2) {
-    return QString::number(v, 'f', decimals);
+    return QLocale().toString(v, 'f', decimals);
+}
+/// A parameter or a reward as it was set ("0.2", "5"), in the user's format.
+QString setting(double v) {
+    return QLocale().toString(v, 'g', 6);
+}
+/// A policy that does not learn, named for the reader.
+QString policyText(PolicyKind policy) {
+    switch (policy) {
+        case PolicyKind::Learned:
+            return QObject::tr("learned");
+        case PolicyKind::Random:
+            return QObject::tr("random");
+        case PolicyKind::LargestDistance:
+            return QObject::tr("largest-distance");
+    }
+    return {};
 }
 QString actionName(Action a, const SimulationParams& p) {
     switch (a) {
         case Action::Left:
-            return QObject::tr("L (turn left %1\u00B0)").arg(p.turnDeg);
+            return QObject::tr("L (turn left %L1\u00B0)").arg(p.turnDeg);
         case Action::Right:
-            return QObject::tr("R (turn right %1\u00B0)").arg(p.turnDeg);
+            return QObject::tr("R (turn right %L1\u00B0)").arg(p.turnDeg);
         case Action::Forward:
-            return QObject::tr("F (forward %1 mm)").arg(p.forwardMm);
+            return QObject::tr("F (forward %L1 mm)").arg(p.forwardMm);
         case Action::Backward:
-            return QObject::tr("Back (protective, %1 mm)").arg(p.backwardMm);
+            return QObject::tr("Back (protective, %L1 mm)").arg(p.backwardMm);
     }
     return {};
 }
@@ -33,14 +52,14 @@ QString updateFormula(const DecisionDetail& d, const StateEncoder& encoder,
         return QObject::tr("No update on a protection move.");
     if (!r.has(StepRecord::kLearned))
         return QObject::tr("No update: the %1 policy does not learn.")
-            .arg(QString::fromUtf8(policyName(p.policy).data()));
+            .arg(policyText(p.policy));
     const QString target =
         d.terminated ? num(r.reward, 2)
                      : QStringLiteral("%1 + %2 \u00D7 %3")
-                           .arg(num(r.reward, 2), QString::number(p.beta), num(d.bootstrap));
+                           .arg(num(r.reward, 2), setting(p.beta), num(d.bootstrap));
     return QStringLiteral("Q(%1, %2) \u2190 (1 \u2212 %3) \u00D7 %4 + %3 \u00D7 (%5) = %6")
         .arg(label(encoder, r.state), QString::fromUtf8(actionLetter(r.action).data()),
-             QString::number(p.eta), num(d.qBefore), target, num(r.qAfter));
+             setting(p.eta), num(d.qBefore), target, num(r.qAfter));
 }
 
 QString decisionHtml(const DecisionDetail& d, const SonarScan& scan, const StateEncoder& encoder,
@@ -87,11 +106,15 @@ QString decisionHtml(const DecisionDetail& d, const SonarScan& scan, const State
                         "<b>Protection</b>: closest %1 mm \u2265 %2 mm, the learner chooses<br>")
                         .arg(minimum)
                         .arg(p.protectMm);
-        const QString how = p.policy != PolicyKind::Learned
-                                ? QString::fromUtf8(policyName(p.policy).data())
-                            : p.exploration == ExplorationKind::Boltzmann
-                                ? QObject::tr("Boltzmann, \u03C4 = %1").arg(r.tau, 0, 'g', 4)
-                                : QObject::tr("\u03B5-greedy, \u03B5 = %1").arg(p.epsilon);
+        QString how;
+        if (p.policy != PolicyKind::Learned)
+            how = policyText(p.policy);
+        else if (p.exploration != ExplorationKind::Boltzmann)
+            how = QObject::tr("\u03B5-greedy, \u03B5 = %1").arg(setting(p.epsilon));
+        else if (r.tau < 1e-3)  // the largest Q-value is certain: say so, not "3.055e-92"
+            how = QObject::tr("Boltzmann, \u03C4 \u2248 0 (greedy)");
+        else
+            how = QObject::tr("Boltzmann, \u03C4 = %1").arg(QLocale().toString(r.tau, 'g', 4));
         html +=
             QObject::tr(
                 "<b>Probabilities</b>: P(L) = %1 &nbsp; P(R) = %2 &nbsp; P(F) = %3 &nbsp;(%4)<br>")
@@ -120,10 +143,10 @@ QString decisionHtml(const DecisionDetail& d, const SonarScan& scan, const State
     if (r.action != Action::Backward)
         html +=
             QObject::tr("<b>Reward</b>: R<sub>%1</sub>(%2, %3) = %4<br>")
-                .arg(r.has(StepRecord::kSubHealth) ? "sub-health" : "health",
+                .arg(r.has(StepRecord::kSubHealth) ? QObject::tr("sub-health") : QObject::tr("health"),
                      QString::fromStdString(stateVectorText(
                          std::string(kRankStateLabels[static_cast<std::size_t>(d.rankState)]))),
-                     QString::fromUtf8(actionLetter(r.action).data()), QString::number(r.reward));
+                     QString::fromUtf8(actionLetter(r.action).data()), setting(r.reward));
     html += QObject::tr("<b>Update</b>: %1").arg(updateFormula(d, encoder, p).toHtmlEscaped());
     if (d.terminated)
         html += QObject::tr(

@@ -2,6 +2,7 @@
 
 #include "core/config/ParamRegistry.h"
 #include "core/config/Presets.h"
+#include "widgets/panels/CoreText.h"
 
 #include <QAbstractSpinBox>
 #include <QCheckBox>
@@ -13,6 +14,7 @@
 #include <QKeyEvent>
 #include <QLabel>
 #include <QLineEdit>
+#include <QLocale>
 #include <QPushButton>
 #include <QScrollArea>
 #include <QSpinBox>
@@ -37,10 +39,47 @@ int decimalsShowing(double value, int decimals) {
     return 6;
 }
 
+/// What values `spec` takes, in the user's language and number format (the core's rangeText()
+/// says it in English for the CLI).
+QString rangeText(const ParamSpec& spec) {
+    const QLocale locale;
+    const QString unit =
+        spec.unit.empty() ? QString() : QStringLiteral(" ") + QString::fromStdString(spec.unit);
+    const auto number = [&locale](double v) {
+        return std::isfinite(v) && v == std::floor(v) && std::abs(v) < 1e15
+                   ? locale.toString(static_cast<qlonglong>(v))
+                   : locale.toString(v, 'g', 6);
+    };
+    switch (spec.kind) {
+        case ParamSpec::Kind::Choice: {
+            QStringList choices;
+            for (const auto& c : spec.choices)
+                choices << QString::fromStdString(c);
+            return ParametersPanel::tr("one of %1").arg(choices.join(", "));
+        }
+        case ParamSpec::Kind::Boolean:
+            return ParametersPanel::tr("on or off");
+        case ParamSpec::Kind::Integer:
+            if (std::isinf(spec.maximum))
+                return ParametersPanel::tr("a whole number from %1").arg(number(spec.minimum));
+            return ParametersPanel::tr("a whole number from %1 to %2%3")
+                .arg(number(spec.minimum), number(spec.maximum), unit);
+        case ParamSpec::Kind::Real:
+            break;
+    }
+    const QString low = number(spec.minimum) + unit, high = number(spec.maximum) + unit;
+    if (spec.minimumInclusive && spec.maximumInclusive)
+        return ParametersPanel::tr("%1 to %2").arg(low, high);
+    if (spec.minimumInclusive)
+        return ParametersPanel::tr("from %1, below %2").arg(low, high);
+    return spec.maximumInclusive ? ParametersPanel::tr("above %1, up to %2").arg(low, high)
+                                 : ParametersPanel::tr("above %1, below %2").arg(low, high);
+}
+
 QString namesOf(const std::vector<const ParamSpec*>& keys) {
     QStringList names;
     for (const ParamSpec* spec : keys)
-        names << QString::fromStdString(spec->displayName);
+        names << coreText("Parameters", spec->displayName);
     return names.join(", ");
 }
 }  // namespace
@@ -53,8 +92,12 @@ ParametersPanel::ParametersPanel(QWidget* parent) : QWidget(parent) {
     presetRow->addWidget(new QLabel(tr("Preset:")));
     presetBox_ = new QComboBox;
     for (const auto& preset : presets()) {
-        presetBox_->addItem(QString::fromStdString(preset.name));
-        presetBox_->setItemData(presetBox_->count() - 1, QString::fromStdString(preset.description),
+        // The title in the user's language; the name (what --preset takes) is the item's data.
+        presetBox_->addItem(coreText("Presets", preset.title), QString::fromStdString(preset.name));
+        presetBox_->setItemData(presetBox_->count() - 1,
+                                tr("%1 (<tt>%2</tt>)")
+                                        .arg(coreText("Presets", preset.description).toHtmlEscaped(),
+                                             QString::fromStdString(preset.name)),
                                 Qt::ToolTipRole);
     }
     presetBox_->setPlaceholderText(tr("custom"));
@@ -67,7 +110,7 @@ ParametersPanel::ParametersPanel(QWidget* parent) : QWidget(parent) {
     outer->addLayout(presetRow);
     connect(applyButton, &QPushButton::clicked, this, [this] {
         if (presetBox_->currentIndex() >= 0)
-            applyPreset(presetBox_->currentText());
+            applyPreset(presetBox_->currentData().toString());
     });
 
     auto* legend = new QLabel(
@@ -107,25 +150,25 @@ ParametersPanel::ParametersPanel(QWidget* parent) : QWidget(parent) {
     std::map<std::string, QFormLayout*> groups;
     for (const auto& spec : parameterSpecs()) {
         if (!groups.count(spec.group)) {
-            auto* box = new QGroupBox(QString::fromStdString(spec.group));
+            auto* box = new QGroupBox(coreText("Parameters", spec.group));
             auto* form = new QFormLayout(box);
             form->setLabelAlignment(Qt::AlignRight);
             form->setFieldGrowthPolicy(QFormLayout::AllNonFixedFieldsGrow);
             innerLayout->addWidget(box);
             groups[spec.group] = form;
         }
-        QString labelText = QString::fromStdString(spec.displayName);
+        const QString name = coreText("Parameters", spec.displayName);
+        QString labelText = name;
         if (spec.timing != ParamTiming::Now)
             labelText += " " + timingMark(spec.timing);
         auto* label = new QLabel(labelText);
         label->setObjectName(QString::fromStdString("label_" + spec.key));
         const QString tip =
             QStringLiteral("<b>%1</b> (<tt>%2</tt>)<br>%3<br>%4<br>%5")
-                .arg(QString::fromStdString(spec.displayName).toHtmlEscaped(),
-                     QString::fromStdString(spec.key),
-                     QString::fromStdString(spec.description).toHtmlEscaped(),
-                     tr("Range: %1").arg(QString::fromStdString(spec.rangeText())).toHtmlEscaped(),
-                     tr("Acts %1.").arg(QString::fromStdString(timingText(spec.timing))));
+                .arg(name.toHtmlEscaped(), QString::fromStdString(spec.key),
+                     coreText("Parameters", spec.description).toHtmlEscaped(),
+                     tr("Range: %1").arg(rangeText(spec)).toHtmlEscaped(),
+                     tr("Acts %1.").arg(coreText("Parameters", timingText(spec.timing))));
         label->setToolTip(tip);
         const QString unitSuffix =
             spec.unit.empty() ? QString() : " " + QString::fromStdString(spec.unit);
@@ -299,7 +342,7 @@ void ParametersPanel::showMatchingPreset() {
         candidate.rewards = params_.rewards;
         const auto applied = qnav::applyPreset(candidate, preset.name);
         if (applied.ok() && *applied == params_) {
-            presetBox_->setCurrentText(QString::fromStdString(preset.name));
+            presetBox_->setCurrentIndex(presetBox_->findData(QString::fromStdString(preset.name)));
             return;
         }
     }

@@ -4,6 +4,7 @@
 
 #include <QBrush>
 #include <QFont>
+#include <QLocale>
 
 #include <cmath>
 
@@ -36,7 +37,7 @@ QVariant RewardTableModel::data(const QModelIndex& index, int role) const {
                                                [static_cast<std::size_t>(index.column())];
     switch (role) {
         case Qt::DisplayRole:
-            return QString::number(v, 'g', 6);
+            return QLocale().toString(v, 'g', 6);  // "-0,5" in German
         case Qt::EditRole:
             return v;
         case Qt::BackgroundRole:
@@ -44,7 +45,7 @@ QVariant RewardTableModel::data(const QModelIndex& index, int role) const {
         case Qt::TextAlignmentRole:
             return int(Qt::AlignCenter);
         case Qt::ToolTipRole:
-            return v == paper ? tr("The paper's value") : tr("Edited (the paper: %1)").arg(paper);
+            return v == paper ? tr("The paper's value") : tr("Edited (the paper: %L1)").arg(paper);
         case Qt::FontRole: {
             QFont font;
             font.setItalic(v != paper);

@@ -337,8 +337,8 @@ void LiveView::updateStatus() {
         const auto& step = history.steps()[index];
         const auto& episode = history.episodes()[history.episodeOfStep(index)];
         parts_.status->setText(
-            tr("Replaying step %1 of %2 (episode %3 \u00B7 step %4) \u00B7 \u03C4 %5 \u00B7 "
-               "state %6 \u00B7 action %7 \u00B7 reward %8 \u2014 Left/Right step, Live "
+            tr("Replaying step %1 of %2 (episode %3 \u00B7 step %4) \u00B7 \u03C4 %L5 \u00B7 "
+               "state %6 \u00B7 action %7 \u00B7 reward %L8 \u2014 Left/Right step, Live "
                "returns")
                 .arg(index + 1)
                 .arg(history.size())
@@ -350,7 +350,7 @@ void LiveView::updateStatus() {
                 .arg(step.reward));
         return;
     }
-    QString text = tr("Episode %1 \u00B7 step %2 \u00B7 \u03C4 %3")
+    QString text = tr("Episode %1 \u00B7 step %2 \u00B7 \u03C4 %L3")
                        .arg(std::max(1, sim.episodeNumber()))
                        .arg(sim.stepInEpisode())
                        .arg(sim.tau(), 0, 'f', 3);
@@ -359,7 +359,7 @@ void LiveView::updateStatus() {
                     sim.encoder().label(sim.encoder().encode(sim.currentScan().grouped())))));
     if (c->hasDecision()) {
         const auto& r = c->lastDecision().record;
-        text += tr(" \u00B7 last %1 \u00B7 reward %2")
+        text += tr(" \u00B7 last %1 \u00B7 reward %L2")
                     .arg(QString::fromUtf8(actionLetter(r.action).data()))
                     .arg(r.reward);
     }

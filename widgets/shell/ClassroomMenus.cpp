@@ -3,6 +3,7 @@
 #include "core/config/Scenarios.h"
 #include "widgets/charts/ChosenStatesChart.h"
 #include "widgets/figures/ReproduceFigures.h"
+#include "widgets/panels/CoreText.h"
 #include "widgets/session/ParameterEditing.h"
 #include "widgets/session/SessionFiles.h"
 #include "widgets/session/SimulationController.h"
@@ -26,9 +27,9 @@ ClassroomMenus::ClassroomMenus(const Hooks& hooks) : QObject(hooks.window), hook
     auto* scenarios = new QMenu(QObject::tr("&Scenarios"), window);
     scenarios->setToolTipsVisible(true);
     for (const Scenario& scenario : qnav::scenarios()) {
-        QAction* action = scenarios->addAction(QString::fromStdString(scenario.title));
+        QAction* action = scenarios->addAction(coreText("Scenarios", scenario.title));
         action->setObjectName(QStringLiteral("scenario-") + QString::fromStdString(scenario.name));
-        action->setToolTip(QString::fromStdString(scenario.description));
+        action->setToolTip(coreText("Scenarios", scenario.description));
         action->setStatusTip(QString::fromStdString(scenario.name));
         QObject::connect(action, &QAction::triggered, window,
                          [this, &scenario] { chooseScenario(scenario); });
@@ -56,10 +57,10 @@ void ClassroomMenus::chooseScenario(const Scenario& scenario) {
         return;
     }
     hooks_.window->statusBar()->showMessage(
-        QObject::tr("Scenario: %1").arg(QString::fromStdString(scenario.title)), 10000);
+        QObject::tr("Scenario: %1").arg(coreText("Scenarios", scenario.title)), 10000);
     // Non-modal, so the class can start the run with the note still open.
-    auto* note = new QMessageBox(QMessageBox::Information, QString::fromStdString(scenario.title),
-                                 QString::fromStdString(scenario.description), QMessageBox::Ok,
+    auto* note = new QMessageBox(QMessageBox::Information, coreText("Scenarios", scenario.title),
+                                 coreText("Scenarios", scenario.description), QMessageBox::Ok,
                                  hooks_.window);
     note->setAttribute(Qt::WA_DeleteOnClose);
     note->setModal(false);

@@ -10,6 +10,7 @@
 #include "widgets/session/SimulationController.h"
 #include "widgets/shell/BundledMazes.h"
 #include "widgets/shell/MainWindow.h"
+#include "widgets/shell/Translations.h"
 
 #include <QApplication>
 #include <QCommandLineParser>
@@ -87,10 +88,16 @@ int runGui(int argc, char** argv) {
         "After --steps, press Run and let the window run live for S seconds (then, with "
         "--screenshot, pause and save it).",
         "S");
+    QCommandLineOption lang(
+        "lang",
+        "Language of the window, e.g. de or en (default: the system locale, from LANG). Numbers "
+        "in the window follow it; the files QNav writes never do.",
+        "LANG");
     QCommandLineOption size("size",
                             "Window size for --screenshot, WIDTHxHEIGHT (default 1600x1000).",
                             "WxH", "1600x1000");
-    for (const auto* o : {&steps, &screenshot, &set, &preset, &seed, &size, &speed, &runSeconds})
+    for (const auto* o :
+         {&steps, &screenshot, &set, &preset, &seed, &size, &speed, &runSeconds, &lang})
         parser.addOption(*o);
     if (!parser.parse(QCoreApplication::arguments()))
         return usageError(parser.errorText());
@@ -102,6 +109,21 @@ int runGui(int argc, char** argv) {
         std::cout << "qnav " << QNAV_VERSION << "\n";
         return 0;
     }
+
+    // The language before any window or message: --lang, else the system's.
+    QLocale locale = QLocale::system();
+    if (parser.isSet(lang)) {
+        const auto named = localeNamed(parser.value(lang));
+        if (!named)
+            return usageError("--lang: \"" + parser.value(lang) +
+                              "\" names no language (try " +
+                              (QStringList{"en"} + translatedLanguages()).join(", ") + ")");
+        locale = *named;
+    }
+    const LanguageChoice language = installLanguage(locale);
+    if (parser.isSet(lang) && !language.qnavCatalogue)
+        std::cerr << "qnav: warning: no " << QLocale::languageToString(locale.language()).toStdString()
+                  << " translation of QNav; the window is in English\n";
 
     SimulationParams params;
     // Each source over the last, as qnav-cli layers them; the first problem names its option.

@@ -52,12 +52,13 @@ class ParametersPanelTest : public QObject {
         ParametersPanel panel;
         auto* box = panel.findChild<QComboBox*>();  // the first combo box is the preset's
         QVERIFY(box);
-        QCOMPARE(box->currentText(), QString("default"));
+        QCOMPARE(box->currentData().toString(), QString("default"));
+        QCOMPARE(box->currentText(), QString("QNav defaults"));  // the title, in English here
         SimulationParams paper;
         QCOMPARE(testing::apply(paper, applyPreset(paper, "paper-literal")), std::string());
         paper.seed = 9;  // the seed is the run's own, not the preset's
         panel.setParams(paper);
-        QCOMPARE(box->currentText(), QString("paper-literal"));
+        QCOMPARE(box->currentData().toString(), QString("paper-literal"));
         // One edit away from every preset: "custom", and Apply does nothing.
         qobject_cast<QDoubleSpinBox*>(panel.editorFor("eta"))->setValue(0.3);
         QCOMPARE(box->currentIndex(), -1);
@@ -69,14 +70,14 @@ class ParametersPanelTest : public QObject {
         QCOMPARE(edited.count(), 0);
         QCOMPARE(panel.params().eta, 0.3);
         // Choosing a preset and applying it names it again.
-        box->setCurrentText("sarsa");
+        box->setCurrentIndex(box->findData("sarsa"));
         for (QPushButton* button : panel.findChildren<QPushButton*>())
             if (button->text() == "Apply")
                 button->click();
         QCOMPARE(edited.count(), 1);
         QCOMPARE(panel.params().learner, LearnerKind::Sarsa);
         QCOMPARE(panel.params().seed, std::uint64_t(9));
-        QCOMPARE(box->currentText(), QString("sarsa"));
+        QCOMPARE(box->currentData().toString(), QString("sarsa"));
     }
 
     void eachKeyIsNamedAndMarkedByItsTiming() {
