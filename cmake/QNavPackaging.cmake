@@ -27,6 +27,9 @@ set(CPACK_DEBIAN_PACKAGE_SHLIBDEPS ON)
 # Plugins, which dpkg-shlibdeps cannot see: the xcb and offscreen platforms (the window, and
 # --screenshot without a display). The SVG icon engine comes with libqt6svg6, which QNav links.
 set(CPACK_DEBIAN_PACKAGE_DEPENDS "qt6-qpa-plugins")
+# Qt's own texts (standard buttons, file dialogs) in the user's language; QNav's own catalogues
+# are built into the program.
+set(CPACK_DEBIAN_PACKAGE_RECOMMENDS "qt6-translations-l10n")
 set(CPACK_DEBIAN_PACKAGE_CONTROL_STRICT_PERMISSION ON)
 set(CPACK_THREADS 2)
 include(CPack)

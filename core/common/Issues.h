@@ -17,11 +17,26 @@ namespace qnav {
 /// One problem found in an input: where it is and what is wrong.
 struct Issue {
     enum class Severity { Error, Warning };
+
+    Issue() = default;
+    Issue(Severity kind, std::string where, std::string text, std::string textTemplate = {},
+          std::vector<std::string> values = {})
+        : severity(kind),
+          place(std::move(where)),
+          message(std::move(text)),
+          messageTemplate(std::move(textTemplate)),
+          arguments(std::move(values)) {}
+
     Severity severity = Severity::Error;
     /// A JSON pointer ("/walls/3/to"), "line L, column C", "byte offset N" or a key; empty when
     /// the problem concerns the whole input.
     std::string place;
     std::string message;
+    /// For a message the GUI translates although it carries values: the English text with %1,
+    /// %2... for `arguments` (marked QNAV_TRANSLATABLE where it is written); `message` is that
+    /// text filled in. Empty when the message is fixed text or not translated.
+    std::string messageTemplate;
+    std::vector<std::string> arguments;
 
     /// "PLACE: message", or the message alone when there is no place.
     std::string text() const { return place.empty() ? message : place + ": " + message; }
@@ -38,6 +53,10 @@ inline Issue errorAt(std::string place, std::string message) {
 inline Issue warningAt(std::string place, std::string message) {
     return {Issue::Severity::Warning, std::move(place), std::move(message)};
 }
+
+/// A warning or error whose message is `messageTemplate` with %1, %2... replaced by `arguments`.
+Issue templatedIssue(Issue::Severity severity, std::string place, std::string messageTemplate,
+                     std::vector<std::string> arguments);
 
 /// Formats issues as "FILE: PLACE: error: MESSAGE" (or warning), one per line.
 std::string formatIssues(const std::string& fileName, const Issues& issues);

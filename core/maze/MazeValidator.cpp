@@ -97,8 +97,11 @@ void checkExitRegion(const Maze& maze, Issues& issues) {
 void checkStartClear(const Maze& maze, Issues& issues) {
     std::string obstacle;
     if (robotOverlapsObstacle(maze, maze.start.pose(), &obstacle))
-        error(issues, "/start/position",
-              "the robot (330 x 279 mm) at the start overlaps the obstacle " + obstacle);
+        issues.push_back(templatedIssue(
+            Issue::Severity::Error, "/start/position",
+            QNAV_TRANSLATABLE("MazeProblems",
+                              "the robot (330 x 279 mm) at the start overlaps the obstacle %1"),
+            {obstacle}));
     if (maze.exit.contains(maze.start.positionM))
         issues.push_back(
             {Issue::Severity::Warning, "/start/position",
@@ -146,20 +149,27 @@ void checkNarrowPassages(const Maze& maze, Issues& issues, double protectMm) {
     for (std::size_t i = 0; i < passages.size() && i < kMaxNarrowPassageWarnings; ++i) {
         const Passage& p = passages[i];
         const Vec2 middle = (p.fromM + p.toM) / 2.0;
-        char text[400];
-        std::snprintf(text, sizeof text,
-                      "the passage between %s and %s at (%.2f, %.2f) m is %.0f mm wide, under "
-                      "%.0f mm (robot %.0f mm + 2 x %.0f mm protection) and on the only way to "
-                      "the exit: the robot backs up there instead of passing",
-                      p.firstItem.c_str(), p.secondItem.c_str(), middle.x(), middle.y(),
-                      p.widthM() * 1000.0, neededMm, robotMm, protectMm);
-        issues.push_back({Issue::Severity::Warning, p.firstItem, text});
+        const auto fixed = [](double v, int decimals) {
+            char text[64];
+            std::snprintf(text, sizeof text, "%.*f", decimals, v);
+            return std::string(text);
+        };
+        issues.push_back(templatedIssue(
+            Issue::Severity::Warning, p.firstItem,
+            QNAV_TRANSLATABLE("MazeProblems",
+                              "the passage between %1 and %2 at (%3, %4) m is %5 mm wide, under "
+                              "%6 mm (robot %7 mm + 2 x %8 mm protection) and on the only way to "
+                              "the exit: the robot backs up there instead of passing"),
+            {p.firstItem, p.secondItem, fixed(middle.x(), 2), fixed(middle.y(), 2),
+             fixed(p.widthM() * 1000.0, 0), fixed(neededMm, 0), fixed(robotMm, 0),
+             fixed(protectMm, 0)}));
     }
     if (passages.size() > kMaxNarrowPassageWarnings)
-        issues.push_back({Issue::Severity::Warning, "",
-                          std::to_string(passages.size() - kMaxNarrowPassageWarnings) +
-                              " more passages are narrower than " +
-                              std::to_string(static_cast<int>(std::lround(neededMm))) + " mm"});
+        issues.push_back(templatedIssue(
+            Issue::Severity::Warning, "",
+            QNAV_TRANSLATABLE("MazeProblems", "%1 more passages are narrower than %2 mm"),
+            {std::to_string(passages.size() - kMaxNarrowPassageWarnings),
+             std::to_string(static_cast<int>(std::lround(neededMm)))}));
 }
 
 Issues validateMaze(const Maze& maze, double protectMm) {

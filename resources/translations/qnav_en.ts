@@ -1,4 +1,52 @@
 <?xml version="1.0" encoding="utf-8"?>
 <!DOCTYPE TS>
 <TS version="2.1" language="en_US">
+<context>
+    <name>MazeEdits</name>
+    <message numerus="yes">
+        <source>%n items</source>
+        <translation>
+            <numerusform>%n item</numerusform>
+            <numerusform>%n items</numerusform>
+        </translation>
+    </message>
+    <message numerus="yes">
+        <source>%n walls</source>
+        <translation>
+            <numerusform>%n wall</numerusform>
+            <numerusform>%n walls</numerusform>
+        </translation>
+    </message>
+    <message numerus="yes">
+        <source>%n boxes</source>
+        <translation>
+            <numerusform>%n box</numerusform>
+            <numerusform>%n boxes</numerusform>
+        </translation>
+    </message>
+    <message numerus="yes">
+        <source>%n cones</source>
+        <translation>
+            <numerusform>%n cone</numerusform>
+            <numerusform>%n cones</numerusform>
+        </translation>
+    </message>
+</context>
+<context>
+    <name>qnav::MazeEditor</name>
+    <message numerus="yes">
+        <source>the maze has %n error(s): %1</source>
+        <translation>
+            <numerusform>the maze has %n error: %1</numerusform>
+            <numerusform>the maze has %n errors: %1</numerusform>
+        </translation>
+    </message>
+    <message numerus="yes">
+        <source>Imported %1 (%n warning(s); Save maze as… writes it as a QNav maze)</source>
+        <translation>
+            <numerusform>Imported %1 (%n warning; Save maze as… writes it as a QNav maze)</numerusform>
+            <numerusform>Imported %1 (%n warnings; Save maze as… writes it as a QNav maze)</numerusform>
+        </translation>
+    </message>
+</context>
 </TS>

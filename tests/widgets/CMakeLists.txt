@@ -50,6 +50,9 @@ qnav_widget_test(test_widgets_shell_classroom_window SOURCES shell/ClassroomWind
                  LINKS qnav_shell)
 qnav_widget_test(test_widgets_shell_window_geometry SOURCES shell/WindowGeometryTest.cpp
                  LINKS qnav_shell)
+qnav_widget_test(test_widgets_shell_translation SOURCES shell/TranslationTest.cpp LINKS qnav_shell)
+target_compile_definitions(test_widgets_shell_translation PRIVATE
+                           QNAV_TRANSLATIONS_DIR="${PROJECT_SOURCE_DIR}/resources/translations")
 # The modal-dialog watchdog: a program whose test functions open dialogs nobody closes, run by
 # test_widgets_support_watchdog, which sees each fail within seconds with the dialog's text.
 qnav_widget_test(test_widgets_support_watchdog_provoked SOURCES support/WatchdogProvokedTest.cpp

@@ -15,4 +15,10 @@ bool axisNeedsRange(const QValueAxis* axis, double lo, double hi);
 /// margins, or for a `growing` range from `lo` with 25% headroom above, so that it changes rarely.
 void applyAxisRange(QValueAxis* axis, double lo, double hi, bool growing);
 
+/// Gives a vertical `axis` no more ticks than `plotHeightPx` has room for, labels one line of the
+/// axis font apart and a half again: Qt Charts elides a tick label ("…") that is taller than its
+/// share of the axis, so a short chart on a projector showed no numbers at all. The limit holds
+/// through later ranges (applyAxisRange keeps it).
+void fitTickCount(QValueAxis* axis, double plotHeightPx);
+
 }  // namespace qnav

@@ -7,8 +7,8 @@
 
 #include <QChart>
 #include <QGraphicsLineItem>
-#include <QLocale>
 #include <QLegendMarker>
+#include <QLocale>
 #include <QPen>
 #include <QValueAxis>
 
@@ -41,7 +41,12 @@ HistoryChart::HistoryChart(const QString& title, QObject* parent)
     cursorItem_->setPen(pen);
     cursorItem_->setZValue(1000);  // over the lines
     cursorItem_->hide();
-    connect(chart_, &QChart::plotAreaChanged, this, [this] { placeCursor(); });
+    connect(chart_, &QChart::plotAreaChanged, this, [this](const QRectF& plotArea) {
+        placeCursor();
+        for (QAbstractAxis* axis : chart_->axes(Qt::Vertical))
+            if (auto* values = qobject_cast<QValueAxis*>(axis))
+                fitTickCount(values, plotArea.height());
+    });
 }
 
 double HistoryChart::cursorX(double stepNumber, int /*episode*/) const {
@@ -156,7 +161,7 @@ StepAxis HistoryChart::stepAxis(const HistorySeries& series) const {
 QValueAxis* HistoryChart::makeValueAxis(const QString& title) {
     auto* axis = new QValueAxis;
     axis->setTitleText(title);
-    axis->setLabelFormat("%g");
+    axis->setLabelFormat("%.6g");
     return axis;
 }
 

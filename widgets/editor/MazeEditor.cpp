@@ -5,6 +5,7 @@
 #include "widgets/editor/ImportDialog.h"
 #include "widgets/editor/MazeCommands.h"
 #include "widgets/editor/MazeDocument.h"
+#include "widgets/editor/MazeItemRef.h"
 #include "widgets/editor/PropertyPanel.h"
 #include "widgets/editor/TemplateDialog.h"
 #include "widgets/editor/ValidationPanel.h"
@@ -292,11 +293,11 @@ void MazeEditor::updateRunBlocker() {
         return;
     }
     const Issue& first = *errors.front();
-    const QString place = QString::fromStdString(first.place);
     hooks_.controller->setRunBlocker(
         tr("the maze has %n error(s): %1", nullptr, static_cast<int>(errors.size()))
-            .arg((place.isEmpty() ? QString() : place + QStringLiteral(" ")) +
-                 QString::fromStdString(first.message)));
+            .arg((first.place.empty() ? QString()
+                                      : describePlace(first.place) + QStringLiteral(": ")) +
+                 problemText(first)));
 }
 
 void MazeEditor::updateTitle() {

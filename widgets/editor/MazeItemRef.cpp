@@ -102,6 +102,24 @@ QString describeItems(const MazeSelection& items) {
     return {};
 }
 
+QString describePlace(const std::string& place) {
+    const auto item = MazeItemRef::fromPointer(place);
+    if (!item)
+        return QString::fromStdString(place);
+    switch (item->kind) {
+        case MazeItemRef::Kind::Wall:
+            return QCoreApplication::translate("MazeEdits", "wall %1").arg(item->index + 1);
+        case MazeItemRef::Kind::Box:
+            return QCoreApplication::translate("MazeEdits", "box %1").arg(item->index + 1);
+        case MazeItemRef::Kind::Cone:
+            return QCoreApplication::translate("MazeEdits", "cone %1").arg(item->index + 1);
+        case MazeItemRef::Kind::Start:
+        case MazeItemRef::Kind::Exit:
+            return describeItems({*item});
+    }
+    return {};
+}
+
 void moveItems(Maze& maze, const MazeSelection& items, const Vec2& offsetM) {
     for (const auto& item : items) {
         if (!item.existsIn(maze))

@@ -36,6 +36,9 @@ using MazeSelection = std::vector<MazeItemRef>;
 
 /// "wall", "3 cones", "2 items": the noun phrase for a set of items, for undo texts.
 QString describeItems(const MazeSelection& items);
+/// One item as the editor names it, counting from 1 as a user does: "wall 3", "box 1", "start
+/// pose"; a place that names no item (an empty pointer, "/name") as it is.
+QString describePlace(const std::string& place);
 
 /// Moves the items by `offsetM`.
 void moveItems(Maze& maze, const MazeSelection& items, const Vec2& offsetM);

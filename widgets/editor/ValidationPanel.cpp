@@ -2,9 +2,11 @@
 
 #include "core/maze/MazeValidator.h"
 #include "widgets/editor/MazeDocument.h"
+#include "widgets/editor/MazeItemRef.h"
 #include "widgets/panels/CoreText.h"
 
 #include <QListWidget>
+#include <QLocale>
 #include <QRegularExpression>
 #include <QVBoxLayout>
 
@@ -43,6 +45,26 @@ void ValidationPanel::setProtectMm(double protectMm) {
     revalidate();
 }
 
+QString problemText(const Issue& issue) {
+    if (issue.messageTemplate.empty())
+        return coreText("MazeProblems", issue.message);
+    QString text = coreText("MazeProblems", issue.messageTemplate);
+    // From %9 down, so that %1 does not match the start of %10 (there are at most 9).
+    for (std::size_t i = std::min<std::size_t>(issue.arguments.size(), 9); i-- > 0;) {
+        const std::string& argument = issue.arguments[i];
+        bool isNumber = false;
+        const double number = QString::fromStdString(argument).toDouble(&isNumber);
+        const auto point = argument.find('.');
+        const int decimals =
+            point == std::string::npos ? 0 : static_cast<int>(argument.size() - point - 1);
+        const QString shown = argument.starts_with('/') ? describePlace(argument)
+                              : isNumber                ? QLocale().toString(number, 'f', decimals)
+                                                        : QString::fromStdString(argument);
+        text.replace(QStringLiteral("%") + QString::number(i + 1), shown);
+    }
+    return text;
+}
+
 void ValidationPanel::revalidate() {
     issues_ = validateMaze(document_->maze(), protectMm_);
     list_->clear();
@@ -51,8 +73,8 @@ void ValidationPanel::revalidate() {
         const QString place = QString::fromStdString(issue.place);
         auto* item = new QListWidgetItem(QStringLiteral("%1 %2%3").arg(
             error ? tr("Error:") : tr("Warning:"),
-            place.isEmpty() ? QString() : place + QStringLiteral(": "),
-            coreText("MazeProblems", issue.message)));
+            place.isEmpty() ? QString() : describePlace(issue.place) + QStringLiteral(": "),
+            problemText(issue)));
         item->setForeground(error ? QColor(180, 20, 20) : QColor(150, 100, 0));
         // "The start overlaps the obstacle /walls/3": the obstacle is what needs moving; "the
         // passage between /walls/2 and /cones/0": both obstacles make it narrow.

@@ -13,6 +13,10 @@ namespace qnav {
 
 class MazeDocument;
 
+/// A problem in the user's language, its items named as the editor names them ("wall 3", not
+/// "/walls/2") and its numbers in the user's format.
+QString problemText(const Issue& issue);
+
 class ValidationPanel : public QWidget {
     Q_OBJECT
   public:

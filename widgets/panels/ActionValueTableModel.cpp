@@ -90,7 +90,8 @@ QVariant ActionValueTableModel::data(const QModelIndex& index, int role) const {
             if (isQ)
                 return tr("Q(%1, %2) = %3%4")
                     .arg(snapshot_.stateLabels.value(row), QString("LRF")[column])
-                    .arg(QLocale().toString(snapshot_.q.value(row, static_cast<Action>(column)), 'g', 10))
+                    .arg(QLocale().toString(snapshot_.q.value(row, static_cast<Action>(column)),
+                                            'g', 10))
                     .arg(isGreedy(row, column) ? tr(" (greedy)") : QString());
             return tr("Probability of choosing %1 in state %2 at tau = %3")
                 .arg(QString("LRF")[column - PLeft], snapshot_.stateLabels.value(row))

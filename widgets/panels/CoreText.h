@@ -17,4 +17,12 @@ inline QString coreText(const char* context, const std::string& text) {
     return QCoreApplication::translate(context, text.c_str());
 }
 
+/// A parameter's unit as the GUI writes it: "mm", "\u00B0", "\u00B0/s", "Hz", "Schritte" (the CLI
+/// and the files say "deg" and "steps").
+inline QString unitText(const std::string& unit) {
+    if (unit == "steps")
+        return QCoreApplication::translate("Parameters", "steps");
+    return QString::fromStdString(unit).replace(QStringLiteral("deg"), QStringLiteral("\u00B0"));
+}
+
 }  // namespace qnav

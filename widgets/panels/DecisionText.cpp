@@ -51,12 +51,11 @@ QString updateFormula(const DecisionDetail& d, const StateEncoder& encoder,
     if (r.action == Action::Backward)
         return QObject::tr("No update on a protection move.");
     if (!r.has(StepRecord::kLearned))
-        return QObject::tr("No update: the %1 policy does not learn.")
-            .arg(policyText(p.policy));
-    const QString target =
-        d.terminated ? num(r.reward, 2)
-                     : QStringLiteral("%1 + %2 \u00D7 %3")
-                           .arg(num(r.reward, 2), setting(p.beta), num(d.bootstrap));
+        return QObject::tr("No update: the %1 policy does not learn.").arg(policyText(p.policy));
+    const QString target = d.terminated
+                               ? num(r.reward, 2)
+                               : QStringLiteral("%1 + %2 \u00D7 %3")
+                                     .arg(num(r.reward, 2), setting(p.beta), num(d.bootstrap));
     return QStringLiteral("Q(%1, %2) \u2190 (1 \u2212 %3) \u00D7 %4 + %3 \u00D7 (%5) = %6")
         .arg(label(encoder, r.state), QString::fromUtf8(actionLetter(r.action).data()),
              setting(p.eta), num(d.qBefore), target, num(r.qAfter));
@@ -141,12 +140,12 @@ QString decisionHtml(const DecisionDetail& d, const SonarScan& scan, const State
             .arg(p.subHealthMm)
             .arg(r.has(StepRecord::kSubHealth) ? QObject::tr("sub-health") : QObject::tr("health"));
     if (r.action != Action::Backward)
-        html +=
-            QObject::tr("<b>Reward</b>: R<sub>%1</sub>(%2, %3) = %4<br>")
-                .arg(r.has(StepRecord::kSubHealth) ? QObject::tr("sub-health") : QObject::tr("health"),
-                     QString::fromStdString(stateVectorText(
-                         std::string(kRankStateLabels[static_cast<std::size_t>(d.rankState)]))),
-                     QString::fromUtf8(actionLetter(r.action).data()), setting(r.reward));
+        html += QObject::tr("<b>Reward</b>: R<sub>%1</sub>(%2, %3) = %4<br>")
+                    .arg(r.has(StepRecord::kSubHealth) ? QObject::tr("sub-health")
+                                                       : QObject::tr("health"),
+                         QString::fromStdString(stateVectorText(
+                             std::string(kRankStateLabels[static_cast<std::size_t>(d.rankState)]))),
+                         QString::fromUtf8(actionLetter(r.action).data()), setting(r.reward));
     html += QObject::tr("<b>Update</b>: %1").arg(updateFormula(d, encoder, p).toHtmlEscaped());
     if (d.terminated)
         html += QObject::tr(

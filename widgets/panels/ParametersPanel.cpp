@@ -39,12 +39,18 @@ int decimalsShowing(double value, int decimals) {
     return 6;
 }
 
+/// A unit as the GUI writes it: " mm", " °", " °/s" (the CLI and the files say "deg").
+QString unitSuffix(const ParamSpec& spec) {
+    if (spec.unit.empty())
+        return {};
+    return QStringLiteral(" ") + unitText(spec.unit);
+}
+
 /// What values `spec` takes, in the user's language and number format (the core's rangeText()
 /// says it in English for the CLI).
 QString rangeText(const ParamSpec& spec) {
     const QLocale locale;
-    const QString unit =
-        spec.unit.empty() ? QString() : QStringLiteral(" ") + QString::fromStdString(spec.unit);
+    const QString unit = unitSuffix(spec);
     const auto number = [&locale](double v) {
         return std::isfinite(v) && v == std::floor(v) && std::abs(v) < 1e15
                    ? locale.toString(static_cast<qlonglong>(v))
@@ -96,8 +102,8 @@ ParametersPanel::ParametersPanel(QWidget* parent) : QWidget(parent) {
         presetBox_->addItem(coreText("Presets", preset.title), QString::fromStdString(preset.name));
         presetBox_->setItemData(presetBox_->count() - 1,
                                 tr("%1 (<tt>%2</tt>)")
-                                        .arg(coreText("Presets", preset.description).toHtmlEscaped(),
-                                             QString::fromStdString(preset.name)),
+                                    .arg(coreText("Presets", preset.description).toHtmlEscaped(),
+                                         QString::fromStdString(preset.name)),
                                 Qt::ToolTipRole);
     }
     presetBox_->setPlaceholderText(tr("custom"));
@@ -170,15 +176,14 @@ ParametersPanel::ParametersPanel(QWidget* parent) : QWidget(parent) {
                      tr("Range: %1").arg(rangeText(spec)).toHtmlEscaped(),
                      tr("Acts %1.").arg(coreText("Parameters", timingText(spec.timing))));
         label->setToolTip(tip);
-        const QString unitSuffix =
-            spec.unit.empty() ? QString() : " " + QString::fromStdString(spec.unit);
+        const QString unit = unitSuffix(spec);
         QWidget* editor = nullptr;
         const std::string key = spec.key;
         switch (spec.kind) {
             case ParamSpec::Kind::Real: {
                 auto* box = new QDoubleSpinBox;
                 box->setDecimals(spec.decimals);
-                box->setSuffix(unitSuffix);
+                box->setSuffix(unit);
                 box->setRange(boundFor(spec.minimum), boundFor(spec.maximum));
                 box->setSingleStep(spec.maximum <= 1.0 ? 0.05 : (spec.unit == "mm" ? 10 : 1));
                 box->setKeyboardTracking(false);
@@ -195,7 +200,7 @@ ParametersPanel::ParametersPanel(QWidget* parent) : QWidget(parent) {
                     editor = line;
                 } else {
                     auto* box = new QSpinBox;
-                    box->setSuffix(unitSuffix);
+                    box->setSuffix(unit);
                     box->setRange(static_cast<int>(spec.minimum),
                                   static_cast<int>(std::min(spec.maximum, 2e9)));
                     box->setKeyboardTracking(false);

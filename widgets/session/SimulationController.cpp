@@ -14,7 +14,7 @@ QString SimulationController::speedLabel(int index) {
     const double s = speeds().at(static_cast<std::size_t>(index));
     if (s == 0.0)
         return tr("as fast as possible");
-    return QStringLiteral("%1x real time").arg(s);
+    return tr("%L1\u00D7 real time").arg(s);
 }
 
 SimulationController::SimulationController(QObject* parent) : QObject(parent) {

@@ -20,19 +20,26 @@ target_compile_definitions(qnav_shell PRIVATE QNAV_VERSION="${PROJECT_VERSION}"
 # The GUI's translations (Qt's linguist tools): lrelease builds each resources/translations/*.ts
 # into the program (":/i18n/qnav_LANG.qm"); `cmake --build build --target update_translations`
 # runs lupdate over every GUI source and the core texts marked QNAV_TRANSLATABLE (an alias of
-# QT_TRANSLATE_NOOP: core/common/Translatable.h) to bring the catalogues up to date. qnav_en.ts
-# holds only the English plural forms ("1 warning", "2 warnings").
+# QT_TRANSLATE_NOOP: core/common/Translatable.h) to bring the catalogues up to date. These are the
+# steps of qt_add_translations, spelled out because English, the source language, needs only its
+# plural forms ("1 warning", "2 warnings"): lupdate -pluralonly for qnav_en.ts.
 file(GLOB_RECURSE qnav_gui_sources CONFIGURE_DEPENDS
      ${PROJECT_SOURCE_DIR}/widgets/*.cpp ${PROJECT_SOURCE_DIR}/widgets/*.h)
-set(qnav_marked_core_sources
+set(qnav_translatable_sources ${qnav_gui_sources}
     ${PROJECT_SOURCE_DIR}/core/config/ParamRegistry.cpp
     ${PROJECT_SOURCE_DIR}/core/config/Presets.cpp
     ${PROJECT_SOURCE_DIR}/core/config/Scenarios.cpp
     ${PROJECT_SOURCE_DIR}/core/maze/MazeValidator.cpp)
-qt_add_translations(qnav_shell
-  TS_FILES ${PROJECT_SOURCE_DIR}/resources/translations/qnav_de.ts
-           ${PROJECT_SOURCE_DIR}/resources/translations/qnav_en.ts
-  SOURCES ${qnav_gui_sources} ${qnav_marked_core_sources}
-  LUPDATE_OPTIONS -tr-function-alias QT_TRANSLATE_NOOP+=QNAV_TRANSLATABLE -locations none
-                  -no-obsolete
-)
+set(qnav_translations_dir ${PROJECT_SOURCE_DIR}/resources/translations)
+set(qnav_lupdate_options -tr-function-alias QT_TRANSLATE_NOOP+=QNAV_TRANSLATABLE -locations none
+    -no-obsolete)
+qt_add_lupdate(qnav_shell TS_FILES ${qnav_translations_dir}/qnav_de.ts
+               SOURCES ${qnav_translatable_sources} OPTIONS ${qnav_lupdate_options})
+qt_add_lupdate(qnav_english_plurals TS_FILES ${qnav_translations_dir}/qnav_en.ts
+               SOURCES ${qnav_translatable_sources} INCLUDE_DIRECTORIES ${PROJECT_SOURCE_DIR}
+               OPTIONS ${qnav_lupdate_options} -pluralonly)
+qt_add_lrelease(qnav_shell
+                TS_FILES ${qnav_translations_dir}/qnav_de.ts ${qnav_translations_dir}/qnav_en.ts
+                QM_FILES_OUTPUT_VARIABLE qnav_qm_files)
+qt_add_resources(qnav_shell qnav_translations PREFIX /i18n BASE ${CMAKE_CURRENT_BINARY_DIR}
+                 FILES ${qnav_qm_files})

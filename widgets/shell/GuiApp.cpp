@@ -115,14 +115,14 @@ int runGui(int argc, char** argv) {
     if (parser.isSet(lang)) {
         const auto named = localeNamed(parser.value(lang));
         if (!named)
-            return usageError("--lang: \"" + parser.value(lang) +
-                              "\" names no language (try " +
+            return usageError("--lang: \"" + parser.value(lang) + "\" names no language (try " +
                               (QStringList{"en"} + translatedLanguages()).join(", ") + ")");
         locale = *named;
     }
     const LanguageChoice language = installLanguage(locale);
     if (parser.isSet(lang) && !language.qnavCatalogue)
-        std::cerr << "qnav: warning: no " << QLocale::languageToString(locale.language()).toStdString()
+        std::cerr << "qnav: warning: no "
+                  << QLocale::languageToString(locale.language()).toStdString()
                   << " translation of QNav; the window is in English\n";
 
     SimulationParams params;

@@ -1,5 +1,7 @@
 #include "widgets/shell/ParameterSweepDialog.h"
 
+#include "widgets/panels/CoreText.h"
+
 #include "core/common/AtomicFileSet.h"
 #include "core/common/ProgressEstimate.h"
 #include "core/config/ParamRegistry.h"
@@ -49,10 +51,10 @@ ParameterSweepDialog::ParameterSweepDialog(const Maze& maze, const QString& maze
         keys_[k]->addItem(tr("(none)"), QString());
         for (const ParamSpec& spec : parameterSpecs())
             if (spec.key != "seed")  // every cell runs every seed
-                keys_[k]->addItem(
-                    QString::fromStdString(
-                        spec.key + (spec.unit.empty() ? std::string() : " (" + spec.unit + ")")),
-                    QString::fromStdString(spec.key));
+                // "Learning rate \u03B7 (eta)": the name a student reads, the key the CLI takes.
+                keys_[k]->addItem(tr("%1 (%2)").arg(coreText("Parameters", spec.displayName),
+                                                    QString::fromStdString(spec.key)),
+                                  QString::fromStdString(spec.key));
         values_[k] = new QLineEdit;
         values_[k]->setObjectName(QString("sweepValues%1").arg(k));
         form->addWidget(new QLabel(tr("Axis %1").arg(row)), row, 0);

@@ -36,7 +36,7 @@ QStringList translatedLanguages() {
     QStringList languages;
     for (const QString& file : QDir(QStringLiteral(":/i18n")).entryList({"qnav_*.qm"})) {
         const QString code = file.mid(5, file.size() - 8);  // "qnav_de.qm" -> "de"
-        if (code != QLatin1String("en"))  // English only carries the plural forms
+        if (code != QLatin1String("en"))                    // English only carries the plural forms
             languages << code;
     }
     return languages;
@@ -61,8 +61,8 @@ LanguageChoice installLanguage(const QLocale& wanted) {
     LanguageChoice choice;
     choice.locale = locale;
     qnavTranslator() = load(locale, QStringLiteral("qnav"), QStringLiteral(":/i18n"));
-    qtTranslator() = load(locale, QStringLiteral("qtbase"),
-                          QLibraryInfo::path(QLibraryInfo::TranslationsPath));
+    qtTranslator() =
+        load(locale, QStringLiteral("qtbase"), QLibraryInfo::path(QLibraryInfo::TranslationsPath));
     const bool english = locale.language() == QLocale::English || locale.language() == QLocale::C;
     choice.qnavCatalogue = english || qnavTranslator() != nullptr;
     choice.qtCatalogue = english || qtTranslator() != nullptr;

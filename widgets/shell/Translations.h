@@ -5,16 +5,16 @@
 // LC_MESSAGES). Numbers shown in the GUI follow the same locale; the files QNav writes never do.
 
 #include <QLocale>
-#include <optional>
 #include <QString>
 #include <QStringList>
+#include <optional>
 
 namespace qnav {
 
 struct LanguageChoice {
-    QLocale locale;             ///< becomes QLocale's default
-    bool qnavCatalogue = false; ///< QNav's texts are translated (or English, which needs none)
-    bool qtCatalogue = false;   ///< Qt's own texts are translated
+    QLocale locale;              ///< becomes QLocale's default
+    bool qnavCatalogue = false;  ///< QNav's texts are translated (or English, which needs none)
+    bool qtCatalogue = false;    ///< Qt's own texts are translated
 };
 
 /// The languages QNav ships a catalogue for, as ISO 639 codes ("de"); English is the source.

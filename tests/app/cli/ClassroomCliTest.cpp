@@ -22,9 +22,10 @@ constexpr char kSuiteTag[] = "classroom";
 /// No display and no Qt platform set: the figure commands must manage.
 class ClassroomCli : public testing::CliProcessTest<kSuiteTag> {
   protected:
-    static testing::CliResult cli(const std::string& args) {
-        return CliProcessTest::cli(args, "env -u DISPLAY -u WAYLAND_DISPLAY -u QT_QPA_PLATFORM",
-                                   120);
+    /// `args` run with no display; `locale`, assignments such as "LANG=C", goes to env.
+    static testing::CliResult cli(const std::string& args, const std::string& locale = "") {
+        return CliProcessTest::cli(
+            args, "env -u DISPLAY -u WAYLAND_DISPLAY -u QT_QPA_PLATFORM " + locale, 120);
     }
 };
 
@@ -101,6 +102,23 @@ TEST_F(ClassroomCli, ReproduceIsByteIdenticalForTheSameSeedAndTakesItsOptions) {
     EXPECT_NE(report.find("within the last 30 steps"), std::string::npos);
     EXPECT_EQ(report.find("## This run among seeds"), std::string::npos);
     EXPECT_NE(readFile(a / "fig10_q_history.csv").find(",largest_q_range_30\n"), std::string::npos);
+}
+
+// The GUI follows the user's locale ("0,5"); the CLI's files never do: a German LANG gives the
+// same bytes, tick labels included, as the C locale.
+TEST_F(ClassroomCli, ReproduceWritesTheSameBytesInAGermanLocale) {
+    SKIP_WITHOUT_FIGURES();
+    const fs::path c = fresh("c-locale"), german = fresh("german-locale");
+    // 30 steps: Q-values within about 1 of 0, so the axis ticks have decimals.
+    const std::string args = "reproduce --seed 4 --steps 30 --context-seeds none --out ";
+    ASSERT_EQ(cli(args + "'" + c.string() + "'", "LANG=C LC_ALL=C").status, 0);
+    const Result r = cli(args + "'" + german.string() + "'", "LANG=de_DE.UTF-8 LC_ALL=de_DE.UTF-8");
+    ASSERT_EQ(r.status, 0) << r.err;
+    for (const char* file : {"report.md", "fig8_trajectory.csv", "fig9_actions.csv",
+                             "fig9_actions.svg", "fig10_q_history.svg", "fig11_q_states.svg"})
+        EXPECT_TRUE(readFile(c / file) == readFile(german / file)) << file << " differs";
+    const std::string svg = readFile(german / "fig11_q_states.svg");
+    EXPECT_NE(svg.find(">0.5<"), std::string::npos) << "a tick at 0.5, written with a point";
 }
 
 TEST_F(ClassroomCli, ReproduceTakesTheScenariosMaze) {

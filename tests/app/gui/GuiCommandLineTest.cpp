@@ -44,6 +44,18 @@ class GuiCommandLineTest : public QObject {
                  qPrintable(QString("%1 x %2").arg(image.width()).arg(image.height())));
     }
 
+    void aGermanWindowIsWhatLangDeShows() {
+        QTemporaryDir dir;
+        const QString shot = dir.filePath("de.png");
+        const Result r = runQnav({"--lang", "de", "--steps", "20", "--screenshot", shot});
+        QCOMPARE(r.exitCode, 0);
+        QVERIFY(QFileInfo::exists(shot));
+        // A language with no catalogue: English, and said so.
+        const Result french = runQnav({"--lang", "fr", "--screenshot", dir.filePath("fr.png")});
+        QCOMPARE(french.exitCode, 0);
+        QVERIFY2(french.errors.contains("no French translation"), qPrintable(french.errors));
+    }
+
     void aScenarioNameOpensItsMaze() {
         QTemporaryDir dir;
         const QString shot = dir.filePath("scenario.png");
@@ -73,6 +85,8 @@ class GuiCommandLineTest : public QObject {
         QTest::newRow("bad steps") << QStringList{"--steps", "many"} << "--steps";
         QTest::newRow("bad speed") << QStringList{"--speed", "3"} << "--speed: expected";
         QTest::newRow("bad run time") << QStringList{"--run-seconds", "-1"} << "--run-seconds";
+        QTest::newRow("unknown language")
+            << QStringList{"--lang", "xx"} << "--lang: \"xx\" names no language (try en, de)";
     }
     void badInputExitsTwoAndWritesNothing() {
         QFETCH(QStringList, arguments);

@@ -33,7 +33,7 @@ TEST(JsonText, ANumberTooLargeForADoubleIsAnErrorAtTheNumber) {
 }
 
 TEST(JsonText, EmptyBinaryAndTruncatedTextsAreErrors) {
-    for (const std::string text :
+    for (const std::string& text :
          {std::string(), std::string("\xff\xfe{"), std::string("[1, 2"), std::string("{\"a\"")})
         EXPECT_FALSE(parseJsonText(text).ok()) << text;
 }

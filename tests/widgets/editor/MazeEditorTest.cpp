@@ -550,8 +550,8 @@ class MazeEditorTest : public QObject {
         QListWidget* list = editor_->validationPanel()->list();
         auto passageItem = [list]() -> QListWidgetItem* {
             for (int row = 0; row < list->count(); ++row)
-                if (list->item(row)->text().startsWith("Warning: /walls/4: the passage between "
-                                                       "/walls/4 and /walls/5"))
+                if (list->item(row)->text().startsWith("Warning: wall 5: the passage between "
+                                                       "wall 5 and wall 6"))
                     return list->item(row);
             return nullptr;
         };
@@ -931,7 +931,7 @@ class MazeEditorTest : public QObject {
         QListWidget* list = editor_->validationPanel()->list();
         QListWidgetItem* passage = nullptr;
         for (int row = 0; row < list->count(); ++row)
-            if (list->item(row)->text().contains("/walls/2 and /boxes/0"))
+            if (list->item(row)->text().contains("wall 3 and box 1"))
                 passage = list->item(row);
         QVERIFY(passage);
         list->scrollToItem(passage);
