@@ -4,6 +4,7 @@ add_library(qnav_formats STATIC
   StepsCsv.h StepsCsv.cpp
   QTableFiles.h QTableFiles.cpp
   ExperimentFile.h ExperimentFile.cpp
+  SavedRun.h SavedRun.cpp
   RunSummary.h RunSummary.cpp
 )
 target_link_libraries(qnav_formats PUBLIC qnav_config PRIVATE qnav_warnings)

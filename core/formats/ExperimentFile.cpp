@@ -13,7 +13,7 @@ using json = nlohmann::json;
 
 std::string experimentToJson(const Experiment& experiment) {
     json root = {{"format", "qnav-experiment"},
-                 {"version", 1},
+                 {"version", experiment.run ? 2 : 1},
                  {"maze", mazeToJsonValue(experiment.maze)},
                  {"params", paramsToJson(experiment.params)}};
     if (experiment.qTable) {
@@ -21,6 +21,8 @@ std::string experimentToJson(const Experiment& experiment) {
                                    experiment.params.farMm);
         root["q_table"] = qTableToJson(*experiment.qTable, encoder);
     }
+    if (experiment.run)
+        root["run"] = savedRunToJson(*experiment.run);
     return root.dump(2) + "\n";
 }
 
@@ -35,6 +37,9 @@ Result<Experiment> experimentFromJson(std::string_view text) {
     const json& root = *parsed;
     if (stringMember(root, "format") != "qnav-experiment")
         return errorAt("/format", "expected \"qnav-experiment\"");
+    if (const auto version = root.find("version");
+        version != root.end() && (*version != 1 && *version != 2))
+        return errorAt("/version", "expected 1 or 2 (a newer QNav wrote this file?)");
     Experiment experiment;
     const auto maze = root.find("maze");
     if (maze == root.end())
@@ -56,6 +61,12 @@ Result<Experiment> experimentFromJson(std::string_view text) {
         if (!table.ok())
             return Result<Experiment>::nestedIn("/q_table", table);
         experiment.qTable = std::move(*table);
+    }
+    if (const auto run = root.find("run"); run != root.end()) {
+        auto saved = savedRunFromJson(*run);
+        if (!saved.ok())
+            return Result<Experiment>::nestedIn("/run", saved);
+        experiment.run = std::move(*saved);
     }
     return experiment;
 }

@@ -1,11 +1,16 @@
 #pragma once
-// A whole experiment in one JSON file: the maze, the parameters (with the reward tables) and the
-// Q-table, so a lesson can be saved and reopened where it was.
-//   { "format": "qnav-experiment", "version": 1, "maze": {...qnav-maze...},
-//     "params": {...key: value..., "rewards": {...}}, "q_table": {...qnav-qtable...} }
+// A whole experiment in one JSON file: the maze, the parameters (with the reward tables), the
+// Q-table and the run as its inputs plus checkpoints (core/formats/SavedRun.h), so that a lesson
+// is saved and reopened where it was, history, charts and timeline included.
+//   { "format": "qnav-experiment", "version": 2, "maze": {...qnav-maze...},
+//     "params": {...key: value..., "rewards": {...}}, "q_table": {...qnav-qtable...},
+//     "run": {"steps": N, "q_table": [...], "tau": t, "learning_run": {...params...},
+//             "inputs": [...], "checkpoints": [...]} }
+// Version 1 files (no "run") still open: the maze, the parameters and the Q-table.
 
 #include "core/common/Issues.h"
 #include "core/learning/QTable.h"
+#include "core/formats/SavedRun.h"
 #include "core/maze/Maze.h"
 #include "core/runner/SimulationParams.h"
 
@@ -16,13 +21,14 @@
 
 namespace qnav {
 
-/// Largest experiment file read, in bytes: the largest maze file and room for the rest.
-inline constexpr std::size_t kMaxExperimentFileBytes = 16 * 1024 * 1024;
+/// Largest experiment file read, in bytes: the largest maze file and a run of some 10^7 steps.
+inline constexpr std::size_t kMaxExperimentFileBytes = 64 * 1024 * 1024;
 
 struct Experiment {
     Maze maze;
     SimulationParams params;
     std::optional<QTable> qTable;
+    std::optional<SavedRun> run;  ///< the run itself (version 2)
 };
 
 std::string experimentToJson(const Experiment& experiment);

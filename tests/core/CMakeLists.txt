@@ -18,7 +18,7 @@ qnav_core_test(test_core_runner runner/SimulationTest.cpp runner/QTableCursorTes
 qnav_core_test(test_core_config config/ParamRegistryTest.cpp config/ScenariosTest.cpp
                config/ParamTimingTest.cpp)
 qnav_core_test(test_core_formats formats/StepsCsvReplayTest.cpp formats/GoldenStepsCsvTest.cpp
-               formats/QTableFilesTest.cpp formats/ExperimentFileTest.cpp)
+               formats/QTableFilesTest.cpp formats/ExperimentFileTest.cpp formats/SavedRunTest.cpp)
 qnav_core_test(test_core_experiments experiments/StatisticsTest.cpp experiments/RunAnalysisTest.cpp
                experiments/PaperReportTest.cpp experiments/ComparisonTest.cpp experiments/BatchTest.cpp
                experiments/SweepTest.cpp)

@@ -50,6 +50,8 @@ qnav_widget_test(test_widgets_shell_classroom_window SOURCES shell/ClassroomWind
                  LINKS qnav_shell)
 qnav_widget_test(test_widgets_shell_window_geometry SOURCES shell/WindowGeometryTest.cpp
                  LINKS qnav_shell)
+qnav_widget_test(test_widgets_shell_experiment_session SOURCES shell/ExperimentSessionTest.cpp
+                 LINKS qnav_shell)
 qnav_widget_test(test_widgets_shell_translation SOURCES shell/TranslationTest.cpp LINKS qnav_shell)
 target_compile_definitions(test_widgets_shell_translation PRIVATE
                            QNAV_TRANSLATIONS_DIR="${PROJECT_SOURCE_DIR}/resources/translations")

@@ -175,6 +175,20 @@ bool SessionFiles::openExperiment(const QString& path, QString* error, bool quie
         return fail(tr("Cannot open the experiment"),
                     path + ": " + QString::fromStdString(loaded.errorText()), error, quiet);
     const Experiment& experiment = *loaded;
+    if (experiment.run) {
+        // The whole run, made again step for step; nothing changes until it has been.
+        auto recreated = recreateRun(experiment.maze, *experiment.run);
+        if (!recreated.ok())
+            return fail(tr("Cannot open the experiment"),
+                        path + ": " + QString::fromStdString(recreated.errorText()), error, quiet);
+        controller_->adoptSavedRun(experiment.maze, path, experiment.params,
+                                   std::move(*recreated));
+        emit statusMessage(tr("Opened experiment %1 at step %2")
+                               .arg(QFileInfo(path).fileName())
+                               .arg(experiment.run->steps));
+        return true;
+    }
+    // A version 1 file: the maze, the parameters and the Q-table, a new episode.
     try {
         const SimulationParams previous = controller_->params();
         controller_->setParams(experiment.params);
@@ -196,8 +210,11 @@ bool SessionFiles::openExperiment(const QString& path, QString* error, bool quie
 }
 
 bool SessionFiles::saveExperiment(const QString& path, QString* error) {
+    // The run itself (inputs plus checkpoints): opening it re-creates every step, so the charts,
+    // the timeline and the run's state come back, and going on gives the same steps.
     Experiment experiment{controller_->maze(), controller_->params(),
-                          controller_->simulation().qTable()};
+                          controller_->simulation().qTable(),
+                          savedRunOf(controller_->simulation())};
     QString problem;
     if (!writeText(path, experimentToJson(experiment), &problem))
         return fail(tr("Cannot save"), problem, error, error != nullptr);

@@ -1,5 +1,7 @@
 #include "widgets/session/SimulationController.h"
 
+#include "core/runner/StepReplay.h"
+
 #include <algorithm>
 #include <cmath>
 
@@ -73,6 +75,28 @@ void SimulationController::replaceMazeKeepingLearning(const Maze& maze, const QS
     announceRestart(true);
     emit message(
         tr("Episode restarts on the edited maze; the Q-table is kept (Reset learning clears it)"));
+}
+
+void SimulationController::adoptSavedRun(const Maze& maze, const QString& path,
+                                         const SimulationParams& params,
+                                         std::unique_ptr<Simulation> run) {
+    pause();
+    maze_ = maze;
+    mazePath_ = path;
+    params_ = params;
+    adoptSimulation(std::move(run));
+    clearRunCounters();
+    // "This step" explains the last step made, as it did when the run was saved.
+    const auto& history = simulation_->history();
+    if (history.size() > 0)
+        if (auto last = StepReplay(*simulation_).at(history.size() - 1)) {
+            lastDecision_ = last->detail;
+            lastDecisionScan_ = last->scanBefore;
+            hasDecision_ = true;
+        }
+    emit paramsChanged();
+    emit mazeChanged();
+    announceRestart(true);
 }
 
 void SimulationController::setParams(const SimulationParams& params) {

@@ -53,6 +53,11 @@ class SimulationController : public QObject {
     /// tau, and the episode restarts on the new maze (for the maze editor). Keeps running if it
     /// was. The previous maze stays if this throws.
     void replaceMazeKeepingLearning(const Maze& maze, const QString& path);
+    /// Takes a saved run re-created (core/formats/SavedRun.h: recreateRun) on `maze` as the
+    /// session: paused where it was saved, its last decision shown, the views rebuilt from its
+    /// history. `params` are the edited ones saved with it (some may still be pending).
+    void adoptSavedRun(const Maze& maze, const QString& path, const SimulationParams& params,
+                       std::unique_ptr<Simulation> run);
     const Maze& maze() const { return maze_; }
     QString mazePath() const { return mazePath_; }
     /// New parameters. Each acts when its ParamSpec::timing says: at once, from the next

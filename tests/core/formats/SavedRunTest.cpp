@@ -1,0 +1,169 @@
+// A run saved as its inputs plus checkpoints and opened again is the same run: the history up to
+// the save comes back step for step, and going on from there gives the same steps.csv bytes as
+// never having saved, through parameter changes, episode restarts, a Q-table and a temperature
+// put in, several checkpoints and a save in mid-episode. A file that does not replay, or that is
+// malformed, is refused with its place.
+#include "core/formats/ExperimentFile.h"
+#include "core/formats/SavedRun.h"
+#include "core/formats/StepsCsv.h"
+#include "core/runner/Simulation.h"
+
+#include "tests/support/TestMazes.h"
+
+#include <gtest/gtest.h>
+
+namespace qnav {
+namespace {
+
+SimulationParams lessonParams() {
+    SimulationParams params;
+    params.seed = 11;
+    params.maxSteps = 700;
+    params.episodes = 1000;
+    return params;
+}
+
+/// What a lesson does to the run as it goes: the same inputs at the same steps, whoever runs it.
+void feedLessonInputs(Simulation& sim) {
+    const std::size_t step = sim.stepIndex();
+    if (step == 300) {
+        SimulationParams p = sim.params();
+        p.eta = 0.3;                 // acts now
+        p.driveSpeedMmPerS = 700.0;  // from the next episode
+        sim.updateParams(p);
+    }
+    if (step == 1500)
+        sim.restartEpisode();
+    if (step == 2600) {
+        QTable q = sim.qTable();
+        q.mutableValues()[4] -= 2.0;
+        sim.setQTable(q);
+    }
+    if (step == 3100)
+        sim.setTau(0.4);
+}
+
+/// Runs `sim` on to step `until` (of its run), feeding the lesson's inputs on the way.
+void runTo(Simulation& sim, std::size_t until) {
+    while (sim.stepIndex() < until) {
+        feedLessonInputs(sim);
+        if (!sim.episodeRunning() && sim.allEpisodesDone())
+            return;
+        sim.step();
+    }
+    feedLessonInputs(sim);
+}
+
+std::string csvOf(const Simulation& sim) {
+    return stepsCsv(sim.history(), sim.encoder());
+}
+
+}  // namespace
+
+TEST(SavedRun, OpeningAndGoingOnGivesTheStepsOfNeverHavingSaved) {
+    const Maze maze = testing::bundledMaze();
+    Simulation straight(maze, lessonParams());
+    runTo(straight, 9000);
+    ASSERT_GE(straight.journal().checkpoints.size(), 2u) << "a run past one checkpoint";
+
+    // Saved in mid-episode at step 4321, written to the file's text and read back.
+    Simulation saving(maze, lessonParams());
+    runTo(saving, 4321);
+    ASSERT_TRUE(saving.episodeRunning() && saving.stepInEpisode() > 0);
+    const Experiment experiment{maze, saving.params(), saving.qTable(), savedRunOf(saving)};
+    const auto read = experimentFromJson(experimentToJson(experiment));
+    ASSERT_TRUE(read.ok()) << read.errorText();
+    ASSERT_TRUE(read->run.has_value());
+    EXPECT_EQ(savedRunToJson(*read->run), savedRunToJson(savedRunOf(saving)));
+
+    auto opened = recreateRun(read->maze, *read->run);
+    ASSERT_TRUE(opened.ok()) << opened.errorText();
+    Simulation& sim = **opened;
+    EXPECT_EQ(sim.stepIndex(), 4321u);
+    EXPECT_EQ(csvOf(sim), csvOf(saving)) << "the history up to the save comes back";
+    EXPECT_EQ(sim.history().episodes().size(), saving.history().episodes().size());
+    EXPECT_EQ(sim.robotPose().positionM, saving.robotPose().positionM);
+    EXPECT_EQ(sim.params(), saving.params());
+    EXPECT_EQ(sim.journal().checkpoints.size(), saving.journal().checkpoints.size());
+
+    runTo(sim, 9000);
+    EXPECT_TRUE(csvOf(sim) == csvOf(straight)) << "going on after opening is the straight run";
+    EXPECT_EQ(sim.qTable().values(), straight.qTable().values());
+    EXPECT_EQ(sim.tau(), straight.tau());
+}
+
+TEST(SavedRun, AProgressCallbackSeesTheRecreationAdvance) {
+    const Maze maze = testing::bundledMaze();
+    Simulation saving(maze, lessonParams());
+    runTo(saving, 50'000);
+    std::vector<std::size_t> seen;
+    auto opened =
+        recreateRun(maze, savedRunOf(saving), [&seen](std::size_t done, std::size_t total) {
+            EXPECT_EQ(total, 50'000u);
+            seen.push_back(done);
+        });
+    ASSERT_TRUE(opened.ok()) << opened.errorText();
+    ASSERT_GE(seen.size(), 2u);
+    EXPECT_TRUE(std::is_sorted(seen.begin(), seen.end()));
+    EXPECT_EQ(seen.back(), 50'000u);
+}
+
+TEST(SavedRun, ARunThatDoesNotReplayIsRefused) {
+    const Maze maze = testing::bundledMaze();
+    Simulation saving(maze, lessonParams());
+    runTo(saving, 800);
+    SavedRun changed = savedRunOf(saving);
+    changed.qTable[0] += 1e-9;  // as if the simulation had gone otherwise
+    const auto opened = recreateRun(maze, changed);
+    ASSERT_FALSE(opened.ok());
+    EXPECT_EQ(opened.firstError()->place, "/run");
+    EXPECT_NE(opened.errorText().find("does not replay"), std::string::npos);
+
+    // Another maze: the same inputs lead elsewhere.
+    EXPECT_FALSE(recreateRun(testing::corridorToExit(3.0), savedRunOf(saving)).ok());
+}
+
+TEST(SavedRun, AMalformedRunNamesItsPlace) {
+    const Maze maze = testing::bundledMaze();
+    Simulation saving(maze, lessonParams());
+    runTo(saving, 400);
+    const nlohmann::json good = savedRunToJson(savedRunOf(saving));
+    ASSERT_TRUE(savedRunFromJson(good).ok());
+    const auto problemOf = [](nlohmann::json run) {
+        const auto read = savedRunFromJson(run);
+        return read.ok() ? std::string("accepted") : read.firstError()->text();
+    };
+    nlohmann::json run = good;
+    run.erase("checkpoints");
+    EXPECT_EQ(problemOf(run), "/checkpoints: missing");
+    run = good;
+    run["checkpoints"][0]["step"] = 5;
+    EXPECT_EQ(problemOf(run), "/checkpoints/0/step: the first checkpoint must be at step 0");
+    run = good;
+    run["checkpoints"][0]["rng"]["engine"] = 7;
+    EXPECT_EQ(problemOf(run), "/checkpoints/0/rng/engine: expected the generator's state as text");
+    run = good;
+    run["inputs"][0]["kind"] = "jump";
+    EXPECT_EQ(problemOf(run), "/inputs/0/kind: expected params, restart_episode, q_table or tau");
+    run = good;
+    run["inputs"][0]["params"]["eta"] = 7;
+    EXPECT_EQ(problemOf(run), "/inputs/0/params/eta: value 7 is outside (0, 1]");
+    run = good;
+    run["steps"] = -1;
+    EXPECT_EQ(problemOf(run), "/steps: expected a whole number of 0 or more");
+
+    // A broken generator state reads but does not replay: refused, never a crash.
+    SavedRun broken = *savedRunFromJson(good);
+    broken.journal.checkpoints[0].rng.engine = "12 not a state";
+    EXPECT_FALSE(recreateRun(maze, broken).ok());
+
+    // In an experiment file the place is the file's.
+    Experiment experiment{maze, saving.params(), saving.qTable(), savedRunOf(saving)};
+    nlohmann::json file = nlohmann::json::parse(experimentToJson(experiment));
+    file["run"]["tau"] = "hot";
+    const auto read = experimentFromJson(file.dump());
+    ASSERT_FALSE(read.ok());
+    EXPECT_EQ(read.firstError()->text(), "/run/tau: expected a number");
+}
+
+}  // namespace qnav
