@@ -6,11 +6,14 @@
 #include "core/runner/Simulation.h"
 
 #include <algorithm>
+#include <atomic>
 #include <cstdint>
 #include <limits>
+#include <mutex>
 #include <optional>
 #include <stdexcept>
 #include <string>
+#include <thread>
 
 namespace qnav {
 
@@ -263,9 +266,56 @@ Result<std::unique_ptr<Simulation>> recreateRun(const Maze& maze, const SavedRun
         return errorAt("/run", "the saved run does not replay (" + why +
                                    "); was it saved by another version of QNav?");
     };
+    const RunJournal& journal = saved.journal;
+    if (journal.checkpoints.empty())
+        return doesNotReplay("it has no checkpoint");
+    // Each stretch between two checkpoints begins an episode on a fresh world, so the stretches
+    // replay independently, on every core; the last one goes on to the saved step in the
+    // simulation that is returned, its history the stretches' put together.
+    const std::size_t stretches = journal.checkpoints.size() - 1;
+    std::vector<std::unique_ptr<Simulation>> pieces(stretches);
+    std::vector<std::string> failures(stretches);
+    std::atomic<std::size_t> nextStretch{0}, stepsDone{0};
+    std::mutex progressMutex;
+    const auto replayStretches = [&](bool reports) {
+        for (std::size_t k; (k = nextStretch++) < stretches;) {
+            try {
+                auto piece = Simulation::restore(maze, journal, k);
+                const std::size_t until = journal.checkpoints[k + 1].step;
+                if (!piece->replayInputs(journal, until) || piece->stepIndex() != until)
+                    failures[k] = "its inputs are out of step with its steps";
+                pieces[k] = std::move(piece);
+            } catch (const std::exception& e) {
+                failures[k] = e.what();
+            }
+            stepsDone += journal.checkpoints[k + 1].step - journal.checkpoints[k].step;
+            if (reports && progress) {
+                const std::lock_guard lock(progressMutex);
+                progress(stepsDone, saved.steps);
+            }
+        }
+    };
+    {
+        const unsigned helpers =
+            std::min<unsigned>(std::max(1u, std::thread::hardware_concurrency()) - 1,
+                               static_cast<unsigned>(stretches));
+        std::vector<std::jthread> threads;
+        for (unsigned i = 0; i < helpers; ++i)
+            threads.emplace_back([&replayStretches] { replayStretches(false); });
+        replayStretches(true);
+    }
+    for (const std::string& failure : failures)
+        if (!failure.empty())
+            return doesNotReplay(failure);
+    History before;
+    for (auto& piece : pieces) {
+        before.appendEpisodesOf(piece->history());
+        piece.reset();
+    }
+
     std::unique_ptr<Simulation> sim;
     try {
-        sim = Simulation::restore(maze, saved.journal, 0);
+        sim = Simulation::restore(maze, journal, stretches, std::move(before));
     } catch (const std::invalid_argument& e) {
         return doesNotReplay(e.what());
     }
@@ -273,15 +323,16 @@ Result<std::unique_ptr<Simulation>> recreateRun(const Maze& maze, const SavedRun
     constexpr std::size_t kSliceSteps = 20'000;
     while (sim->stepIndex() < saved.steps) {
         const std::size_t until = std::min(saved.steps, sim->stepIndex() + kSliceSteps);
-        if (!sim->replayInputs(saved.journal, until))
+        if (!sim->replayInputs(journal, until))
             return doesNotReplay("its inputs are out of step with its steps");
         if (progress)
             progress(sim->stepIndex(), saved.steps);
     }
-    if (!sim->replayInputs(saved.journal, saved.steps))  // the inputs that came at the last step
+    if (!sim->replayInputs(journal, saved.steps))  // the inputs that came at the last step
         return doesNotReplay("its inputs are out of step with its steps");
-    if (sim->journal().inputs.size() != saved.journal.inputs.size())
-        return doesNotReplay("inputs after its last step");
+    if (sim->journal().inputs.size() != journal.inputs.size() ||
+        sim->journal().checkpoints.size() != journal.checkpoints.size())
+        return doesNotReplay("inputs or checkpoints after its last step");
     if (sim->qTable().values() != saved.qTable || sim->tau() != saved.tau)
         return doesNotReplay("step " + std::to_string(saved.steps) +
                              " has another Q-table or temperature than the one saved");

@@ -36,6 +36,16 @@ void History::restoreEpisode(EpisodeRecord episode, std::span<const StepRecord> 
     episodes_.push_back(std::move(episode));
 }
 
+void History::appendEpisodesOf(const History& other) {
+    for (EpisodeRecord episode : other.episodes_) {
+        const std::size_t first = episode.firstStep;
+        episode.firstStep = steps_.size();
+        for (std::size_t i = first; i < first + episode.stepCount; ++i)
+            steps_.push_back(other.steps_[i]);
+        episodes_.push_back(std::move(episode));
+    }
+}
+
 std::size_t History::memoryBytes() const {
     std::size_t bytes = steps_.memoryBytes() + episodes_.capacity() * sizeof(EpisodeRecord);
     for (const auto& e : episodes_)

@@ -44,6 +44,10 @@ class History {
     /// firstStep and stepCount become those of `steps` appended here.
     void restoreEpisode(EpisodeRecord episode, std::span<const StepRecord> steps);
 
+    /// Puts `other`'s episodes and their steps after these, as they were (a run re-created in
+    /// pieces: core/formats/SavedRun.cpp).
+    void appendEpisodesOf(const History& other);
+
     /// Bytes held, for the memory budget.
     std::size_t memoryBytes() const;
 
