@@ -39,6 +39,20 @@ std::optional<fs::path> bundledMazeNamed(const std::string& argument) {
     return findBundledMaze(argument + ".json");
 }
 
+bool isBundledMazeFile(const fs::path& path) {
+    std::error_code error;
+    const fs::path folder = fs::weakly_canonical(fs::absolute(path, error).parent_path(), error);
+    if (error)
+        return false;
+    for (const auto& dir : bundledMazeDirs()) {
+        std::error_code dirError;
+        const fs::path bundled = fs::weakly_canonical(dir, dirError);
+        if (!dirError && fs::is_directory(bundled, dirError) && bundled == folder)
+            return true;
+    }
+    return false;
+}
+
 std::vector<std::string> bundledMazeNames() {
     std::vector<std::string> names;
     std::error_code error;

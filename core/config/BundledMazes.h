@@ -19,6 +19,9 @@ std::optional<std::filesystem::path> findBundledMaze(const std::string& fileName
 /// folder in it ("spiral" or "spiral.json") for which no file of that name exists in the working
 /// folder. Nothing otherwise, so that every path keeps meaning the file it names.
 std::optional<std::filesystem::path> bundledMazeNamed(const std::string& argument);
+/// Whether `path` is a file in one of the bundled maze folders: a template, which the GUI never
+/// saves over (a copy goes to the user's documents).
+bool isBundledMazeFile(const std::filesystem::path& path);
 /// The names of the bundled mazes (file names without ".json"), sorted; empty when none is found.
 std::vector<std::string> bundledMazeNames();
 

@@ -1692,6 +1692,26 @@
         <source>QNav maze (*.json)</source>
         <translation>QNav-Labyrinth (*.json)</translation>
     </message>
+    <message>
+        <source>maze name</source>
+        <translation>Name des Labyrinths</translation>
+    </message>
+    <message>
+        <source>The maze&apos;s name, shown in the title and on exported figures</source>
+        <translation>Der Name des Labyrinths, im Fenstertitel und auf exportierten Abbildungen</translation>
+    </message>
+    <message>
+        <source>rename the maze</source>
+        <translation>Labyrinth umbenennen</translation>
+    </message>
+    <message>
+        <source>%1 is one of the mazes that come with QNav, a template: save your maze under another name or folder.</source>
+        <translation>%1 ist eines der Labyrinthe, die mit QNav kommen, eine Vorlage: Speichern Sie Ihr Labyrinth unter einem anderen Namen oder in einem anderen Ordner.</translation>
+    </message>
+    <message>
+        <source>maze</source>
+        <translation>Labyrinth</translation>
+    </message>
 </context>
 <context>
     <name>qnav::MazeScene</name>
@@ -2104,6 +2124,10 @@
     <message>
         <source>Q-tables (*.csv *.json)</source>
         <translation>Q-Tabellen (*.csv *.json)</translation>
+    </message>
+    <message>
+        <source>Opened experiment %1 at step %2</source>
+        <translation>Experiment %1 bei Schritt %2 geöffnet</translation>
     </message>
 </context>
 <context>

@@ -1,6 +1,7 @@
 #include "widgets/editor/MazeEditor.h"
 
 #include "core/common/Issues.h"
+#include "core/config/BundledMazes.h"
 #include "widgets/editor/EditorTools.h"
 #include "widgets/editor/ImportDialog.h"
 #include "widgets/editor/MazeCommands.h"
@@ -18,14 +19,18 @@
 
 #include <QActionGroup>
 #include <QCloseEvent>
+#include <QDir>
 #include <QDockWidget>
 #include <QDoubleSpinBox>
 #include <QFileDialog>
 #include <QFileInfo>
 #include <QLabel>
+#include <QLineEdit>
 #include <QMainWindow>
 #include <QMenu>
 #include <QMessageBox>
+#include <QRegularExpression>
+#include <QStandardPaths>
 #include <QStatusBar>
 #include <QToolBar>
 #include <QUndoView>
@@ -45,6 +50,7 @@ MazeEditor::MazeEditor(const Hooks& hooks)
     connect(document_, &MazeDocument::changed, this, [this] {
         if (editing_)
             hooks_.scene->setMaze(document_->maze());
+        updateTitle();  // the name follows an import, a template, a rename, an undo
     });
     connect(document_, &MazeDocument::dirtyChanged, this, &MazeEditor::updateTitle);
     connect(document_, &MazeDocument::pathChanged, this, &MazeEditor::updateTitle);
@@ -192,6 +198,24 @@ void MazeEditor::buildActions() {
     connect(cone, &QDoubleSpinBox::valueChanged, this,
             [this](double mm) { tools_->setConeRadiusM(mm / 1000); });
     toolBar_->addWidget(cone);
+    toolBar_->addSeparator();
+    // The maze's name: the window's title, the figures' subtitles, the file's "name". A rename is
+    // an edit like any other (undoable); an import names the maze after its file.
+    nameEdit_ = new QLineEdit;
+    nameEdit_->setObjectName("mazeName");
+    nameEdit_->setPlaceholderText(tr("maze name"));
+    nameEdit_->setToolTip(tr("The maze's name, shown in the title and on exported figures"));
+    nameEdit_->setMaximumWidth(220);
+    connect(nameEdit_, &QLineEdit::editingFinished, this, [this] {
+        const std::string name = nameEdit_->text().trimmed().toStdString();
+        if (name == document_->maze().name)
+            return;
+        Maze renamed = document_->maze();
+        renamed.name = name;
+        document_->undoStack()->push(
+            new ReplaceMazeCommand(document_, renamed, tr("rename the maze")));
+    });
+    toolBar_->addWidget(nameEdit_);
     toolBar_->hide();
 
     cursorLabel_ = new QLabel;
@@ -302,6 +326,8 @@ void MazeEditor::updateRunBlocker() {
 
 void MazeEditor::updateTitle() {
     const QString name = QString::fromStdString(document_->maze().name);
+    if (nameEdit_ && !nameEdit_->hasFocus())
+        nameEdit_->setText(name);
     const QString shown = !name.isEmpty()                ? name
                           : !document_->path().isEmpty() ? QFileInfo(document_->path()).fileName()
                                                          : tr("untitled maze");
@@ -413,6 +439,13 @@ void MazeEditor::setImportOptionsPrompt(ImportOptionsPrompt prompt) {
 }
 
 bool MazeEditor::saveMazeAs(const QString& path, QString* error) {
+    if (isBundledMazeFile(path.toStdString())) {
+        if (error)
+            *error = tr("%1 is one of the mazes that come with QNav, a template: save your maze "
+                        "under another name or folder.")
+                         .arg(path);
+        return false;
+    }
     QString message;
     if (!document_->save(path, &message)) {
         if (error)
@@ -425,7 +458,7 @@ bool MazeEditor::saveMazeAs(const QString& path, QString* error) {
 }
 
 void MazeEditor::saveMaze() {
-    if (document_->path().isEmpty()) {
+    if (document_->path().isEmpty() || isBundledMazeFile(document_->path().toStdString())) {
         chooseAndSaveMazeAs();
         return;
     }
@@ -434,10 +467,23 @@ void MazeEditor::saveMaze() {
         QMessageBox::warning(hooks_.window, tr("Cannot save the maze"), error);
 }
 
+QString MazeEditor::proposedSavePath() const {
+    const QString current = document_->path();
+    if (!current.isEmpty() && !isBundledMazeFile(current.toStdString()))
+        return current;
+    // A new maze, or a bundled template: a file of the maze's name in the user's documents.
+    QString name = QString::fromStdString(document_->maze().name).trimmed();
+    name.replace(QRegularExpression(QStringLiteral("[^\\w\\- ]+")), QStringLiteral(" "));
+    name = name.simplified();
+    if (name.isEmpty())
+        name = current.isEmpty() ? tr("maze") : QFileInfo(current).completeBaseName();
+    const QString documents = QStandardPaths::writableLocation(QStandardPaths::DocumentsLocation);
+    return QDir(documents.isEmpty() ? QDir::homePath() : documents).filePath(name + ".json");
+}
+
 void MazeEditor::chooseAndSaveMazeAs() {
-    const QString path = QFileDialog::getSaveFileName(
-        hooks_.window, tr("Save maze"),
-        document_->path().isEmpty() ? "maze.json" : document_->path(), tr("QNav maze (*.json)"));
+    const QString path = QFileDialog::getSaveFileName(hooks_.window, tr("Save maze"),
+                                                      proposedSavePath(), tr("QNav maze (*.json)"));
     if (path.isEmpty())
         return;
     QString error;

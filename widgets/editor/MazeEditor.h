@@ -22,6 +22,7 @@ class QLabel;
 class QMainWindow;
 class QMenu;
 class QToolBar;
+class QLineEdit;
 
 namespace qnav {
 
@@ -98,6 +99,9 @@ class MazeEditor : public QObject {
     void askAndImportMaze(const QString& path);
     void saveMaze();
     void chooseAndSaveMazeAs();
+    /// Where Save maze as starts: the maze's own file, unless it has none or it is a bundled
+    /// template; then the maze's name in the user's documents folder.
+    QString proposedSavePath() const;
 
   protected:
     bool eventFilter(QObject* watched, QEvent* event) override;
@@ -119,6 +123,7 @@ class MazeEditor : public QObject {
     ValidationPanel* validation_ = nullptr;
     QAction* editAction_ = nullptr;
     QToolBar* toolBar_ = nullptr;
+    QLineEdit* nameEdit_ = nullptr;  ///< the maze's name, in the editor's tool bar
     QLabel* cursorLabel_ = nullptr;
     std::vector<QDockWidget*> docks_;
     std::vector<QPointer<QDockWidget>> hiddenRunDocks_;

@@ -90,6 +90,14 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
 
     buildActions();
     connect(files_, &SessionFiles::statusMessage, liveView_, &LiveView::showMessage);
+    // One place for what an action says: a part that calls statusBar()->showMessage (the editor,
+    // the menus) is shown in the message label too, which the numbers never squeeze out.
+    connect(statusBar(), &QStatusBar::messageChanged, this, [this](const QString& text) {
+        if (text.isEmpty())
+            return;
+        liveView_->showMessage(text);
+        statusBar()->clearMessage();
+    });
     connect(controller_, &SimulationController::mazeChanged, this, [this] {
         const QString name = QString::fromStdString(controller_->maze().name);
         setWindowTitle(

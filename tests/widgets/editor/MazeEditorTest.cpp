@@ -22,6 +22,8 @@
 #include <QComboBox>
 #include <QDockWidget>
 #include <QDoubleSpinBox>
+#include <QFileDialog>
+#include <QLineEdit>
 #include <QListWidget>
 #include <QMenuBar>
 #include <QMimeData>
@@ -29,6 +31,7 @@
 #include <QSettings>
 #include <QStandardPaths>
 #include <QTemporaryDir>
+#include <QTimer>
 #include <QtTest>
 
 #include <fstream>
@@ -355,6 +358,76 @@ class MazeEditorTest : public QObject {
         QCOMPARE(other.path(), path);
         QVERIFY(!other.load(dir.filePath("missing.json"), &error));
         QVERIFY(!error.isEmpty());
+    }
+
+    void bundledMazesAreTemplatesAndCtrlSSavesTheMazeInEditMode() {
+        const QString bundled = QString(QNAV_MAZE_DIR) + "/spiral.json";
+        const QByteArray original = testing::readFile(bundled);
+        QVERIFY(window_->files()->openMaze(bundled, nullptr, true));
+        editor_->setEditMode(true);
+        QCOMPARE(doc_->path(), bundled);
+        // Save as starts in the user's documents, named after the maze, never over the template.
+        const QString proposed = editor_->proposedSavePath();
+        QVERIFY2(!proposed.startsWith(QString(QNAV_MAZE_DIR)), qPrintable(proposed));
+        QVERIFY2(proposed.startsWith(
+                     QStandardPaths::writableLocation(QStandardPaths::DocumentsLocation)),
+                 qPrintable(proposed));
+        QVERIFY(proposed.endsWith(".json"));
+        editor_->tools()->setTool(EditorTools::Tool::Cone);
+        click(0.5, 0.5);
+        QString error;
+        QVERIFY(!editor_->saveMazeAs(bundled, &error));
+        QVERIFY2(error.contains("template"), qPrintable(error));
+        QCOMPARE(testing::readFile(bundled), original);
+
+        // Ctrl+S in edit mode is Save maze (which for a template asks where: the dialog is
+        // answered with a path of the test's); in run mode it is Save experiment.
+        QTemporaryDir dir;
+        const QString copy = dir.filePath("Spiral paper Fig 1.json");  // the maze's name
+        bool asked = false;
+        QTimer answer;
+        QObject::connect(&answer, &QTimer::timeout, [&] {
+            if (auto* dialog = qobject_cast<QFileDialog*>(QApplication::activeModalWidget())) {
+                asked = true;
+                answer.stop();
+                QVERIFY(dialog->selectedFiles().value(0).endsWith("Spiral paper Fig 1.json"));
+                dialog->setDirectory(QFileInfo(copy).absolutePath());  // not the real documents
+                static_cast<QDialog*>(dialog)->accept();
+            }
+        });
+        answer.start(50);
+        window_->activateWindow();
+        QVERIFY(QTest::qWaitForWindowActive(window_.get()));
+        QVERIFY(editor_->saveMazeAction()->shortcuts().contains(QKeySequence::Save));
+        QTest::keyClick(window_.get(), Qt::Key_S, Qt::ControlModifier);
+        QVERIFY2(asked, "Ctrl+S in edit mode did not ask where to save the template's copy");
+        QVERIFY2(QFileInfo::exists(copy),
+                 qPrintable("Ctrl+S in edit mode did not save the maze: " + doc_->path()));
+        QCOMPARE(doc_->path(), copy);
+        QVERIFY(!doc_->isDirty());
+        QCOMPARE(testing::readFile(bundled), original);
+    }
+
+    void theMazeHasANameThatFollowsImportsAndRenames() {
+        auto* name = window_->findChild<QLineEdit*>("mazeName");
+        QVERIFY(name);
+        editor_->setEditMode(true);
+        QString error;
+        QVERIFY2(editor_->importMaze(QString(QNAV_TEST_DATA_DIR) + "/micromouse/odd-7x5.txt",
+                                     MazeImportOptions{}, &error),
+                 qPrintable(error));
+        QCOMPARE(name->text(), QString("odd-7x5"));
+        QVERIFY(window_->windowTitle().contains("odd-7x5"));
+        name->setText("Lesson 3 maze");
+        emit name->editingFinished();
+        QCOMPARE(doc_->maze().name, std::string("Lesson 3 maze"));
+        QVERIFY(window_->windowTitle().contains("Lesson 3 maze"));
+        doc_->undoStack()->undo();  // a rename is an edit like any other
+        QCOMPARE(name->text(), QString("odd-7x5"));
+        doc_->undoStack()->redo();
+        editor_->setEditMode(false);  // the run takes the renamed maze and its title
+        QCOMPARE(window_->controller()->maze().name, std::string("Lesson 3 maze"));
+        QVERIFY(window_->windowTitle().contains("Lesson 3 maze"));
     }
 
     void handDrawnSpiralUndoesToEmptyAndRedoesToTheSameBytes() {
