@@ -995,6 +995,37 @@
     </message>
 </context>
 <context>
+    <name>qnav::Autosave</name>
+    <message>
+        <source>%1: cannot open the file</source>
+        <translation>%1: Die Datei lässt sich nicht öffnen</translation>
+    </message>
+    <message>
+        <source>%1: not a QNav autosave</source>
+        <translation>%1: keine automatische Sicherung von QNav</translation>
+    </message>
+    <message>
+        <source>%1: /maze%2</source>
+        <translation>%1: /maze%2</translation>
+    </message>
+    <message>
+        <source>unsaved edits restored</source>
+        <translation>ungespeicherte Änderungen wiederhergestellt</translation>
+    </message>
+    <message>
+        <source>Restore the last session?</source>
+        <translation>Letzte Sitzung wiederherstellen?</translation>
+    </message>
+    <message>
+        <source>QNav did not close properly last time. Restore the session it saved at %1, with its run and any unsaved maze edits?</source>
+        <translation>QNav wurde beim letzten Mal nicht ordnungsgemäß beendet. Die um %1 gesicherte Sitzung mit ihrem Lauf und allen ungespeicherten Änderungen am Labyrinth wiederherstellen?</translation>
+    </message>
+    <message>
+        <source>Cannot restore the session</source>
+        <translation>Die Sitzung lässt sich nicht wiederherstellen</translation>
+    </message>
+</context>
+<context>
     <name>qnav::ChartsPanel</name>
     <message>
         <source>All Q-values</source>

@@ -52,6 +52,8 @@ qnav_widget_test(test_widgets_shell_window_geometry SOURCES shell/WindowGeometry
                  LINKS qnav_shell)
 qnav_widget_test(test_widgets_shell_experiment_session SOURCES shell/ExperimentSessionTest.cpp
                  LINKS qnav_shell)
+qnav_widget_test(test_widgets_shell_crash_restore SOURCES shell/CrashRestoreTest.cpp
+                 LINKS qnav_shell)
 qnav_widget_test(test_widgets_shell_translation SOURCES shell/TranslationTest.cpp LINKS qnav_shell)
 target_compile_definitions(test_widgets_shell_translation PRIVATE
                            QNAV_TRANSLATIONS_DIR="${PROJECT_SOURCE_DIR}/resources/translations")

@@ -165,7 +165,8 @@ bool SessionFiles::openMaze(const QString& path, QString* error, bool quiet) {
     return true;
 }
 
-bool SessionFiles::openExperiment(const QString& path, QString* error, bool quiet) {
+bool SessionFiles::openExperiment(const QString& path, QString* error, bool quiet,
+                                  const QString& mazePath) {
     std::string text;
     QString problem;
     if (!readText(path, text, &problem))
@@ -181,7 +182,7 @@ bool SessionFiles::openExperiment(const QString& path, QString* error, bool quie
         if (!recreated.ok())
             return fail(tr("Cannot open the experiment"),
                         path + ": " + QString::fromStdString(recreated.errorText()), error, quiet);
-        controller_->adoptSavedRun(experiment.maze, path, experiment.params,
+        controller_->adoptSavedRun(experiment.maze, mazePath, experiment.params,
                                    std::move(*recreated));
         emit statusMessage(tr("Opened experiment %1 at step %2")
                                .arg(QFileInfo(path).fileName())
@@ -193,7 +194,7 @@ bool SessionFiles::openExperiment(const QString& path, QString* error, bool quie
         const SimulationParams previous = controller_->params();
         controller_->setParams(experiment.params);
         try {
-            controller_->setMaze(experiment.maze, path);
+            controller_->setMaze(experiment.maze, mazePath);
         } catch (...) {
             controller_->setParams(previous);
             throw;

@@ -23,7 +23,11 @@ class SessionFiles : public QObject {
     /// Loads a maze file; on failure shows a dialog (unless `quiet`) and returns false, changing
     /// nothing.
     bool openMaze(const QString& path, QString* error = nullptr, bool quiet = false);
-    bool openExperiment(const QString& path, QString* error = nullptr, bool quiet = false);
+    /// Opens an experiment file: the whole run of a version 2 file, re-created. `mazePath`, the
+    /// maze file the run's maze came from, if known (the experiment is no maze file: Save maze
+    /// asks where).
+    bool openExperiment(const QString& path, QString* error = nullptr, bool quiet = false,
+                        const QString& mazePath = {});
     bool saveExperiment(const QString& path, QString* error = nullptr);
     bool exportStepsCsv(const QString& path, QString* error = nullptr);
     /// .csv or .json by suffix.

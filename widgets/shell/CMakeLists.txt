@@ -12,6 +12,7 @@ add_library(qnav_shell STATIC
   MainWindow.h MainWindow.cpp
   GuiApp.h GuiApp.cpp
   Translations.h Translations.cpp
+  Autosave.h Autosave.cpp
 )
 target_link_libraries(qnav_shell PUBLIC qnav_editor qnav_figures PRIVATE qnav_warnings)
 target_compile_definitions(qnav_shell PRIVATE QNAV_VERSION="${PROJECT_VERSION}"

@@ -8,6 +8,7 @@
 #include "widgets/session/ParameterEditing.h"
 #include "widgets/session/SessionFiles.h"
 #include "widgets/session/SimulationController.h"
+#include "widgets/shell/Autosave.h"
 #include "widgets/shell/BundledMazes.h"
 #include "widgets/shell/MainWindow.h"
 #include "widgets/shell/Translations.h"
@@ -224,6 +225,13 @@ int runGui(int argc, char** argv) {
     if (takeScreenshot)
         window.resize(windowSize);
     window.show();
+    // Crash safety for an interactive session (not for a scripted screenshot or timing run).
+    const bool interactive = !takeScreenshot && stepCount == 0 && liveSeconds == 0.0;
+    Autosave autosave({window.controller(), window.files(), window.mazeEditor()});
+    if (interactive) {
+        offerAutosaveRestore(autosave, &window);
+        autosave.start();
+    }
     if (speedIndex >= 0)
         window.controller()->setSpeedIndex(speedIndex);
     if (stepCount > 0)
@@ -265,7 +273,9 @@ int runGui(int argc, char** argv) {
                   << pixmap.height() << ")\n";
         return 0;
     }
-    return QApplication::exec();
+    const int status = QApplication::exec();
+    autosave.discard();  // a clean exit: nothing to restore next time
+    return status;
 }
 
 }  // namespace qnav

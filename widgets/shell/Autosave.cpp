@@ -1,0 +1,189 @@
+#include "widgets/shell/Autosave.h"
+
+#include "core/common/AtomicFileSet.h"
+#include "core/common/FileBytes.h"
+#include "core/common/JsonText.h"
+#include "core/formats/ExperimentFile.h"
+#include "core/maze/MazeJson.h"
+#include "widgets/editor/MazeCommands.h"
+#include "widgets/editor/MazeDocument.h"
+#include "widgets/editor/MazeEditor.h"
+#include "widgets/session/SessionFiles.h"
+#include "widgets/session/SimulationController.h"
+
+#include <QCoreApplication>
+#include <QDateTime>
+#include <QDir>
+#include <QFileInfo>
+#include <QMessageBox>
+#include <QStandardPaths>
+
+#include <signal.h>
+#include <cerrno>
+
+namespace qnav {
+
+namespace {
+
+using json = nlohmann::json;
+
+constexpr const char* kExperimentFile = "experiment.json";
+constexpr const char* kEditorFile = "editor.json";
+constexpr std::size_t kMaxEditorFileBytes = 64 * 1024 * 1024;
+
+/// The process id a session folder is named after ("session-1234"), or 0.
+qint64 processOf(const QString& sessionFolder) {
+    const QString name = QFileInfo(sessionFolder).fileName();
+    return name.startsWith("session-") ? name.mid(8).toLongLong() : 0;
+}
+
+bool processAlive(qint64 pid) {
+    // kill(pid, 0) sends nothing: it only asks whether the process exists (EPERM: it does, as
+    // another user's).
+    return pid > 0 && (::kill(static_cast<pid_t>(pid), 0) == 0 || errno == EPERM);
+}
+
+}  // namespace
+
+Autosave::Autosave(const Hooks& hooks, QObject* parent) : QObject(parent), hooks_(hooks) {
+    connect(&timer_, &QTimer::timeout, this, [this] {
+        if (changed_)
+            saveNow();
+    });
+    auto* c = hooks_.controller;
+    for (auto signal : {&SimulationController::stepped, &SimulationController::paramsChanged,
+                        &SimulationController::mazeChanged, &SimulationController::learningReset})
+        connect(c, signal, this, &Autosave::markChanged);
+    connect(hooks_.editor->document(), &MazeDocument::changed, this, &Autosave::markChanged);
+    connect(hooks_.editor->document(), &MazeDocument::dirtyChanged, this, &Autosave::markChanged);
+}
+
+QString Autosave::folder() {
+    return QDir(QStandardPaths::writableLocation(QStandardPaths::AppDataLocation))
+        .filePath("autosave");
+}
+
+QString Autosave::sessionFolder() const {
+    return QDir(folder()).filePath(
+        QStringLiteral("session-%1").arg(QCoreApplication::applicationPid()));
+}
+
+void Autosave::start(int intervalMs) {
+    timer_.start(intervalMs);
+}
+
+bool Autosave::saveNow(QString* error) {
+    const SimulationController& c = *hooks_.controller;
+    const MazeDocument& document = *hooks_.editor->document();
+    try {
+        const QString dir = sessionFolder();
+        if (!QDir().mkpath(dir))
+            throw std::runtime_error(dir.toStdString() + ": cannot create the folder");
+        const Experiment experiment{c.maze(), c.params(), c.simulation().qTable(),
+                                    savedRunOf(c.simulation())};
+        json editor = {{"format", "qnav-autosave-editor"},
+                       {"version", 1},
+                       {"maze_path", c.mazePath().toStdString()},
+                       {"editing", hooks_.editor->isEditing()},
+                       {"modified", document.isDirty()}};
+        if (document.isDirty())
+            editor["maze"] = mazeToJsonValue(document.maze());
+        AtomicFileSet files;
+        files.stage(QDir(dir).filePath(kExperimentFile).toStdString(),
+                    experimentToJson(experiment));
+        files.stage(QDir(dir).filePath(kEditorFile).toStdString(), editor.dump(1) + "\n");
+        files.commit();
+    } catch (const std::exception& e) {
+        if (error)
+            *error = QString::fromUtf8(e.what());
+        return false;
+    }
+    changed_ = false;
+    return true;
+}
+
+void Autosave::discard() {
+    timer_.stop();
+    QDir(sessionFolder()).removeRecursively();
+}
+
+QStringList Autosave::orphanedSessions() {
+    QDir dir(folder());
+    QStringList orphans;
+    const auto entries = dir.entryInfoList({"session-*"}, QDir::Dirs | QDir::NoDotAndDotDot,
+                                           QDir::Time);  // newest first
+    for (const QFileInfo& entry : entries) {
+        const qint64 pid = processOf(entry.filePath());
+        if (pid != QCoreApplication::applicationPid() && !processAlive(pid))
+            orphans << entry.filePath();
+    }
+    return orphans;
+}
+
+bool Autosave::restore(const QString& sessionFolder, QString* error) {
+    const QString editorPath = QDir(sessionFolder).filePath(kEditorFile);
+    const auto fail = [error](const QString& why) {
+        if (error)
+            *error = why;
+        return false;
+    };
+    // The editor's part first: if it does not read, nothing has changed yet.
+    const auto text = readFileBytes(editorPath.toStdString(), kMaxEditorFileBytes);
+    if (!text)
+        return fail(tr("%1: cannot open the file").arg(editorPath));
+    const auto parsed = parseJsonText(*text);
+    if (!parsed.ok() || !parsed->is_object() ||
+        stringMember(*parsed, "format") != "qnav-autosave-editor")
+        return fail(tr("%1: not a QNav autosave").arg(editorPath));
+    const json& editor = *parsed;
+    const QString mazePath =
+        QString::fromStdString(stringMember(editor, "maze_path").value_or(std::string()));
+    const bool editing = editor.value("editing", false) == true;
+    std::optional<Maze> edited;
+    if (const auto maze = editor.find("maze"); maze != editor.end()) {
+        auto read = mazeFromJsonValue(*maze);
+        if (!read.ok())
+            return fail(
+                tr("%1: /maze%2").arg(editorPath, QString::fromStdString(read.errorText())));
+        edited = std::move(*read);
+    }
+    QString problem;
+    if (!hooks_.files->openExperiment(QDir(sessionFolder).filePath(kExperimentFile), &problem,
+                                      /*quiet=*/true, mazePath))
+        return fail(problem);
+    MazeEditor& mazeEditor = *hooks_.editor;
+    if (edited) {
+        // The unsaved edits as one step on the run's maze: still unsaved, and undoable.
+        MazeDocument* document = mazeEditor.document();
+        document->undoStack()->push(
+            new ReplaceMazeCommand(document, *edited, tr("unsaved edits restored")));
+    }
+    if (editing)
+        mazeEditor.setEditMode(true);
+    return true;
+}
+
+bool offerAutosaveRestore(Autosave& autosave, QWidget* parent) {
+    const QStringList orphans = Autosave::orphanedSessions();
+    if (orphans.isEmpty())
+        return false;
+    const QFileInfo newest(orphans.front());
+    const auto answer = QMessageBox::question(
+        parent, Autosave::tr("Restore the last session?"),
+        Autosave::tr("QNav did not close properly last time. Restore the session it saved at "
+                     "%1, with its run and any unsaved maze edits?")
+            .arg(QLocale().toString(newest.lastModified(), QLocale::ShortFormat)),
+        QMessageBox::Yes | QMessageBox::No, QMessageBox::Yes);
+    bool restored = false;
+    if (answer == QMessageBox::Yes) {
+        QString error;
+        restored = autosave.restore(newest.filePath(), &error);
+        if (!restored)
+            QMessageBox::warning(parent, Autosave::tr("Cannot restore the session"), error);
+    }
+    for (const QString& orphan : orphans)
+        QDir(orphan).removeRecursively();
+    return restored;
+}
+
+}  // namespace qnav
