@@ -1024,6 +1024,17 @@
         <source>Cannot restore the session</source>
         <translation>Die Sitzung lässt sich nicht wiederherstellen</translation>
     </message>
+    <message numerus="yes">
+        <source>Restored the session saved at %1: %n step(s)%2</source>
+        <translation>
+            <numerusform>Die um %1 gesicherte Sitzung wiederhergestellt: %n Schritt%2</numerusform>
+            <numerusform>Die um %1 gesicherte Sitzung wiederhergestellt: %n Schritte%2</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>, unsaved maze edits</source>
+        <translation>, ungespeicherte Änderungen am Labyrinth</translation>
+    </message>
 </context>
 <context>
     <name>qnav::ChartsPanel</name>

@@ -33,6 +33,16 @@
     </message>
 </context>
 <context>
+    <name>qnav::Autosave</name>
+    <message numerus="yes">
+        <source>Restored the session saved at %1: %n step(s)%2</source>
+        <translation>
+            <numerusform>Restored the session saved at %1: %n step%2</numerusform>
+            <numerusform>Restored the session saved at %1: %n steps%2</numerusform>
+        </translation>
+    </message>
+</context>
+<context>
     <name>qnav::MazeEditor</name>
     <message numerus="yes">
         <source>the maze has %n error(s): %1</source>

@@ -14,6 +14,7 @@
 #include <QCoreApplication>
 #include <QDateTime>
 #include <QDir>
+#include <QFile>
 #include <QFileInfo>
 #include <QMessageBox>
 #include <QStandardPaths>
@@ -39,8 +40,16 @@ qint64 processOf(const QString& sessionFolder) {
 
 bool processAlive(qint64 pid) {
     // kill(pid, 0) sends nothing: it only asks whether the process exists (EPERM: it does, as
-    // another user's).
-    return pid > 0 && (::kill(static_cast<pid_t>(pid), 0) == 0 || errno == EPERM);
+    // another user's). A killed process its parent has not reaped yet still exists, as a zombie
+    // ("Z" in /proc/PID/stat): it is gone all the same.
+    if (pid <= 0 || (::kill(static_cast<pid_t>(pid), 0) != 0 && errno != EPERM))
+        return false;
+    QFile stat(QStringLiteral("/proc/%1/stat").arg(pid));
+    if (!stat.open(QIODevice::ReadOnly))
+        return true;
+    const QByteArray text = stat.readAll();
+    const qsizetype afterName = text.lastIndexOf(')');  // "PID (name) STATE ..."
+    return !(afterName > 0 && text.mid(afterName + 2, 1) == "Z");
 }
 
 }  // namespace
@@ -160,6 +169,11 @@ bool Autosave::restore(const QString& sessionFolder, QString* error) {
     }
     if (editing)
         mazeEditor.setEditMode(true);
+    emit hooks_.files->statusMessage(
+        tr("Restored the session saved at %1: %n step(s)%2", nullptr,
+           static_cast<int>(hooks_.controller->simulation().history().size()))
+            .arg(QLocale().toString(QFileInfo(editorPath).lastModified().time()),
+                 edited ? tr(", unsaved maze edits") : QString()));
     return true;
 }
 
