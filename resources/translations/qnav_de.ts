@@ -1062,6 +1062,14 @@
         <source>States:</source>
         <translation>Zustände:</translation>
     </message>
+    <message>
+        <source>The step charts show part of the run; click (or right-click a chart) for the whole run</source>
+        <translation>Die Diagramme über Schritte zeigen einen Teil des Laufs; ein Klick (oder ein Rechtsklick in ein Diagramm) zeigt den ganzen Lauf</translation>
+    </message>
+    <message>
+        <source>Zoomed: steps %1 to %2 · whole run</source>
+        <translation>Vergrößert: Schritte %1 bis %2 · ganzer Lauf</translation>
+    </message>
 </context>
 <context>
     <name>qnav::ChosenStatesChart</name>

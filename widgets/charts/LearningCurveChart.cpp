@@ -59,7 +59,8 @@ void LearningCurveChart::update(const HistorySeries& series, const StateEncoder&
     QValueAxis* x = valueAxis(Qt::Horizontal);
     x->setRange(0.5, episodes + 0.5);
     x->setTickInterval(std::max(1.0, std::ceil(episodes / 10.0)));
-    applyAxisRange(valueAxis(Qt::Vertical), 0, most, false);
+    // From 0 up (growing: no margin below, so the axis never shows negative step counts).
+    applyAxisRange(valueAxis(Qt::Vertical), 0, most, true);
 }
 
 double LearningCurveChart::cursorX(double /*stepNumber*/, int episode) const {

@@ -10,6 +10,7 @@
 #include <QComboBox>
 #include <QHBoxLayout>
 #include <QLabel>
+#include <QToolButton>
 #include <QVBoxLayout>
 
 namespace qnav {
@@ -41,6 +42,21 @@ ChartsPanel::ChartsPanel(EncoderSource encoder, QWidget* parent)
                             : chartView;
         addTab(page, tabNames[static_cast<std::size_t>(f)]);
     }
+    zoomButton_ = new QToolButton;
+    zoomButton_->setObjectName("chartZoomButton");
+    zoomButton_->setToolTip(
+        tr("The step charts show part of the run; click (or right-click a "
+           "chart) for the whole run"));
+    zoomButton_->setStyleSheet("QToolButton { background: #fff2c0; }");
+    connect(zoomButton_, &QToolButton::clicked, this, &ChartsPanel::wholeRunRequested);
+    setCornerWidget(zoomButton_, Qt::TopRightCorner);
+    zoomButton_->hide();
+}
+
+void ChartsPanel::showZoom(bool zoomed, qulonglong firstStep, qulonglong lastStep) {
+    zoomButton_->setText(
+        tr("Zoomed: steps %1 to %2 \u00B7 whole run").arg(firstStep).arg(lastStep));
+    zoomButton_->setVisible(zoomed);
 }
 
 QWidget* ChartsPanel::allActionValuesPage(QChartView* view) {

@@ -12,6 +12,8 @@
 
 class QChartView;
 
+class QToolButton;
+
 namespace qnav {
 
 class StateEncoder;
@@ -32,6 +34,10 @@ class ChartsPanel : public QTabWidget {
     /// The figures on screen (bits of HistoryCharts::figureBit): the current tab's, none while
     /// the panel is hidden.
     unsigned visibleFigures() const;
+    /// Says on the tab bar that the step charts show only steps [first, last] (a zoom), with a
+    /// button back to the whole run; nothing when not zoomed.
+    void showZoom(bool zoomed, qulonglong firstStep, qulonglong lastStep);
+    QToolButton* zoomButton() const { return zoomButton_; }
 
   signals:
     /// Fig. 11's states were chosen above it (the charts show them from their next update).
@@ -50,6 +56,7 @@ class ChartsPanel : public QTabWidget {
     EncoderSource encoder_;
     HistoryCharts* charts_;
     std::array<QChartView*, HistoryCharts::kFigureCount> views_{};
+    QToolButton* zoomButton_ = nullptr;
 };
 
 }  // namespace qnav

@@ -174,11 +174,13 @@ void LiveView::showStepRange(double firstStep, double lastStep) {
     const auto last = static_cast<std::size_t>(std::ceil(lastStep));
     series_.setStepWindow(first, std::max(first + 2, last));
     refreshCharts(true);
+    emit stepWindowChanged(true, first + 1, std::max(first + 2, last));
 }
 
 void LiveView::showWholeRun() {
     series_.clearStepWindow();
     refreshCharts(true);
+    emit stepWindowChanged(false, 0, 0);
 }
 
 void LiveView::onReset() {
@@ -188,6 +190,7 @@ void LiveView::onReset() {
     if (parts_.charts)
         parts_.charts->setCursor(std::nullopt);
     series_.clearStepWindow();
+    emit stepWindowChanged(false, 0, 0);
     series_.clear();
     trailEpisode_ = static_cast<std::size_t>(-1);
     parts_.scene->trail()->clear();

@@ -89,6 +89,10 @@ class LiveView : public QObject {
     void previousStep();
     void nextStep();
 
+  signals:
+    /// The step charts now show steps [firstStep, lastStep] (1-based), or the whole run.
+    void stepWindowChanged(bool zoomed, qulonglong firstStep, qulonglong lastStep);
+
   private slots:
     void onFrame();
     void onStepped();

@@ -18,6 +18,7 @@
 #include <QMenuBar>
 #include <QMessageBox>
 #include <QSettings>
+#include <QStandardPaths>
 #include <QStatusBar>
 
 namespace qnav {
@@ -71,10 +72,18 @@ void ClassroomMenus::chooseScenario(const Scenario& scenario) {
     note->show();
 }
 
+QString ClassroomMenus::exportStartFolder(const QString& remembered) {
+    // A folder that exists: the dialog cannot choose one that does not (its button stays grey).
+    // The last one used if it is still there, else the user's documents (or home).
+    if (!remembered.isEmpty() && QFileInfo(remembered).isDir())
+        return remembered;
+    const QString documents = QStandardPaths::writableLocation(QStandardPaths::DocumentsLocation);
+    return !documents.isEmpty() && QFileInfo(documents).isDir() ? documents : QDir::homePath();
+}
+
 void ClassroomMenus::chooseDirectoryAndExport() {
     QSettings settings;
-    const QString start =
-        settings.value("exportFiguresDir", QDir::home().filePath("qnav-figures")).toString();
+    const QString start = exportStartFolder(settings.value("exportFiguresDir").toString());
     const QString dir = QFileDialog::getExistingDirectory(
         hooks_.window, QObject::tr("Export the paper's figures into"), start);
     if (dir.isEmpty())

@@ -55,6 +55,10 @@ class ClassroomMenus : public QObject {
     /// `dir`. Returns false and sets `error` on failure (also when nothing has run yet).
     bool exportPaperFigures(const QString& dir, QString* error);
 
+    /// Where File > Export figures starts: `remembered` (the last folder used) if it still
+    /// exists, else the user's documents folder or home; never a folder that does not exist.
+    static QString exportStartFolder(const QString& remembered);
+
   private:
     /// The user chose `scenario` from the menu: ask, load, and say what to watch for.
     void chooseScenario(const Scenario& scenario);

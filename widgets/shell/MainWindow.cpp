@@ -86,6 +86,7 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
             &LiveView::refreshChartsNow);
     connect(chartsPanel_, &ChartsPanel::stepRangeChosen, liveView_, &LiveView::showStepRange);
     connect(chartsPanel_, &ChartsPanel::wholeRunRequested, liveView_, &LiveView::showWholeRun);
+    connect(liveView_, &LiveView::stepWindowChanged, chartsPanel_, &ChartsPanel::showZoom);
     presentation_ = new PresentationMode(this, scene_, chartsPanel_->charts(), liveView_);
 
     buildActions();
@@ -495,22 +496,25 @@ void MainWindow::showShortcuts() {
     box.exec();
 }
 
+QString MainWindow::aboutHtml() const {
+    return tr("<h3>QNav %1</h3><p>A teaching lab for reinforcement learning in robot "
+              "navigation. It reimplements "
+              "<i>A Reinforcement Learning Based Robotic Navigation System</i>: an "
+              "AmigoBot with sonar learns by "
+              "Q-learning, with no map, to drive out of a spiral maze.</p>"
+              "<p>Reimplemented paper: <i>A Reinforcement Learning Based Robotic "
+              "Navigation System</i> (cite it, not QNav, for the method).</p>"
+              "<p>States are the ranks of the left, right and front sonar distances; "
+              "rewards come from the "
+              "paper's health and sub-health tables (Figs. 5 and 6); actions are L, R "
+              "(15\u00B0) and F (100 mm), "
+              "with a protective backward move below 170 mm.</p><p>Physics: Box2D. "
+              "Charts: Qt Charts.</p>")
+        .arg(QApplication::applicationVersion());
+}
+
 void MainWindow::showAbout() {
-    QMessageBox::about(this, tr("About QNav"),
-                       tr("<h3>QNav %1</h3><p>A teaching lab for reinforcement learning in robot "
-                          "navigation. It reimplements "
-                          "<i>A Reinforcement Learning Based Robotic Navigation System</i>: an "
-                          "AmigoBot with sonar learns by "
-                          "Q-learning, with no map, to drive out of a spiral maze.</p>"
-                          "<p>Reimplemented paper: <i>A Reinforcement Learning Based Robotic "
-                          "Navigation System</i> (cite it, not QNav, for the method).</p>"
-                          "<p>States are the ranks of the left, right and front sonar distances; "
-                          "rewards come from the "
-                          "paper's health and sub-health tables (Figs. 5 and 6); actions are L, R "
-                          "(15\u00B0) and F (100 mm), "
-                          "with a protective backward move below 170 mm.</p><p>Physics: Box2D. "
-                          "Charts: Qt Charts.</p>")
-                           .arg(QApplication::applicationVersion()));
+    QMessageBox::about(this, tr("About QNav"), aboutHtml());
 }
 
 }  // namespace qnav

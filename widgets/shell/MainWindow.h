@@ -61,6 +61,10 @@ class MainWindow : public QMainWindow {
     void arrangeDocksFor(const QSize& available);
     /// Puts every run-mode dock in view and refreshes all panels, for --screenshot.
     void prepareForScreenshot();
+    /// Help > Keyboard shortcuts: every action's keys, read from the actions.
+    QString shortcutsHtml() const;
+    /// Help > About: the version, what QNav is and the paper it reimplements.
+    QString aboutHtml() const;
 
   protected:
     void closeEvent(QCloseEvent* event) override;
@@ -79,10 +83,6 @@ class MainWindow : public QMainWindow {
 
     void showAbout();
     void showShortcuts();
-
-  public:
-    /// Help > Keyboard shortcuts: every action's keys, read from the actions.
-    QString shortcutsHtml() const;
 
     SimulationController* controller_ = nullptr;
     SessionFiles* files_ = nullptr;

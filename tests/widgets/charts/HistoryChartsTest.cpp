@@ -13,6 +13,7 @@
 #include <QChartView>
 #include <QLineSeries>
 #include <QSignalSpy>
+#include <QValueAxis>
 #include <QtTest>
 
 #include <memory>
@@ -67,6 +68,28 @@ class HistoryChartsTest : public QObject {
         QVERIFY(!values->layer()->points(0).isEmpty());
         QCOMPARE(HistoryCharts::figureTitle(HistoryCharts::Figure::AllQValues),
                  charts.chart(HistoryCharts::Figure::AllQValues)->title());
+    }
+
+    void theLearningCurveCountsStepsFromZero() {
+        SimulationParams params;
+        params.maxSteps = 400;
+        params.episodes = 6;
+        Simulation sim(testing::bundledMaze(), params);
+        sim.runAll();
+        HistorySeries series;
+        series.consume(sim.history(), sim.encoder().stateCount());
+        HistoryCharts charts;
+        charts.update(series, sim.encoder());
+        const QChart* chart = charts.chart(HistoryCharts::Figure::LearningCurve);
+        const auto* steps = qobject_cast<QValueAxis*>(chart->axes(Qt::Vertical).front());
+        const auto* episodes = qobject_cast<QValueAxis*>(chart->axes(Qt::Horizontal).front());
+        QCOMPARE(steps->min(), 0.0);  // no axis below zero steps
+        double most = 0;
+        for (const auto& e : sim.history().episodes())
+            most = std::max<double>(most, static_cast<double>(e.stepCount));
+        QVERIFY(steps->max() >= most && steps->max() <= 2.0 * most);
+        QCOMPARE(episodes->min(), 0.5);
+        QCOMPARE(episodes->max(), 6.5);  // the episodes there are, no further
     }
 
     void chosenStatesTheEncodingLacksDropOut() {

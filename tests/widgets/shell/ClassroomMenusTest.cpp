@@ -18,6 +18,7 @@
 #include <QTemporaryDir>
 #include "tests/support/ResultChecks.h"
 
+#include <QFileInfo>
 #include <QtTest>
 
 using namespace qnav;
@@ -25,6 +26,15 @@ using namespace qnav;
 class ClassroomMenusTest : public QObject {
     Q_OBJECT
   private slots:
+    void exportFiguresStartsInAFolderThatExists() {
+        QTemporaryDir dir;
+        QCOMPARE(ClassroomMenus::exportStartFolder(dir.path()), dir.path());
+        const QString gone = dir.filePath("removed-since");
+        const QString start = ClassroomMenus::exportStartFolder(gone);
+        QVERIFY2(start != gone && QFileInfo(start).isDir(), qPrintable(start));
+        QVERIFY(QFileInfo(ClassroomMenus::exportStartFolder(QString())).isDir());
+    }
+
     void theHooksPlaceTheMenusAndTheSessionTheyLoad() {
         // A bare window: the menus go where the hooks say, into the session they are given.
         QMainWindow window;

@@ -14,6 +14,7 @@
 
 #include <QChart>
 #include <QComboBox>
+#include <QToolButton>
 #include <QValueAxis>
 #include <QtTest>
 
@@ -48,6 +49,31 @@ class MainWindowTest : public QObject {
         QVERIFY(window.liveView()->scrubbing());
         window.liveView()->goLive();
         QVERIFY(!window.liveView()->scrubbing());
+    }
+
+    void helpListsTheKeysAndAboutTheVersionAndThePaper() {
+        QApplication::setApplicationVersion("9.8.7");
+        MainWindow window;
+        const QString keys = window.shortcutsHtml();
+        for (const char* key : {"Space", "N", "F1", "F11", "Ctrl+Y", "Ctrl+Z", "Ctrl+S", "Left"})
+            QVERIFY2(keys.contains(QString(">%1<").arg(key)) ||
+                         keys.contains(QString(">%1,").arg(key)) ||
+                         keys.contains(QString(", %1<").arg(key)),
+                     qPrintable(QString("%1 is not in the shortcut list").arg(key)));
+        const QString about = window.aboutHtml();
+        QVERIFY(about.contains("QNav 9.8.7"));
+        QVERIFY(about.contains("A Reinforcement Learning Based Robotic Navigation System"));
+    }
+
+    void theSpeedAsFastAsPossibleIsNotWhereTheNextSessionStarts() {
+        const int fastest = static_cast<int>(SimulationController::speeds().size()) - 1;
+        {
+            MainWindow window;
+            window.controller()->setSpeedIndex(fastest);
+            window.close();  // saves the settings
+        }
+        MainWindow next;
+        QCOMPARE(next.controller()->speedIndex(), fastest - 1);
     }
 
     void draggingAcrossAChartZoomsIntoThoseSteps() {
@@ -97,11 +123,25 @@ class MainWindowTest : public QObject {
             window.chartsPanel()->charts()->allActionValuesChart()->layer()->points(0);
         QVERIFY(!line.isEmpty());
         QVERIFY(line.front().x() >= axis->min() && line.back().x() <= axis->max() + 1);
+        // The tab bar says so, with the way back.
+        QToolButton* zoom = window.chartsPanel()->zoomButton();
+        QVERIFY(zoom->isVisible());
+        QVERIFY2(zoom->text().contains(QString::number(static_cast<int>(std::ceil(axis->max())))),
+                 qPrintable(zoom->text()));
         // A right-click shows the whole run again.
         QTest::mouseClick(view->viewport(), Qt::RightButton, {}, plot.center());
         QCoreApplication::processEvents();
         QVERIFY(!window.liveView()->series().hasStepWindow());
         QVERIFY(axis->min() <= 0 && axis->max() >= 4000);
+        QVERIFY(!zoom->isVisible());
+        // And the button does too.
+        QTest::mousePress(view->viewport(), Qt::LeftButton, {}, from);
+        QTest::mouseMove(view->viewport(), to);
+        QTest::mouseRelease(view->viewport(), Qt::LeftButton, {}, to);
+        QVERIFY(zoom->isVisible());
+        zoom->click();
+        QVERIFY(!window.liveView()->series().hasStepWindow());
+        QVERIFY(!zoom->isVisible());
     }
 };
 
