@@ -157,12 +157,12 @@ void checkNarrowPassages(const Maze& maze, Issues& issues, double protectMm) {
         issues.push_back(templatedIssue(
             Issue::Severity::Warning, p.firstItem,
             QNAV_TRANSLATABLE("MazeProblems",
-                              "the passage between %1 and %2 at (%3, %4) m is %5 mm wide, under "
+                              "the passage between %1 and %2 at (%3, %4) mm is %5 mm wide, under "
                               "%6 mm (robot %7 mm + 2 x %8 mm protection) and on the only way to "
                               "the exit: the robot backs up there instead of passing"),
-            {p.firstItem, p.secondItem, fixed(middle.x(), 2), fixed(middle.y(), 2),
-             fixed(p.widthM() * 1000.0, 0), fixed(neededMm, 0), fixed(robotMm, 0),
-             fixed(protectMm, 0)}));
+            {p.firstItem, p.secondItem, std::to_string(std::lround(middle.x() * 1000.0)),
+             std::to_string(std::lround(middle.y() * 1000.0)), fixed(p.widthM() * 1000.0, 0),
+             fixed(neededMm, 0), fixed(robotMm, 0), fixed(protectMm, 0)}));
     }
     if (passages.size() > kMaxNarrowPassageWarnings)
         issues.push_back(templatedIssue(

@@ -123,8 +123,8 @@
         <translation>der Roboter (330 × 279 mm) überlappt am Start das Hindernis %1</translation>
     </message>
     <message>
-        <source>the passage between %1 and %2 at (%3, %4) m is %5 mm wide, under %6 mm (robot %7 mm + 2 x %8 mm protection) and on the only way to the exit: the robot backs up there instead of passing</source>
-        <translation>der Durchgang zwischen %1 und %2 bei (%3, %4) m ist %5 mm breit, unter %6 mm (Roboter %7 mm + 2 × %8 mm Schutzabstand), und liegt auf dem einzigen Weg zum Ausgang: Der Roboter setzt dort zurück, statt durchzufahren</translation>
+        <source>the passage between %1 and %2 at (%3, %4) mm is %5 mm wide, under %6 mm (robot %7 mm + 2 x %8 mm protection) and on the only way to the exit: the robot backs up there instead of passing</source>
+        <translation>der Durchgang zwischen %1 und %2 bei (%3, %4) mm ist %5 mm breit, unter %6 mm (Roboter %7 mm + 2 × %8 mm Schutzabstand), und liegt auf dem einzigen Weg zum Ausgang: Der Roboter setzt dort zurück, statt durchzufahren</translation>
     </message>
     <message>
         <source>%1 more passages are narrower than %2 mm</source>

@@ -164,7 +164,7 @@ TEST(MazeValidator, ANeededPassageNarrowerThanTheRobotPlusTheProtectionWarnsNami
     ASSERT_EQ(issues.size(), 1u);
     EXPECT_EQ(issues[0].severity, Issue::Severity::Warning);
     EXPECT_EQ(issues[0].place, "/walls/4");
-    EXPECT_NE(issues[0].message.find("between /walls/4 and /walls/5 at (0.80, 0.00) m"),
+    EXPECT_NE(issues[0].message.find("between /walls/4 and /walls/5 at (800, 0) mm"),
               std::string::npos)
         << issues[0].message;
     EXPECT_NE(issues[0].message.find("500 mm wide"), std::string::npos) << issues[0].message;
