@@ -1801,10 +1801,6 @@
         <translation>Startwerte</translation>
     </message>
     <message>
-        <source>Every cell runs every seed with the window&apos;s other parameters (%1 episode(s) of at most %2 steps); the heat maps use episode 1.</source>
-        <translation>Jede Zelle läuft mit jedem Startwert und den übrigen Parametern des Fensters (%1 Episode(n) mit höchstens %2 Schritten); die Heatmaps verwenden Episode 1.</translation>
-    </message>
-    <message>
         <source>Escape rate</source>
         <translation>Fluchtquote</translation>
     </message>
@@ -1899,6 +1895,13 @@
     <message>
         <source>%1 (%2)</source>
         <translation>%1 (%2)</translation>
+    </message>
+    <message numerus="yes">
+        <source>Every cell runs every seed with the window&apos;s other parameters (%n episode(s) of at most %1 steps); the heat maps use episode 1.</source>
+        <translation>
+            <numerusform>Jede Zelle läuft mit jedem Startwert und den übrigen Parametern des Fensters (%n Episode mit höchstens %1 Schritten); die Heatmaps verwenden Episode 1.</numerusform>
+            <numerusform>Jede Zelle läuft mit jedem Startwert und den übrigen Parametern des Fensters (%n Episoden mit höchstens %1 Schritten); die Heatmaps verwenden Episode 1.</numerusform>
+        </translation>
     </message>
 </context>
 <context>
@@ -2207,16 +2210,19 @@
         <translation>Episode %1: Schrittlimit erreicht (%2 Schritte).</translation>
     </message>
     <message>
-        <source>All %1 episode(s) done; paused. Space runs episode %2.</source>
-        <translation>Alle %1 Episode(n) fertig; pausiert. Die Leertaste startet Episode %2.</translation>
-    </message>
-    <message>
         <source>Episode %1 begins at the next step.</source>
         <translation>Episode %1 beginnt beim nächsten Schritt.</translation>
     </message>
     <message>
         <source>%L1× real time</source>
         <translation>%L1× Echtzeit</translation>
+    </message>
+    <message numerus="yes">
+        <source>All %n episode(s) done; paused. Space runs episode %1.</source>
+        <translation>
+            <numerusform>%n Episode fertig; pausiert. Die Leertaste startet Episode %1.</numerusform>
+            <numerusform>Alle %n Episoden fertig; pausiert. Die Leertaste startet Episode %1.</numerusform>
+        </translation>
     </message>
 </context>
 <context>

@@ -59,4 +59,24 @@
         </translation>
     </message>
 </context>
+<context>
+    <name>qnav::ParameterSweepDialog</name>
+    <message numerus="yes">
+        <source>Every cell runs every seed with the window&apos;s other parameters (%n episode(s) of at most %1 steps); the heat maps use episode 1.</source>
+        <translation>
+            <numerusform>Every cell runs every seed with the window&apos;s other parameters (%n episode of at most %1 steps); the heat maps use episode 1.</numerusform>
+            <numerusform>Every cell runs every seed with the window&apos;s other parameters (%n episodes of at most %1 steps); the heat maps use episode 1.</numerusform>
+        </translation>
+    </message>
+</context>
+<context>
+    <name>qnav::SimulationController</name>
+    <message numerus="yes">
+        <source>All %n episode(s) done; paused. Space runs episode %1.</source>
+        <translation>
+            <numerusform>%n episode done; paused. Space runs episode %1.</numerusform>
+            <numerusform>All %n episodes done; paused. Space runs episode %1.</numerusform>
+        </translation>
+    </message>
+</context>
 </TS>

@@ -255,8 +255,8 @@ void SimulationController::announceEpisodeEnd(bool pausing) {
                   .arg(episode.episode)
                   .arg(episode.stepCount);
     const QString next = pausing
-                             ? tr("All %1 episode(s) done; paused. Space runs episode %2.")
-                                   .arg(params_.episodes)
+                             ? tr("All %n episode(s) done; paused. Space runs episode %1.", nullptr,
+                                  params_.episodes)
                                    .arg(episode.episode + 1)
                              : tr("Episode %1 begins at the next step.").arg(episode.episode + 1);
     emit message(how + " " + next);

@@ -73,9 +73,9 @@ ParameterSweepDialog::ParameterSweepDialog(const Maze& maze, const QString& maze
     form->addWidget(new QLabel(tr("Seeds")), 4, 0);
     form->addWidget(seeds_, 4, 1);
     auto* note = new QLabel(
-        tr("Every cell runs every seed with the window's other parameters (%1 episode(s) of "
-           "at most %2 steps); the heat maps use episode 1.")
-            .arg(params.episodes)
+        tr("Every cell runs every seed with the window's other parameters (%n episode(s) of "
+           "at most %1 steps); the heat maps use episode 1.",
+           nullptr, params.episodes)
             .arg(params.maxSteps));
     note->setWordWrap(true);
     form->addWidget(note, 4, 2);

@@ -61,10 +61,16 @@ LanguageChoice installLanguage(const QLocale& wanted) {
     LanguageChoice choice;
     choice.locale = locale;
     qnavTranslator() = load(locale, QStringLiteral("qnav"), QStringLiteral(":/i18n"));
+    // A language QNav has no catalogue for (the C locale too) shows the English source texts:
+    // with the English catalogue, which holds their plural forms ("1 episode", not "1 episode(s)").
+    const bool translated = qnavTranslator() != nullptr;
+    if (!translated)
+        qnavTranslator() =
+            load(QLocale(QLocale::English), QStringLiteral("qnav"), QStringLiteral(":/i18n"));
     qtTranslator() =
         load(locale, QStringLiteral("qtbase"), QLibraryInfo::path(QLibraryInfo::TranslationsPath));
     const bool english = locale.language() == QLocale::English || locale.language() == QLocale::C;
-    choice.qnavCatalogue = english || qnavTranslator() != nullptr;
+    choice.qnavCatalogue = english || translated;
     choice.qtCatalogue = english || qtTranslator() != nullptr;
     return choice;
 }

@@ -17,6 +17,7 @@
 #include "widgets/session/SimulationController.h"
 #include "widgets/shell/ClassroomMenus.h"
 #include "widgets/shell/MainWindow.h"
+#include "widgets/shell/Translations.h"
 
 #include <QAction>
 #include <QDoubleSpinBox>
@@ -78,6 +79,11 @@ void expectOneMomentAtTheStart(MainWindow& window, const char* after) {
 class ClassroomWindowTest : public QObject {
     Q_OBJECT
   private slots:
+    void initTestCase() {
+        // As qnav starts in the C locale: English, with its plural forms ("1 episode done").
+        installLanguage(QLocale::c());
+    }
+
     void everyResetShowsTheSensingAtTheStart() {
         MainWindow window;
         QVERIFY(window.files()->openMaze(QString(QNAV_MAZE_DIR) + "/spiral.json", nullptr, true));
@@ -207,7 +213,7 @@ class ClassroomWindowTest : public QObject {
         window.controller()->resetLearning();
         window.controller()->runSteps(100);
         QVERIFY2(window.liveView()->messageText().contains(
-                     "Episode 1: step limit reached (30 steps). All 1 episode(s) done; paused. "
+                     "Episode 1: step limit reached (30 steps). 1 episode done; paused. "
                      "Space runs episode 2."),
                  qPrintable(window.liveView()->messageText()));
     }

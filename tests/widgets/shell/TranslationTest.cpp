@@ -353,6 +353,10 @@ class TranslationTest : public QObject {
                  QString("das Labyrinth hat 1 Fehler: %1"));
         QCOMPARE(QLocale().toString(0.25), QString("0,25"));
         QCOMPARE(QLocale().toString(1200), QString("1200"));  // no group separator in the GUI
+        // The C locale (no LANG): English, with its plural forms too.
+        installLanguage(QLocale::c());
+        QCOMPARE(QCoreApplication::translate("qnav::MazeEditor", text, nullptr, 1),
+                 QString("the maze has 1 error: %1"));
         installLanguage(QLocale(QLocale::English));
     }
 };
