@@ -9,13 +9,28 @@ namespace qnav {
 
 namespace {
 constexpr const char* kMaxTicksProperty = "qnavMaxTickCount";
+constexpr const char* kCappedProperty = "qnavTickCountCapped";
+constexpr int kDefaultTickCount = 5;  // QValueAxis's
 
 /// applyNiceNumbers picks its own tick count; keep it within fitTickCount's limit.
 void capTicks(QValueAxis* axis) {
     bool known = false;
     const int maxTicks = axis->property(kMaxTicksProperty).toInt(&known);
-    if (known && axis->tickType() == QValueAxis::TicksFixed && axis->tickCount() > maxTicks)
+    if (!known || axis->tickType() != QValueAxis::TicksFixed)
+        return;
+    if (axis->tickCount() > maxTicks) {
         axis->setTickCount(maxTicks);
+        axis->setProperty(kCappedProperty, true);
+    } else if (axis->property(kCappedProperty).toBool() && axis->tickCount() < maxTicks) {
+        // More room than when it was capped (the chart grew): round ticks again, within it.
+        axis->setProperty(kCappedProperty, false);
+        axis->setTickCount(std::min(kDefaultTickCount, maxTicks));  // applyNiceNumbers starts here
+        axis->applyNiceNumbers();
+        if (axis->tickCount() > maxTicks) {
+            axis->setTickCount(maxTicks);
+            axis->setProperty(kCappedProperty, true);
+        }
+    }
 }
 }  // namespace
 
@@ -37,9 +52,12 @@ void applyAxisRange(QValueAxis* axis, double lo, double hi, bool growing) {
     capTicks(axis);
 }
 
-void fitTickCount(QValueAxis* axis, double plotHeightPx) {
-    const double lineHeightPx = QFontMetricsF(axis->labelsFont()).height();
-    const int room = static_cast<int>(plotHeightPx / (1.5 * lineHeightPx)) + 1;
+void fitTickCount(QValueAxis* axis, Qt::Orientation orientation, double plotLengthPx) {
+    const QFontMetricsF metrics(axis->labelsFont());
+    const double labelPx = orientation == Qt::Vertical
+                               ? metrics.height()
+                               : metrics.horizontalAdvance(QStringLiteral("00000"));
+    const int room = static_cast<int>(plotLengthPx / (1.5 * labelPx)) + 1;
     axis->setProperty(kMaxTicksProperty, std::max(2, room));
     capTicks(axis);
 }

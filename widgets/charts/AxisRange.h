@@ -3,6 +3,8 @@
 // it or fills a small part of it, since every range change redraws every line on the axis from
 // scratch, which a refresh with 10^6 steps recorded must not pay each time.
 
+#include <QtCore/qnamespace.h>
+
 class QValueAxis;
 
 namespace qnav {
@@ -15,10 +17,10 @@ bool axisNeedsRange(const QValueAxis* axis, double lo, double hi);
 /// margins, or for a `growing` range from `lo` with 25% headroom above, so that it changes rarely.
 void applyAxisRange(QValueAxis* axis, double lo, double hi, bool growing);
 
-/// Gives a vertical `axis` no more ticks than `plotHeightPx` has room for, labels one line of the
-/// axis font apart and a half again: Qt Charts elides a tick label ("…") that is taller than its
-/// share of the axis, so a short chart on a projector showed no numbers at all. The limit holds
-/// through later ranges (applyAxisRange keeps it).
-void fitTickCount(QValueAxis* axis, double plotHeightPx);
+/// Gives `axis` no more ticks than the plot has room for: along a vertical axis one label line
+/// and a half each, along a horizontal one a five-digit label and a half. Qt Charts elides a tick
+/// label ("…") that does not fit its share of the axis, so a short or narrow chart on a projector
+/// showed no numbers at all. The limit holds through later ranges (applyAxisRange keeps it).
+void fitTickCount(QValueAxis* axis, Qt::Orientation orientation, double plotLengthPx);
 
 }  // namespace qnav

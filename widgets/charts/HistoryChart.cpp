@@ -45,7 +45,10 @@ HistoryChart::HistoryChart(const QString& title, QObject* parent)
         placeCursor();
         for (QAbstractAxis* axis : chart_->axes(Qt::Vertical))
             if (auto* values = qobject_cast<QValueAxis*>(axis))
-                fitTickCount(values, plotArea.height());
+                fitTickCount(values, Qt::Vertical, plotArea.height());
+        for (QAbstractAxis* axis : chart_->axes(Qt::Horizontal))
+            if (auto* values = qobject_cast<QValueAxis*>(axis))
+                fitTickCount(values, Qt::Horizontal, plotArea.width());
     });
 }
 
