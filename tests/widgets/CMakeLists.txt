@@ -48,8 +48,6 @@ qnav_widget_test(test_widgets_shell_presentation_mode SOURCES shell/Presentation
                  LINKS qnav_shell)
 qnav_widget_test(test_widgets_shell_classroom_window SOURCES shell/ClassroomWindowTest.cpp
                  LINKS qnav_shell)
-qnav_widget_test(test_widgets_shell_window_geometry SOURCES shell/WindowGeometryTest.cpp
-                 LINKS qnav_shell)
 qnav_widget_test(test_widgets_shell_experiment_session SOURCES shell/ExperimentSessionTest.cpp
                  LINKS qnav_shell)
 qnav_widget_test(test_widgets_shell_crash_restore SOURCES shell/CrashRestoreTest.cpp

@@ -1,4 +1,5 @@
-// Issue 10, points 1 and 2, on a screen of each size: CTest runs this program once per screen of
+// Issue 10, points 1 and 2, on a screen of each size (this replaces the test that only sized the
+// window for a screen): CTest runs this program once per screen of
 // tests/data/screens (the offscreen platform given that screen: QT_QPA_PLATFORM=offscreen:
 // configfile=...). The first window fits the screen; a geometry saved on a larger screen is
 // shrunk to fit; in normal and in presentation mode every visible dock lies on the screen, the
@@ -40,6 +41,9 @@ void expectEverythingReachable(MainWindow& window, const QRect& area, const QStr
                                                        .arg(placed.y())
                                                        .arg(placed.width())
                                                        .arg(placed.height())));
+        QVERIFY2(dock->widget()->width() >= dock->widget()->minimumSizeHint().width() ||
+                     dock->widget()->minimumSizeHint().width() <= 0,
+                 qPrintable(where + ": " + dock->objectName() + " is squeezed"));
     }
     for (QTableView* view : window.findChildren<QTableView*>()) {
         if (!view->isVisible() || view->visibleRegion().isEmpty())
