@@ -58,7 +58,8 @@ struct UnitRange {
     std::size_t size() const { return last - first; }
 };
 UnitRange shardUnits(std::size_t unitCount, const SweepShard& shard);
-/// Reads a seed range "A..B" (or one seed "A"): the --seeds of every command and the GUI's sweep form.
+/// Reads a seed range "A..B" (or one seed "A"): the --seeds of every command and the GUI's sweep
+/// form.
 Result<std::pair<std::uint64_t, std::uint64_t>> parseSweepSeeds(const std::string& text);
 /// Reads "K/N" (1 <= K <= N).
 Result<SweepShard> parseSweepShard(const std::string& text);

@@ -9,8 +9,8 @@
 // Version 1 files (no "run") still open: the maze, the parameters and the Q-table.
 
 #include "core/common/Issues.h"
-#include "core/learning/QTable.h"
 #include "core/formats/SavedRun.h"
+#include "core/learning/QTable.h"
 #include "core/maze/Maze.h"
 #include "core/runner/SimulationParams.h"
 

@@ -9,7 +9,6 @@
 #include <atomic>
 #include <cstdint>
 #include <limits>
-#include <mutex>
 #include <optional>
 #include <stdexcept>
 #include <string>
@@ -276,7 +275,6 @@ Result<std::unique_ptr<Simulation>> recreateRun(const Maze& maze, const SavedRun
     std::vector<std::unique_ptr<Simulation>> pieces(stretches);
     std::vector<std::string> failures(stretches);
     std::atomic<std::size_t> nextStretch{0}, stepsDone{0};
-    std::mutex progressMutex;
     const auto replayStretches = [&](bool reports) {
         for (std::size_t k; (k = nextStretch++) < stretches;) {
             try {
@@ -289,10 +287,8 @@ Result<std::unique_ptr<Simulation>> recreateRun(const Maze& maze, const SavedRun
                 failures[k] = e.what();
             }
             stepsDone += journal.checkpoints[k + 1].step - journal.checkpoints[k].step;
-            if (reports && progress) {
-                const std::lock_guard lock(progressMutex);
+            if (reports && progress)  // only the calling thread reports
                 progress(stepsDone, saved.steps);
-            }
         }
     };
     {

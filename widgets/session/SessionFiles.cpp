@@ -210,14 +210,16 @@ bool SessionFiles::openExperiment(const QString& path, QString* error, bool quie
     return true;
 }
 
-bool SessionFiles::saveExperiment(const QString& path, QString* error) {
+Experiment SessionFiles::experiment() const {
     // The run itself (inputs plus checkpoints): opening it re-creates every step, so the charts,
     // the timeline and the run's state come back, and going on gives the same steps.
-    Experiment experiment{controller_->maze(), controller_->params(),
-                          controller_->simulation().qTable(),
-                          savedRunOf(controller_->simulation())};
+    return {controller_->maze(), controller_->params(), controller_->simulation().qTable(),
+            savedRunOf(controller_->simulation())};
+}
+
+bool SessionFiles::saveExperiment(const QString& path, QString* error) {
     QString problem;
-    if (!writeText(path, experimentToJson(experiment), &problem))
+    if (!writeText(path, experimentToJson(experiment()), &problem))
         return fail(tr("Cannot save"), problem, error, error != nullptr);
     emit statusMessage(tr("Saved experiment %1").arg(QFileInfo(path).fileName()));
     return true;

@@ -4,6 +4,8 @@
 // seed), export and import the Q-table. Every failure shows a dialog that names the file and the
 // place, and leaves the current state as it was.
 
+#include "core/formats/ExperimentFile.h"
+
 #include <QObject>
 #include <QStringList>
 
@@ -29,6 +31,8 @@ class SessionFiles : public QObject {
     bool openExperiment(const QString& path, QString* error = nullptr, bool quiet = false,
                         const QString& mazePath = {});
     bool saveExperiment(const QString& path, QString* error = nullptr);
+    /// The session as an experiment file holds it: maze, parameters, Q-table and the run.
+    Experiment experiment() const;
     bool exportStepsCsv(const QString& path, QString* error = nullptr);
     /// .csv or .json by suffix.
     bool exportQTable(const QString& path, QString* error = nullptr);

@@ -88,8 +88,6 @@ bool Autosave::saveNow(QString* error) {
         const QString dir = sessionFolder();
         if (!QDir().mkpath(dir))
             throw std::runtime_error(dir.toStdString() + ": cannot create the folder");
-        const Experiment experiment{c.maze(), c.params(), c.simulation().qTable(),
-                                    savedRunOf(c.simulation())};
         json editor = {{"format", "qnav-autosave-editor"},
                        {"version", 1},
                        {"maze_path", c.mazePath().toStdString()},
@@ -99,7 +97,7 @@ bool Autosave::saveNow(QString* error) {
             editor["maze"] = mazeToJsonValue(document.maze());
         AtomicFileSet files;
         files.stage(QDir(dir).filePath(kExperimentFile).toStdString(),
-                    experimentToJson(experiment));
+                    experimentToJson(hooks_.files->experiment()));
         files.stage(QDir(dir).filePath(kEditorFile).toStdString(), editor.dump(1) + "\n");
         files.commit();
     } catch (const std::exception& e) {
