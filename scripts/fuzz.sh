@@ -8,6 +8,7 @@
 #   scripts/fuzz.sh                    # every target, 300 s each
 #   scripts/fuzz.sh 60 maze_json aria_map
 #   QNAV_BUILD_DIR=build-asan scripts/fuzz.sh     # a build configured with -DQNAV_FUZZ=ON already
+#   QNAV_FUZZ_RUNS=10000000 scripts/fuzz.sh 1800  # the bar: 10^7 executions or 30 minutes
 #
 # Prints each target's executions; exit 1 when one found a crash, a leak or a timeout.
 set -euo pipefail
@@ -45,7 +46,9 @@ for name in "${targets[@]}"; do
   [ "$name" = maze_json ] && seeds+=("$root/mazes")
   log="$build_dir/fuzz-artifacts/$name.log"
   # -timeout: one input taking 10 s is a finding; -rss_limit_mb: so is one needing 2 GB.
-  if "$build_dir/bin/fuzz_$name" -max_total_time="$seconds" -timeout=10 -rss_limit_mb=2048 \
+  runs_limit=()
+  [ -n "${QNAV_FUZZ_RUNS:-}" ] && runs_limit=("-runs=$QNAV_FUZZ_RUNS")
+  if "$build_dir/bin/fuzz_$name" -max_total_time="$seconds" "${runs_limit[@]}" -timeout=10 -rss_limit_mb=2048 \
        -print_final_stats=1 -artifact_prefix="$artifacts" "$work" "${seeds[@]}" >"$log" 2>&1; then
     status=ok
   else
@@ -53,6 +56,7 @@ for name in "${targets[@]}"; do
     failed=1
   fi
   runs=$(grep -o 'stat::number_of_executed_units: *[0-9]*' "$log" | grep -o '[0-9]*$' || echo "?")
-  echo "fuzz_$name: $status, $runs executions in ${seconds} s (log: $log)"
+  took=$(grep -o 'Done [0-9]* runs in [0-9]* second' "$log" | grep -o 'in [0-9]*' | grep -o '[0-9]*' || echo "$seconds")
+  echo "fuzz_$name: $status, $runs executions in ${took} s (log: $log)"
 done
 exit "$failed"

@@ -5,6 +5,7 @@
 #include "widgets/session/LiveView.h"
 
 #include <QApplication>
+#include <QChartView>
 #include <QDockWidget>
 #include <QMainWindow>
 #include <QScreen>
@@ -27,6 +28,9 @@ void PresentationMode::setOn(bool on) {
         savedWindowState_ = window_->windowState();
         savedDocks_ = window_->saveState();
         savedGeometry_ = window_->saveGeometry();
+        savedDockMinimums_.clear();
+        for (QDockWidget* dock : window_->findChildren<QDockWidget*>())
+            savedDockMinimums_.emplace_back(dock, dock->minimumSize());
         QFont large = savedFont_;
         large.setPointSizeF(14.0);
         QApplication::setFont(large);
@@ -36,6 +40,13 @@ void PresentationMode::setOn(bool on) {
     const double scale = on ? 1.6 : 1.0;
     scene_->setLineScale(scale);
     charts_->setPresentationScale(scale);  // 1: the charts' own fonts and pens again
+    if (!on) {
+        // QChartView sets its minimum size to its chart's on every resize but only ever grows it
+        // (Qt 6.4), so the large fonts' minimum would outlive presentation mode and keep the
+        // charts dock taller than it was. Cleared here, the next resize sets the chart's own again.
+        for (QChartView* view : window_->findChildren<QChartView*>())
+            view->setMinimumSize(0, 0);
+    }
     liveView_->refreshAll();
     if (on) {
         window_->showFullScreen();
@@ -48,11 +59,26 @@ void PresentationMode::setOn(bool on) {
         window_->showNormal();
     if (!savedWindowState_.testFlag(Qt::WindowMaximized))
         window_->restoreGeometry(savedGeometry_);
+    restoreDockMinimums();
     window_->restoreState(savedDocks_);
     // The dock sizes are kept relative to the window: once the window manager has given the
-    // window its old size back (after this event), put them back again, exactly.
-    QTimer::singleShot(0, window_,
-                       [window = window_, docks = savedDocks_] { window->restoreState(docks); });
+    // window its old size back and the widgets have their normal fonts' size hints (after this
+    // event), put them back again, exactly.
+    QTimer::singleShot(0, this, [this] {
+        // The tab bars of tabbed docks too: their normal font's height, before the sizes.
+        QCoreApplication::sendPostedEvents(nullptr, QEvent::LayoutRequest);
+        restoreDockMinimums();
+        window_->restoreState(savedDocks_);
+    });
+}
+
+void PresentationMode::restoreDockMinimums() {
+    // restoreState() makes a dock a window for a moment, and a window's layout sets its minimum
+    // size from its contents' size hints: with the large fonts' hints not yet updated, the
+    // charts dock would keep a larger minimum than it had, and come back taller.
+    for (const auto& [dock, minimum] : savedDockMinimums_)
+        if (dock)
+            dock->setMinimumSize(minimum);
 }
 
 void PresentationMode::arrangeDocks() {

@@ -5,8 +5,14 @@
 // maze view and the charts; and back to exactly the fonts, lines, docks and window state it found.
 
 #include <QByteArray>
+#include <QDockWidget>
 #include <QFont>
 #include <QObject>
+#include <QPointer>
+#include <QSize>
+
+#include <utility>
+#include <vector>
 
 class QMainWindow;
 
@@ -40,11 +46,14 @@ class PresentationMode : public QObject {
     // What turning the mode on found, to be put back.
     QFont savedFont_;
     Qt::WindowStates savedWindowState_;
-    QByteArray savedDocks_;     ///< QMainWindow::saveState()
+    QByteArray savedDocks_;  ///< QMainWindow::saveState()
+    /// Each dock's minimum size before: the large fonts raise them.
+    std::vector<std::pair<QPointer<QDockWidget>, QSize>> savedDockMinimums_;
     QByteArray savedGeometry_;  ///< QWidget::saveGeometry()
 
     /// The projector's docks: the Q-table and This step at the right, the charts below.
     void arrangeDocks();
+    void restoreDockMinimums();
 };
 
 }  // namespace qnav

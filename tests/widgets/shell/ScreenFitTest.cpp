@@ -73,13 +73,22 @@ void expectEverythingReachable(MainWindow& window, const QRect& area, const QStr
     QCOMPARE(qTable->model()->rowCount(), 6);
 }
 
-/// Where each dock is and whether it shows: the layout as the user sees it.
+/// Where each dock is and whether it shows: the layout as the user sees it (a dock behind
+/// another's tab is only said to be there: Qt sizes it when its tab is chosen).
 QStringList dockRects(MainWindow& window) {
     QStringList out;
     for (QDockWidget* dock : window.findChildren<QDockWidget*>()) {
+        if (!dock->isVisible()) {
+            out << dock->objectName() + " hidden";
+            continue;
+        }
+        if (dock->visibleRegion().isEmpty()) {
+            out << dock->objectName() + " behind a tab";
+            continue;
+        }
         const QRect r(dock->mapTo(&window, QPoint(0, 0)), dock->size());
-        out << QString("%1 %2 %3,%4 %5x%6")
-                   .arg(dock->objectName(), dock->isVisible() ? "shown" : "hidden")
+        out << QString("%1 shown %2,%3 %4x%5")
+                   .arg(dock->objectName())
                    .arg(r.x())
                    .arg(r.y())
                    .arg(r.width())
@@ -127,12 +136,7 @@ class ScreenFitTest : public QObject {
         // The same size; the offscreen platform may put it a title bar lower (it has no frames).
         QCOMPARE(window.geometry().size(), normalGeometry.size());
         QVERIFY(available.contains(window.frameGeometry()));
-        // Known gap: after presentation mode the charts dock keeps a larger minimum height than
-        // it had, so it can come back up to 85 px taller (every dock stays on screen, checked
-        // next). Marked so that the day it holds, this test says so.
-        if (dockRects(window) != normalDocks)
-            QEXPECT_FAIL("", "the charts dock may come back taller after presentation mode",
-                         Continue);
+        // Every dock where it was, the same size (the fonts and pens: PresentationModeTest).
         QCOMPARE(dockRects(window), normalDocks);
         expectEverythingReachable(window, window.rect(), where + " after presentation");
         window.close();  // saves its geometry and layout, as a user's session does
