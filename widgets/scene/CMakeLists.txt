@@ -1,7 +1,9 @@
 # The maze in a QGraphicsScene (metres, y up in the view): walls, boxes, cones, exit and start,
-# the robot with its sonar cones and rings, and the trail coloured by time.
+# the robot with its sonar cones and rings, the trail coloured by time, and the greedy action and
+# Q-row drawn on the robot (PolicyOverlay).
 add_library(qnav_scene STATIC
   RobotItem.h RobotItem.cpp
+  PolicyOverlay.h PolicyOverlay.cpp
   TrailItem.h TrailItem.cpp
   MazeScene.h MazeScene.cpp
   MazeView.h MazeView.cpp

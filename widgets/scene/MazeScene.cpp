@@ -27,7 +27,29 @@ MazeScene::MazeScene(QObject* parent) : QGraphicsScene(parent) {
     addItem(trail_);
     robot_ = new RobotItem;
     addItem(robot_);
+    greedyArrows_ = new GreedyActionArrows(robot_);  // owned by the robot, turns with it
+    qRowCard_ = new QRowCard;
+    addItem(qRowCard_);
     setItemIndexMethod(QGraphicsScene::NoIndex);  // the robot moves every frame
+}
+
+void MazeScene::setShowPolicy(bool on) {
+    greedyArrows_->setVisible(on);
+    qRowCard_->setVisible(on);
+}
+
+bool MazeScene::showsPolicy() const {
+    return qRowCard_->isVisible();
+}
+
+void MazeScene::setPolicy(const PolicyOverlayValues& values) {
+    greedyArrows_->setValues(values);
+    qRowCard_->setValues(values);
+    robotMoved();
+}
+
+void MazeScene::robotMoved() {
+    qRowCard_->followRobot(robot_->snapshot().pose);
 }
 
 void MazeScene::clearMazeItems() {
@@ -42,6 +64,7 @@ void MazeScene::setLineScale(double scale) {
     lineScale_ = scale;
     robot_->setLineScale(scale);
     trail_->setLineScale(scale);
+    greedyArrows_->setLineScale(scale);
     setMaze(maze_);
 }
 

@@ -4,6 +4,7 @@
 // value whenever it changes; the scene never owns the maze.
 
 #include "core/maze/Maze.h"
+#include "widgets/scene/PolicyOverlay.h"
 #include "widgets/scene/RobotItem.h"
 #include "widgets/scene/TrailItem.h"
 
@@ -23,11 +24,23 @@ class MazeScene : public QGraphicsScene {
     TrailItem* trail() { return trail_; }
     void setLineScale(double scale);
 
+    /// The greedy action's arrows on the robot and the card with the state's Q-row (off at
+    /// first: a View menu toggle).
+    void setShowPolicy(bool on);
+    bool showsPolicy() const;
+    /// The state and Q-row to show, beside the robot.
+    void setPolicy(const PolicyOverlayValues& values);
+    /// Keeps the card beside the robot (call after each robot()->setSnapshot()).
+    void robotMoved();
+    const QRowCard* qRowCard() const { return qRowCard_; }
+
   private:
     void clearMazeItems();
     std::vector<QGraphicsItem*> mazeItems_;
     RobotItem* robot_ = nullptr;
     TrailItem* trail_ = nullptr;
+    GreedyActionArrows* greedyArrows_ = nullptr;
+    QRowCard* qRowCard_ = nullptr;
     QRectF mazeRect_;
     double lineScale_ = 1.0;
     Maze maze_;

@@ -272,6 +272,7 @@ void LiveView::updateRobot() {
         snapshot.protection = minimum < p.protectMm;
     }
     parts_.scene->robot()->setSnapshot(snapshot);
+    parts_.scene->robotMoved();
 }
 
 void LiveView::updateTrail() {
@@ -312,19 +313,29 @@ void LiveView::updateTrail() {
 void LiveView::updateTables() {
     const auto* c = parts_.controller;
     const auto& sim = c->simulation();
+    ActionValueSnapshot snapshot;
     if (scrubbing()) {
         const auto values =
             QTableCursor::tableAfter(sim.history(), static_cast<std::size_t>(scrubIndex_));
         QTable q(sim.encoder().stateCount());
         q.mutableValues() = values;
         const auto& step = sim.history().steps()[static_cast<std::size_t>(scrubIndex_)];
-        parts_.actionValueModel->setSnapshot(
-            makeActionValueSnapshot(q, sim.encoder(), c->params(), step.tau, step.state));
-        return;
+        snapshot = makeActionValueSnapshot(q, sim.encoder(), c->params(), step.tau, step.state);
+    } else {
+        const int current = sim.encoder().encode(sim.currentScan().grouped());
+        snapshot =
+            makeActionValueSnapshot(sim.qTable(), sim.encoder(), c->params(), sim.tau(), current);
     }
-    const int current = sim.encoder().encode(sim.currentScan().grouped());
-    parts_.actionValueModel->setSnapshot(
-        makeActionValueSnapshot(sim.qTable(), sim.encoder(), c->params(), sim.tau(), current));
+    // The state's row on the robot, from the same snapshot as the Q-table: one moment.
+    PolicyOverlayValues policy;
+    if (snapshot.currentState >= 0 && snapshot.currentState < snapshot.stateLabels.size()) {
+        policy.known = true;
+        policy.stateLabel = snapshot.stateLabels[snapshot.currentState];
+        const auto row = snapshot.q.row(snapshot.currentState);
+        std::copy(row.begin(), row.end(), policy.q.begin());
+    }
+    parts_.scene->setPolicy(policy);
+    parts_.actionValueModel->setSnapshot(std::move(snapshot));
 }
 
 void LiveView::updateStatus() {

@@ -323,6 +323,10 @@ void MainWindow::buildActions() {
     toggle(tr("Sub-health and protection &rings"), true,
            [this](bool on) { scene_->robot()->setShowRings(on); });
     toggle(tr("&Grid (0.5 m)"), true, [this](bool on) { view_->setShowGrid(on); });
+    QAction* policy = toggle(tr("Greedy action and Q-&values on the robot"), false,
+                             [this](bool on) { scene_->setShowPolicy(on); });
+    policy->setObjectName("showPolicyOnRobot");
+    policy->setShortcut(QKeySequence(tr("G")));
     viewMenu->addSeparator();
     QAction* presentation =
         viewMenu->addAction(tr("&Presentation mode"), QKeySequence(Qt::Key_F11));

@@ -4,6 +4,7 @@
 // on the charts; N and Space during a replay never make a hidden step; a refused Run says why;
 // the end of an episode is announced; the run keys work again after editing a field.
 #include "core/config/Scenarios.h"
+#include "core/runner/QTableCursor.h"
 #include "tests/widgets/TestSupport.h"
 #include "widgets/charts/HistoryChart.h"
 #include "widgets/charts/HistoryCharts.h"
@@ -160,6 +161,55 @@ class ClassroomWindowTest : public QObject {
         QCOMPARE(window.liveView()->scrubIndex(), 63);
         window.liveView()->goLive();
         QVERIFY(!charts->figure(HistoryCharts::Figure::AllQValues)->cursorLine().has_value());
+    }
+
+    void theGreedyActionAndQRowRideOnTheRobot() {
+        MainWindow window;
+        QVERIFY(window.files()->openMaze(QString(QNAV_MAZE_DIR) + "/spiral.json", nullptr, true));
+        window.show();
+        QVERIFY(QTest::qWaitForWindowExposed(&window));
+        MazeScene* scene = window.mazeScene();
+        QVERIFY(!scene->showsPolicy());  // a toggle, off at first
+        QTest::keyClick(&window, Qt::Key_G);
+        QVERIFY(scene->showsPolicy());
+        QVERIFY(window.findChild<QAction*>("showPolicyOnRobot")->isChecked());
+        // The same run made by hand: after 120 steps, the state the robot is in and its row.
+        Simulation twin(window.controller()->maze(), window.controller()->params());
+        twin.setScanRear(true);
+        std::vector<int> stateBefore;
+        for (int i = 0; i < 120; ++i) {
+            stateBefore.push_back(twin.encoder().encode(twin.currentScan().grouped()));
+            twin.step({});
+        }
+        window.controller()->runSteps(120);
+        auto expectedLines = [&](int state, const QTable& q) {
+            QStringList lines{"State " +
+                              QString::fromStdString(stateVectorText(twin.encoder().label(state)))};
+            for (const Action a : kLearnedActions)
+                lines << QString("%1  %2%3")
+                             .arg(QString::fromStdString(std::string(actionLetter(a))),
+                                  QLocale().toString(q.value(state, a), 'f', 2),
+                                  q.value(state, a) == q.rowMax(state) ? " \u2605" : "");
+            return lines;
+        };
+        const int now = twin.encoder().encode(twin.currentScan().grouped());
+        QCOMPARE(scene->qRowCard()->lines(), expectedLines(now, twin.qTable()));
+        QCOMPARE(window.actionValueModel()->snapshot().currentState, now);  // the same moment
+        const Pose2 drawn = scene->robot()->snapshot().pose;
+        QVERIFY((scene->qRowCard()->pos() - QPointF(drawn.positionM.x(), drawn.positionM.y()))
+                    .manhattanLength() < 0.5);  // beside the robot
+        // Replaying step 63 shows the state it was decided in, with the table after it, as the
+        // Q-table does.
+        window.liveView()->showStep(62);
+        const auto& history = window.controller()->simulation().history();
+        QTable after63(twin.encoder().stateCount());
+        after63.mutableValues() = QTableCursor::tableAfter(history, 62);
+        QCOMPARE(scene->qRowCard()->lines(), expectedLines(stateBefore[62], after63));
+        QCOMPARE(window.actionValueModel()->snapshot().currentState, stateBefore[62]);
+        window.liveView()->goLive();
+        QCOMPARE(scene->qRowCard()->lines(), expectedLines(now, twin.qTable()));
+        QTest::keyClick(&window, Qt::Key_G);
+        QVERIFY(!scene->showsPolicy());
     }
 
     void theRunKeysNeverMakeAHiddenStepDuringAReplay() {
