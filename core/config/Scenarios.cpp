@@ -37,7 +37,8 @@ std::vector<Scenario> buildScenarios() {
              "for what the paper leaves open. Nearly every run gets out, the median run in about "
              "240 steps (the paper's maze allowed about 300). Watch the action history (Fig. 9): "
              "in most runs the robot backs up (code 3) less often after step 150 than before it, "
-             "and in most it never backs up after step 150 at all, as the paper reports.")},
+             "and in most it never backs up after step 150 at all, as the paper reports."),
+         WatchedChart::Actions},
         {"tau-to-zero",
          QNAV_TRANSLATABLE("Scenarios", "The paper taken literally: tau decays to 0"),
          "spiral.json",
@@ -50,7 +51,8 @@ std::vector<Scenario> buildScenarios() {
              "about 50 steps the robot always takes the action with the largest Q-value. It soon "
              "locks into a two-step loop, turning L, R, L, R in place or driving F into a wall and "
              "being backed off by the protection move, over and over. Only about one run in ten "
-             "gets out within 1000 steps, against nearly all with the defaults.")},
+             "gets out within 1000 steps, against nearly all with the defaults."),
+         WatchedChart::TauReward},
         {"noiseless-dither",
          QNAV_TRANSLATABLE("Scenarios", "Noiseless sonar: the robot dithers"),
          "spiral.json",
@@ -63,7 +65,8 @@ std::vector<Scenario> buildScenarios() {
                            "pay (R in 132 and L in 312 both earn 5 in Fig. 5) the robot swings L, "
                            "R, L, R in place. Compared with the defaults' 50 mm of noise, L-R "
                            "alternations are about three times as frequent and only about half the "
-                           "runs get out within 1000 steps: a little noise breaks the ties.")},
+                           "runs get out within 1000 steps: a little noise breaks the ties."),
+         WatchedChart::Actions},
         {"large-discount-spin",
          QNAV_TRANSLATABLE("Scenarios", "A large discount: turning in place pays forever"),
          "spiral.json",
@@ -76,7 +79,8 @@ std::vector<Scenario> buildScenarios() {
              "so turning in place between two states whose turns are rewarded (R in 123 pays 1, "
              "then L in 312 pays 5 and leads back to 123) looks as good as driving on. Watch the "
              "robot stop in a corridor and spin: most of its steps become turns, and only about "
-             "half the runs get out within 1000 steps, against nearly all with beta = 0.2.")},
+             "half the runs get out within 1000 steps, against nearly all with beta = 0.2."),
+         WatchedChart::Actions},
         {"no-protection-bumps",
          QNAV_TRANSLATABLE("Scenarios", "No protection move"),
          "spiral.json",
@@ -90,7 +94,8 @@ std::vector<Scenario> buildScenarios() {
              "from the sub-health punishments of Fig. 6 alone. Watch the collisions: more than "
              "twice as many as with protection, and more than half the runs hit a wall at least "
              "once (about a quarter with protection). Yet it gets out just as often and a little "
-             "sooner, since backing up costs steps too.")},
+             "sooner, since backing up costs steps too."),
+         WatchedChart::LearningCurve},
         {"field-test-cones",
          QNAV_TRANSLATABLE("Scenarios", "The field test: a maze of cones and boxes"),
          "field-test.json",
@@ -102,7 +107,8 @@ std::vector<Scenario> buildScenarios() {
              "The maze of the paper's field test (Fig. 7): the inner wall of the spiral is a line "
              "of plastic cones, the outer loop a row of boxes, and sonar rays can slip between the "
              "cones. With the paper's numbers nearly every run gets out, the median run in about "
-             "220 steps, with only a few backward moves.")},
+             "220 steps, with only a few backward moves."),
+         WatchedChart::LearningCurve},
         {"wrong-habit",
          QNAV_TRANSLATABLE("Scenarios", "Teaching a wrong habit: F rewarded in sub-health"),
          "spiral.json",
@@ -116,7 +122,8 @@ std::vector<Scenario> buildScenarios() {
              "protection move backs it off, F again. Watch the backward moves (code 3 in Fig. 9) "
              "pile up into the hundreds and the collisions multiply; only about one run in three "
              "gets out within 1000 steps. \"Restore the paper's values\" in the Reward tables dock "
-             "undoes it.")},
+             "undoes it."),
+         WatchedChart::Actions},
     };
 }
 

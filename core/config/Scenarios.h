@@ -23,6 +23,10 @@ struct RewardEdit {
     double reward = 0.0;
 };
 
+/// The chart a scenario's description tells the class to watch; the GUI shows it beside the
+/// description while the scenario runs.
+enum class WatchedChart { Actions, TauReward, AllQValues, StateQValues, LearningCurve };
+
 struct Scenario {
     std::string name;      ///< for --preset and the menu, e.g. "wrong-habit"
     std::string title;     ///< a short human name
@@ -31,6 +35,7 @@ struct Scenario {
     std::vector<std::pair<std::string, std::string>> settings;  ///< key=value over the preset
     std::vector<RewardEdit> rewardEdits;                        ///< applied last
     std::string description;  ///< what it shows and what to watch for (measured, see above)
+    WatchedChart watchedChart = WatchedChart::Actions;  ///< the chart the description points at
 };
 
 const std::vector<Scenario>& scenarios();

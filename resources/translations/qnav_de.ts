@@ -795,10 +795,6 @@
         <translation>Szenario: %1</translation>
     </message>
     <message>
-        <source>Press Run (Space) to start. The same scenario from the command line: qnav-cli run --maze mazes/%1 --preset %2 ...</source>
-        <translation>Drücken Sie Start (Leertaste), um zu beginnen. Dasselbe Szenario auf der Kommandozeile: qnav-cli run --maze mazes/%1 --preset %2 ...</translation>
-    </message>
-    <message>
         <source>Export the paper's figures into</source>
         <translation>Abbildungen des Papers exportieren nach</translation>
     </message>
@@ -1547,6 +1543,10 @@
         <source>G</source>
         <translation>G</translation>
     </message>
+    <message>
+        <source>Scenario</source>
+        <translation>Szenario</translation>
+    </message>
 </context>
 <context>
     <name>qnav::MazeEditor</name>
@@ -2100,6 +2100,53 @@
     <message>
         <source>Restore the paper's values</source>
         <translation>Werte aus dem Paper wiederherstellen</translation>
+    </message>
+</context>
+<context>
+    <name>qnav::ScenarioPanel</name>
+    <message>
+        <source>Show %1</source>
+        <translation>%1 zeigen</translation>
+    </message>
+    <message>
+        <source>Press Run (Space) to start. The same from the command line: &lt;tt&gt;qnav-cli run --maze mazes/%1 --preset %2&lt;/tt&gt;</source>
+        <translation>Start mit Start / Pause (Leertaste). Dasselbe auf der Kommandozeile: &lt;tt&gt;qnav-cli run --maze mazes/%1 --preset %2&lt;/tt&gt;</translation>
+    </message>
+    <message>
+        <source>No scenario loaded</source>
+        <translation>Kein Szenario geladen</translation>
+    </message>
+    <message>
+        <source>Choose one from the Scenarios menu: it loads a maze and parameters, and this panel keeps what to watch for beside the run.</source>
+        <translation>Wählen Sie eines im Menü Szenarien: Es lädt ein Labyrinth und Parameter, und dieses Feld zeigt neben dem Lauf, worauf zu achten ist.</translation>
+    </message>
+    <message>
+        <source>Steps: %1</source>
+        <translation>Schritte: %1</translation>
+    </message>
+    <message>
+        <source>Episodes escaped: %1 of %2</source>
+        <translation>Episoden entkommen: %1 von %2</translation>
+    </message>
+    <message>
+        <source>Collisions: %1</source>
+        <translation>Kollisionen: %1</translation>
+    </message>
+    <message>
+        <source>Backward moves: %1 up to step 150, %2 after</source>
+        <translation>Rückwärtszüge: %1 bis Schritt 150, %2 danach</translation>
+    </message>
+    <message>
+        <source>L-R alternations: %1 % of consecutive steps</source>
+        <translation>L-R-Wechsel: %1 % der aufeinanderfolgenden Schritte</translation>
+    </message>
+    <message>
+        <source>Turns (L or R): %1 % of steps</source>
+        <translation>Drehungen (L oder R): %1 % der Schritte</translation>
+    </message>
+    <message>
+        <source>&lt;b&gt;This run so far&lt;/b&gt;</source>
+        <translation>&lt;b&gt;Dieser Lauf bisher&lt;/b&gt;</translation>
     </message>
 </context>
 <context>

@@ -25,6 +25,8 @@ qnav_widget_test(test_widgets_panels_decision_text SOURCES panels/DecisionTextTe
                  LINKS qnav_panels)
 qnav_widget_test(test_widgets_scene_policy_overlay SOURCES scene/PolicyOverlayTest.cpp
                  LINKS qnav_scene)
+qnav_widget_test(test_widgets_panels_scenario SOURCES panels/ScenarioPanelTest.cpp
+                 LINKS qnav_panels)
 qnav_widget_test(test_widgets_session_controller SOURCES session/SimulationControllerTest.cpp
                  LINKS qnav_session)
 qnav_widget_test(test_widgets_session_files SOURCES session/SessionFilesTest.cpp

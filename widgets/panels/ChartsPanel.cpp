@@ -53,6 +53,14 @@ ChartsPanel::ChartsPanel(EncoderSource encoder, QWidget* parent)
     zoomButton_->hide();
 }
 
+void ChartsPanel::showFigure(HistoryCharts::Figure figure) {
+    setCurrentIndex(static_cast<int>(figure));  // one tab per figure, in the enum's order
+}
+
+HistoryCharts::Figure ChartsPanel::currentFigure() const {
+    return static_cast<HistoryCharts::Figure>(currentIndex());
+}
+
 void ChartsPanel::showZoom(bool zoomed, qulonglong firstStep, qulonglong lastStep) {
     zoomButton_->setText(
         tr("Zoomed: steps %1 to %2 \u00B7 whole run").arg(firstStep).arg(lastStep));

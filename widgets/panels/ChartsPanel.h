@@ -38,6 +38,10 @@ class ChartsPanel : public QTabWidget {
     /// button back to the whole run; nothing when not zoomed.
     void showZoom(bool zoomed, qulonglong firstStep, qulonglong lastStep);
     QToolButton* zoomButton() const { return zoomButton_; }
+    /// Brings the tab of `figure` to the front.
+    void showFigure(HistoryCharts::Figure figure);
+    /// The figure of the tab in front.
+    HistoryCharts::Figure currentFigure() const;
 
   signals:
     /// Fig. 11's states were chosen above it (the charts show them from their next update).

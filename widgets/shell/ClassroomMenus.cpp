@@ -4,6 +4,7 @@
 #include "widgets/charts/ChosenStatesChart.h"
 #include "widgets/figures/ReproduceFigures.h"
 #include "widgets/panels/CoreText.h"
+#include "widgets/panels/ScenarioPanel.h"
 #include "widgets/session/ParameterEditing.h"
 #include "widgets/session/SessionFiles.h"
 #include "widgets/session/SimulationController.h"
@@ -11,6 +12,7 @@
 
 #include <QAction>
 #include <QDir>
+#include <QDockWidget>
 #include <QFileDialog>
 #include <QFileInfo>
 #include <QMainWindow>
@@ -59,17 +61,13 @@ void ClassroomMenus::chooseScenario(const Scenario& scenario) {
     }
     hooks_.window->statusBar()->showMessage(
         QObject::tr("Scenario: %1").arg(coreText("Scenarios", scenario.title)), 10000);
-    // Non-modal, so the class can start the run with the note still open.
-    auto* note = new QMessageBox(QMessageBox::Information, coreText("Scenarios", scenario.title),
-                                 coreText("Scenarios", scenario.description), QMessageBox::Ok,
-                                 hooks_.window);
-    note->setAttribute(Qt::WA_DeleteOnClose);
-    note->setModal(false);
-    note->setInformativeText(
-        QObject::tr("Press Run (Space) to start. The same scenario from the command line: "
-                    "qnav-cli run --maze mazes/%1 --preset %2 ...")
-            .arg(QString::fromStdString(scenario.mazeFile), QString::fromStdString(scenario.name)));
-    note->show();
+    // Kept beside the run rather than in a message box over the maze: the class reads it while
+    // the robot learns.
+    if (hooks_.scenarioPanel)
+        if (auto* dock = qobject_cast<QDockWidget*>(hooks_.scenarioPanel->parentWidget())) {
+            dock->show();
+            dock->raise();
+        }
 }
 
 QString ClassroomMenus::exportStartFolder(const QString& remembered) {
@@ -123,6 +121,8 @@ bool ClassroomMenus::loadScenario(const Scenario& scenario, QString* error) {
     }
     controller->resetLearning();  // the new maze and every parameter from the first step
     hooks_.parameters->showParams(params);
+    if (hooks_.scenarioPanel)
+        hooks_.scenarioPanel->setScenario(scenario);
     return true;
 }
 

@@ -1,8 +1,9 @@
 #pragma once
 // The classroom additions to QNav's window: a Scenarios menu (core/config/Scenarios.h, the same
-// list as `qnav-cli scenarios`) that loads a scenario's maze and parameters and says what to
-// watch for, and File > Export figures..., which writes the paper's Figs. 8 to 11 and report.md
-// for the current run with the same code as `qnav-cli reproduce`.
+// list as `qnav-cli scenarios`) that loads a scenario's maze and parameters and keeps what to
+// watch for beside the run (ScenarioPanel, which shows the chart it points at), and File > Export
+// figures..., which writes the paper's Figs. 8 to 11 and report.md for the current run with the
+// same code as `qnav-cli reproduce`.
 
 #include <QObject>
 #include <QString>
@@ -15,6 +16,7 @@ namespace qnav {
 
 class ChosenStatesChart;
 class ParameterEditing;
+class ScenarioPanel;
 class SessionFiles;
 class SimulationController;
 struct Scenario;
@@ -40,6 +42,8 @@ class ClassroomMenus : public QObject {
         SessionFiles* files = nullptr;
         /// Shows a loaded scenario's parameters and reward tables in the panels.
         ParameterEditing* parameters = nullptr;
+        /// Keeps the loaded scenario's text and figures beside the run (in a dock).
+        ScenarioPanel* scenarioPanel = nullptr;
         /// Fig. 11 as the window shows it: its states go into the exported figures.
         ChosenStatesChart* chosenStates = nullptr;
     };
@@ -48,7 +52,8 @@ class ClassroomMenus : public QObject {
     explicit ClassroomMenus(const Hooks& hooks);
 
     /// Loads the scenario into the window: its maze, its parameters and reward tables, learning
-    /// reset. Returns false and sets `error` when the maze cannot be found or loaded.
+    /// reset; the scenario panel shows it. Returns false and sets `error` when the maze cannot be
+    /// found or loaded.
     bool loadScenario(const Scenario& scenario, QString* error);
 
     /// Writes the four figures, their CSV files and report.md for the window's current run into
@@ -60,7 +65,7 @@ class ClassroomMenus : public QObject {
     static QString exportStartFolder(const QString& remembered);
 
   private:
-    /// The user chose `scenario` from the menu: ask, load, and say what to watch for.
+    /// The user chose `scenario` from the menu: ask, load, and bring its panel to the front.
     void chooseScenario(const Scenario& scenario);
     /// File > Export figures: a directory, then exportPaperFigures.
     void chooseDirectoryAndExport();

@@ -6,6 +6,7 @@
 #include "widgets/panels/ChartsPanel.h"
 #include "widgets/panels/ParametersPanel.h"
 #include "widgets/panels/RewardTablesPanel.h"
+#include "widgets/panels/ScenarioPanel.h"
 #include "widgets/panels/TableViews.h"
 #include "widgets/scene/MazeScene.h"
 #include "widgets/scene/MazeView.h"
@@ -105,6 +106,7 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
             tr("QNav \u2014 %1")
                 .arg(name.isEmpty() ? QFileInfo(controller_->mazePath()).fileName() : name));
         view_->fitToMaze();
+        scenarioPanel_->clearScenario();  // a scenario loads its maze first, then says so
     });
     restoreSettings();
 
@@ -125,6 +127,7 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
                             .controller = controller_,
                             .files = files_,
                             .parameters = parameterEditing_,
+                            .scenarioPanel = scenarioPanel_,
                             .chosenStates = chartsPanel_->charts()->chosenStatesChart()});
     // Experiments > Parameter sweep.
     experimentsMenu_ = new ExperimentsMenu({.window = this,
@@ -220,6 +223,13 @@ void MainWindow::buildDocks() {
     resizeDocks({chartsDock}, {300}, Qt::Vertical);
     resizeDocks({paramsDock, qDock}, {330, 470}, Qt::Horizontal);
     resizeDocks({qDock, rewardsDock, decisionDock}, {200, 190, 260}, Qt::Vertical);
+    // The loaded scenario beside the run, a tab with the parameters (hidden until one loads).
+    scenarioPanel_ = new ScenarioPanel(
+        [this]() -> const History& { return controller_->simulation().history(); });
+    scenarioDock_ = dock(tr("Scenario"), "scenarioDock", scenarioPanel_, Qt::LeftDockWidgetArea);
+    tabifyDockWidget(paramsDock, scenarioDock_);
+    scenarioDock_->hide();
+    connect(scenarioPanel_, &ScenarioPanel::chartRequested, chartsPanel_, &ChartsPanel::showFigure);
     paramsDock_ = paramsDock;
     qDock_ = qDock;
     rewardsDock_ = rewardsDock;
@@ -240,6 +250,7 @@ void MainWindow::arrangeDocksFor(const QSize& available) {
         tabifyDockWidget(rewardsDock_, decisionDock_);
         decisionDock_->raise();  // This step is what a class reads while the robot runs
     }
+    tabifyDockWidget(paramsDock_, scenarioDock_);  // wherever the parameters went
     const int chartsHeight = low ? std::max(200, available.height() / 4) : 300;
     resizeDocks({chartsDock_}, {chartsHeight}, Qt::Vertical);
     const int rightWidth = std::max(qDock_->widget()->minimumSizeHint().width() + 12,
@@ -462,7 +473,8 @@ void MainWindow::dropEvent(QDropEvent* event) {
 void MainWindow::prepareForScreenshot() {
     // The run-mode docks; the editor's own docks appear in edit mode only.
     for (QDockWidget* d : runDocks_)
-        d->show();
+        if (d != scenarioDock_ || scenarioPanel_->hasScenario())
+            d->show();
     liveView_->refreshAll();
     chartsPanel_->charts()->update(liveView_->series(),
                                    controller_->simulation().encoder());  // every tab

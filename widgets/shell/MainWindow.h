@@ -1,7 +1,8 @@
 #pragma once
 // The QNav window. It only assembles: the maze view with its timeline in the middle, docks for
 // the parameters (ParametersPanel), the Q-table (ActionValueTableModel), the reward tables
-// (RewardTablesPanel), "This step" and the charts (ChartsPanel), the menus and the tool bar, the
+// (RewardTablesPanel), "This step", the charts (ChartsPanel), the loaded scenario
+// (ScenarioPanel), the menus and the tool bar, the
 // maze editor (MazeEditor), the classroom menus (ClassroomMenus) and the Experiments menu
 // (ExperimentsMenu), each given what it needs.
 // The behaviour lives in those classes and in SimulationController (running), LiveView (keeping
@@ -33,6 +34,7 @@ class MazeScene;
 class MazeView;
 class ParameterEditing;
 class PresentationMode;
+class ScenarioPanel;
 class SessionFiles;
 class SimulationController;
 
@@ -55,6 +57,7 @@ class MainWindow : public QMainWindow {
     ClassroomMenus* classroomMenus() const { return classroomMenus_; }
     ExperimentsMenu* experimentsMenu() const { return experimentsMenu_; }
     PresentationMode* presentationMode() const { return presentation_; }
+    ScenarioPanel* scenarioPanel() const { return scenarioPanel_; }
 
     /// Lays the docks out for a screen of `available` size (tabs where they would not fit whole);
     /// done at start-up for the window's screen (public for the geometry tests).
@@ -102,6 +105,8 @@ class MainWindow : public QMainWindow {
     QDockWidget* rewardsDock_ = nullptr;
     QDockWidget* decisionDock_ = nullptr;
     QDockWidget* chartsDock_ = nullptr;
+    ScenarioPanel* scenarioPanel_ = nullptr;
+    QDockWidget* scenarioDock_ = nullptr;  ///< hidden until a scenario loads
     LiveView* liveView_ = nullptr;
     PresentationMode* presentation_ = nullptr;
     QMenu* fileMenu_ = nullptr;

@@ -4,14 +4,18 @@
 #include "tests/core/experiments/PaperReportParsing.h"
 #include "tests/widgets/TestSupport.h"
 #include "widgets/charts/ChosenStatesChart.h"
+#include "widgets/panels/ChartsPanel.h"
 #include "widgets/panels/ParametersPanel.h"
 #include "widgets/panels/RewardTablesPanel.h"
+#include "widgets/panels/ScenarioPanel.h"
 #include "widgets/session/ParameterEditing.h"
 #include "widgets/session/SessionFiles.h"
 #include "widgets/session/SimulationController.h"
 #include "widgets/shell/ClassroomMenus.h"
 #include "widgets/shell/MainWindow.h"
 
+#include <QDockWidget>
+#include <QLabel>
 #include <QMainWindow>
 #include <QMenuBar>
 #include <QMessageBox>
@@ -104,12 +108,21 @@ class ClassroomMenusTest : public QObject {
             QCOMPARE(window.controller()->simulation().history().size(), std::size_t(0));
             QCOMPARE(QFileInfo(window.controller()->mazePath()).fileName(),
                      QString::fromStdString(scenario.mazeFile));
-            for (QMessageBox* note : window.findChildren<QMessageBox*>()) {
-                QCOMPARE(note->text(), QString::fromStdString(scenario.description));
-                note->close();
-                delete note;
-            }
+            // Its text stays beside the run, and its chart is in front.
+            auto* dock = window.findChild<QDockWidget*>("scenarioDock");
+            QVERIFY(dock && !dock->isHidden());
+            QVERIFY(window.scenarioPanel()->hasScenario());
+            QCOMPARE(window.findChild<QLabel*>("scenarioDescription")->text(),
+                     QString::fromStdString(scenario.description));
+            QCOMPARE(window.chartsPanel()->currentFigure(),
+                     ScenarioPanel::figureOf(scenario.watchedChart));
+            QVERIFY(window.findChildren<QMessageBox*>().isEmpty());  // nothing over the maze
         }
+        // Opening another maze by hand: the scenario no longer applies.
+        QVERIFY(window.files()->openMaze(QString(QNAV_MAZE_DIR) + "/spiral.json", nullptr, true));
+        QVERIFY(!window.scenarioPanel()->hasScenario());
+        QString error;
+        QVERIFY(window.classroomMenus()->loadScenario(scenarios().back(), &error));
         // The last one taught the wrong habit: F in sub-health now pays 5.
         QCOMPARE(window.controller()->params().rewards.subHealth[0][2], 5.0);
     }

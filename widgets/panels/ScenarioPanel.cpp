@@ -1,0 +1,129 @@
+#include "widgets/panels/ScenarioPanel.h"
+
+#include "core/experiments/RunAnalysis.h"
+#include "core/runner/History.h"
+#include "widgets/panels/CoreText.h"
+
+#include <QLabel>
+#include <QLocale>
+#include <QPushButton>
+#include <QTimer>
+#include <QVBoxLayout>
+
+#include <numeric>
+
+namespace qnav {
+
+ScenarioPanel::ScenarioPanel(HistorySource history, QWidget* parent)
+    : QWidget(parent), history_(std::move(history)) {
+    setObjectName("scenarioPanel");
+    auto* layout = new QVBoxLayout(this);
+    title_ = new QLabel;
+    title_->setObjectName("scenarioTitle");
+    title_->setWordWrap(true);
+    QFont bold = title_->font();
+    bold.setBold(true);
+    title_->setFont(bold);
+    description_ = new QLabel;
+    description_->setObjectName("scenarioDescription");
+    description_->setWordWrap(true);
+    description_->setTextInteractionFlags(Qt::TextSelectableByMouse);
+    commandLine_ = new QLabel;
+    commandLine_->setObjectName("scenarioCommandLine");
+    commandLine_->setWordWrap(true);
+    commandLine_->setTextInteractionFlags(Qt::TextSelectableByMouse);
+    chartButton_ = new QPushButton;
+    chartButton_->setObjectName("scenarioChartButton");
+    chartButton_->setFocusPolicy(Qt::NoFocus);  // Space stays the run key after a click
+    connect(chartButton_, &QPushButton::clicked, this, [this] { emit chartRequested(figure_); });
+    figures_ = new QLabel;
+    figures_->setObjectName("scenarioFigures");
+    figures_->setWordWrap(true);
+    layout->addWidget(title_);
+    layout->addWidget(description_);
+    layout->addWidget(chartButton_);
+    layout->addWidget(figures_);
+    layout->addWidget(commandLine_);
+    layout->addStretch(1);
+    // The figures are whole-run passes over the history: twice a second, and only on screen.
+    refreshTimer_ = new QTimer(this);
+    refreshTimer_->setInterval(kRefreshMs);
+    connect(refreshTimer_, &QTimer::timeout, this, [this] {
+        if (isVisible() && !visibleRegion().isEmpty())
+            refresh();
+    });
+    refreshTimer_->start();
+    clearScenario();
+}
+
+HistoryCharts::Figure ScenarioPanel::figureOf(WatchedChart chart) {
+    switch (chart) {
+        case WatchedChart::Actions:
+            return HistoryCharts::Figure::Actions;
+        case WatchedChart::TauReward:
+            return HistoryCharts::Figure::TauReward;
+        case WatchedChart::AllQValues:
+            return HistoryCharts::Figure::AllQValues;
+        case WatchedChart::StateQValues:
+            return HistoryCharts::Figure::StateQValues;
+        case WatchedChart::LearningCurve:
+            return HistoryCharts::Figure::LearningCurve;
+    }
+    return HistoryCharts::Figure::Actions;
+}
+
+void ScenarioPanel::setScenario(const Scenario& scenario) {
+    name_ = scenario.name;
+    figure_ = figureOf(scenario.watchedChart);
+    title_->setText(coreText("Scenarios", scenario.title));
+    description_->setText(coreText("Scenarios", scenario.description));
+    chartButton_->setText(tr("Show %1").arg(HistoryCharts::figureTitle(figure_)));
+    chartButton_->show();
+    commandLine_->setText(
+        tr("Press Run (Space) to start. The same from the command line: "
+           "<tt>qnav-cli run --maze mazes/%1 --preset %2</tt>")
+            .arg(QString::fromStdString(scenario.mazeFile), QString::fromStdString(scenario.name)));
+    commandLine_->show();
+    refresh();
+    emit chartRequested(figure_);
+}
+
+void ScenarioPanel::clearScenario() {
+    name_.reset();
+    title_->setText(tr("No scenario loaded"));
+    description_->setText(
+        tr("Choose one from the Scenarios menu: it loads a maze and parameters, and this panel "
+           "keeps what to watch for beside the run."));
+    chartButton_->hide();
+    commandLine_->hide();
+    refresh();
+}
+
+QStringList ScenarioPanel::runFigures() const {
+    const History& history = history_();
+    const EscapeSummary escapes = escapeSummary(history);
+    const int collisions =
+        std::accumulate(history.episodes().begin(), history.episodes().end(), 0,
+                        [](int sum, const EpisodeRecord& e) { return sum + e.collisions; });
+    const BackwardMoveSplit backward = backwardMovesAround(history, 150);
+    const QLocale locale;
+    auto percent = [&](double fraction) { return locale.toString(100.0 * fraction, 'f', 0); };
+    return {
+        tr("Steps: %1").arg(locale.toString(static_cast<qulonglong>(history.size()))),
+        tr("Episodes escaped: %1 of %2").arg(escapes.escapedEpisodes).arg(escapes.episodes),
+        tr("Collisions: %1").arg(collisions),
+        tr("Backward moves: %1 up to step 150, %2 after").arg(backward.before).arg(backward.after),
+        tr("L-R alternations: %1 % of consecutive steps")
+            .arg(percent(turnAlternationFraction(history))),
+        tr("Turns (L or R): %1 % of steps").arg(percent(turnFraction(history)))};
+}
+
+void ScenarioPanel::refresh() {
+    QString html = tr("<b>This run so far</b>");
+    for (const QString& line : runFigures())
+        html += "<br>" + line.toHtmlEscaped();
+    if (figures_->text() != html)
+        figures_->setText(html);
+}
+
+}  // namespace qnav

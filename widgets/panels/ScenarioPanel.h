@@ -1,0 +1,63 @@
+#pragma once
+// The loaded classroom scenario, kept beside the maze while it runs (the Scenario dock): its
+// title, what it shows and what to watch for, the same scenario on the command line, a button to
+// the chart its text points at (shown by itself when the scenario loads), and the figures its
+// claims are about, measured on the run as it goes (core/experiments/RunAnalysis.h): episodes
+// escaped, collisions, backward moves up to step 150 and after, L-R alternations, turns.
+
+#include "core/config/Scenarios.h"
+#include "widgets/charts/HistoryCharts.h"
+
+#include <QWidget>
+
+#include <functional>
+#include <optional>
+
+class QLabel;
+class QPushButton;
+class QTimer;
+
+namespace qnav {
+
+class History;
+
+class ScenarioPanel : public QWidget {
+    Q_OBJECT
+  public:
+    /// The run whose figures the panel shows, as it is now.
+    using HistorySource = std::function<const History&()>;
+    /// How often the figures are brought up to date while the panel is on screen.
+    static constexpr int kRefreshMs = 500;
+
+    explicit ScenarioPanel(HistorySource history, QWidget* parent = nullptr);
+
+    /// Shows `scenario` and asks for its chart (chartRequested).
+    void setScenario(const Scenario& scenario);
+    /// No scenario (another maze was opened by hand): says how to choose one.
+    void clearScenario();
+    bool hasScenario() const { return name_.has_value(); }
+    /// The chart of HistoryCharts that `chart` names.
+    static HistoryCharts::Figure figureOf(WatchedChart chart);
+
+    /// The figures of the run now (also what refresh() shows), one "name: value" per line.
+    QStringList runFigures() const;
+    /// Brings the figures up to date now.
+    void refresh();
+
+  signals:
+    /// Show this chart (the scenario loaded, or its button was pressed).
+    void chartRequested(HistoryCharts::Figure figure);
+
+  private:
+    HistorySource history_;
+    std::optional<std::string> name_;
+    HistoryCharts::Figure figure_ = HistoryCharts::Figure::Actions;
+    QLabel* title_ = nullptr;
+    QLabel* description_ = nullptr;
+    QLabel* commandLine_ = nullptr;
+    QPushButton* chartButton_ = nullptr;
+    QLabel* figures_ = nullptr;
+    QTimer* refreshTimer_ = nullptr;
+};
+
+}  // namespace qnav
