@@ -7,7 +7,6 @@
 #include <QLabel>
 #include <QLocale>
 #include <QPushButton>
-#include <QTimer>
 #include <QVBoxLayout>
 
 #include <numeric>
@@ -45,14 +44,6 @@ ScenarioPanel::ScenarioPanel(HistorySource history, QWidget* parent)
     layout->addWidget(figures_);
     layout->addWidget(commandLine_);
     layout->addStretch(1);
-    // The figures are whole-run passes over the history: twice a second, and only on screen.
-    refreshTimer_ = new QTimer(this);
-    refreshTimer_->setInterval(kRefreshMs);
-    connect(refreshTimer_, &QTimer::timeout, this, [this] {
-        if (isVisible() && !visibleRegion().isEmpty())
-            refresh();
-    });
-    refreshTimer_->start();
     clearScenario();
 }
 
@@ -116,6 +107,17 @@ QStringList ScenarioPanel::runFigures() const {
         tr("L-R alternations: %1 % of consecutive steps")
             .arg(percent(turnAlternationFraction(history))),
         tr("Turns (L or R): %1 % of steps").arg(percent(turnFraction(history)))};
+}
+
+void ScenarioPanel::showEvent(QShowEvent* event) {
+    QWidget::showEvent(event);
+    refresh();  // its tab was chosen: the run as it is now
+}
+
+void ScenarioPanel::refreshIfShown() {
+    // Whole-run passes over the history: only while someone can read them.
+    if (isVisible() && !visibleRegion().isEmpty())
+        refresh();
 }
 
 void ScenarioPanel::refresh() {

@@ -3,7 +3,8 @@
 // title, what it shows and what to watch for, the same scenario on the command line, a button to
 // the chart its text points at (shown by itself when the scenario loads), and the figures its
 // claims are about, measured on the run as it goes (core/experiments/RunAnalysis.h): episodes
-// escaped, collisions, backward moves up to step 150 and after, L-R alternations, turns.
+// escaped, collisions, backward moves up to step 150 and after, L-R alternations, turns. The
+// figures refresh with the charts (LiveView::chartsRefreshed), at the same moment.
 
 #include "core/config/Scenarios.h"
 #include "widgets/charts/HistoryCharts.h"
@@ -15,7 +16,6 @@
 
 class QLabel;
 class QPushButton;
-class QTimer;
 
 namespace qnav {
 
@@ -26,9 +26,6 @@ class ScenarioPanel : public QWidget {
   public:
     /// The run whose figures the panel shows, as it is now.
     using HistorySource = std::function<const History&()>;
-    /// How often the figures are brought up to date while the panel is on screen.
-    static constexpr int kRefreshMs = 500;
-
     explicit ScenarioPanel(HistorySource history, QWidget* parent = nullptr);
 
     /// Shows `scenario` and asks for its chart (chartRequested).
@@ -43,6 +40,12 @@ class ScenarioPanel : public QWidget {
     QStringList runFigures() const;
     /// Brings the figures up to date now.
     void refresh();
+    /// The same when the panel is on screen (the window calls it whenever the charts refresh,
+    /// so that both show one moment).
+    void refreshIfShown();
+
+  protected:
+    void showEvent(QShowEvent* event) override;
 
   signals:
     /// Show this chart (the scenario loaded, or its button was pressed).
@@ -57,7 +60,6 @@ class ScenarioPanel : public QWidget {
     QLabel* commandLine_ = nullptr;
     QPushButton* chartButton_ = nullptr;
     QLabel* figures_ = nullptr;
-    QTimer* refreshTimer_ = nullptr;
 };
 
 }  // namespace qnav

@@ -33,6 +33,8 @@ class MazeScene : public QGraphicsScene {
     /// Keeps the card beside the robot (call after each robot()->setSnapshot()).
     void robotMoved();
     const QRowCard* qRowCard() const { return qRowCard_; }
+    /// Puts the card where it fits in `view` (QRowCard::fitIn).
+    void fitQRowCardIn(const QGraphicsView& view) { qRowCard_->fitIn(view); }
 
   private:
     void clearMazeItems();

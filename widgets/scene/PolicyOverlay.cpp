@@ -5,6 +5,7 @@
 
 #include <QApplication>
 #include <QFontMetricsF>
+#include <QGraphicsView>
 #include <QLocale>
 #include <QPainter>
 #include <QPainterPath>
@@ -135,9 +136,10 @@ QSizeF QRowCard::textSize() const {
 
 QRectF QRowCard::boundingRect() const {
     const QSizeF text = textSize();
-    // The corner is the item's origin; the card hangs up and to the right of it.
-    return {0.0, -text.height() - 2 * kCardPaddingPx, text.width() + 2 * kCardPaddingPx,
-            text.height() + 2 * kCardPaddingPx};
+    const double width = text.width() + 2 * kCardPaddingPx;
+    const double height = text.height() + 2 * kCardPaddingPx;
+    // The corner nearest the robot is the item's origin (pixels, y down).
+    return {toLeft_ ? -width : 0.0, below_ ? 0.0 : -height, width, height};
 }
 
 void QRowCard::setValues(const PolicyOverlayValues& values) {
@@ -147,7 +149,30 @@ void QRowCard::setValues(const PolicyOverlayValues& values) {
 }
 
 void QRowCard::followRobot(const Pose2& pose) {
-    setPos(pose.positionM.x() + kCardOffsetM, pose.positionM.y() + kCardOffsetM);
+    robotM_ = {pose.positionM.x(), pose.positionM.y()};
+    place();
+}
+
+void QRowCard::place() {
+    setPos(robotM_.x() + (toLeft_ ? -kCardOffsetM : kCardOffsetM),
+           robotM_.y() + (below_ ? -kCardOffsetM : kCardOffsetM));
+}
+
+void QRowCard::fitIn(const QGraphicsView& view) {
+    if (!isVisible() || !values_.known)
+        return;
+    // Where the card would be up and to the right, in the viewport's pixels.
+    const QPointF corner =
+        view.mapFromScene(QPointF(robotM_.x() + kCardOffsetM, robotM_.y() + kCardOffsetM));
+    const QSizeF size = boundingRect().size();
+    const bool toLeft = corner.x() + size.width() > view.viewport()->width();
+    const bool below = corner.y() - size.height() < 0;
+    if (toLeft == toLeft_ && below == below_)
+        return;
+    prepareGeometryChange();
+    toLeft_ = toLeft;
+    below_ = below;
+    place();
 }
 
 void QRowCard::paint(QPainter* painter, const QStyleOptionGraphicsItem*, QWidget*) {

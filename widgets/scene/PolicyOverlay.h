@@ -7,16 +7,19 @@
 //
 // The arrows turn with the robot (a child of the RobotItem, in metres); the card keeps its size
 // and stays upright at any zoom (it ignores the view's transformations) and sits just beyond the
-// robot's body, up and to the right.
+// robot's body, up and to the right, or on the other side where that would leave the view.
 
 #include "core/common/Action.h"
 #include "core/common/Geometry.h"
 
 #include <QCoreApplication>
 #include <QGraphicsItem>
+#include <QPointF>
 #include <QString>
 
 #include <array>
+
+class QGraphicsView;
 
 namespace qnav {
 
@@ -54,14 +57,22 @@ class QRowCard : public QGraphicsItem {
     QRectF boundingRect() const override;
     void paint(QPainter* painter, const QStyleOptionGraphicsItem* option, QWidget* widget) override;
     void setValues(const PolicyOverlayValues& values);
-    /// Puts the card beside a robot at `pose`.
+    /// Puts the card beside a robot at `pose`: up and to the right of it, or on the side(s)
+    /// where it fits in the view (see fitIn).
     void followRobot(const Pose2& pose);
+    /// Moves the card to the robot's left and/or below it where up and to the right would leave
+    /// `view`'s viewport (a robot near the view's right or top edge).
+    void fitIn(const QGraphicsView& view);
     /// The card's lines as drawn (for tests and accessibility): state, then L, R and F.
     QStringList lines() const;
 
   private:
     QSizeF textSize() const;
+    void place();
     PolicyOverlayValues values_;
+    QPointF robotM_;
+    bool toLeft_ = false;
+    bool below_ = false;
 };
 
 }  // namespace qnav

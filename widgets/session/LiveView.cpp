@@ -411,6 +411,7 @@ void LiveView::refreshCharts(bool force) {
         parts_.visibleFigures ? parts_.visibleFigures() : HistoryCharts::kAllFigures;
     parts_.charts->update(series_, sim.encoder(), figures);
     chartClock_.restart();
+    emit chartsRefreshed();
 }
 
 void LiveView::showStep(int index) {

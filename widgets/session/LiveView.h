@@ -92,6 +92,9 @@ class LiveView : public QObject {
   signals:
     /// The step charts now show steps [firstStep, lastStep] (1-based), or the whole run.
     void stepWindowChanged(bool zoomed, qulonglong firstStep, qulonglong lastStep);
+    /// The charts were brought up to the run (at most every kChartRefreshMs while it runs, at
+    /// once when it stops): other whole-run summaries refresh with them, to show the same moment.
+    void chartsRefreshed();
 
   private slots:
     void onFrame();

@@ -63,10 +63,11 @@ void ClassroomMenus::chooseScenario(const Scenario& scenario) {
         QObject::tr("Scenario: %1").arg(coreText("Scenarios", scenario.title)), 10000);
     // Kept beside the run rather than in a message box over the maze: the class reads it while
     // the robot learns.
-    if (hooks_.scenarioPanel)
-        if (auto* dock = qobject_cast<QDockWidget*>(hooks_.scenarioPanel->parentWidget())) {
+    for (QWidget* w = hooks_.scenarioPanel; w; w = w->parentWidget())
+        if (auto* dock = qobject_cast<QDockWidget*>(w)) {
             dock->show();
             dock->raise();
+            break;
         }
 }
 

@@ -32,6 +32,7 @@
 #include <QMimeData>
 #include <QPushButton>
 #include <QScreen>
+#include <QScrollArea>
 #include <QSettings>
 #include <QSlider>
 #include <QStatusBar>
@@ -83,6 +84,7 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
     parts.visibleFigures = [this] { return chartsPanel_->visibleFigures(); };
     liveView_ = new LiveView(parts, this);
     connect(chartsPanel_, &QTabWidget::currentChanged, liveView_, &LiveView::refreshChartsNow);
+    connect(liveView_, &LiveView::chartsRefreshed, scenarioPanel_, &ScenarioPanel::refreshIfShown);
     connect(chartsPanel_, &ChartsPanel::chosenStatesChanged, liveView_,
             &LiveView::refreshChartsNow);
     connect(chartsPanel_, &ChartsPanel::stepRangeChosen, liveView_, &LiveView::showStepRange);
@@ -226,7 +228,13 @@ void MainWindow::buildDocks() {
     // The loaded scenario beside the run, a tab with the parameters (hidden until one loads).
     scenarioPanel_ = new ScenarioPanel(
         [this]() -> const History& { return controller_->simulation().history(); });
-    scenarioDock_ = dock(tr("Scenario"), "scenarioDock", scenarioPanel_, Qt::LeftDockWidgetArea);
+    // Scrolls rather than cut its text off in a short dock (a projector's tabbed right column).
+    auto* scenarioScroll = new QScrollArea;
+    scenarioScroll->setWidget(scenarioPanel_);
+    scenarioScroll->setWidgetResizable(true);
+    scenarioScroll->setFrameShape(QFrame::NoFrame);
+    scenarioScroll->setHorizontalScrollBarPolicy(Qt::ScrollBarAlwaysOff);
+    scenarioDock_ = dock(tr("Scenario"), "scenarioDock", scenarioScroll, Qt::LeftDockWidgetArea);
     tabifyDockWidget(paramsDock, scenarioDock_);
     scenarioDock_->hide();
     connect(scenarioPanel_, &ScenarioPanel::chartRequested, chartsPanel_, &ChartsPanel::showFigure);

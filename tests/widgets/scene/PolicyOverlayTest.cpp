@@ -138,6 +138,34 @@ class PolicyOverlayTest : public QObject {
         // The card keeps its size in pixels: it ignores the view's scale.
         QVERIFY(scene.qRowCard()->flags().testFlag(QGraphicsItem::ItemIgnoresTransformations));
     }
+
+    void theCardStaysInTheView() {
+        MazeScene scene;
+        scene.setShowPolicy(true);
+        scene.setPolicy(valuesOf(0.0, 1.0, 0.0));
+        QGraphicsView view(&scene);
+        view.resize(400, 400);
+        view.scale(100, -100);
+        view.setSceneRect(-2, -2, 4, 4);
+        view.centerOn(0, 0);
+        auto cardInView = [&] {
+            const QRectF card = scene.qRowCard()->boundingRect().translated(
+                QPointF(view.mapFromScene(scene.qRowCard()->pos())));
+            return QRectF(view.viewport()->rect()).contains(card);
+        };
+        for (const QPointF robot : {QPointF(0, 0), QPointF(1.7, 0), QPointF(0, 1.7),
+                                    QPointF(1.7, 1.7), QPointF(-1.7, -1.7)}) {
+            RobotSnapshot s;
+            s.pose = {{robot.x(), robot.y()}, 0.0};
+            scene.robot()->setSnapshot(s);
+            scene.robotMoved();
+            scene.fitQRowCardIn(view);
+            QVERIFY2(cardInView(),
+                     qPrintable(QString("robot at %1, %2").arg(robot.x()).arg(robot.y())));
+            // Still beside the robot, not over its body.
+            QVERIFY(std::abs((scene.qRowCard()->pos() - robot).manhattanLength() - 0.4) < 1e-9);
+        }
+    }
 };
 
 QTEST_MAIN(PolicyOverlayTest)

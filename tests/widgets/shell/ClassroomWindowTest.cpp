@@ -212,6 +212,29 @@ class ClassroomWindowTest : public QObject {
         QVERIFY(!scene->showsPolicy());
     }
 
+    void theScenarioFiguresShowTheSameMomentAsTheRest() {
+        MainWindow window;
+        window.show();
+        QVERIFY(QTest::qWaitForWindowExposed(&window));
+        window.findChild<QAction*>("scenario-wrong-habit")->trigger();
+        QCoreApplication::processEvents();
+        auto* figures = window.findChild<QLabel*>("scenarioFigures");
+        QVERIFY(figures->isVisible() && !figures->visibleRegion().isEmpty());
+        QVERIFY2(figures->text().contains("Steps: 0"), qPrintable(figures->text()));
+        window.controller()->runSteps(60);  // by hand: every panel at once
+        QVERIFY2(figures->text().contains("Steps: 60"), qPrintable(figures->text()));
+        QVERIFY(textOf(window, "timelineLabel").contains("60"));
+        // Running: the figures come with the charts, never after them.
+        window.controller()->setSpeedIndex(1000);  // as fast as possible
+        window.controller()->run();
+        QTRY_VERIFY(window.controller()->simulation().history().size() > 200);
+        window.controller()->pause();
+        QCoreApplication::processEvents();
+        const auto steps = window.controller()->simulation().history().size();
+        QVERIFY2(figures->text().contains(QString("Steps: %1").arg(steps)),
+                 qPrintable(figures->text()));
+    }
+
     void theRunKeysNeverMakeAHiddenStepDuringAReplay() {
         MainWindow window;
         QVERIFY(window.files()->openMaze(QString(QNAV_MAZE_DIR) + "/spiral.json", nullptr, true));
