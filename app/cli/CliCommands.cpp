@@ -72,11 +72,10 @@ int commandRun(const RunOptions& o) {
     const SimulationParams params = resolveParams(paramSources(o));
     const fs::path dir = prepareOutputDir(o.out);
     Simulation simulation(maze, params);
-    simulation.runAll();
     AtomicFileSet files;
-    files.stage(dir / "steps.csv", [&simulation](std::ostream& out) {
-        writeStepsCsv(out, simulation.history(), simulation.encoder());
-    });
+    // The run happens as steps.csv is written, so its memory stays flat however long it is.
+    files.stage(dir / "steps.csv",
+                [&simulation](std::ostream& out) { runWritingStepsCsv(simulation, out); });
     files.stage(dir / "qtable.csv", qTableCsv(simulation.qTable(), simulation.encoder()));
     files.stage(dir / "summary.json", runSummaryJson(simulation, o.maze).dump(2) + "\n");
     files.commit();

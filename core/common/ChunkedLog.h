@@ -7,6 +7,7 @@
 // ~10^5 allocations per 10^6 steps) and its memory cannot be reported; here a chunk holds 2^12
 // records and memoryBytes() is exact up to the allocator's bookkeeping.
 
+#include <algorithm>
 #include <cstddef>
 #include <iterator>
 #include <memory>
@@ -56,7 +57,20 @@ class ChunkedLog {
     void clear() {
         chunks_.clear();
         size_ = 0;
+        firstHeld_ = 0;
     }
+    /// Frees the chunks that hold only records before `index` (never the last chunk), so that a
+    /// reader streaming the log out keeps its memory flat; indices stay as they were. Reading a
+    /// released record is an error.
+    void releaseBefore(std::size_t index) {
+        const std::size_t chunks = std::min(index, size_) >> kChunkBits;
+        for (std::size_t c = firstHeld_ >> kChunkBits; c < chunks && c + 1 < chunks_.size(); ++c) {
+            chunks_[c].reset();
+            firstHeld_ = (c + 1) << kChunkBits;
+        }
+    }
+    /// The first record not released (0 unless releaseBefore freed some).
+    std::size_t firstHeld() const { return firstHeld_; }
     std::size_t size() const { return size_; }
     bool empty() const { return size_ == 0; }
     const T& operator[](std::size_t index) const {
@@ -67,13 +81,14 @@ class ChunkedLog {
     const_iterator end() const { return {this, size_}; }
     /// Bytes held: whole chunks plus the table of chunk pointers.
     std::size_t memoryBytes() const {
-        return chunks_.size() * kChunkSize * sizeof(T) +
+        return (chunks_.size() - (firstHeld_ >> kChunkBits)) * kChunkSize * sizeof(T) +
                chunks_.capacity() * sizeof(std::unique_ptr<T[]>);
     }
 
   private:
     std::vector<std::unique_ptr<T[]>> chunks_;
     std::size_t size_ = 0;
+    std::size_t firstHeld_ = 0;  ///< a multiple of kChunkSize
 };
 
 }  // namespace qnav

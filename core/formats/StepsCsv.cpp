@@ -3,6 +3,9 @@
 #include "core/common/NumberFormat.h"
 #include "core/formats/QTableFiles.h"
 #include "core/runner/QTableCursor.h"
+#include "core/runner/Simulation.h"
+
+#include <algorithm>
 
 #include <sstream>
 
@@ -21,10 +24,21 @@ std::string stepsCsvHeader(const StateEncoder& encoder) {
 }
 
 void writeStepsCsv(std::ostream& out, const History& history, const StateEncoder& encoder) {
-    out << stepsCsvHeader(encoder);
-    std::string line;
-    line.reserve(1024);
-    for (QTableCursor cursor(history); cursor.advance();) {
+    StepsCsvWriter(out, history, encoder).writeNewSteps();
+}
+
+StepsCsvWriter::StepsCsvWriter(std::ostream& out, const History& history,
+                               const StateEncoder& encoder)
+    : out_(out), encoder_(encoder), cursor_(history) {
+    out_ << stepsCsvHeader(encoder_);
+    line_.reserve(1024);
+}
+
+void StepsCsvWriter::writeNewSteps() {
+    const StateEncoder& encoder = encoder_;
+    QTableCursor& cursor = cursor_;
+    std::string& line = line_;
+    while (cursor.advance()) {
         const StepRecord& step = cursor.step();
         line.clear();
         auto field = [&line](auto&& append) {
@@ -63,8 +77,24 @@ void writeStepsCsv(std::ostream& out, const History& history, const StateEncoder
             appendNumber(line, v);
         }
         line += '\n';
-        out << line;
+        out_ << line;
     }
+}
+
+std::size_t runWritingStepsCsv(Simulation& simulation, std::ostream& out) {
+    StepsCsvWriter csv(out, simulation.history(), simulation.encoder());
+    std::size_t mostBytes = simulation.history().memoryBytes();
+    while (!simulation.allEpisodesDone()) {
+        simulation.step();
+        if (simulation.history().size() - csv.stepsWritten() >= kStreamedStepsAtOnce) {
+            mostBytes = std::max(mostBytes, simulation.history().memoryBytes());
+            csv.writeNewSteps();
+            simulation.releaseStepsBefore(csv.stepsWritten());
+        }
+    }
+    mostBytes = std::max(mostBytes, simulation.history().memoryBytes());
+    csv.writeNewSteps();
+    return mostBytes;
 }
 
 std::string stepsCsv(const History& history, const StateEncoder& encoder) {

@@ -9,6 +9,7 @@
 
 #include "core/learning/StateEncoder.h"
 #include "core/runner/History.h"
+#include "core/runner/QTableCursor.h"
 
 #include <ostream>
 #include <string>
@@ -20,5 +21,36 @@ std::string stepsCsvHeader(const StateEncoder& encoder);
 std::string stepsCsv(const History& history, const StateEncoder& encoder);
 /// Streams the history to `out` in chunks (for large histories).
 void writeStepsCsv(std::ostream& out, const History& history, const StateEncoder& encoder);
+
+/// steps.csv written while the run goes on: the header at once, then on each writeNewSteps() the
+/// rows of the steps recorded since the last one (the history grows in between). The caller may
+/// then release the steps written (History::releaseStepsBefore(stepsWritten())): the writer
+/// never reads a step again once its row is out.
+class StepsCsvWriter {
+  public:
+    StepsCsvWriter(std::ostream& out, const History& history, const StateEncoder& encoder);
+    /// Writes the rows of every step recorded and not yet written.
+    void writeNewSteps();
+    /// Rows written so far.
+    std::size_t stepsWritten() const { return cursor_.stepsWalked(); }
+
+  private:
+    std::ostream& out_;
+    const StateEncoder& encoder_;
+    QTableCursor cursor_;
+    std::string line_;
+};
+
+class Simulation;
+
+/// How many steps runWritingStepsCsv makes between two writes (then lets them go): 16 chunks of
+/// step records, about 4 MB, enough that the writes cost nothing extra.
+inline constexpr std::size_t kStreamedStepsAtOnce = std::size_t{1} << 16;
+
+/// Runs `simulation` to the end of its episodes while writing its steps.csv to `out`, releasing
+/// the steps written (History::releaseStepsBefore): however many decisions it makes, the history
+/// holds at most about kStreamedStepsAtOnce steps plus the episodes' records. The bytes are those
+/// of runAll() then writeStepsCsv(). Returns the most History::memoryBytes() held at any time.
+std::size_t runWritingStepsCsv(Simulation& simulation, std::ostream& out);
 
 }  // namespace qnav

@@ -48,6 +48,14 @@ class History {
     /// pieces: core/formats/SavedRun.cpp).
     void appendEpisodesOf(const History& other);
 
+    /// Frees the step records before `index` that a reader has streamed out (whole chunks only,
+    /// never the latest; see ChunkedLog::releaseBefore): `qnav-cli run` writes steps.csv as it
+    /// goes and keeps only the episodes' records, so its memory stays flat however long it runs.
+    /// The released steps may not be read again; size() and every index stay as they were.
+    void releaseStepsBefore(std::size_t index) { steps_.releaseBefore(index); }
+    /// The first step still held (0 unless some were released).
+    std::size_t firstHeldStep() const { return steps_.firstHeld(); }
+
     /// Bytes held, for the memory budget.
     std::size_t memoryBytes() const;
 

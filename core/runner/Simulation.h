@@ -115,6 +115,8 @@ class Simulation {
     double tau() const { return agent_.tau(); }
     const QTable& qTable() const { return agent_.qTable(); }
     const History& history() const { return history_; }
+    /// History::releaseStepsBefore of this run's history (a caller that streamed the steps out).
+    void releaseStepsBefore(std::size_t index) { history_.releaseStepsBefore(index); }
     /// The current observation's sonar scan (all eight units), for drawing.
     const SonarScan& currentScan() const { return env_.observation().scan; }
     Pose2 robotPose() const { return env_.robotPose(); }

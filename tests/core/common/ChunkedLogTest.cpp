@@ -49,5 +49,29 @@ TEST(ChunkedLogTest, MemoryIsWholeChunksAndClearFreesThem) {
     EXPECT_EQ(log[0], 7.5);
 }
 
+TEST(ChunkedLogTest, ReleasingTheOldChunksKeepsIndicesAndFreesTheirMemory) {
+    ChunkedLog<double, 4> log;  // 16 records a chunk
+    for (int i = 0; i < 100; ++i)
+        log.push_back(i);
+    const std::size_t whole = log.memoryBytes();
+    log.releaseBefore(37);  // chunks 0 and 1 hold only records below 37
+    EXPECT_EQ(log.firstHeld(), 32u);
+    EXPECT_EQ(log.size(), 100u);
+    EXPECT_EQ(log[32], 32.0);
+    EXPECT_EQ(log[99], 99.0);
+    EXPECT_EQ(whole - log.memoryBytes(), 2 * 16 * sizeof(double));
+    log.releaseBefore(10);  // already released: nothing changes
+    EXPECT_EQ(log.firstHeld(), 32u);
+    log.releaseBefore(1000);  // never the last chunk, which the next record goes into
+    EXPECT_EQ(log.firstHeld(), 96u);
+    EXPECT_EQ(log.back(), 99.0);
+    log.push_back(100);
+    EXPECT_EQ(log[100], 100.0);
+    log.clear();
+    EXPECT_EQ(log.firstHeld(), 0u);
+    log.push_back(1);
+    EXPECT_EQ(log[0], 1.0);
+}
+
 }  // namespace
 }  // namespace qnav

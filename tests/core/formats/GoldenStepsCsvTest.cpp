@@ -12,6 +12,7 @@
 
 #include <cstdint>
 #include <cstdio>
+#include <sstream>
 #include <string>
 #include <string_view>
 
@@ -53,6 +54,37 @@ TEST(GoldenStepsCsv, TheSpiralWithSeed7Gives300PinnedRows) {
     EXPECT_EQ(csv.size(), 95705u);
     EXPECT_EQ(hex(fnv1a64(csv)), hex(kSpiralSeed7Steps300))
         << "steps.csv changed: if on purpose, pin the new hash (see the top of this file)";
+}
+
+// qnav-cli run writes steps.csv as the run goes and lets the steps written go: the same bytes as
+// the whole run written at its end, with the history never holding more than a stretch of steps.
+TEST(GoldenStepsCsv, WritingWhileRunningGivesTheSameBytesInBoundedMemory) {
+    const auto loaded = loadMazeFile(QNAV_MAZE_DIR "/spiral.json");
+    ASSERT_TRUE(loaded.ok());
+    SimulationParams params;
+    params.seed = 3;
+    params.episodes = 600;  // about 160,000 steps: several streamed stretches
+    Simulation whole(*loaded.value, params);
+    whole.runAll();
+    const std::string expected = stepsCsv(whole.history(), whole.encoder());
+    ASSERT_GT(whole.history().size(), 2 * kStreamedStepsAtOnce);
+
+    Simulation streamed(*loaded.value, params);
+    std::ostringstream out;
+    const std::size_t mostBytes = runWritingStepsCsv(streamed, out);
+    EXPECT_TRUE(out.str() == expected) << "the streamed steps.csv differs";
+    EXPECT_EQ(streamed.history().size(), whole.history().size());
+    EXPECT_GT(streamed.history().firstHeldStep(), 0u);  // steps were let go
+    // A stretch of steps (plus one chunk) and the episodes' records, not the whole run's steps.
+    const std::size_t episodesBytes =
+        whole.history().memoryBytes() - whole.history().steps().memoryBytes();
+    EXPECT_LT(mostBytes, (kStreamedStepsAtOnce + 2 * ChunkedLog<StepRecord>::kChunkSize) *
+                                 sizeof(StepRecord) +
+                             episodesBytes + 64 * 1024);
+    EXPECT_LT(mostBytes, whole.history().memoryBytes() / 2);
+    // summary.json reads only the episodes' records: they are all still there.
+    EXPECT_EQ(streamed.history().episodes().size(), whole.history().episodes().size());
+    EXPECT_EQ(streamed.qTable().values(), whole.qTable().values());
 }
 
 }  // namespace
