@@ -6,6 +6,7 @@ add_library(qnav_common STATIC
   GroupedDistances.h
   Action.h Action.cpp
   ChunkedLog.h
+  MappedChunkStore.h MappedChunkStore.cpp
   Fingerprint.h
   NameTable.h
   Issues.h Issues.cpp

@@ -56,6 +56,17 @@ class History {
     /// The first step still held (0 unless some were released).
     std::size_t firstHeldStep() const { return steps_.firstHeld(); }
 
+    /// Keeps at most about `residentBytes` of step records in resident memory from now on: the
+    /// older ones go into `store` (a file mapped into memory) and are read back from there when
+    /// asked for, exactly (ChunkedLog::useStore). The GUI's bounded memory.
+    void keepStepsResidentWithin(std::unique_ptr<MappedChunkStore> store,
+                                 std::size_t residentBytes) {
+        steps_.useStore(std::move(store),
+                        residentBytes / (ChunkedLog<StepRecord>::kChunkSize * sizeof(StepRecord)));
+    }
+    /// Sends the old steps out of resident memory again after a reader walked them.
+    void evictOldSteps() { steps_.evictOldChunks(); }
+
     /// Bytes held, for the memory budget.
     std::size_t memoryBytes() const;
 

@@ -20,6 +20,7 @@
 #include "core/runner/RunJournal.h"
 #include "core/runner/SimulationParams.h"
 
+#include <filesystem>
 #include <functional>
 #include <memory>
 
@@ -117,6 +118,16 @@ class Simulation {
     const History& history() const { return history_; }
     /// History::releaseStepsBefore of this run's history (a caller that streamed the steps out).
     void releaseStepsBefore(std::size_t index) { history_.releaseStepsBefore(index); }
+    /// History::keepStepsResidentWithin, the store's file made in `directory`, holding at most
+    /// `storeBytes`. Throws std::runtime_error naming the directory when it cannot (the history
+    /// stays on the heap).
+    void keepStepsResidentWithin(std::size_t residentBytes, const std::filesystem::path& directory,
+                                 std::size_t storeBytes = MappedChunkStore::kDefaultCapacityBytes) {
+        history_.keepStepsResidentWithin(std::make_unique<MappedChunkStore>(directory, storeBytes),
+                                         residentBytes);
+    }
+    /// History::evictOldSteps.
+    void evictOldSteps() { history_.evictOldSteps(); }
     /// The current observation's sonar scan (all eight units), for drawing.
     const SonarScan& currentScan() const { return env_.observation().scan; }
     Pose2 robotPose() const { return env_.robotPose(); }

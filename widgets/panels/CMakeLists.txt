@@ -13,5 +13,4 @@ add_library(qnav_panels STATIC
   ScenarioPanel.h ScenarioPanel.cpp
   CoreText.h
 )
-target_link_libraries(qnav_panels PUBLIC qnav_charts qnav_config Qt6::Widgets PRIVATE qnav_experiments
-                      qnav_warnings)
+target_link_libraries(qnav_panels PUBLIC qnav_charts qnav_config Qt6::Widgets PRIVATE qnav_warnings)

@@ -1,6 +1,5 @@
 #include "widgets/panels/ScenarioPanel.h"
 
-#include "core/experiments/RunAnalysis.h"
 #include "core/runner/History.h"
 #include "widgets/panels/CoreText.h"
 
@@ -8,8 +7,6 @@
 #include <QLocale>
 #include <QPushButton>
 #include <QVBoxLayout>
-
-#include <numeric>
 
 namespace qnav {
 
@@ -90,23 +87,53 @@ void ScenarioPanel::clearScenario() {
     refresh();
 }
 
-QStringList ScenarioPanel::runFigures() const {
+void ScenarioPanel::countNewSteps() const {
     const History& history = history_();
-    const EscapeSummary escapes = escapeSummary(history);
-    const int collisions =
-        std::accumulate(history.episodes().begin(), history.episodes().end(), 0,
-                        [](int sum, const EpisodeRecord& e) { return sum + e.collisions; });
-    const BackwardMoveSplit backward = backwardMovesAround(history, 150);
+    if (counts_.generation != history.generation() || counts_.steps > history.size())
+        counts_ = Counts{history.generation()};  // a new run
+    constexpr std::size_t kSplitStep = 150;      // the paper's "after 150 steps"
+    for (std::size_t i = counts_.steps; i < history.size(); ++i) {
+        const StepRecord& step = history.steps()[i];
+        const std::size_t episode = history.episodeOfStep(i);
+        if (step.action == Action::Backward)
+            ++(i < kSplitStep ? counts_.backwardBefore : counts_.backwardAfter);
+        if (step.action == Action::Left || step.action == Action::Right)
+            ++counts_.turns;
+        if (i > 0 && episode == counts_.lastEpisode) {
+            ++counts_.pairs;
+            if ((counts_.lastAction == Action::Left && step.action == Action::Right) ||
+                (counts_.lastAction == Action::Right && step.action == Action::Left))
+                ++counts_.alternations;
+        }
+        counts_.lastAction = step.action;
+        counts_.lastEpisode = episode;
+    }
+    counts_.steps = history.size();
+}
+
+QStringList ScenarioPanel::runFigures() const {
+    countNewSteps();
+    const History& history = history_();
+    int escaped = 0, collisions = 0;
+    for (const EpisodeRecord& e : history.episodes()) {
+        escaped += e.escaped ? 1 : 0;
+        collisions += e.collisions;
+    }
     const QLocale locale;
-    auto percent = [&](double fraction) { return locale.toString(100.0 * fraction, 'f', 0); };
-    return {
-        tr("Steps: %1").arg(locale.toString(static_cast<qulonglong>(history.size()))),
-        tr("Episodes escaped: %1 of %2").arg(escapes.escapedEpisodes).arg(escapes.episodes),
-        tr("Collisions: %1").arg(collisions),
-        tr("Backward moves: %1 up to step 150, %2 after").arg(backward.before).arg(backward.after),
-        tr("L-R alternations: %1 % of consecutive steps")
-            .arg(percent(turnAlternationFraction(history))),
-        tr("Turns (L or R): %1 % of steps").arg(percent(turnFraction(history)))};
+    auto percent = [&](double part, double whole) {
+        return locale.toString(whole > 0 ? 100.0 * part / whole : 0.0, 'f', 0);
+    };
+    return {tr("Steps: %1").arg(locale.toString(static_cast<qulonglong>(history.size()))),
+            tr("Episodes escaped: %1 of %2").arg(escaped).arg(history.episodes().size()),
+            tr("Collisions: %1").arg(collisions),
+            tr("Backward moves: %1 up to step 150, %2 after")
+                .arg(counts_.backwardBefore)
+                .arg(counts_.backwardAfter),
+            tr("L-R alternations: %1 % of consecutive steps")
+                .arg(percent(static_cast<double>(counts_.alternations),
+                             static_cast<double>(counts_.pairs))),
+            tr("Turns (L or R): %1 % of steps")
+                .arg(percent(counts_.turns, static_cast<double>(history.size())))};
 }
 
 void ScenarioPanel::showEvent(QShowEvent* event) {

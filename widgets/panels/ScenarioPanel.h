@@ -2,15 +2,17 @@
 // The loaded classroom scenario, kept beside the maze while it runs (the Scenario dock): its
 // title, what it shows and what to watch for, the same scenario on the command line, a button to
 // the chart its text points at (shown by itself when the scenario loads), and the figures its
-// claims are about, measured on the run as it goes (core/experiments/RunAnalysis.h): episodes
-// escaped, collisions, backward moves up to step 150 and after, L-R alternations, turns. The
-// figures refresh with the charts (LiveView::chartsRefreshed), at the same moment.
+// claims are about, measured on the run as it goes (as core/experiments/RunAnalysis.h counts them,
+// but step by step as the run grows): episodes escaped, collisions, backward moves up to step 150
+// and after, L-R alternations, turns. The figures refresh with the charts
+// (LiveView::chartsRefreshed), at the same moment.
 
 #include "core/config/Scenarios.h"
 #include "widgets/charts/HistoryCharts.h"
 
 #include <QWidget>
 
+#include <cstdint>
 #include <functional>
 #include <optional>
 
@@ -52,7 +54,21 @@ class ScenarioPanel : public QWidget {
     void chartRequested(HistoryCharts::Figure figure);
 
   private:
+    /// The figures' counts, taken from the steps recorded since the last time (a long run's old
+    /// steps are never read again: they may be out of memory, see History::
+    /// keepStepsResidentWithin).
+    struct Counts {
+        std::uint64_t generation = 0;
+        std::size_t steps = 0;  ///< steps counted
+        int backwardBefore = 0, backwardAfter = 0, turns = 0;
+        std::size_t pairs = 0, alternations = 0;
+        Action lastAction = Action::Forward;
+        std::size_t lastEpisode = 0;
+    };
+    void countNewSteps() const;
+
     HistorySource history_;
+    mutable Counts counts_;
     std::optional<std::string> name_;
     HistoryCharts::Figure figure_ = HistoryCharts::Figure::Actions;
     QLabel* title_ = nullptr;

@@ -412,6 +412,9 @@ void LiveView::refreshCharts(bool force) {
     parts_.charts->update(series_, sim.encoder(), figures);
     chartClock_.restart();
     emit chartsRefreshed();
+    // Whatever the readers brought back into memory of the old steps goes out again (the
+    // history's memory budget; one system call, nothing when there is no budget).
+    parts_.controller->evictOldSteps();
 }
 
 void LiveView::showStep(int index) {

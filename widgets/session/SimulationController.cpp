@@ -32,8 +32,30 @@ void SimulationController::clearRunCounters() {
     escapes_ = 0;
 }
 
+void SimulationController::setHistoryMemoryBudget(std::size_t residentBytes,
+                                                  const QString& directory,
+                                                  std::size_t storeBytes) {
+    historyBudgetBytes_ = residentBytes;
+    historyStoreBytes_ = storeBytes;
+    historyStoreDirectory_ = directory;
+    applyHistoryBudget(*simulation_);
+}
+
+void SimulationController::applyHistoryBudget(Simulation& simulation) {
+    if (historyBudgetBytes_ == 0)
+        return;
+    try {
+        simulation.keepStepsResidentWithin(
+            historyBudgetBytes_, historyStoreDirectory_.toStdString(), historyStoreBytes_);
+    } catch (const std::exception& e) {
+        // Nothing lost: the history stays in memory, as without a budget.
+        emit message(tr("The run's history stays in memory: %1").arg(QString::fromUtf8(e.what())));
+    }
+}
+
 void SimulationController::adoptSimulation(std::unique_ptr<Simulation> next) {
     next->setScanRear(true);
+    applyHistoryBudget(*next);
     simulation_ = std::move(next);
     clearAnimation();
 }
@@ -123,9 +145,24 @@ void SimulationController::setRunBlocker(const QString& reason) {
         pause();
 }
 
+bool SimulationController::historyFull() const {
+    return simulation_->history().steps().storeFull();
+}
+
+QString SimulationController::historyFullText() const {
+    return tr("the run's history is full (%L1 steps): save the experiment, or Reset learning to "
+              "start afresh")
+        .arg(static_cast<qulonglong>(simulation_->history().size()));
+}
+
 void SimulationController::run() {
     if (running_)
         return;
+    if (historyFull()) {
+        emit message(tr("Cannot run: %1").arg(historyFullText()));
+        emit runRefused();
+        return;
+    }
     if (!runBlocker_.isEmpty()) {
         emit message(tr("Cannot run: %1").arg(runBlocker_));
         emit runRefused();
@@ -232,6 +269,12 @@ bool SimulationController::decide(bool animate) {
                                       : simulation_->step({}, &lastDecision_);
     hasDecision_ = true;
     ++decisionsThisSecond_;
+    if (historyFull()) {
+        // Bounded: no more memory, no more disk. Nothing recorded is lost.
+        pause();
+        emit message(tr("Paused: %1").arg(historyFullText()));
+        return false;
+    }
     if (lastDecision_.terminated || lastDecision_.truncated) {
         if (lastDecision_.terminated)
             ++escapes_;

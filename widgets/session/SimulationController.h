@@ -101,6 +101,21 @@ class SimulationController : public QObject {
     /// Wall time the last frame spent simulating, milliseconds.
     double lastFrameWorkMs() const { return lastFrameWorkMs_; }
 
+    /// The memory budget of the run's history: at most `residentBytes` of step records stay in
+    /// resident memory, the older ones go into a file in `directory` mapped into memory, read
+    /// back exactly whenever the timeline, a chart zoom or an export asks (History::
+    /// keepStepsResidentWithin). Applies to this run from now on and to every later one; 0 keeps
+    /// everything in memory.
+    /// The file holds at most `storeBytes`: when it is full the run pauses and says so (Run then
+    /// refuses until Reset learning or another run), so neither memory nor disk grows further.
+    void setHistoryMemoryBudget(std::size_t residentBytes, const QString& directory,
+                                std::size_t storeBytes = MappedChunkStore::kDefaultCapacityBytes);
+    /// The history's store is full (see setHistoryMemoryBudget): why running is refused.
+    bool historyFull() const;
+    std::size_t historyMemoryBudget() const { return historyBudgetBytes_; }
+    /// Sends the history's old steps out of resident memory again (after a reader walked them).
+    void evictOldSteps() { simulation_->evictOldSteps(); }
+
   public slots:
     void run();
     void pause();
@@ -147,6 +162,12 @@ class SimulationController : public QObject {
 
     Maze maze_;
     QString mazePath_;
+    std::size_t historyBudgetBytes_ = 0;
+    std::size_t historyStoreBytes_ = 0;
+    QString historyStoreDirectory_;
+    QString historyFullText() const;
+    /// Puts the history budget on `simulation` (a message when the store cannot be made).
+    void applyHistoryBudget(Simulation& simulation);
     SimulationParams params_;
     std::unique_ptr<Simulation> simulation_;
     QTimer frameTimer_;

@@ -22,6 +22,7 @@
 #include <QAction>
 #include <QApplication>
 #include <QCloseEvent>
+#include <QDir>
 #include <QDockWidget>
 #include <QFileInfo>
 #include <QGuiApplication>
@@ -35,6 +36,7 @@
 #include <QScrollArea>
 #include <QSettings>
 #include <QSlider>
+#include <QStandardPaths>
 #include <QStatusBar>
 #include <QTableView>
 #include <QTextBrowser>
@@ -419,6 +421,17 @@ void MainWindow::restoreSettings() {
     const int fastest = static_cast<int>(SimulationController::speeds().size()) - 1;
     controller_->setSpeedIndex(
         std::min(settings.value("speed", controller_->speedIndex()).toInt(), fastest - 1));
+    // The run's history keeps at most this much in memory (the rest in a file of the cache
+    // folder, read back when asked for): an hour at full speed stays within the window's budget.
+    const qlonglong historyMb = std::clamp<qlonglong>(
+        settings.value("historyMemoryMB", kDefaultHistoryMemoryMB).toLongLong(), 0, 1 << 20);
+    QString cache = QStandardPaths::writableLocation(QStandardPaths::CacheLocation);
+    if (cache.isEmpty() || !QDir().mkpath(cache))
+        cache = QDir::tempPath();
+    const qlonglong storeMb = std::clamp<qlonglong>(
+        settings.value("historyStoreMB", kDefaultHistoryStoreMB).toLongLong(), 1, 1 << 26);
+    controller_->setHistoryMemoryBudget(static_cast<std::size_t>(historyMb) << 20, cache,
+                                        static_cast<std::size_t>(storeMb) << 20);
 }
 
 void MainWindow::fitToScreen() {

@@ -3,6 +3,10 @@
 
 #include <gtest/gtest.h>
 
+#include <filesystem>
+#include <fstream>
+#include <string>
+
 #include <algorithm>
 #include <numeric>
 
@@ -71,6 +75,64 @@ TEST(ChunkedLogTest, ReleasingTheOldChunksKeepsIndicesAndFreesTheirMemory) {
     EXPECT_EQ(log.firstHeld(), 0u);
     log.push_back(1);
     EXPECT_EQ(log[0], 1.0);
+}
+
+/// This process's resident memory in bytes (VmRSS of /proc/self/status): pages evicted from a
+/// shared file mapping leave it (they may stay in the kernel's page cache, which mincore would
+/// report, but they are no longer this process's).
+std::size_t residentBytes() {
+    std::ifstream status("/proc/self/status");
+    std::string key;
+    std::size_t kb = 0;
+    while (status >> key) {
+        if (key == "VmRSS:") {
+            status >> kb;
+            return kb * 1024;
+        }
+        status.ignore(1 << 12, '\n');
+    }
+    return 0;
+}
+
+// The GUI's bounded memory: with a store, the old chunks leave resident memory as the log grows
+// and come back unchanged when read; records never move.
+TEST(ChunkedLogTest, AStoredLogKeepsOnlyItsLastChunksResidentAndReadsTheOthersBack) {
+    struct Record {
+        double value;
+        long index;
+        char pad[48];  // 64 bytes: 4096 records a chunk are 64 pages
+    };
+    ChunkedLog<Record> log;
+    log.useStore(std::make_unique<MappedChunkStore>(std::filesystem::temp_directory_path()), 3);
+    constexpr std::size_t kChunk = ChunkedLog<Record>::kChunkSize;
+    constexpr std::size_t kChunkBytes = kChunk * sizeof(Record);
+    constexpr std::size_t kChunks = 40;  // 10 MB in all
+    std::vector<const Record*> addresses;
+    addresses.reserve(kChunks + 1);
+    const std::size_t before = residentBytes();
+    for (std::size_t i = 0; i < kChunks * kChunk + 5; ++i) {
+        log.push_back({static_cast<double>(i) * 0.5, static_cast<long>(i), {}});
+        if (i % kChunk == 0)
+            addresses.push_back(&log[i]);
+    }
+    // Only the window of 3 chunks (and the one just begun) stays resident, not the 40 written.
+    EXPECT_LT(residentBytes(), before + 12 * kChunkBytes);  // room for a sanitizer's shadow
+    EXPECT_EQ(log.memoryBytes() / kChunkBytes, 3u);
+    // Every record reads back exactly, from where it was written...
+    for (std::size_t i = 0; i < log.size(); ++i) {
+        ASSERT_EQ(log[i].index, static_cast<long>(i));
+        ASSERT_EQ(log[i].value, static_cast<double>(i) * 0.5);
+    }
+    for (std::size_t c = 0; c < addresses.size(); ++c)
+        EXPECT_EQ(&log[c * kChunk], addresses[c]) << "chunk " << c << " moved";
+    EXPECT_GT(residentBytes(), before + 30 * kChunkBytes);  // ... brought back in by reading
+    log.evictOldChunks();                                   // and out again
+    EXPECT_LT(residentBytes(), before + 12 * kChunkBytes);  // room for a sanitizer's shadow
+    EXPECT_EQ(log[0].index, 0);
+    log.clear();
+    EXPECT_TRUE(log.empty());
+    log.push_back({1.0, 1, {}});
+    EXPECT_EQ(log[0].index, 1);
 }
 
 }  // namespace

@@ -78,9 +78,9 @@ TEST(GoldenStepsCsv, WritingWhileRunningGivesTheSameBytesInBoundedMemory) {
     // A stretch of steps (plus one chunk) and the episodes' records, not the whole run's steps.
     const std::size_t episodesBytes =
         whole.history().memoryBytes() - whole.history().steps().memoryBytes();
-    EXPECT_LT(mostBytes, (kStreamedStepsAtOnce + 2 * ChunkedLog<StepRecord>::kChunkSize) *
-                                 sizeof(StepRecord) +
-                             episodesBytes + 64 * 1024);
+    EXPECT_LT(mostBytes,
+              (kStreamedStepsAtOnce + 2 * ChunkedLog<StepRecord>::kChunkSize) * sizeof(StepRecord) +
+                  episodesBytes + 64 * 1024);
     EXPECT_LT(mostBytes, whole.history().memoryBytes() / 2);
     // summary.json reads only the episodes' records: they are all still there.
     EXPECT_EQ(streamed.history().episodes().size(), whole.history().episodes().size());

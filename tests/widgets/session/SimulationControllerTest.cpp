@@ -4,6 +4,7 @@
 #include "tests/widgets/TestSupport.h"
 
 #include <QSignalSpy>
+#include <QTemporaryDir>
 #include <QtTest>
 
 using namespace qnav;
@@ -164,6 +165,32 @@ class SimulationControllerTest : public QObject {
         c.setRunBlocker({});
         c.run();
         QVERIFY(c.isRunning());
+    }
+
+    void aFullHistoryStorePausesTheRunAndSaysWhy() {
+        SimulationParams p;
+        p.episodes = 100000;
+        SimulationController c;
+        c.setParams(p);
+        c.setMaze(testing::bundledMaze(), "spiral.json");
+        QTemporaryDir store;
+        constexpr std::size_t kChunkBytes = ChunkedLog<StepRecord>::kChunkSize * sizeof(StepRecord);
+        // One chunk resident, three in the file: then the history is full.
+        c.setHistoryMemoryBudget(kChunkBytes, store.path(), 3 * kChunkBytes);
+        QSignalSpy message(&c, &SimulationController::message);
+        c.runSteps(100000);
+        const std::size_t stored = 3 * ChunkedLog<StepRecord>::kChunkSize;
+        QCOMPARE(c.simulation().history().size(), stored + 1);  // the step that found it full
+        QVERIFY(c.historyFull());
+        QVERIFY(!message.isEmpty() &&
+                message.last().at(0).toString().contains("the run's history is full"));
+        c.run();
+        QVERIFY(!c.isRunning());  // refused, and says so
+        QVERIFY(message.last().at(0).toString().startsWith("Cannot run"));
+        c.resetLearning();  // afresh: the store is empty again
+        QVERIFY(!c.historyFull());
+        c.runSteps(10);
+        QCOMPARE(c.simulation().history().size(), std::size_t(10));
     }
 
     void pausesWhenTheEpisodesAreDone() {

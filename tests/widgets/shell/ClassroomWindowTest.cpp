@@ -24,6 +24,7 @@
 #include <QDoubleSpinBox>
 #include <QLabel>
 #include <QLineEdit>
+#include <QTemporaryDir>
 #include <QTextBrowser>
 #include <QTextDocument>
 #include <QValueAxis>
@@ -233,6 +234,41 @@ class ClassroomWindowTest : public QObject {
         const auto steps = window.controller()->simulation().history().size();
         QVERIFY2(figures->text().contains(QString("Steps: %1").arg(steps)),
                  qPrintable(figures->text()));
+    }
+
+    void scrubbingAnEarlyStepPastTheMemoryBudgetShowsItExactly() {
+        MainWindow window;
+        QVERIFY(window.files()->openMaze(QString(QNAV_MAZE_DIR) + "/spiral.json", nullptr, true));
+        window.show();
+        QTemporaryDir store;
+        // One chunk of steps in memory: an early step of a long run lives only in the file.
+        window.controller()->setHistoryMemoryBudget(
+            ChunkedLog<StepRecord>::kChunkSize * sizeof(StepRecord), store.path());
+        SimulationParams params = window.controller()->params();
+        params.episodes = 200;
+        window.controller()->setParams(params);
+        window.controller()->resetLearning();
+        window.controller()->runSteps(40000);
+        const History& history = window.controller()->simulation().history();
+        QCOMPARE(history.size(), std::size_t(40000));
+        QVERIFY(history.steps().usesStore());
+        QVERIFY(history.memoryBytes() < 40000 * sizeof(StepRecord) / 4);  // within the budget
+        // The same run made by hand, all in memory: what step 100 was.
+        Simulation twin(window.controller()->maze(), params);
+        twin.setScanRear(true);
+        for (int i = 0; i < 100; ++i)
+            twin.step({});
+        const StepRecord& recorded = twin.history().steps()[99];
+        window.liveView()->showStep(99);
+        const Pose2 drawn = window.mazeScene()->robot()->snapshot().pose;
+        QCOMPARE(drawn.positionM.x(), static_cast<double>(recorded.xM));
+        QCOMPARE(drawn.positionM.y(), static_cast<double>(recorded.yM));
+        QCOMPARE(window.actionValueModel()->snapshot().currentState,
+                 static_cast<int>(recorded.state));
+        QCOMPARE(window.actionValueModel()->snapshot().q.values(), twin.qTable().values());
+        QVERIFY2(textOf(window, "statusText").startsWith("Replaying step 100 of 40000"),
+                 qPrintable(textOf(window, "statusText")));
+        window.liveView()->goLive();
     }
 
     void theRunKeysNeverMakeAHiddenStepDuringAReplay() {
