@@ -284,6 +284,17 @@ class AriaMapImporter {
         if (!position)
             return;
         if (isGoal) {
+            // The exit is a square around the goal: all of it must fit in a maze file, or the
+            // imported maze could not be saved and opened again.
+            const double reachM = kMaxMazeCoordinateM - kAriaGoalSquareM / 2.0;
+            if (std::abs(position->x()) > reachM || std::abs(position->y()) > reachM) {
+                issues_.error(place, "the goal's exit square (" +
+                                         formatSixSignificantDigits(kAriaGoalSquareM) +
+                                         " m wide) would reach beyond the +-" +
+                                         formatSixSignificantDigits(kMaxMazeCoordinateM) +
+                                         " m of a maze file");
+                return;
+            }
             if (goal_) {
                 issues_.warning(place,
                                 "another goal: the exit is around the first, at " + goalPlace_);

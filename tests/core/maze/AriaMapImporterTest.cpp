@@ -69,6 +69,28 @@ TEST(AriaImport, AcceptsAPlainGoalAndLinesWithoutHeaderCounts) {
     EXPECT_TRUE(result.value->exit.contains({2.5, 0.0}));
 }
 
+// Found by fuzz_aria_map: a goal within the coordinate limit whose 0.8 m exit square reaches
+// past it gave a maze that imported but could not be saved and opened again.
+TEST(AriaImport, AGoalWhoseExitWouldPassTheCoordinateLimitIsAnError) {
+    const std::string text =
+        "2D-Map\n"
+        "Cairn: Goal 2500 999800 0 \"\" ICON \"g\"\n"
+        "LINES\n"
+        "-1000 -1000 3000 -1000\n";
+    const auto result = importAriaMap(text);
+    ASSERT_FALSE(result.ok());
+    const auto goal = std::find_if(result.issues.begin(), result.issues.end(),
+                                   [](const Issue& i) { return mentions(i, "exit square"); });
+    ASSERT_NE(goal, result.issues.end()) << describe(result);
+    EXPECT_EQ(goal->place, "line 2, column 1");
+    // Just inside: the square's edge on the limit is accepted.
+    const std::string inside =
+        "2D-Map\nCairn: Goal 2500 999600 0 \"\" ICON \"g\"\nLINES\n-1000 -1000 3000 -1000\n";
+    const auto accepted = importAriaMap(inside);
+    ASSERT_TRUE(accepted.ok()) << describe(accepted);
+    EXPECT_NEAR(accepted.value->exit.maxM.y(), 1000.0, 1e-9);
+}
+
 TEST(AriaImport, ANumLinesMismatchIsAWarning) {
     std::string text = kAriaMap;
     text.replace(text.find("NumLines: 4"), 11, "NumLines: 5");
