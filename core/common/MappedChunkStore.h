@@ -39,7 +39,6 @@ class MappedChunkStore {
     /// Empties the store (its memory may not be read again).
     void reset();
 
-    std::size_t usedBytes() const { return usedBytes_; }
     static std::size_t pageBytes();
 
   private:

@@ -112,7 +112,6 @@ class SimulationController : public QObject {
                                 std::size_t storeBytes = MappedChunkStore::kDefaultCapacityBytes);
     /// The history's store is full (see setHistoryMemoryBudget): why running is refused.
     bool historyFull() const;
-    std::size_t historyMemoryBudget() const { return historyBudgetBytes_; }
     /// Sends the history's old steps out of resident memory again (after a reader walked them).
     void evictOldSteps() { simulation_->evictOldSteps(); }
 
