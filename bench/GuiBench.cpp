@@ -125,10 +125,13 @@ const History& realHistory(std::size_t count) {
 /// Copies the steps [0, count) of `source` into a fresh history with the same episodes.
 void copyPrefix(const History& source, std::size_t count, History& target) {
     target.clear();
+    QTableCursor before(source);  // the table each episode began with
     for (const auto& e : source.episodes()) {
         if (e.firstStep >= count)
             break;
-        target.beginEpisode(e.episode, e.initialQ);
+        if (e.firstStep > 0)
+            before.seek(e.firstStep - 1);
+        target.beginEpisode(e.episode, before.table());
         for (std::size_t i = e.firstStep; i < std::min(count, e.firstStep + e.stepCount); ++i)
             target.append(source.steps()[i]);
     }
@@ -158,6 +161,7 @@ void chartRefresh(benchmark::State& state, const History& source, HistoryCharts:
     std::size_t next = kSteps;
     double updateMs = 0, renderMs = 0;
     std::vector<double> refreshMs;
+    QTableCursor before(source);
     for (auto _ : state) {
         QElapsedTimer t;
         t.start();
@@ -165,7 +169,8 @@ void chartRefresh(benchmark::State& state, const History& source, HistoryCharts:
             if (growing.episodes().size() < source.episodes().size() &&
                 next == source.episodes()[growing.episodes().size()].firstStep) {
                 const auto& e = source.episodes()[growing.episodes().size()];
-                growing.beginEpisode(e.episode, e.initialQ);
+                before.seek(e.firstStep - 1);
+                growing.beginEpisode(e.episode, before.table());
             }
             growing.append(source.steps()[next++]);
         }

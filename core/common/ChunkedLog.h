@@ -12,6 +12,7 @@
 #include "core/common/MappedChunkStore.h"
 
 #include <algorithm>
+#include <compare>
 #include <cstddef>
 #include <iterator>
 #include <memory>
@@ -25,9 +26,10 @@ class ChunkedLog {
   public:
     static constexpr std::size_t kChunkSize = std::size_t{1} << kChunkBits;
 
+    /// Random access, so that std::upper_bound and friends search a log in O(log n).
     class const_iterator {
       public:
-        using iterator_category = std::forward_iterator_tag;
+        using iterator_category = std::random_access_iterator_tag;
         using value_type = T;
         using difference_type = std::ptrdiff_t;
         using pointer = const T*;
@@ -36,17 +38,36 @@ class ChunkedLog {
         const_iterator(const ChunkedLog* log, std::size_t index) : log_(log), index_(index) {}
         reference operator*() const { return (*log_)[index_]; }
         pointer operator->() const { return &(*log_)[index_]; }
-        const_iterator& operator++() {
-            ++index_;
-            return *this;
-        }
+        reference operator[](difference_type n) const { return *(*this + n); }
+        const_iterator& operator++() { return *this += 1; }
         const_iterator operator++(int) {
             const_iterator before = *this;
-            ++index_;
+            ++*this;
             return before;
         }
-        bool operator==(const const_iterator& other) const { return index_ == other.index_; }
-        bool operator!=(const const_iterator& other) const { return index_ != other.index_; }
+        const_iterator& operator--() { return *this -= 1; }
+        const_iterator operator--(int) {
+            const_iterator before = *this;
+            --*this;
+            return before;
+        }
+        const_iterator& operator+=(difference_type n) {
+            index_ = static_cast<std::size_t>(static_cast<difference_type>(index_) + n);
+            return *this;
+        }
+        const_iterator& operator-=(difference_type n) { return *this += -n; }
+        friend const_iterator operator+(const_iterator i, difference_type n) { return i += n; }
+        friend const_iterator operator+(difference_type n, const_iterator i) { return i += n; }
+        friend const_iterator operator-(const_iterator i, difference_type n) { return i -= n; }
+        friend difference_type operator-(const const_iterator& a, const const_iterator& b) {
+            return static_cast<difference_type>(a.index_) - static_cast<difference_type>(b.index_);
+        }
+        friend bool operator==(const const_iterator& a, const const_iterator& b) {
+            return a.index_ == b.index_;
+        }
+        friend auto operator<=>(const const_iterator& a, const const_iterator& b) {
+            return a.index_ <=> b.index_;
+        }
 
       private:
         const ChunkedLog* log_ = nullptr;
@@ -59,6 +80,8 @@ class ChunkedLog {
         chunks_.back()[size_ & (kChunkSize - 1)] = value;
         ++size_;
     }
+    /// Removes the last record (its slot is reused by the next push_back).
+    void pop_back() { --size_; }
     void clear() {
         chunks_.clear();
         owned_.clear();
@@ -117,6 +140,9 @@ class ChunkedLog {
         return chunks_[index >> kChunkBits][index & (kChunkSize - 1)];
     }
     const T& back() const { return (*this)[size_ - 1]; }
+    /// The last record, to complete it: the last chunk is always resident.
+    T& back() { return chunks_[(size_ - 1) >> kChunkBits][(size_ - 1) & (kChunkSize - 1)]; }
+    const T& front() const { return (*this)[0]; }
     const_iterator begin() const { return {this, 0}; }
     const_iterator end() const { return {this, size_}; }
     /// Bytes held in resident memory: whole heap chunks, the resident window of stored chunks,

@@ -1,18 +1,50 @@
 #include "core/common/Rng.h"
 
+#include <charconv>
 #include <cmath>
 #include <sstream>
 
 namespace qnav {
 
+std::string Rng::State::engineText() const {
+    std::string text;
+    text.reserve(engineWords.size() * 21);
+    for (std::size_t i = 0; i < engineWords.size(); ++i) {
+        if (i > 0)
+            text += ' ';
+        text += std::to_string(engineWords[i]);
+    }
+    return text;
+}
+
+std::optional<std::vector<std::uint64_t>> Rng::State::parseEngineText(std::string_view text) {
+    std::vector<std::uint64_t> words;
+    const char* at = text.data();
+    const char* const end = text.data() + text.size();
+    auto isSpace = [](char c) { return c == ' ' || c == '\t' || c == '\n' || c == '\r'; };
+    for (;;) {
+        while (at != end && isSpace(*at))
+            ++at;
+        if (at == end)
+            return words;
+        std::uint64_t word = 0;
+        const auto [next, error] = std::from_chars(at, end, word);
+        if (error != std::errc() || (next != end && !isSpace(*next)))
+            return std::nullopt;
+        words.push_back(word);
+        at = next;
+    }
+}
+
 Rng::State Rng::state() const {
     std::ostringstream out;
     out << engine_;
-    return {out.str(), hasSpareNormal_, spareNormal_};
+    // The words of the library's own text: whatever it writes, setState reads back.
+    return {*State::parseEngineText(out.str()), hasSpareNormal_, spareNormal_};
 }
 
 bool Rng::setState(const State& state) {
-    std::istringstream in(state.engine);
+    std::istringstream in(state.engineText());
     std::mt19937_64 engine;
     in >> engine;
     if (in.fail())

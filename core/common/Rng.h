@@ -5,9 +5,12 @@
 // promises the same bytes for the same seed.
 
 #include <cstdint>
+#include <optional>
 #include <random>
 #include <span>
 #include <string>
+#include <string_view>
+#include <vector>
 
 namespace qnav {
 
@@ -21,17 +24,24 @@ class Rng {
     }
 
     /// Everything the generator will draw from: the engine's state as the C++ standard library
-    /// writes a std::mt19937_64 (operator<<: its 312 state words in decimal), and the spare
-    /// normal variate. A run's checkpoints keep it, so that the run goes on from there exactly.
+    /// writes a std::mt19937_64 (operator<<: libstdc++ writes its 312 state words and its
+    /// position), word by word, and the spare normal variate. A run's checkpoints keep it, so
+    /// that the run goes on from there exactly. Kept as numbers (2.5 KB) rather than the text
+    /// (about 6 KB), since a long run keeps many.
     struct State {
-        std::string engine;
+        std::vector<std::uint64_t> engineWords;
         bool hasSpareNormal = false;
         double spareNormal = 0.0;
         bool operator==(const State&) const = default;
+        /// The engine's words as operator<< writes them (decimal, one space between): the
+        /// form files keep.
+        std::string engineText() const;
+        /// The words of such a text; nullopt when it is not whole numbers separated by spaces.
+        static std::optional<std::vector<std::uint64_t>> parseEngineText(std::string_view text);
     };
     State state() const;
     /// Puts back a state() (of the same standard library); false, and nothing changes, when
-    /// `state.engine` is not one.
+    /// `state.engineWords` are not one.
     bool setState(const State& state);
 
     /// Raw 64 bits.

@@ -31,7 +31,7 @@ void forEachTable(const History& history,
                                            const std::vector<double>& q, const StepRecord*)>& row) {
     if (history.episodes().empty())
         return;
-    row(0, history.episodes().front().episode, history.episodes().front().initialQ, nullptr);
+    row(0, history.episodes().front().episode, history.startTables().front().values, nullptr);
     for (QTableCursor cursor(history); cursor.advance();)
         row(cursor.stepsWalked(), cursor.episode().episode, cursor.table(), &cursor.step());
 }
@@ -71,7 +71,7 @@ std::string trajectoryCsv(const History& history, std::size_t episodeIndex) {
             const StepRecord& next = steps[episode.firstStep + k];
             row(k, next.xM, next.yM, next.headingDeg, step);
         } else {
-            const Pose2& end = episode.finalPose;
+            const Pose2 end = episode.finalPose();
             const double heading = wrappedHeadingDeg(end.headingRad);
             row(k, static_cast<float>(end.positionM.x()), static_cast<float>(end.positionM.y()),
                 static_cast<float>(heading), step);

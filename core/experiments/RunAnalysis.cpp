@@ -65,7 +65,7 @@ std::vector<double> trailingQRange(const History& history, int windowSteps) {
     if (history.episodes().empty())
         return ranges;
     ranges.reserve(history.size());
-    WindowRange window(history.episodes().front().initialQ.size(),
+    WindowRange window(history.startTables().front().values.size(),
                        static_cast<std::size_t>(windowSteps));
     for (QTableCursor cursor(history); cursor.advance();)
         ranges.push_back(window.push(cursor.stepsWalked() - 1, cursor.table()));
@@ -159,7 +159,7 @@ std::size_t greedyPolicySettleStep(const History& history) {
     GreedyTracker tracker;
     if (history.episodes().empty())
         return 0;
-    tracker.push(history.episodes().front().initialQ);
+    tracker.push(history.startTables().front().values);
     for (QTableCursor cursor(history); cursor.advance();)
         tracker.push(cursor.table());
     return tracker.settleStep();

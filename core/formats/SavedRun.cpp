@@ -133,7 +133,7 @@ json checkpointToJson(const RunCheckpoint& c) {
             {"q_table", c.qTable},
             {"tau", c.tau},
             {"rng",
-             {{"engine", c.rng.engine},
+             {{"engine", c.rng.engineText()},
               {"has_spare_normal", c.rng.hasSpareNormal},
               {"spare_normal", c.rng.spareNormal}}}};
 }
@@ -180,10 +180,13 @@ std::optional<Issue> readCheckpoint(const json& value, const std::string& place,
     if (const json* rng = in.member("rng")) {
         ObjectReader state(*rng, place + "/rng");
         const json* engine = state.member("engine");
-        if (engine && engine->is_string())
-            c.rng.engine = engine->get<std::string>();
+        const auto words = engine && engine->is_string()
+                               ? Rng::State::parseEngineText(engine->get<std::string>())
+                               : std::nullopt;
+        if (words)
+            c.rng.engineWords = *words;
         else if (engine)
-            state.fail("/engine", "expected the generator's state as text");
+            state.fail("/engine", "expected the generator's state as text of whole numbers");
         const json* spare = state.member("has_spare_normal");
         if (spare && spare->is_boolean())
             c.rng.hasSpareNormal = spare->get<bool>();
@@ -209,12 +212,16 @@ json savedRunToJson(const SavedRun& run) {
         inputs.push_back(inputToJson(input));
     for (const RunCheckpoint& c : run.journal.checkpoints)
         checkpoints.push_back(checkpointToJson(c));
-    return {{"steps", run.steps},
-            {"q_table", run.qTable},
-            {"tau", run.tau},
-            {"learning_run", paramsToJson(run.journal.learningRun)},
-            {"inputs", std::move(inputs)},
-            {"checkpoints", std::move(checkpoints)}};
+    json out = {{"steps", run.steps},
+                {"q_table", run.qTable},
+                {"tau", run.tau},
+                {"learning_run", paramsToJson(run.journal.learningRun)},
+                {"inputs", std::move(inputs)},
+                {"checkpoints", std::move(checkpoints)}};
+    // Only a journal thinned out says so (the files of shorter runs keep their bytes).
+    if (run.journal.checkpointSpacingSteps != RunJournal::kCheckpointSteps)
+        out["checkpoint_spacing_steps"] = run.journal.checkpointSpacingSteps;
+    return out;
 }
 
 Result<SavedRun> savedRunFromJson(const json& value) {
@@ -224,6 +231,15 @@ Result<SavedRun> savedRunFromJson(const json& value) {
     run.qTable = in.reals("q_table");
     run.tau = in.real("tau");
     run.journal.learningRun = in.params("learning_run");
+    if (value.is_object() && value.contains("checkpoint_spacing_steps")) {
+        const std::size_t spacing = in.count("checkpoint_spacing_steps");
+        // kCheckpointSteps times a power of two, as a journal thins out.
+        const std::size_t times = spacing / RunJournal::kCheckpointSteps;
+        if (in.ok() && (spacing % RunJournal::kCheckpointSteps != 0 || times == 0 ||
+                        (times & (times - 1)) != 0))
+            in.fail("/checkpoint_spacing_steps", "expected 4096 times a power of two");
+        run.journal.checkpointSpacingSteps = spacing;
+    }
     const json* inputs = in.member("inputs");
     const json* checkpoints = in.member("checkpoints");
     if (!in.ok())

@@ -8,14 +8,58 @@ void History::clear() {
     ++generation_;
     steps_.clear();
     episodes_.clear();
+    startTables_.clear();
+    startTableSpacingSteps_ = policy_.spacingSteps;
+    periodicStartTables_ = 0;
+    discardedFedTable_ = false;
 }
 
-void History::beginEpisode(int episode, const std::vector<double>& initialQ) {
+void History::beginEpisode(int episode, const std::vector<double>& startTable, bool fed) {
     EpisodeRecord record;
     record.episode = episode;
     record.firstStep = steps_.size();
-    record.initialQ = initialQ;
-    episodes_.push_back(std::move(record));
+    episodes_.push_back(record);
+    fed = fed || discardedFedTable_ || startTables_.empty();
+    discardedFedTable_ = false;
+    const std::size_t sinceKept =
+        startTables_.empty()
+            ? steps_.size()
+            : steps_.size() - episodes_[startTables_.back().episodeIndex].firstStep;
+    if (fed || sinceKept >= startTableSpacingSteps_)
+        keepStartTable(startTable, fed);
+}
+
+void History::keepStartTable(const std::vector<double>& table, bool fed) {
+    const std::size_t index = episodes_.size() - 1;
+    if (!startTables_.empty() && startTables_.back().episodeIndex == index) {
+        StartTable& kept = startTables_.back();
+        if (fed && !kept.fed)
+            --periodicStartTables_;
+        kept.fed = kept.fed || fed;
+        kept.values = table;
+        return;
+    }
+    startTables_.push_back({.episodeIndex = index, .fed = fed, .values = table});
+    if (fed)
+        return;
+    if (++periodicStartTables_ <= policy_.maxPeriodic)
+        return;
+    // Every other periodic table goes (the first of them stays): a cursor then walks at most
+    // twice as far, and the tables' memory stays bounded however long the run.
+    bool drop = false;
+    std::erase_if(startTables_, [&drop](const StartTable& t) {
+        if (t.fed)
+            return false;
+        drop = !drop;
+        return !drop;
+    });
+    periodicStartTables_ = static_cast<std::size_t>(std::count_if(
+        startTables_.begin(), startTables_.end(), [](const StartTable& t) { return !t.fed; }));
+    startTableSpacingSteps_ *= 2;
+}
+
+void History::feedStartTable(const std::vector<double>& table) {
+    keepStartTable(table, true);
 }
 
 void History::append(const StepRecord& step) {
@@ -24,32 +68,67 @@ void History::append(const StepRecord& step) {
 }
 
 void History::discardEmptyEpisode() {
-    if (!episodes_.empty() && episodes_.back().stepCount == 0)
-        episodes_.pop_back();
+    if (episodes_.empty() || episodes_.back().stepCount != 0)
+        return;
+    const std::size_t index = episodes_.size() - 1;
+    if (!startTables_.empty() && startTables_.back().episodeIndex == index) {
+        // The episode begun again in its place begins with the table it would have had.
+        discardedFedTable_ = startTables_.back().fed;
+        if (!startTables_.back().fed)
+            --periodicStartTables_;
+        startTables_.pop_back();
+    }
+    episodes_.pop_back();
 }
 
-void History::restoreEpisode(EpisodeRecord episode, std::span<const StepRecord> steps) {
-    episode.firstStep = steps_.size();
-    episode.stepCount = steps.size();
-    for (const StepRecord& step : steps)
-        steps_.push_back(step);
-    episodes_.push_back(std::move(episode));
+const StartTable& History::startTableAtOrBefore(std::size_t episodeIndex) const {
+    const auto after =
+        std::upper_bound(startTables_.begin(), startTables_.end(), episodeIndex,
+                         [](std::size_t i, const StartTable& t) { return i < t.episodeIndex; });
+    return after == startTables_.begin() ? startTables_.front() : *(after - 1);
+}
+
+const std::vector<double>* History::startTableOf(std::size_t episodeIndex) const {
+    if (startTables_.empty())
+        return nullptr;
+    const StartTable& kept = startTableAtOrBefore(episodeIndex);
+    return kept.episodeIndex == episodeIndex ? &kept.values : nullptr;
 }
 
 void History::appendEpisodesOf(const History& other) {
+    const std::size_t episodeOffset = episodes_.size();
     for (EpisodeRecord episode : other.episodes_) {
         const std::size_t first = episode.firstStep;
         episode.firstStep = steps_.size();
         for (std::size_t i = first; i < first + episode.stepCount; ++i)
             steps_.push_back(other.steps_[i]);
-        episodes_.push_back(std::move(episode));
+        episodes_.push_back(episode);
+    }
+    // The other history's first table starts a stretch of its own: kept as fed.
+    for (const StartTable& t : other.startTables_) {
+        const bool fed = t.fed || startTables_.empty();
+        startTables_.push_back(
+            {.episodeIndex = t.episodeIndex + episodeOffset, .fed = fed, .values = t.values});
+        if (!fed)
+            ++periodicStartTables_;
     }
 }
 
+void History::keepResidentWithin(std::unique_ptr<MappedChunkStore> stepStore,
+                                 std::unique_ptr<MappedChunkStore> episodeStore,
+                                 std::size_t residentBytes) {
+    constexpr std::size_t kStepChunkBytes = ChunkedLog<StepRecord>::kChunkSize * sizeof(StepRecord);
+    steps_.useStore(std::move(stepStore), residentBytes / kStepChunkBytes);
+    // A few thousand recent episodes stay resident: the charts and the scenario figures read
+    // the latest ones as the run goes.
+    episodes_.useStore(std::move(episodeStore), 4);
+}
+
 std::size_t History::memoryBytes() const {
-    std::size_t bytes = steps_.memoryBytes() + episodes_.capacity() * sizeof(EpisodeRecord);
-    for (const auto& e : episodes_)
-        bytes += e.initialQ.capacity() * sizeof(double);
+    std::size_t bytes = steps_.memoryBytes() + episodes_.memoryBytes() +
+                        startTables_.capacity() * sizeof(StartTable);
+    for (const auto& t : startTables_)
+        bytes += t.values.capacity() * sizeof(double);
     return bytes;
 }
 

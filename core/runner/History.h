@@ -2,6 +2,15 @@
 // Everything a run has done: a compact record per step and a record per episode. Owned by the
 // Simulation; readers (CSV writer, GUI charts and timeline) take a const reference and walk it
 // with a QTableCursor, which rebuilds the Q-table after each step.
+//
+// The Q-table an episode began with is the table after the previous episode's last step, unless
+// one was put in (Simulation::setQTable) or the history begins there; so whole tables are kept
+// only at those episodes ("fed" tables, all kept) and, so that a cursor can start near any step,
+// now and then at others (at least every startTableSpacingSteps() steps; when there would be more
+// than 1024 of them, every other one goes and the spacing doubles: about 150 KB of tables for
+// any run, and a cursor never walks further than the spacing plus an episode). Both logs
+// have fixed-size records, so a history of any length can keep its old ones out of resident
+// memory (keepResidentWithin): what stays on the heap no longer grows with the run.
 
 #include "core/common/ChunkedLog.h"
 #include "core/common/Geometry.h"
@@ -9,40 +18,77 @@
 
 #include <cstddef>
 #include <cstdint>
+#include <memory>
 #include <span>
 #include <vector>
 
 namespace qnav {
 
+/// Plain bytes (trivially copyable), so that old episodes can live in a mapped store.
 struct EpisodeRecord {
-    int episode = 1;            ///< 1-based
+    int episode = 1;  ///< 1-based
+    bool escaped = false;
+    bool finished = false;      ///< escaped or truncated
     std::size_t firstStep = 0;  ///< index into History::steps()
     std::size_t stepCount = 0;
-    bool escaped = false;
-    bool finished = false;  ///< escaped or truncated
     int collisions = 0;
     int backwardMoves = 0;
-    std::vector<double> initialQ;  ///< the Q-table (row-major) when the episode began
-    Pose2 finalPose;               ///< pose after its last step
+    /// The pose after its last step (kept as numbers: Eigen's vector is not plain bytes).
+    double finalXM = 0.0, finalYM = 0.0, finalHeadingRad = 0.0;
+    Pose2 finalPose() const { return {Vec2(finalXM, finalYM), finalHeadingRad}; }
+    void setFinalPose(const Pose2& pose) {
+        finalXM = pose.positionM.x();
+        finalYM = pose.positionM.y();
+        finalHeadingRad = pose.headingRad;
+    }
+};
+
+/// The Q-table (row-major) an episode began with, kept for some episodes (see above).
+struct StartTable {
+    std::size_t episodeIndex = 0;  ///< 0-based, into History::episodes()
+    bool fed = false;              ///< put in, or the history's first: never thinned out
+    std::vector<double> values;
 };
 
 class History {
   public:
+    /// How often starting tables are kept besides the fed ones (see above); tests choose
+    /// small numbers to see the thinning without millions of steps.
+    struct StartTablePolicy {
+        std::size_t spacingSteps = 4096;
+        std::size_t maxPeriodic = 1024;
+    };
+    History() = default;
+    explicit History(StartTablePolicy policy)
+        : policy_(policy), startTableSpacingSteps_(policy.spacingSteps) {}
+
     const ChunkedLog<StepRecord>& steps() const { return steps_; }
-    const std::vector<EpisodeRecord>& episodes() const { return episodes_; }
+    using EpisodeLog = ChunkedLog<EpisodeRecord, 10>;
+    const EpisodeLog& episodes() const { return episodes_; }
     std::size_t size() const { return steps_.size(); }
 
     void clear();
     /// Changes on every clear(), so that a reader following the history knows to start again.
     std::uint64_t generation() const { return generation_; }
-    void beginEpisode(int episode, const std::vector<double>& initialQ);
+    /// Begins an episode whose Q-table is `startTable`; `fed` when that table was put in since
+    /// the last step (it is not the previous episode's last table), so it must be kept.
+    void beginEpisode(int episode, const std::vector<double>& startTable, bool fed = false);
+    /// The running episode (no step yet) begins with `table` instead: one was put in.
+    void feedStartTable(const std::vector<double>& table);
     void append(const StepRecord& step);
     EpisodeRecord& currentEpisode() { return episodes_.back(); }
     /// Drops the last episode if it has no step (an episode restarted before its first step).
     void discardEmptyEpisode();
-    /// Puts back a recorded episode and its steps as they were (reading a saved session): its
-    /// firstStep and stepCount become those of `steps` appended here.
-    void restoreEpisode(EpisodeRecord episode, std::span<const StepRecord> steps);
+
+    /// The kept starting tables, in episode order (the first episode's is always among them).
+    const std::vector<StartTable>& startTables() const { return startTables_; }
+    /// The last kept starting table of episode `episodeIndex` or an earlier one (needs an
+    /// episode): a QTableCursor walks on from there.
+    const StartTable& startTableAtOrBefore(std::size_t episodeIndex) const;
+    /// The starting table kept for episode `episodeIndex`, or nullptr.
+    const std::vector<double>* startTableOf(std::size_t episodeIndex) const;
+    /// The steps from one periodic table to the next now: the policy's, doubled at each thinning.
+    std::size_t startTableSpacingSteps() const { return startTableSpacingSteps_; }
 
     /// Puts `other`'s episodes and their steps after these, as they were (a run re-created in
     /// pieces: core/formats/SavedRun.cpp).
@@ -56,16 +102,19 @@ class History {
     /// The first step still held (0 unless some were released).
     std::size_t firstHeldStep() const { return steps_.firstHeld(); }
 
-    /// Keeps at most about `residentBytes` of step records in resident memory from now on: the
-    /// older ones go into `store` (a file mapped into memory) and are read back from there when
-    /// asked for, exactly (ChunkedLog::useStore). The GUI's bounded memory.
-    void keepStepsResidentWithin(std::unique_ptr<MappedChunkStore> store,
-                                 std::size_t residentBytes) {
-        steps_.useStore(std::move(store),
-                        residentBytes / (ChunkedLog<StepRecord>::kChunkSize * sizeof(StepRecord)));
+    /// Keeps at most about `residentBytes` of step and episode records in resident memory from
+    /// now on: the older ones go into the stores (files mapped into memory) and are read back
+    /// from there when asked for, exactly (ChunkedLog::useStore). The GUI's bounded memory.
+    void keepResidentWithin(std::unique_ptr<MappedChunkStore> stepStore,
+                            std::unique_ptr<MappedChunkStore> episodeStore,
+                            std::size_t residentBytes);
+    /// A store ran out of room: later records are on the heap.
+    bool storeFull() const { return steps_.storeFull() || episodes_.storeFull(); }
+    /// Sends the old records out of resident memory again after a reader walked them.
+    void evictOldRecords() {
+        steps_.evictOldChunks();
+        episodes_.evictOldChunks();
     }
-    /// Sends the old steps out of resident memory again after a reader walked them.
-    void evictOldSteps() { steps_.evictOldChunks(); }
 
     /// Bytes held, for the memory budget.
     std::size_t memoryBytes() const;
@@ -74,8 +123,16 @@ class History {
     std::size_t episodeOfStep(std::size_t index) const;
 
   private:
+    /// Keeps `table` for the episode just begun, then thins the periodic tables if too many.
+    void keepStartTable(const std::vector<double>& table, bool fed);
+
     ChunkedLog<StepRecord> steps_;
-    std::vector<EpisodeRecord> episodes_;
+    EpisodeLog episodes_;
+    StartTablePolicy policy_;
+    std::vector<StartTable> startTables_;
+    std::size_t startTableSpacingSteps_ = StartTablePolicy{}.spacingSteps;
+    std::size_t periodicStartTables_ = 0;
+    bool discardedFedTable_ = false;  ///< the episode dropped last had a fed table
     std::uint64_t generation_ = 0;
 };
 

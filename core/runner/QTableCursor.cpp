@@ -5,7 +5,7 @@ namespace qnav {
 QTableCursor::QTableCursor(const History& history)
     : history_(&history), generation_(history.generation()) {
     if (!history.episodes().empty())
-        table_ = history.episodes().front().initialQ;
+        table_ = history.startTableAtOrBefore(0).values;
 }
 
 bool QTableCursor::advance() {
@@ -14,13 +14,20 @@ bool QTableCursor::advance() {
     if (walked_ >= steps.size())
         return false;
     // The episode holding the next step: past every episode that ends before it (an episode
-    // abandoned before its first step ends where it began).
-    const std::size_t episodeBefore = episode_;
+    // abandoned before its first step ends where it began). An episode goes on from the last
+    // table unless one was kept for it (a table put in begins it; any other kept table is that
+    // same last table), also one passed over.
+    auto takeKeptTable = [this] {
+        if (const std::vector<double>* kept = history_->startTableOf(episode_))
+            table_ = *kept;
+    };
+    if (walked_ == episodes[episode_].firstStep)
+        takeKeptTable();
     while (episode_ + 1 < episodes.size() &&
-           walked_ >= episodes[episode_].firstStep + episodes[episode_].stepCount)
+           walked_ >= episodes[episode_].firstStep + episodes[episode_].stepCount) {
         ++episode_;
-    if (episode_ != episodeBefore || walked_ == episodes[episode_].firstStep)
-        table_ = episodes[episode_].initialQ;
+        takeKeptTable();
+    }
     const StepRecord& next = steps[walked_];
     qBefore_ = next.qAfter;
     if (next.action != Action::Backward) {
@@ -35,8 +42,20 @@ bool QTableCursor::advance() {
 }
 
 void QTableCursor::seek(std::size_t index) {
-    if (walked_ > index + 1)
-        *this = QTableCursor(*history_);
+    const auto& episodes = history_->episodes();
+    if (history_->steps().empty() || episodes.empty())
+        return;
+    index = std::min(index, history_->steps().size() - 1);
+    // From the kept table nearest before the step's episode when that is closer than walking on
+    // (or behind): at most a few thousand steps to walk, however long the run.
+    const StartTable& start = history_->startTableAtOrBefore(history_->episodeOfStep(index));
+    const std::size_t startStep = episodes[start.episodeIndex].firstStep;
+    if (walked_ > index + 1 || (startStep > walked_ && start.episodeIndex > episode_)) {
+        walked_ = startStep;
+        episode_ = start.episodeIndex;
+        table_ = start.values;
+        qBefore_ = 0.0;
+    }
     while (walked_ < index + 1 && advance()) {
     }
 }

@@ -12,4 +12,18 @@ std::size_t RunJournal::checkpointBefore(std::size_t step) const {
                                         : static_cast<std::size_t>(after - checkpoints.begin()) - 1;
 }
 
+void RunJournal::addCheckpoint(RunCheckpoint checkpoint) {
+    checkpoints.push_back(std::move(checkpoint));
+    if (checkpoints.size() <= kMaxCheckpoints)
+        return;
+    // The even-numbered ones stay: the first, and the one just added (an even index, since
+    // kMaxCheckpoints is even).
+    static_assert(kMaxCheckpoints % 2 == 0);
+    std::size_t kept = 0;
+    for (std::size_t i = 0; i < checkpoints.size(); i += 2)
+        checkpoints[kept++] = std::move(checkpoints[i]);
+    checkpoints.resize(kept);
+    checkpointSpacingSteps *= 2;
+}
+
 }  // namespace qnav

@@ -54,13 +54,21 @@ struct RunJournal {
     /// the last one (and always at the run's first episode): re-creating a step replays at most
     /// this many steps plus an episode.
     static constexpr std::size_t kCheckpointSteps = 4096;
+    /// When a checkpoint would make more than this many, every other one goes (the first and the
+    /// last stay) and the spacing doubles: a long run's journal stays within a few megabytes
+    /// (about 3 KB a checkpoint), and re-creating a step of it replays at most twice as far.
+    static constexpr std::size_t kMaxCheckpoints = 1024;
 
     SimulationParams learningRun;  ///< what the run began with (Simulation::resetLearning)
+    /// The steps between checkpoints now: kCheckpointSteps times a power of two.
+    std::size_t checkpointSpacingSteps = kCheckpointSteps;
     std::vector<RunCheckpoint> checkpoints;  ///< in step order
     std::vector<RunInput> inputs;            ///< in the order they came
 
     /// The last checkpoint at or before step `step` (there is always one at step 0).
     std::size_t checkpointBefore(std::size_t step) const;
+    /// Appends `checkpoint`, thinning the checkpoints when there are too many (see above).
+    void addCheckpoint(RunCheckpoint checkpoint);
 };
 
 }  // namespace qnav

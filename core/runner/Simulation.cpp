@@ -123,8 +123,11 @@ void Simulation::setQTable(const QTable& table) {
 
 void Simulation::doSetQTable(const QTable& table) {
     agent_.setQTable(table);
-    if (episodeRunning_)
-        history_.currentEpisode().initialQ = table.values();
+    tableFed_ = true;
+    if (episodeRunning_ && history_.currentEpisode().stepCount == 0) {
+        history_.feedStartTable(table.values());
+        tableFed_ = false;
+    }
     // Steps already recorded in this episode would replay from the wrong table: start afresh.
     if (episodeRunning_ && history_.currentEpisode().stepCount > 0)
         doRestartEpisode();
@@ -153,7 +156,7 @@ void Simulation::doRestartEpisode() {
             --episodeNumber_;
         } else {
             history_.currentEpisode().finished = true;
-            history_.currentEpisode().finalPose = robotPose();
+            history_.currentEpisode().setFinalPose(robotPose());
         }
     }
     episodeRunning_ = false;
@@ -167,23 +170,24 @@ bool Simulation::allEpisodesDone() const {
 void Simulation::checkpointIfDue() {
     const std::size_t step = stepIndex();
     if (!journal_.checkpoints.empty() &&
-        step - journal_.checkpoints.back().step < RunJournal::kCheckpointSteps)
+        step - journal_.checkpoints.back().step < journal_.checkpointSpacingSteps)
         return;
-    journal_.checkpoints.push_back({.step = step,
-                                    .episode = episodeNumber_ + 1,
-                                    .inputs = journal_.inputs.size(),
-                                    .params = params_,
-                                    .pose = env_.maze().start.pose(),
-                                    .qTable = agent_.qTable().values(),
-                                    .tau = agent_.tau(),
-                                    .rng = rng_.state()});
+    journal_.addCheckpoint({.step = step,
+                            .episode = episodeNumber_ + 1,
+                            .inputs = journal_.inputs.size(),
+                            .params = params_,
+                            .pose = env_.maze().start.pose(),
+                            .qTable = agent_.qTable().values(),
+                            .tau = agent_.tau(),
+                            .rng = rng_.state()});
 }
 
 void Simulation::beginEpisode() {
     checkpointIfDue();
     ++episodeNumber_;
     episodeParams_ = params_;
-    history_.beginEpisode(episodeNumber_, agent_.qTable().values());
+    history_.beginEpisode(episodeNumber_, agent_.qTable().values(), tableFed_);
+    tableFed_ = false;
     episodeRunning_ = true;
     agent_.startEpisode(env_.reset().distances);  // step 1: sense on a fresh world
 }
@@ -207,9 +211,13 @@ std::unique_ptr<Simulation> Simulation::restore(Maze maze, const RunJournal& jou
         throw std::invalid_argument("the checkpoint's generator state is not one");
     sim->stepsBefore_ = at.step - before.size();
     sim->history_ = std::move(before);
+    sim->tableFed_ = true;  // the checkpoint's table begins a stretch of its own
     sim->journal_.checkpoints.assign(
         journal.checkpoints.begin(),
         journal.checkpoints.begin() + static_cast<std::ptrdiff_t>(checkpoint) + 1);
+    // The spacing in effect at the journal's end: right for its last checkpoint, the one a run
+    // goes on from (at an earlier one, a replay only re-creates steps it already has).
+    sim->journal_.checkpointSpacingSteps = journal.checkpointSpacingSteps;
     sim->journal_.inputs.assign(journal.inputs.begin(),
                                 journal.inputs.begin() + static_cast<std::ptrdiff_t>(at.inputs));
     sim->episodeNumber_ = at.episode - 1;
@@ -313,7 +321,7 @@ StepRecord Simulation::step(const std::function<void(const Pose2&)>& onSubstep,
         EpisodeRecord& episode = history_.currentEpisode();
         episode.escaped = outcome.terminated;
         episode.finished = true;
-        episode.finalPose = env_.robotPose();
+        episode.setFinalPose(env_.robotPose());
         episodeRunning_ = false;
     }
     if (detail) {

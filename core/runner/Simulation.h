@@ -118,16 +118,18 @@ class Simulation {
     const History& history() const { return history_; }
     /// History::releaseStepsBefore of this run's history (a caller that streamed the steps out).
     void releaseStepsBefore(std::size_t index) { history_.releaseStepsBefore(index); }
-    /// History::keepStepsResidentWithin, the store's file made in `directory`, holding at most
+    /// History::keepResidentWithin, the stores' files made in `directory`, each holding at most
     /// `storeBytes`. Throws std::runtime_error naming the directory when it cannot (the history
     /// stays on the heap).
-    void keepStepsResidentWithin(std::size_t residentBytes, const std::filesystem::path& directory,
-                                 std::size_t storeBytes = MappedChunkStore::kDefaultCapacityBytes) {
-        history_.keepStepsResidentWithin(std::make_unique<MappedChunkStore>(directory, storeBytes),
-                                         residentBytes);
+    void keepHistoryResidentWithin(
+        std::size_t residentBytes, const std::filesystem::path& directory,
+        std::size_t storeBytes = MappedChunkStore::kDefaultCapacityBytes) {
+        history_.keepResidentWithin(std::make_unique<MappedChunkStore>(directory, storeBytes),
+                                    std::make_unique<MappedChunkStore>(directory, storeBytes),
+                                    residentBytes);
     }
-    /// History::evictOldSteps.
-    void evictOldSteps() { history_.evictOldSteps(); }
+    /// History::evictOldRecords.
+    void evictOldHistory() { history_.evictOldRecords(); }
     /// The current observation's sonar scan (all eight units), for drawing.
     const SonarScan& currentScan() const { return env_.observation().scan; }
     Pose2 robotPose() const { return env_.robotPose(); }
@@ -166,6 +168,9 @@ class Simulation {
     RunJournal journal_;
     std::size_t stepsBefore_ = 0;  ///< steps of the run before history_'s first
     bool episodeRunning_ = false;
+    /// A Q-table was put in since the last step: the next episode's starting table must be kept
+    /// (History::beginEpisode).
+    bool tableFed_ = false;
     int episodeNumber_ = 0;
 };
 

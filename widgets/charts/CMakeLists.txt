@@ -3,6 +3,7 @@
 # shows (HistoryCharts), their step-range zoom, the Fig. 10 toggle grid and the chart tabs.
 add_library(qnav_charts STATIC
   MinMaxDownsampler.h MinMaxDownsampler.cpp
+  EpisodeOutcomes.h EpisodeOutcomes.cpp
   HistorySeries.h HistorySeries.cpp
   PlotLineLayer.h PlotLineLayer.cpp
   NiceNumbers.h

@@ -5,7 +5,11 @@
 namespace qnav {
 
 HistorySeries::HistorySeries(std::size_t maxBuckets)
-    : maxBuckets_(maxBuckets), actions_(maxBuckets), tau_(maxBuckets), reward_(maxBuckets) {}
+    : maxBuckets_(maxBuckets),
+      actions_(maxBuckets),
+      tau_(maxBuckets),
+      reward_(maxBuckets),
+      episodes_(maxBuckets) {}
 
 void HistorySeries::clear() {
     stateCount_ = 0;
@@ -16,6 +20,7 @@ void HistorySeries::clear() {
     tau_.clear();
     reward_.clear();
     episodes_.clear();
+    episodesFolded_ = 0;
     ++revision_;
 }
 
@@ -69,14 +74,15 @@ void HistorySeries::consume(const History& history, int stateCount) {
         }
         ++processed_;
     }
-    // Episode outcomes: finished episodes, plus the running one's progress.
-    std::vector<EpisodePoint> points;
-    for (const auto& e : history.episodes())
-        if (e.finished)
-            points.push_back({e.episode, static_cast<int>(e.stepCount), e.escaped});
-    if (points.size() != episodes_.size())
+    // Episode outcomes: the episodes finished since the last call (they finish in order; only
+    // the last may be running).
+    const auto& episodes = history.episodes();
+    for (; episodesFolded_ < episodes.size() && episodes[episodesFolded_].finished;
+         ++episodesFolded_) {
+        const EpisodeRecord& e = episodes[episodesFolded_];
+        episodes_.append({e.episode, static_cast<int>(e.stepCount), e.escaped});
         changed = true;
-    episodes_ = std::move(points);
+    }
     if (changed)
         ++revision_;
 }

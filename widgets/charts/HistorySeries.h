@@ -7,18 +7,13 @@
 #include "core/learning/StateEncoder.h"
 #include "core/runner/History.h"
 #include "core/runner/QTableCursor.h"
+#include "widgets/charts/EpisodeOutcomes.h"
 #include "widgets/charts/MinMaxDownsampler.h"
 
 #include <optional>
 #include <vector>
 
 namespace qnav {
-
-struct EpisodePoint {
-    int episode = 0;
-    int steps = 0;
-    bool escaped = false;
-};
 
 class HistorySeries {
   public:
@@ -47,7 +42,8 @@ class HistorySeries {
     const MinMaxDownsampler& actions() const { return actions_; }
     const MinMaxDownsampler& tau() const { return tau_; }
     const MinMaxDownsampler& reward() const { return reward_; }
-    const std::vector<EpisodePoint>& episodes() const { return episodes_; }
+    /// The finished episodes' outcomes (the learning curve), folded in as they finish.
+    const EpisodeOutcomes& episodes() const { return episodes_; }
     /// Increments on every change, so views can skip redrawing when nothing changed.
     std::uint64_t revision() const { return revision_; }
 
@@ -61,7 +57,8 @@ class HistorySeries {
     std::optional<QTableCursor> cursor_;  ///< where the history was read to, with its Q-table
     std::vector<MinMaxDownsampler> q_;
     MinMaxDownsampler actions_, tau_, reward_;
-    std::vector<EpisodePoint> episodes_;
+    EpisodeOutcomes episodes_;
+    std::size_t episodesFolded_ = 0;  ///< the history's episodes folded into episodes_
     std::uint64_t revision_ = 0;
     bool windowed_ = false;
     std::size_t windowFirst_ = 0, windowLast_ = 0;

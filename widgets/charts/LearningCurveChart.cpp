@@ -44,23 +44,22 @@ QString LearningCurveChart::figureTitle() {
 }
 
 void LearningCurveChart::update(const HistorySeries& series, const StateEncoder&) {
+    // Every episode while they are few; then each bucket's shortest and longest (EpisodeOutcomes).
     QList<QPointF> all, escaped, failed;
-    double most = 1;
-    for (const auto& e : series.episodes()) {
+    for (const EpisodePoint& e : series.episodes().points()) {
         const QPointF p(e.episode, e.steps);
         all.append(p);
         (e.escaped ? escaped : failed).append(p);
-        most = std::max<double>(most, e.steps);
     }
     curve_->replace(all);
     escaped_->replace(escaped);
     failed_->replace(failed);
-    const double episodes = std::max<double>(1.0, static_cast<double>(series.episodes().size()));
+    const double episodes = std::max<double>(1.0, static_cast<double>(series.episodes().count()));
     QValueAxis* x = valueAxis(Qt::Horizontal);
     x->setRange(0.5, episodes + 0.5);
     x->setTickInterval(std::max(1.0, std::ceil(episodes / 10.0)));
     // From 0 up (growing: no margin below, so the axis never shows negative step counts).
-    applyAxisRange(valueAxis(Qt::Vertical), 0, most, true);
+    applyAxisRange(valueAxis(Qt::Vertical), 0, std::max(1, series.episodes().mostSteps()), true);
 }
 
 double LearningCurveChart::cursorX(double /*stepNumber*/, int episode) const {

@@ -31,7 +31,7 @@ std::vector<QPointF> episodePath(const History& history, const EpisodeRecord& ep
         points.emplace_back(s.xM, s.yM);
     }
     if (episode.finished || episode.stepCount > 0)
-        points.emplace_back(episode.finalPose.positionM.x(), episode.finalPose.positionM.y());
+        points.emplace_back(episode.finalXM, episode.finalYM);
     return points;
 }
 
@@ -66,7 +66,7 @@ void paintTrajectoryFigure(QPainter& painter, const QSize& size, const Maze& maz
     robot->setShowRays(false);
     robot->setShowRings(false);
     RobotSnapshot snapshot;
-    snapshot.pose = episode ? episode->finalPose : maze.start.pose();
+    snapshot.pose = episode ? episode->finalPose() : maze.start.pose();
     robot->setSnapshot(snapshot);
 
     // --- layout -------------------------------------------------------------------------------

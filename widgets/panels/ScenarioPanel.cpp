@@ -109,16 +109,23 @@ void ScenarioPanel::countNewSteps() const {
         counts_.lastEpisode = episode;
     }
     counts_.steps = history.size();
+    const auto& episodes = history.episodes();
+    for (;
+         counts_.finishedEpisodes < episodes.size() && episodes[counts_.finishedEpisodes].finished;
+         ++counts_.finishedEpisodes) {
+        counts_.escaped += episodes[counts_.finishedEpisodes].escaped ? 1 : 0;
+        counts_.finishedCollisions += episodes[counts_.finishedEpisodes].collisions;
+    }
 }
 
 QStringList ScenarioPanel::runFigures() const {
     countNewSteps();
     const History& history = history_();
-    int escaped = 0, collisions = 0;
-    for (const EpisodeRecord& e : history.episodes()) {
-        escaped += e.escaped ? 1 : 0;
-        collisions += e.collisions;
-    }
+    const int escaped = counts_.escaped;
+    // The running episode's collisions so far, with the finished ones'.
+    const bool running = counts_.finishedEpisodes < history.episodes().size();
+    const int collisions =
+        counts_.finishedCollisions + (running ? history.episodes().back().collisions : 0);
     const QLocale locale;
     auto percent = [&](double part, double whole) {
         return locale.toString(whole > 0 ? 100.0 * part / whole : 0.0, 'f', 0);

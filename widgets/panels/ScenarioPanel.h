@@ -56,10 +56,12 @@ class ScenarioPanel : public QWidget {
   private:
     /// The figures' counts, taken from the steps recorded since the last time (a long run's old
     /// steps are never read again: they may be out of memory, see History::
-    /// keepStepsResidentWithin).
+    /// keepHistoryResidentWithin), and from the episodes finished since.
     struct Counts {
         std::uint64_t generation = 0;
-        std::size_t steps = 0;  ///< steps counted
+        std::size_t steps = 0;             ///< steps counted
+        std::size_t finishedEpisodes = 0;  ///< episodes counted (all finished)
+        int escaped = 0, finishedCollisions = 0;
         int backwardBefore = 0, backwardAfter = 0, turns = 0;
         std::size_t pairs = 0, alternations = 0;
         Action lastAction = Action::Forward;

@@ -412,9 +412,9 @@ void LiveView::refreshCharts(bool force) {
     parts_.charts->update(series_, sim.encoder(), figures);
     chartClock_.restart();
     emit chartsRefreshed();
-    // Whatever the readers brought back into memory of the old steps goes out again (the
-    // history's memory budget; one system call, nothing when there is no budget).
-    parts_.controller->evictOldSteps();
+    // Whatever the readers brought back into memory of the old steps and episodes goes out
+    // again (the history's memory budget; a system call each, nothing when there is no budget).
+    parts_.controller->evictOldHistory();
 }
 
 void LiveView::showStep(int index) {

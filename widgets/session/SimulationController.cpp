@@ -45,7 +45,7 @@ void SimulationController::applyHistoryBudget(Simulation& simulation) {
     if (historyBudgetBytes_ == 0)
         return;
     try {
-        simulation.keepStepsResidentWithin(
+        simulation.keepHistoryResidentWithin(
             historyBudgetBytes_, historyStoreDirectory_.toStdString(), historyStoreBytes_);
     } catch (const std::exception& e) {
         // Nothing lost: the history stays in memory, as without a budget.
@@ -146,7 +146,7 @@ void SimulationController::setRunBlocker(const QString& reason) {
 }
 
 bool SimulationController::historyFull() const {
-    return simulation_->history().steps().storeFull();
+    return simulation_->history().storeFull();
 }
 
 QString SimulationController::historyFullText() const {

@@ -104,7 +104,7 @@ class SimulationController : public QObject {
     /// The memory budget of the run's history: at most `residentBytes` of step records stay in
     /// resident memory, the older ones go into a file in `directory` mapped into memory, read
     /// back exactly whenever the timeline, a chart zoom or an export asks (History::
-    /// keepStepsResidentWithin). Applies to this run from now on and to every later one; 0 keeps
+    /// keepHistoryResidentWithin). Applies to this run from now on and to every later one; 0 keeps
     /// everything in memory.
     /// The file holds at most `storeBytes`: when it is full the run pauses and says so (Run then
     /// refuses until Reset learning or another run), so neither memory nor disk grows further.
@@ -113,7 +113,7 @@ class SimulationController : public QObject {
     /// The history's store is full (see setHistoryMemoryBudget): why running is refused.
     bool historyFull() const;
     /// Sends the history's old steps out of resident memory again (after a reader walked them).
-    void evictOldSteps() { simulation_->evictOldSteps(); }
+    void evictOldHistory() { simulation_->evictOldHistory(); }
 
   public slots:
     void run();

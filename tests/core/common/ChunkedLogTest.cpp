@@ -8,6 +8,7 @@
 #include <string>
 
 #include <algorithm>
+#include <iterator>
 #include <numeric>
 
 namespace qnav {
@@ -37,6 +38,33 @@ TEST(ChunkedLogTest, IteratesInOrderAndWorksWithAlgorithms) {
     int expected = 1;
     for (int v : log)
         EXPECT_EQ(v, expected++);
+    // Random access: the history's binary searches (History::episodeOfStep) use it.
+    static_assert(std::random_access_iterator<ChunkedLog<int, 3>::const_iterator>);
+    EXPECT_EQ(*std::upper_bound(log.begin(), log.end(), 41), 42);
+    EXPECT_EQ(std::lower_bound(log.begin(), log.end(), 1000) - log.begin(), 100);
+    auto it = log.begin() + 50;
+    EXPECT_EQ(it[3], 54);
+    EXPECT_EQ(*(it - 10), 41);
+    EXPECT_EQ(*--it, 50);
+    EXPECT_LT(log.begin(), it);
+    EXPECT_EQ(log.end() - log.begin(), 100);
+}
+
+TEST(ChunkedLogTest, TheLastRecordCanBeCompletedAndTakenBack) {
+    ChunkedLog<int, 3> log;  // 8 records a chunk
+    for (int i = 1; i <= 9; ++i)
+        log.push_back(i);
+    log.back() = 90;
+    EXPECT_EQ(log[8], 90);
+    EXPECT_EQ(log.front(), 1);
+    log.pop_back();  // the only record of its chunk
+    EXPECT_EQ(log.size(), 8u);
+    EXPECT_EQ(log.back(), 8);
+    log.push_back(10);  // into the slot taken back
+    log.push_back(11);
+    EXPECT_EQ(log.size(), 10u);
+    EXPECT_EQ(log[8], 10);
+    EXPECT_EQ(log[9], 11);
 }
 
 TEST(ChunkedLogTest, MemoryIsWholeChunksAndClearFreesThem) {

@@ -6,6 +6,8 @@
 #include <array>
 #include <cmath>
 #include <cstdint>
+#include <random>
+#include <sstream>
 #include <vector>
 
 namespace qnav {
@@ -144,11 +146,32 @@ TEST(Rng, AStateGoesOnExactlyWhereItWasTaken) {
     EXPECT_EQ(a.next(), b.next());
 }
 
+TEST(Rng, TheStatesTextIsTheLibrarysOwn) {
+    Rng a(41);
+    for (int i = 0; i < 1000; ++i)
+        a.next();
+    std::ostringstream library;
+    std::mt19937_64 engine(41);
+    engine.discard(1000);
+    library << engine;
+    EXPECT_EQ(a.state().engineText(), library.str());
+    EXPECT_EQ(Rng::State::parseEngineText(library.str()), a.state().engineWords);
+    EXPECT_EQ(Rng::State::parseEngineText(" 1\t2\n3 "), (std::vector<std::uint64_t>{1, 2, 3}));
+    EXPECT_EQ(Rng::State::parseEngineText("12 not a state"), std::nullopt);
+    EXPECT_EQ(Rng::State::parseEngineText("-1"), std::nullopt);
+    EXPECT_EQ(Rng::State::parseEngineText("18446744073709551616"), std::nullopt);  // 2^64
+    EXPECT_EQ(Rng::State::parseEngineText("1,2"), std::nullopt);
+    EXPECT_EQ(Rng::State::parseEngineText(""), std::vector<std::uint64_t>{});
+}
+
 TEST(Rng, ABadStateChangesNothing) {
     Rng a(41);
     const Rng::State before = a.state();
-    EXPECT_FALSE(a.setState({"not a state", false, 0.0}));
-    EXPECT_FALSE(a.setState({before.engine + " 7 extra", false, 0.0}));
+    EXPECT_FALSE(a.setState({{1, 2, 3}, false, 0.0}));
+    std::vector<std::uint64_t> extra = before.engineWords;
+    extra.push_back(7);
+    EXPECT_FALSE(a.setState({extra, false, 0.0}));
+    EXPECT_FALSE(a.setState({{}, false, 0.0}));
     EXPECT_EQ(a.state(), before);
 }
 

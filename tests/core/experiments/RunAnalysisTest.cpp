@@ -99,7 +99,7 @@ TEST(RunAnalysis, HistoryFormsEqualTheTableFormsOnARealRun) {
     Simulation simulation(*maze.value, params);
     simulation.runAll();
     const History& history = simulation.history();
-    std::vector<std::vector<double>> tables{history.episodes().front().initialQ};
+    std::vector<std::vector<double>> tables{history.startTables().front().values};
     std::vector<int> codes;
     for (QTableCursor cursor(history); cursor.advance();) {
         tables.push_back(cursor.table());

@@ -123,6 +123,40 @@ TEST(SavedRun, ARunThatDoesNotReplayIsRefused) {
     EXPECT_FALSE(recreateRun(testing::corridorToExit(3.0), savedRunOf(saving)).ok());
 }
 
+TEST(SavedRun, AThinnedJournalKeepsItsSpacingInTheFile) {
+    // A journal past RunJournal::kMaxCheckpoints keeps every other checkpoint and doubles the
+    // spacing; a file of it says so, so that the run goes on checkpointing as it would have.
+    RunJournal journal;
+    for (std::size_t i = 0; i <= RunJournal::kMaxCheckpoints; ++i)
+        journal.addCheckpoint({.step = i * RunJournal::kCheckpointSteps});
+    ASSERT_EQ(journal.checkpoints.size(), RunJournal::kMaxCheckpoints / 2 + 1);
+    EXPECT_EQ(journal.checkpoints.front().step, 0u);
+    EXPECT_EQ(journal.checkpoints[1].step, 2 * RunJournal::kCheckpointSteps);
+    EXPECT_EQ(journal.checkpoints.back().step,
+              RunJournal::kMaxCheckpoints * RunJournal::kCheckpointSteps);  // the newest stays
+    EXPECT_EQ(journal.checkpointSpacingSteps, 2 * RunJournal::kCheckpointSteps);
+
+    const Maze maze = testing::bundledMaze();
+    Simulation saving(maze, lessonParams());
+    runTo(saving, 400);
+    SavedRun run = savedRunOf(saving);
+    // A file of a journal never thinned has no spacing (its bytes are those of before).
+    EXPECT_FALSE(savedRunToJson(run).contains("checkpoint_spacing_steps"));
+    run.journal.checkpointSpacingSteps = 4 * RunJournal::kCheckpointSteps;
+    nlohmann::json file = savedRunToJson(run);
+    EXPECT_EQ(file["checkpoint_spacing_steps"], 4 * RunJournal::kCheckpointSteps);
+    const auto read = savedRunFromJson(file);
+    ASSERT_TRUE(read.ok());
+    EXPECT_EQ(read.value->journal.checkpointSpacingSteps, 4 * RunJournal::kCheckpointSteps);
+    for (const auto& bad : {nlohmann::json(4097), nlohmann::json(3 * 4096), nlohmann::json(0),
+                            nlohmann::json("wide")}) {
+        file["checkpoint_spacing_steps"] = bad;
+        const auto refused = savedRunFromJson(file);
+        ASSERT_FALSE(refused.ok()) << bad;
+        EXPECT_EQ(refused.firstError()->place, "/checkpoint_spacing_steps") << bad;
+    }
+}
+
 TEST(SavedRun, AMalformedRunNamesItsPlace) {
     const Maze maze = testing::bundledMaze();
     Simulation saving(maze, lessonParams());
@@ -141,7 +175,11 @@ TEST(SavedRun, AMalformedRunNamesItsPlace) {
     EXPECT_EQ(problemOf(run), "/checkpoints/0/step: the first checkpoint must be at step 0");
     run = good;
     run["checkpoints"][0]["rng"]["engine"] = 7;
-    EXPECT_EQ(problemOf(run), "/checkpoints/0/rng/engine: expected the generator's state as text");
+    EXPECT_EQ(problemOf(run),
+              "/checkpoints/0/rng/engine: expected the generator's state as text of whole numbers");
+    run["checkpoints"][0]["rng"]["engine"] = "12 not a state";
+    EXPECT_EQ(problemOf(run),
+              "/checkpoints/0/rng/engine: expected the generator's state as text of whole numbers");
     run = good;
     run["inputs"][0]["kind"] = "jump";
     EXPECT_EQ(problemOf(run), "/inputs/0/kind: expected params, restart_episode, q_table or tau");
@@ -154,7 +192,7 @@ TEST(SavedRun, AMalformedRunNamesItsPlace) {
 
     // A broken generator state reads but does not replay: refused, never a crash.
     SavedRun broken = *savedRunFromJson(good);
-    broken.journal.checkpoints[0].rng.engine = "12 not a state";
+    broken.journal.checkpoints[0].rng.engineWords = {12};
     EXPECT_FALSE(recreateRun(maze, broken).ok());
 
     // In an experiment file the place is the file's.

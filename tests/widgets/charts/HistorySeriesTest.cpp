@@ -7,11 +7,61 @@
 
 #include <QtTest>
 
+#include <algorithm>
+
 using namespace qnav;
 
 class HistorySeriesTest : public QObject {
     Q_OBJECT
   private slots:
+    void theLearningCurveKeepsEveryEpisodeThenEachBucketsShortestAndLongest() {
+        EpisodeOutcomes outcomes(8);
+        for (int e = 1; e <= 8; ++e)
+            outcomes.append({e, 100 + e, e % 2 == 0});
+        QCOMPARE(outcomes.points().size(), std::size_t(8));  // exact while few
+        QCOMPARE(outcomes.points()[2], (EpisodePoint{3, 103, false}));
+        // Thousands of short episodes with one long failure among them: a fixed number of
+        // points, in episode order, and the spike is one of them.
+        for (int e = 9; e <= 5000; ++e)
+            outcomes.append({e, e == 3333 ? 900 : 20 + e % 7, e != 3333});
+        QCOMPARE(outcomes.count(), std::size_t(5000));
+        QCOMPARE(outcomes.mostSteps(), 900);
+        const auto points = outcomes.points();
+        QVERIFY(points.size() <= 16);
+        QVERIFY(outcomes.episodesPerBucket() >= 5000 / 8);
+        for (std::size_t i = 1; i < points.size(); ++i)
+            QVERIFY(points[i - 1].episode < points[i].episode);
+        QVERIFY(std::find(points.begin(), points.end(), EpisodePoint{3333, 900, false}) !=
+                points.end());
+        const auto shortest = std::min_element(
+            points.begin(), points.end(),
+            [](const EpisodePoint& a, const EpisodePoint& b) { return a.steps < b.steps; });
+        QCOMPARE(shortest->steps, 20);
+        outcomes.clear();
+        QCOMPARE(outcomes.points().size(), std::size_t(0));
+    }
+
+    void theLearningCurveFollowsTheFinishedEpisodesAsTheyCome() {
+        SimulationController c;
+        c.setMaze(testing::bundledMaze(), "spiral.json");
+        c.setPauseAtEpisodeEnd(false);
+        SimulationParams params = c.params();
+        params.maxSteps = 40;
+        params.episodes = 1000;
+        c.setParams(params);
+        HistorySeries series(4);
+        for (int round = 0; round < 10; ++round) {
+            c.runSteps(35);
+            series.consume(c.simulation().history(), 6);
+            std::size_t finished = 0;
+            for (const EpisodeRecord& e : c.simulation().history().episodes())
+                finished += e.finished ? 1 : 0;
+            QCOMPARE(series.episodes().count(), finished);
+        }
+        QVERIFY(series.episodes().count() > 4);  // bucketed by now
+        QVERIFY(series.episodes().points().size() <= 8);
+    }
+
     void aStepWindowHoldsThoseStepsAtFullResolution() {
         SimulationController c;
         c.setMaze(testing::bundledMaze(), "spiral.json");
