@@ -19,6 +19,7 @@ std::string Rng::State::engineText() const {
 
 std::optional<std::vector<std::uint64_t>> Rng::State::parseEngineText(std::string_view text) {
     std::vector<std::uint64_t> words;
+    words.reserve(313);  // std::mt19937_64: 312 words and its position
     const char* at = text.data();
     const char* const end = text.data() + text.size();
     auto isSpace = [](char c) { return c == ' ' || c == '\t' || c == '\n' || c == '\r'; };

@@ -74,7 +74,26 @@ Simulation::~Simulation() = default;
 
 void Simulation::record(RunInput input) {
     input.step = stepIndex();
+    if (unrecordedBegin_) {
+        // The episode beginNextEpisode() began must come before this input when the run is
+        // replayed: recorded now as the restartEpisode() it was, checkpoint included.
+        unrecordedBegin_ = false;
+        RunInput restart;
+        restart.kind = RunInput::Kind::RestartEpisode;
+        restart.step = input.step;
+        if (!journal_.checkpoints.empty() && journal_.checkpoints.back().step == input.step &&
+            journal_.checkpoints.back().inputs == journal_.inputs.size())
+            ++journal_.checkpoints.back().inputs;
+        journal_.inputs.push_back(std::move(restart));
+    }
     journal_.inputs.push_back(std::move(input));
+}
+
+void Simulation::beginNextEpisode() {
+    if (episodeRunning_)
+        return;
+    beginEpisode();
+    unrecordedBegin_ = true;
 }
 
 void Simulation::updateParams(const SimulationParams& params) {
@@ -105,6 +124,7 @@ void Simulation::resetLearning() {
     journal_.learningRun = learningRunParams_;
     stepsBefore_ = 0;
     episodeRunning_ = false;
+    unrecordedBegin_ = false;
     episodeNumber_ = 0;
     // The robot senses where it stands as the run begins: the same random numbers, in the same
     // order, as sensing at the first step would draw.
@@ -310,6 +330,7 @@ StepRecord Simulation::step(const std::function<void(const Pose2&)>& onSubstep,
                             DecisionDetail* detail) {
     if (!episodeRunning_)
         beginEpisode();
+    unrecordedBegin_ = false;  // a step begins an episode as beginNextEpisode() did
     const AgentDecision decision = agent_.decide(rng_);  // steps 2-5
     StepRecord record = recordBefore(decision);
     const EnvironmentStep outcome = env_.step(decision.action, onSubstep);  // steps 6-7

@@ -71,6 +71,13 @@ class Simulation {
     /// Abandons the current episode (if any) and starts the next one on a fresh physics world,
     /// keeping the Q-table and tau. An episode with no step yet is begun again in its place.
     void restartEpisode();
+    /// Begins the next episode now, as the next step() would (nothing when one is running):
+    /// the robot senses at its start pose, so a caller can show it before the first decision.
+    /// Unlike restartEpisode() it adds no input to the journal while the next thing is a step,
+    /// since a step would begin the episode the same way: a run that goes from episode to
+    /// episode keeps a journal that does not grow with its episodes. An input that comes first
+    /// is recorded after the restart it then needs (see record()).
+    void beginNextEpisode();
     /// Replaces the Q-table (e.g. imported); must have the encoding's state count.
     void setQTable(const QTable& table);
     /// Replaces the Boltzmann temperature (e.g. carried over to a rebuilt simulation).
@@ -171,6 +178,9 @@ class Simulation {
     /// A Q-table was put in since the last step: the next episode's starting table must be kept
     /// (History::beginEpisode).
     bool tableFed_ = false;
+    /// beginNextEpisode() began the running episode and no step has been made since: an input
+    /// now must be preceded in the journal by the restart that began it.
+    bool unrecordedBegin_ = false;
     int episodeNumber_ = 0;
 };
 

@@ -262,8 +262,9 @@ bool SimulationController::decide(bool animate) {
     }
     auto recordPose = [this](const Pose2& pose) { substepPoses_.push_back(pose); };
     // Start the next episode first, so that the scan kept is the one the decision uses.
-    if (!simulation_->episodeRunning())
-        simulation_->restartEpisode();
+    // The next episode begins as the step would begin it, without an input in the journal (a
+    // long run's journal would grow by one an episode).
+    simulation_->beginNextEpisode();
     lastDecisionScan_ = simulation_->currentScan();
     const StepRecord record = animate ? simulation_->step(recordPose, &lastDecision_)
                                       : simulation_->step({}, &lastDecision_);

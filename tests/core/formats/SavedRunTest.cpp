@@ -92,6 +92,53 @@ TEST(SavedRun, OpeningAndGoingOnGivesTheStepsOfNeverHavingSaved) {
     EXPECT_EQ(sim.tau(), straight.tau());
 }
 
+TEST(SavedRun, EpisodesBegunOneAfterAnotherAddNoInputAndReplayTheSame) {
+    // The GUI begins each episode before its first step (beginNextEpisode): nothing goes into
+    // the journal for that, unless an input comes before the step, which then needs the restart
+    // recorded before it (and a checkpoint taken there counts it) to replay the same.
+    const Maze maze = testing::bundledMaze();
+    SimulationParams params = lessonParams();
+    params.maxSteps = 60;
+    Simulation run(maze, params);
+    Simulation restarting(maze, params);  // the same, with restartEpisode() as before
+    int inputsBetweenEpisodes = 0;
+    for (int i = 0; i < 2 * static_cast<int>(RunJournal::kCheckpointSteps) + 500; ++i) {
+        const bool between = !run.episodeRunning();
+        run.beginNextEpisode();
+        if (!restarting.episodeRunning())
+            restarting.restartEpisode();
+        // The second where the episode just begun took a checkpoint.
+        const bool atCheckpoint = run.stepIndex() > RunJournal::kCheckpointSteps &&
+                                  run.journal().checkpoints.back().step == run.stepIndex();
+        if (between && (run.episodeNumber() == 7 || (inputsBetweenEpisodes == 1 && atCheckpoint))) {
+            // Physics from the next episode, learning at once: both must follow the restart.
+            SimulationParams p = run.params();
+            p.eta = inputsBetweenEpisodes == 0 ? 0.2 : 0.35;
+            p.driveSpeedMmPerS = inputsBetweenEpisodes == 0 ? 600.0 : 500.0;
+            run.updateParams(p);
+            restarting.updateParams(p);
+            ++inputsBetweenEpisodes;
+        }
+        run.step();
+        restarting.step();
+    }
+    ASSERT_EQ(inputsBetweenEpisodes, 2);
+    ASSERT_GT(run.history().episodes().size(), 100u);
+    // Two parameter changes, each after the restart it needs; not one input an episode.
+    ASSERT_EQ(run.journal().inputs.size(), 4u);
+    EXPECT_EQ(run.journal().inputs[0].kind, RunInput::Kind::RestartEpisode);
+    EXPECT_EQ(run.journal().inputs[1].kind, RunInput::Kind::Params);
+    EXPECT_EQ(csvOf(run), csvOf(restarting));
+    ASSERT_EQ(run.journal().checkpoints.size(), restarting.journal().checkpoints.size());
+    auto opened = recreateRun(maze, savedRunOf(run));
+    ASSERT_TRUE(opened.ok()) << opened.errorText();
+    EXPECT_EQ(csvOf(**opened), csvOf(run));
+    EXPECT_EQ((*opened)->journal().inputs, run.journal().inputs);
+    for (std::size_t k = 0; k < run.journal().checkpoints.size(); ++k)
+        EXPECT_EQ((*opened)->journal().checkpoints[k].inputs, run.journal().checkpoints[k].inputs)
+            << k;
+}
+
 TEST(SavedRun, AProgressCallbackSeesTheRecreationAdvance) {
     const Maze maze = testing::bundledMaze();
     Simulation saving(maze, lessonParams());
