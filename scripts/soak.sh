@@ -21,7 +21,7 @@ qnav="$build_dir/bin/qnav"
 home="$(mktemp -d)"
 trap 'kill "$pid" 2>/dev/null || true; rm -rf "$home"' EXIT
 seconds=$((minutes * 60))
-budget_mb=192  # MainWindow::kDefaultHistoryMemoryMB
+budget_mb=160  # MainWindow::kDefaultHistoryMemoryMB
 first_at=""
 # Offscreen: no display needed, the window still lays out and paints every frame.
 HOME="$home" XDG_CONFIG_HOME="$home/.config" XDG_CACHE_HOME="$home/.cache" \
@@ -52,7 +52,7 @@ while kill -0 "$pid" 2>/dev/null; do
   echo "$now,$rss_mb,$((heap_kb / 1024)),$store_mb"
   [ "$rss_mb" -gt "$most" ] && most=$rss_mb
   # Warm-up: at least two minutes (the window's caches), and until the store holds more than the
-  # history's resident window (192 MB by default), so that the window is full.
+  # history's resident window (160 MB by default), so that the window is full.
   if [ -z "$first" ] && [ "$now" -ge 120 ] && [ "$store_mb" -gt "$budget_mb" ]; then
     first=$rss_mb
     first_at=$now

@@ -41,9 +41,10 @@ class SimulationController;
 class MainWindow : public QMainWindow {
     Q_OBJECT
   public:
-    /// The setting historyMemoryMB when unset: the run's step records kept in memory (about 3.6
-    /// million steps); with the window's own ~80 MB, QNav stays at about 280 MB (scripts/soak.sh).
-    static constexpr int kDefaultHistoryMemoryMB = 192;
+    /// The setting historyMemoryMB when unset: the run's step records kept in memory (about 3
+    /// million steps); with the window's own ~65 MB, QNav stays within 256 MB however long it
+    /// runs (scripts/soak.sh).
+    static constexpr int kDefaultHistoryMemoryMB = 160;
     /// The setting historyStoreMB when unset: the file the older steps go to holds at most this
     /// (about 150 million steps, some 50 minutes at the fastest speed); then the run pauses.
     static constexpr int kDefaultHistoryStoreMB = 8192;
