@@ -1,5 +1,7 @@
 #include "widgets/panels/ActionValueTableModel.h"
 
+#include "widgets/panels/TableViews.h"
+
 #include <QBrush>
 #include <QColor>
 #include <QFont>
@@ -111,7 +113,7 @@ QVariant ActionValueTableModel::headerData(int section, Qt::Orientation orientat
         const QString label = snapshot_.stateLabels.value(section);
         return section == snapshot_.currentState ? QStringLiteral("\u25B6 ") + label : label;
     }
-    if (role == Qt::BackgroundRole && orientation == Qt::Vertical &&
+    if (role == kHeaderHighlightRole && orientation == Qt::Vertical &&
         section == snapshot_.currentState)
         return QBrush(QColor(255, 220, 120));
     if (role == Qt::ToolTipRole && orientation == Qt::Vertical)

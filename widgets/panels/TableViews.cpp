@@ -1,7 +1,10 @@
 #include "widgets/panels/TableViews.h"
 
+#include <QBrush>
 #include <QEvent>
 #include <QHeaderView>
+#include <QPalette>
+#include <QStyleOptionHeader>
 #include <QTableView>
 
 #include <algorithm>
@@ -9,6 +12,37 @@
 namespace qnav {
 
 namespace {
+
+/// A header that gives the sections its model highlights (kHeaderHighlightRole) one palette,
+/// made once per brush and header palette: the same palette, the same cache key in the style.
+class HighlightingHeader : public QHeaderView {
+  public:
+    using QHeaderView::QHeaderView;
+
+  protected:
+    void initStyleOptionForIndex(QStyleOptionHeader* option, int logicalIndex) const override {
+        QHeaderView::initStyleOptionForIndex(option, logicalIndex);
+        if (!model())
+            return;
+        const QVariant highlight =
+            model()->headerData(logicalIndex, orientation(), kHeaderHighlightRole);
+        if (!highlight.canConvert<QBrush>())
+            return;
+        const QBrush brush = highlight.value<QBrush>();
+        if (brush != highlightBrush_ || option->palette != plainPalette_) {
+            highlightBrush_ = brush;
+            plainPalette_ = option->palette;
+            highlighted_ = option->palette;
+            highlighted_.setBrush(QPalette::Button, brush);
+            highlighted_.setBrush(QPalette::Window, brush);
+        }
+        option->palette = highlighted_;
+    }
+
+  private:
+    mutable QBrush highlightBrush_;
+    mutable QPalette plainPalette_, highlighted_;
+};
 
 /// Keeps a view's minimum size at wholeContentsSize() when the font changes.
 class WholeContentsKeeper : public QObject {
@@ -58,6 +92,16 @@ QSize wholeContentsSize(const QTableView& view) {
 
 QTableView* makeTableView(QAbstractItemModel* model) {
     auto* view = new QTableView;
+    // As QTableView's own headers, but tinting the highlighted sections (kHeaderHighlightRole).
+    for (Qt::Orientation orientation : {Qt::Horizontal, Qt::Vertical}) {
+        auto* header = new HighlightingHeader(orientation, view);
+        header->setSectionsClickable(true);
+        header->setHighlightSections(true);
+        if (orientation == Qt::Horizontal)
+            view->setHorizontalHeader(header);
+        else
+            view->setVerticalHeader(header);
+    }
     view->setModel(model);
     view->horizontalHeader()->setSectionResizeMode(QHeaderView::Stretch);
     view->verticalHeader()->setSectionResizeMode(QHeaderView::ResizeToContents);

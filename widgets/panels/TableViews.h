@@ -3,11 +3,22 @@
 // that on any screen and at any font size (presentation mode) every row shows and no number is
 // wrapped or elided ("0.\n000"); the docks holding them are sized, or tabbed, around that.
 
+#include <QtCore/qnamespace.h>
+
 class QAbstractItemModel;
 class QTableView;
 class QSize;
 
 namespace qnav {
+
+/// A model's header brush for a section that stands out (the Q-table's current state), asked
+/// for instead of Qt::BackgroundRole. With Qt::BackgroundRole QHeaderView gives the section a
+/// palette of its own at every paint, and the Fusion style caches the section's pixmap under a key
+/// made from the palette's serial number: a new key at each paint, whose text Qt's pixmap cache
+/// keeps after the pixmap is gone (found with heaptrack: ~100,000 keys, 2 MB, after 5 minutes
+/// of a run at full speed, growing without end). The views of makeTableView paint this brush
+/// over the section themselves (multiplied, so the text stays black).
+inline constexpr int kHeaderHighlightRole = Qt::UserRole + 40;
 
 /// A view of `model` (not owned) whose columns share the width and whose rows fit their
 /// contents, one cell selected at a time, and whose minimum size holds every row and column

@@ -1,7 +1,13 @@
 // The Q-table model: labels, heat map, greedy marks, current row, probabilities under tau.
 #include "widgets/panels/ActionValueTableModel.h"
 
+#include "widgets/panels/TableViews.h"
+
+#include <QHeaderView>
+#include <QTableView>
 #include <QtTest>
+
+#include <memory>
 
 #include <cmath>
 
@@ -57,6 +63,36 @@ class ActionValueTableModelTest : public QObject {
             model.data(model.index(1, ActionValueTableModel::PLeft), Qt::BackgroundRole).isValid());
         QVERIFY(!model.data(model.index(2, ActionValueTableModel::PLeft), Qt::BackgroundRole)
                      .isValid());
+    }
+
+    void theCurrentStatesHeaderIsTintedWithoutAPaletteOfItsOwn() {
+        // Qt::BackgroundRole on a header gives a new cache key at every paint (see
+        // kHeaderHighlightRole): the current state asks for the tint through its own role.
+        const StateEncoder encoder(StateEncoding::Rank, 300, 1000);
+        ActionValueTableModel model;
+        model.setSnapshot(makeActionValueSnapshot(QTable(6), encoder, SimulationParams{}, 0.5, 2));
+        QVERIFY(!model.headerData(2, Qt::Vertical, Qt::BackgroundRole).isValid());
+        QVERIFY(model.headerData(2, Qt::Vertical, kHeaderHighlightRole).canConvert<QBrush>());
+        QVERIFY(!model.headerData(3, Qt::Vertical, kHeaderHighlightRole).isValid());
+        std::unique_ptr<QTableView> view(makeTableView(&model));
+        view->resize(wholeContentsSize(*view) + QSize(20, 20));
+        view->show();
+        QVERIFY(QTest::qWaitForWindowExposed(view.get()));
+        const QImage shot = view->grab().toImage();
+        QHeaderView* side = view->verticalHeader();
+        auto colourAt = [&](int section) {
+            // Right of the label, inside the section's bevel.
+            const QPoint inHeader(side->x() + side->width() - 5,
+                                  side->y() + side->sectionViewportPosition(section) +
+                                      side->sectionSize(section) / 2);
+            return shot.pixelColor(inHeader);
+        };
+        const QColor current = colourAt(2), other = colourAt(3);
+        if (qEnvironmentVariableIsSet("QNAV_TEST_SHOT"))
+            shot.save(qEnvironmentVariable("QNAV_TEST_SHOT"));
+        QVERIFY2(current.blue() + 40 < current.red(),
+                 qPrintable("the current state's header is tinted: " + current.name()));
+        QVERIFY2(std::abs(other.blue() - other.red()) < 20, "the other headers are not");
     }
 
     void probabilitiesFollowEveryPolicy() {
