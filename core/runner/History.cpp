@@ -10,7 +10,6 @@ void History::clear() {
     episodes_.clear();
     startTables_.clear();
     startTableSpacingSteps_ = policy_.spacingSteps;
-    periodicStartTables_ = 0;
     discardedFedTable_ = false;
 }
 
@@ -33,16 +32,16 @@ void History::keepStartTable(const std::vector<double>& table, bool fed) {
     const std::size_t index = episodes_.size() - 1;
     if (!startTables_.empty() && startTables_.back().episodeIndex == index) {
         StartTable& kept = startTables_.back();
-        if (fed && !kept.fed)
-            --periodicStartTables_;
         kept.fed = kept.fed || fed;
         kept.values = table;
         return;
     }
     startTables_.push_back({.episodeIndex = index, .fed = fed, .values = table});
-    if (fed)
-        return;
-    if (++periodicStartTables_ <= policy_.maxPeriodic)
+    const auto periodic = [this] {
+        return static_cast<std::size_t>(std::count_if(startTables_.begin(), startTables_.end(),
+                                                      [](const StartTable& t) { return !t.fed; }));
+    };
+    if (fed || periodic() <= policy_.maxPeriodic)
         return;
     // Every other periodic table goes (the first of them stays): a cursor then walks at most
     // twice as far, and the tables' memory stays bounded however long the run.
@@ -53,8 +52,6 @@ void History::keepStartTable(const std::vector<double>& table, bool fed) {
         drop = !drop;
         return !drop;
     });
-    periodicStartTables_ = static_cast<std::size_t>(std::count_if(
-        startTables_.begin(), startTables_.end(), [](const StartTable& t) { return !t.fed; }));
     startTableSpacingSteps_ *= 2;
 }
 
@@ -74,8 +71,6 @@ void History::discardEmptyEpisode() {
     if (!startTables_.empty() && startTables_.back().episodeIndex == index) {
         // The episode begun again in its place begins with the table it would have had.
         discardedFedTable_ = startTables_.back().fed;
-        if (!startTables_.back().fed)
-            --periodicStartTables_;
         startTables_.pop_back();
     }
     episodes_.pop_back();
@@ -109,8 +104,6 @@ void History::appendEpisodesOf(const History& other) {
         const bool fed = t.fed || startTables_.empty();
         startTables_.push_back(
             {.episodeIndex = t.episodeIndex + episodeOffset, .fed = fed, .values = t.values});
-        if (!fed)
-            ++periodicStartTables_;
     }
 }
 

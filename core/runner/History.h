@@ -131,7 +131,6 @@ class History {
     StartTablePolicy policy_;
     std::vector<StartTable> startTables_;
     std::size_t startTableSpacingSteps_ = StartTablePolicy{}.spacingSteps;
-    std::size_t periodicStartTables_ = 0;
     bool discardedFedTable_ = false;  ///< the episode dropped last had a fed table
     std::uint64_t generation_ = 0;
 };
