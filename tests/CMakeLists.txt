@@ -53,9 +53,10 @@ if(QNAV_BUILD_GUI)
   target_include_directories(qnav_test_modal_watchdog PRIVATE ${PROJECT_SOURCE_DIR})
   target_link_libraries(qnav_test_modal_watchdog PRIVATE qnav_warnings)
 endif()
-# Under TSan the widget tests read the suppressions of Qt's own thread joins, which TSan cannot
-# see in Debian's uninstrumented Qt (tests/sanitizers/tsan-qt.supp says which and why).
-set(QNAV_WIDGET_TEST_ENVIRONMENT QT_QPA_PLATFORM=offscreen ${QNAV_TEST_ENVIRONMENT})
+# The widget tests' environment besides their platform: their HOME and, under TSan, the
+# suppressions of Qt's own thread joins, which TSan cannot see in Debian's uninstrumented Qt
+# (tests/sanitizers/tsan-qt.supp says which and why).
+set(QNAV_WIDGET_TEST_ENVIRONMENT ${QNAV_TEST_ENVIRONMENT})
 if(QNAV_SANITIZE MATCHES "thread")
   list(APPEND QNAV_WIDGET_TEST_ENVIRONMENT
        "TSAN_OPTIONS=halt_on_error=1:second_deadlock_stack=1:suppressions=${PROJECT_SOURCE_DIR}/tests/sanitizers/tsan-qt.supp")
@@ -78,7 +79,7 @@ function(qnav_widget_test name)
   add_test(NAME ${name} COMMAND ${name})
   math(EXPR function_timeout_ms "(${test_TIMEOUT} - 5) * 1000")
   set_tests_properties(${name} PROPERTIES TIMEOUT ${test_TIMEOUT} ENVIRONMENT
-                       "QTEST_FUNCTION_TIMEOUT=${function_timeout_ms};${QNAV_WIDGET_TEST_ENVIRONMENT}")
+                       "QT_QPA_PLATFORM=offscreen;QTEST_FUNCTION_TIMEOUT=${function_timeout_ms};${QNAV_WIDGET_TEST_ENVIRONMENT}")
 endfunction()
 
 add_subdirectory(core)

@@ -16,8 +16,8 @@ namespace qnav {
 /// palette of its own at every paint, and the Fusion style caches the section's pixmap under a key
 /// made from the palette's serial number: a new key at each paint, whose text Qt's pixmap cache
 /// keeps after the pixmap is gone (found with heaptrack: ~100,000 keys, 2 MB, after 5 minutes
-/// of a run at full speed, growing without end). The views of makeTableView paint this brush
-/// over the section themselves (multiplied, so the text stays black).
+/// of a run at full speed, growing without end). The headers of makeTableView give such a section
+/// this brush as its button colour, through one palette made once.
 inline constexpr int kHeaderHighlightRole = Qt::UserRole + 40;
 
 /// A view of `model` (not owned) whose columns share the width and whose rows fit their

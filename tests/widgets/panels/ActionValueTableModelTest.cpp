@@ -7,9 +7,8 @@
 #include <QTableView>
 #include <QtTest>
 
-#include <memory>
-
 #include <cmath>
+#include <memory>
 
 using namespace qnav;
 
