@@ -28,7 +28,7 @@ const Experiment& longRun() {
         Simulation sim(*loaded, params);
         while (sim.stepIndex() < 1'000'000)
             sim.step();
-        return Experiment{*loaded, sim.params(), sim.qTable(), savedRunOf(sim)};
+        return Experiment{*loaded, sim.params(), sim.qTable(), savedRunOf(sim), {}};
     }();
     return experiment;
 }

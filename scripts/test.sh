@@ -6,6 +6,9 @@
 #   scripts/test.sh                                  # the default build
 #   scripts/test.sh --sanitize address,undefined     # the whole suite under ASan + UBSan
 #   scripts/test.sh --sanitize thread -R 'Batch|controller'   # TSan on the threaded parts
+#   scripts/test.sh -L slow                          # the opt-in long tests (runs of 10^7 steps)
+#
+# The tests labelled "slow" take minutes each and are left out unless a label is asked for.
 set -euo pipefail
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 build_args=()
@@ -26,4 +29,8 @@ export QT_QPA_PLATFORM="${QT_QPA_PLATFORM:-offscreen}"
 export UBSAN_OPTIONS="${UBSAN_OPTIONS:-print_stacktrace=1:halt_on_error=1}"
 export TSAN_OPTIONS="${TSAN_OPTIONS:-halt_on_error=1:second_deadlock_stack=1}"
 cd "$build_dir"
-ctest --output-on-failure -j 2 --timeout 1200 "${ctest_args[@]}"
+label_args=(-LE slow)
+for arg in "${ctest_args[@]}"; do
+  case "$arg" in -L|-L*|--label-regex*) label_args=() ;; esac
+done
+ctest --output-on-failure -j 2 --timeout 1200 "${label_args[@]}" "${ctest_args[@]}"

@@ -10,6 +10,7 @@
 #include "core/config/Presets.h"
 #include "core/config/Scenarios.h"
 #include "core/experiments/Batch.h"
+#include "core/formats/ExperimentFile.h"
 #include "core/formats/QTableFiles.h"
 #include "core/formats/RunSummary.h"
 #include "core/formats/StepsCsv.h"
@@ -23,6 +24,7 @@
 #include <charconv>
 #include <cmath>
 #include <filesystem>
+#include <functional>
 #include <iostream>
 #include <sstream>
 #include <stdexcept>
@@ -46,6 +48,8 @@ struct RunOptions {
     std::string out;
     std::string seeds;
     unsigned threads = 0;
+    std::string saveExperiment;  ///< run: also the experiment file of the run, or empty
+    bool noStepsCsv = false;     ///< run: leave steps.csv out
 };
 
 void addSimulationOptions(CLI::App* command, RunOptions& o) {
@@ -67,6 +71,28 @@ ParamSources paramSources(const RunOptions& o) {
     return {o.preset, o.config, o.settings, o.steps, o.episodes, o.seed};
 }
 
+/// Stages qtable.csv and summary.json of a finished run, prints the run's one-line summary,
+/// and commits the files: what `run` and `replay` both write.
+void finishRunOutputs(AtomicFileSet& files, const fs::path& dir, const Simulation& simulation,
+                      const std::string& mazeFile, const char* command, bool wroteStepsCsv) {
+    files.stage(dir / "qtable.csv", qTableCsv(simulation.qTable(), simulation.encoder()));
+    files.stage(dir / "summary.json", runSummaryJson(simulation, mazeFile).dump(2) + "\n");
+    files.commit();
+    const auto outcomes = episodeOutcomes(simulation.history());
+    int escaped = 0;
+    for (const auto& e : outcomes)
+        escaped += e.escaped ? 1 : 0;
+    std::cout << "qnav-cli " << command << ": " << outcomes.size() << " episode(s), " << escaped
+              << " escaped";
+    if (!outcomes.empty())
+        std::cout << "; episode 1: " << (outcomes[0].escaped ? "escaped" : "did not escape")
+                  << " in " << outcomes[0].steps << " steps";
+    std::cout << "; wrote "
+              << (wroteStepsCsv ? (dir / "steps.csv").string() + ", qtable.csv"
+                                : (dir / "qtable.csv").string())
+              << ", summary.json\n";
+}
+
 int commandRun(const RunOptions& o) {
     const Maze maze = loadMazeOrThrow(o.maze);
     const SimulationParams params = resolveParams(paramSources(o));
@@ -74,20 +100,80 @@ int commandRun(const RunOptions& o) {
     Simulation simulation(maze, params);
     AtomicFileSet files;
     // The run happens as steps.csv is written, so its memory stays flat however long it is.
-    files.stage(dir / "steps.csv",
-                [&simulation](std::ostream& out) { runWritingStepsCsv(simulation, out); });
-    files.stage(dir / "qtable.csv", qTableCsv(simulation.qTable(), simulation.encoder()));
-    files.stage(dir / "summary.json", runSummaryJson(simulation, o.maze).dump(2) + "\n");
-    files.commit();
-    const auto outcomes = episodeOutcomes(simulation.history());
-    int escaped = 0;
-    for (const auto& e : outcomes)
-        escaped += e.escaped ? 1 : 0;
-    std::cout << "qnav-cli run: " << outcomes.size() << " episode(s), " << escaped << " escaped";
-    if (!outcomes.empty())
-        std::cout << "; episode 1: " << (outcomes[0].escaped ? "escaped" : "did not escape")
-                  << " in " << outcomes[0].steps << " steps";
-    std::cout << "; wrote " << (dir / "steps.csv").string() << ", qtable.csv, summary.json\n";
+    if (o.noStepsCsv)
+        runReleasingSteps(simulation);
+    else
+        files.stage(dir / "steps.csv",
+                    [&simulation](std::ostream& out) { runWritingStepsCsv(simulation, out); });
+    if (!o.saveExperiment.empty())
+        files.stage(o.saveExperiment, experimentToJson(experimentOf(simulation, o.maze)));
+    finishRunOutputs(files, dir, simulation, o.maze, "run", !o.noStepsCsv);
+    if (!o.saveExperiment.empty())
+        std::cout << "qnav-cli run: saved the experiment " << o.saveExperiment << "\n";
+    return kExitSuccess;
+}
+
+struct ReplayOptions {
+    std::string experiment;
+    std::string out;
+    bool noStepsCsv = false;
+};
+
+/// Re-creates the run of an experiment file from its first checkpoint, step by step on one
+/// thread, writing steps.csv as it goes (so that memory stays flat), and checks that it ends
+/// where the file says it was saved.
+int commandReplay(const ReplayOptions& o) {
+    const auto loaded = loadExperimentFile(o.experiment);
+    if (!loaded.ok())
+        throw BadInput(o.experiment + ": " + loaded.errorText());
+    const Experiment& experiment = *loaded;
+    if (!experiment.run)
+        throw BadInput(o.experiment +
+                       ": holds no run (a version 1 experiment: a maze, parameters and a "
+                       "Q-table); nothing to replay");
+    const SavedRun& saved = *experiment.run;
+    const fs::path dir = prepareOutputDir(o.out);
+    std::unique_ptr<Simulation> simulation;
+    try {
+        simulation = Simulation::restore(experiment.maze, saved.journal, 0);
+    } catch (const std::invalid_argument& e) {
+        throw BadInput(o.experiment + ": /run/checkpoints/0: " + e.what());
+    }
+    ProgressBar progress("replay");
+    const auto replayWhile = [&](const std::function<void()>& afterSlice) {
+        while (simulation->stepIndex() < saved.steps) {
+            const std::size_t until =
+                std::min(saved.steps, simulation->stepIndex() + kStreamedStepsAtOnce);
+            if (!simulation->replayInputs(saved.journal, until))
+                break;
+            afterSlice();
+            progress.update(simulation->stepIndex(), saved.steps);
+        }
+        simulation->replayInputs(saved.journal, saved.steps);  // the inputs at the last step
+    };
+    AtomicFileSet files;
+    if (o.noStepsCsv) {
+        replayWhile([&] { simulation->releaseStepsBefore(simulation->history().size()); });
+    } else {
+        files.stage(dir / "steps.csv", [&](std::ostream& out) {
+            StepsCsvWriter csv(out, simulation->history(), simulation->encoder());
+            replayWhile([&] {
+                csv.writeNewSteps();
+                simulation->releaseStepsBefore(csv.stepsWritten());
+            });
+            csv.writeNewSteps();
+        });
+    }
+    progress.finish();
+    if (simulation->stepIndex() != saved.steps || simulation->qTable().values() != saved.qTable ||
+        simulation->tau() != saved.tau)
+        throw BadInput(o.experiment + ": /run: the saved run does not replay to step " +
+                       std::to_string(saved.steps) +
+                       " with the Q-table and temperature saved; was it saved by another version "
+                       "of QNav?");
+    finishRunOutputs(files, dir, *simulation,
+                     experiment.mazeFile.empty() ? o.experiment : experiment.mazeFile, "replay",
+                     !o.noStepsCsv);
     return kExitSuccess;
 }
 
@@ -286,6 +372,20 @@ int runCli(int argc, char** argv) {
         "run", "One run: writes DIR/steps.csv, DIR/qtable.csv, DIR/summary.json");
     addSimulationOptions(run, runOptions);
     run->add_option("--seed", runOptions.seed, "Seed of the run's random generator");
+    run->add_option("--save-experiment", runOptions.saveExperiment,
+                    "Also save the run as an experiment file (the GUI opens it; qnav-cli replay "
+                    "re-creates it)");
+    run->add_flag("--no-steps-csv", runOptions.noStepsCsv,
+                  "Leave out steps.csv (runs of millions of steps)");
+
+    ReplayOptions replayOptions;
+    CLI::App* replay = app.add_subcommand(
+        "replay", "Re-creates the run of an experiment file: writes what run wrote (same bytes)");
+    replay->add_option("experiment", replayOptions.experiment, "Experiment file (saved by the GUI or by run --save-experiment)")
+        ->required();
+    replay->add_option("--out", replayOptions.out, "Output directory (created if missing)")
+        ->required();
+    replay->add_flag("--no-steps-csv", replayOptions.noStepsCsv, "Leave out steps.csv");
 
     RunOptions batchOptions;
     CLI::App* batch =
@@ -348,6 +448,8 @@ int runCli(int argc, char** argv) {
     try {
         if (run->parsed())
             return commandRun(runOptions);
+        if (replay->parsed())
+            return commandReplay(replayOptions);
         if (batch->parsed())
             return commandBatch(batchOptions);
         if (validate->parsed())
@@ -365,6 +467,9 @@ int runCli(int argc, char** argv) {
         if (auto status = sweeps.runParsed())
             return *status;
     } catch (const BadInput& e) {
+        std::cerr << "qnav-cli: error: " << e.what() << '\n';
+        return kExitBadInput;
+    } catch (const DestinationRefused& e) {  // an output named that may not be written
         std::cerr << "qnav-cli: error: " << e.what() << '\n';
         return kExitBadInput;
     } catch (const std::exception& e) {

@@ -3,7 +3,9 @@
 #include <atomic>
 #include <cerrno>
 #include <charconv>
-#include <fstream>
+#include <cstring>
+#include <ostream>
+#include <streambuf>
 #include <stdexcept>
 #include <system_error>
 
@@ -91,6 +93,74 @@ void removeStaleTemporaries(const fs::path& destination) {
     }
 }
 
+/// What errno `error` means for a user whose file could not be written, and what to do.
+std::string writeProblem(int error) {
+    switch (error) {
+        case ENOSPC:
+        case EDQUOT:
+            return "the disk is full; nothing was written (free some space, or save elsewhere)";
+        case EROFS:
+            return "the folder is on a read-only disk; nothing was written (save elsewhere)";
+        case EACCES:
+        case EPERM:
+            return "you may not write in its folder; nothing was written (save elsewhere)";
+        case ENOENT:
+        case ENOTDIR:
+            return "its folder does not exist; nothing was written";
+        case EIO:
+            return "the disk reported an error; nothing was written (check the disk)";
+        default:
+            return std::string("nothing was written: ") + std::strerror(error);
+    }
+}
+
+/// An output stream on a file descriptor that keeps the errno of a failed write, so that a full
+/// disk is reported as one (std::ofstream only says that something failed).
+class DescriptorBuffer : public std::streambuf {
+  public:
+    explicit DescriptorBuffer(int fd) : fd_(fd) { setp(buffer_, buffer_ + sizeof buffer_); }
+    int error() const { return error_; }
+
+  protected:
+    int_type overflow(int_type c) override {
+        if (sync() != 0)
+            return traits_type::eof();
+        if (!traits_type::eq_int_type(c, traits_type::eof())) {
+            *pptr() = traits_type::to_char_type(c);
+            pbump(1);
+        }
+        return traits_type::not_eof(c);
+    }
+    int sync() override {
+        for (const char* next = pbase(); next < pptr() && error_ == 0;) {
+            const ssize_t written = ::write(fd_, next, static_cast<std::size_t>(pptr() - next));
+            if (written < 0 && errno != EINTR)
+                error_ = errno;
+            else if (written > 0)
+                next += written;
+        }
+        setp(buffer_, buffer_ + sizeof buffer_);
+        return error_ == 0 ? 0 : -1;
+    }
+
+  private:
+    int fd_;
+    int error_ = 0;
+    char buffer_[1 << 16];
+};
+
+/// True when the file at `destination` exists and its owner made it read-only: renaming onto it
+/// would replace it all the same (a rename asks only the folder), so a save refuses, as QSaveFile
+/// does. Root may write any file, so for root the file's own write bits decide.
+bool protectedFromWriting(const fs::path& destination) {
+    struct stat existing {};
+    if (::stat(destination.c_str(), &existing) != 0 || !S_ISREG(existing.st_mode))
+        return false;
+    if (::geteuid() == 0)
+        return (existing.st_mode & (S_IWUSR | S_IWGRP | S_IWOTH)) == 0;
+    return ::access(destination.c_str(), W_OK) != 0;
+}
+
 }  // namespace
 
 std::string AtomicFileSet::nextTemporarySuffix() {
@@ -115,14 +185,42 @@ void AtomicFileSet::stage(const fs::path& requested,
         fs::remove(temporary, ignored);
         throw std::runtime_error(requested.string() + ": " + what);
     };
+    std::error_code kindError;
+    const auto kind = fs::status(destination, kindError).type();
+    if (kind == fs::file_type::directory)
+        throw DestinationRefused(requested.string() + ": is a folder; choose a file name");
+    if (kind != fs::file_type::not_found && kind != fs::file_type::regular &&
+        kind != fs::file_type::none)
+        throw DestinationRefused(requested.string() +
+                                 ": is a device, a pipe or a socket, not a file; not written");
+    if (protectedFromWriting(destination))
+        throw DestinationRefused(requested.string() +
+                                 ": is read-only, so it was not replaced (save under another "
+                                 "name, or make it writable first)");
     {
-        std::ofstream stream(temporary, std::ios::binary | std::ios::trunc);
-        if (!stream)
-            throw std::runtime_error(requested.string() + ": cannot create file");
-        write(stream);
-        stream.flush();
-        if (!stream)
-            fail("write failed");
+        const int fd = ::open(temporary.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC, 0666);
+        if (fd < 0)
+            throw std::runtime_error(requested.string() + ": " + writeProblem(errno));
+        DescriptorBuffer buffer(fd);
+        int error = 0;
+        try {
+            std::ostream stream(&buffer);
+            write(stream);
+            stream.flush();
+            error = buffer.error();
+            if (error == 0 && !stream)
+                error = EIO;
+        } catch (...) {
+            // What the writer threw (a run that failed) goes on; its half file does not stay.
+            ::close(fd);
+            std::error_code ignored;
+            fs::remove(temporary, ignored);
+            throw;
+        }
+        if (::close(fd) != 0 && error == 0)
+            error = errno;
+        if (error != 0)
+            fail(writeProblem(error));
     }
     // The file replaced keeps its permission bits (a new file gets the umask's, as any file).
     struct stat existing {};
@@ -130,7 +228,7 @@ void AtomicFileSet::stage(const fs::path& requested,
         ::chmod(temporary.c_str(), existing.st_mode & 07777) != 0)
         fail("cannot keep the permissions of the file replaced");
     if (!syncToDisk(temporary))
-        fail("cannot flush the file to the disk");
+        fail(writeProblem(errno));
     staged_.push_back({temporary, destination});
 }
 

@@ -9,14 +9,24 @@
 // file it names (the link stays a link); a file replaced keeps its permission bits (a 600 file
 // stays 600); the directory is flushed after the renames; and temporaries a killed process left
 // beside a destination (".NAME.tmp-PID-N" of a process that is gone) are removed on the next save.
+// A destination that is read-only (chmod 444: a rename would replace it all the same), a folder
+// or a device is refused before anything is written, and every failure says what happened and
+// what to do in one line ("the disk is full; nothing was written ...").
 
 #include <filesystem>
 #include <functional>
 #include <ostream>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
 namespace qnav {
+
+/// A destination refused before anything was written (read-only, a folder, a device): the
+/// caller named the wrong file, which a command line reports as bad input.
+struct DestinationRefused : std::runtime_error {
+    using std::runtime_error::runtime_error;
+};
 
 class AtomicFileSet {
   public:

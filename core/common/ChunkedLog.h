@@ -121,6 +121,10 @@ class ChunkedLog {
         residentChunks_ = std::max<std::size_t>(residentChunks, 1);
     }
     bool usesStore() const { return store_ != nullptr; }
+    /// How many of the last chunks stay resident from now on (a log that uses a store).
+    void setResidentChunks(std::size_t residentChunks) {
+        residentChunks_ = std::max<std::size_t>(residentChunks, 1);
+    }
     /// The store ran out of room (its capacity, or the disk): later chunks are on the heap.
     bool storeFull() const { return storeFull_; }
     /// Evicts every stored chunk but the last residentChunks again (after a reader walked the

@@ -55,30 +55,64 @@ bool JsonDomBuilder::binary(binary_t& value) {
     return true;
 }
 
+namespace {
+
+/// `name` as one reference token of a JSON pointer (RFC 6901: "~" as "~0", "/" as "~1").
+std::string pointerToken(const std::string& name) {
+    std::string token;
+    for (char c : name)
+        token += c == '~' ? std::string("~0") : c == '/' ? std::string("~1") : std::string(1, c);
+    return token;
+}
+
+}  // namespace
+
+void JsonDomBuilder::open(json&& container) {
+    std::string place;
+    if (!open_.empty())
+        place = openPlaces_.back() + "/" +
+                (open_.back()->is_array() ? std::to_string(open_.back()->size())
+                                          : pointerToken(lastKey_));
+    open_.push_back(add(std::move(container)));
+    openPlaces_.push_back(std::move(place));
+}
+
+void JsonDomBuilder::close() {
+    open_.pop_back();
+    openPlaces_.pop_back();
+}
+
 bool JsonDomBuilder::start_object(std::size_t /*elements*/) {
-    open_.push_back(add(json::object()));
+    open(json::object());
     return true;
 }
 
 bool JsonDomBuilder::key(string_t& name) {
-    // operator[] adds null under a new key and finds an existing one: a duplicate key's later
-    // value replaces the earlier.
-    memberSlot_ = &(*open_.back())[name];
+    json& object = *open_.back();
+    if (object.contains(name)) {
+        // json::parse would keep the later value without a word: a file that says a thing
+        // twice is refused, naming the place.
+        failed_ = true;
+        duplicateKeyPlace_ = openPlaces_.back() + "/" + pointerToken(name);
+        return false;
+    }
+    memberSlot_ = &object[name];  // adds null under the new key
+    lastKey_ = name;
     return true;
 }
 
 bool JsonDomBuilder::end_object() {
-    open_.pop_back();
+    close();
     return true;
 }
 
 bool JsonDomBuilder::start_array(std::size_t /*elements*/) {
-    open_.push_back(add(json::array()));
+    open(json::array());
     return true;
 }
 
 bool JsonDomBuilder::end_array() {
-    open_.pop_back();
+    close();
     return true;
 }
 

@@ -6,9 +6,10 @@
 //
 //   sax_parse ---> null/boolean/number_*/string   the value goes into the innermost open array
 //                  start_object/start_array       (appended) or object (at the last key read),
-//                  key                            or becomes the root; a later duplicate key
-//                  end_object/end_array           replaces the earlier value, as in json::parse
-//                  parse_error ---------------->  position, token and message kept; stops
+//                  key                            or becomes the root; a key an object already
+//                  end_object/end_array           has stops the parse (json::parse would keep
+//                  parse_error ---------------->  the later value without a word); position,
+//                                                 token and message kept; stops
 //
 // Only the public SAX interface (nlohmann::json_sax) is used, not the library's internal DOM
 // builder.
@@ -51,8 +52,14 @@ class JsonDomBuilder final : public nlohmann::json_sax<nlohmann::json> {
     const std::string& errorToken() const { return errorToken_; }
     /// The library's message, "[json.exception.parse_error.101] parse error at ...".
     const std::string& errorMessage() const { return errorMessage_; }
+    /// The JSON pointer of a member whose key came twice in its object ("/params/eta"), when
+    /// that stopped the parse; empty otherwise.
+    const std::string& duplicateKeyPlace() const { return duplicateKeyPlace_; }
 
   private:
+    /// Puts an object or array where the next value goes and opens it.
+    void open(nlohmann::json&& container);
+    void close();
     /// Puts `value` where the next value goes; returns where it now is.
     nlohmann::json* add(nlohmann::json&& value);
 
@@ -60,7 +67,11 @@ class JsonDomBuilder final : public nlohmann::json_sax<nlohmann::json> {
     /// The open arrays and objects, innermost last. The pointers stay valid: a container only
     /// grows while it is innermost, and std::map keeps its elements in place.
     std::vector<nlohmann::json*> open_;
+    /// The JSON pointer of each open container, as open_.
+    std::vector<std::string> openPlaces_;
     nlohmann::json* memberSlot_ = nullptr;  ///< the value of the key last read, in open_.back()
+    std::string lastKey_;                   ///< that key
+    std::string duplicateKeyPlace_;
     bool failed_ = false;
     std::size_t errorPosition_ = 0;
     std::string errorToken_;

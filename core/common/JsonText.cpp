@@ -22,6 +22,16 @@ std::string plainParseMessage(std::string message) {
         if (const auto colon = message.find(": ", message.find("column"));
             colon != std::string::npos)
             message = message.substr(colon + 2);
+    // The token the parser had read is quoted whole: in a truncated experiment file that is
+    // the generator's state, some thousands of digits. Its first characters tell enough.
+    constexpr std::size_t kMostTokenChars = 40;
+    if (const auto read = message.find("last read: '"); read != std::string::npos) {
+        const std::size_t token = read + 12;
+        const std::size_t end = message.rfind('\'');
+        if (end != std::string::npos && end > token && end - token > kMostTokenChars)
+            message = message.substr(0, token + kMostTokenChars) + "...' (" +
+                      std::to_string(end - token) + " characters)" + message.substr(end + 1);
+    }
     return message;
 }
 
@@ -36,6 +46,9 @@ Result<json> parseJsonText(std::string_view text) {
     } catch (const std::exception& e) {
         return errorAt("", "invalid JSON: " + plainParseMessage(e.what()));
     }
+    if (!builder.duplicateKeyPlace().empty())
+        return errorAt(builder.duplicateKeyPlace(),
+                       "this key comes twice in its object; a file names each key once");
     if (builder.failed()) {
         // The position is just past the offending token: point at the token's first byte when
         // the whole token is known (a number), else at the last byte read.

@@ -44,8 +44,8 @@ Result<SimulationParams> applyConfigJson(SimulationParams params, const json& co
 Result<SimulationParams> applyConfigFile(SimulationParams params,
                                          const std::filesystem::path& path) {
     const auto text = readFileBytes(path, kMaxConfigFileBytes);
-    if (!text)
-        return errorAt("", "cannot open the config file");
+    if (!text.ok())
+        return *text.firstError();
     return applyConfigText(std::move(params), *text);
 }
 

@@ -6,10 +6,16 @@
 #include "core/config/ParamSources.h"
 #include "core/formats/QTableFiles.h"
 #include "core/maze/MazeJson.h"
+#include "core/runner/Simulation.h"
 
 namespace qnav {
 
 using json = nlohmann::json;
+
+Experiment experimentOf(const Simulation& simulation, std::string mazeFile) {
+    return {simulation.maze(), simulation.params(), simulation.qTable(), savedRunOf(simulation),
+            std::move(mazeFile)};
+}
 
 std::string experimentToJson(const Experiment& experiment) {
     json root = {{"format", "qnav-experiment"},
@@ -23,6 +29,8 @@ std::string experimentToJson(const Experiment& experiment) {
     }
     if (experiment.run)
         root["run"] = savedRunToJson(*experiment.run);
+    if (!experiment.mazeFile.empty())
+        root["maze_file"] = experiment.mazeFile;
     return root.dump(2) + "\n";
 }
 
@@ -68,13 +76,18 @@ Result<Experiment> experimentFromJson(std::string_view text) {
             return Result<Experiment>::nestedIn("/run", saved);
         experiment.run = std::move(*saved);
     }
+    if (const auto file = root.find("maze_file"); file != root.end()) {
+        if (!file->is_string())
+            return errorAt("/maze_file", "expected the maze file's name as text");
+        experiment.mazeFile = file->get<std::string>();
+    }
     return experiment;
 }
 
 Result<Experiment> loadExperimentFile(const std::filesystem::path& path) {
     const auto text = readFileBytes(path, kMaxExperimentFileBytes);
-    if (!text)
-        return errorAt("", "cannot open the file");
+    if (!text.ok())
+        return *text.firstError();
     return experimentFromJson(*text);
 }
 

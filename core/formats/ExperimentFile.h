@@ -29,7 +29,14 @@ struct Experiment {
     SimulationParams params;
     std::optional<QTable> qTable;
     std::optional<SavedRun> run;  ///< the run itself (version 2)
+    /// The maze file the run was started on, as it was named ("maze_file"; left out when empty):
+    /// `qnav-cli replay` writes it into summary.json as `run` did.
+    std::string mazeFile;
 };
+
+/// What `simulation` is and has done, as an experiment file keeps it: its maze, its parameters
+/// now, its Q-table and its run.
+Experiment experimentOf(const Simulation& simulation, std::string mazeFile = {});
 
 std::string experimentToJson(const Experiment& experiment);
 /// Reads an experiment from its text; on failure the first problem with its place ("/params/eta",

@@ -59,6 +59,8 @@ Result<QTable> qTableFromJson(const json& value, const StateEncoder& encoder) {
         return errorAt("", "expected a JSON object");
     if (stringMember(value, "format") != "qnav-qtable")
         return errorAt("/format", "expected \"qnav-qtable\"");
+    if (const auto version = value.find("version"); version != value.end() && *version != 1)
+        return errorAt("/version", "expected 1 (a newer QNav wrote this table?)");
     const auto encodingMember = value.find("encoding");
     if (encodingMember != value.end() && !encodingMember->is_string())
         return errorAt("/encoding", "expected the name of an encoding");
@@ -102,7 +104,7 @@ Result<QTable> qTableFromCsv(const std::string& text, const StateEncoder& encode
     if (line != "state,L,R,F")
         return errorAt("line 1", "expected the header state,L,R,F");
     QTable table(encoder.stateCount());
-    std::vector<bool> seen(static_cast<std::size_t>(encoder.stateCount()), false);
+    std::vector<int> seenOnLine(static_cast<std::size_t>(encoder.stateCount()), 0);
     int lineNumber = 1;
     while (std::getline(lines, line)) {
         ++lineNumber;
@@ -120,6 +122,9 @@ Result<QTable> qTableFromCsv(const std::string& text, const StateEncoder& encode
         const auto state = stateOfLabel(encoder, fields[0]);
         if (!state)
             return errorAt(where, "\"" + fields[0] + "\" is not a state of this encoding");
+        if (const int earlier = seenOnLine[static_cast<std::size_t>(*state)])
+            return errorAt(where, "state " + fields[0] + " again (it was on line " +
+                                      std::to_string(earlier) + "); a table has one row a state");
         for (std::size_t a = 0; a < 3; ++a) {
             const std::string& f = fields[a + 1];
             double v = 0;
@@ -129,10 +134,10 @@ Result<QTable> qTableFromCsv(const std::string& text, const StateEncoder& encode
                                "expected a finite number");
             table.setValue(*state, static_cast<Action>(a), v);
         }
-        seen[static_cast<std::size_t>(*state)] = true;
+        seenOnLine[static_cast<std::size_t>(*state)] = lineNumber;
     }
     for (int s = 0; s < encoder.stateCount(); ++s)
-        if (!seen[static_cast<std::size_t>(s)])
+        if (!seenOnLine[static_cast<std::size_t>(s)])
             return errorAt("", "state " + encoder.label(s) + " is missing");
     return table;
 }

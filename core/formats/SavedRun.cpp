@@ -6,9 +6,10 @@
 #include "core/runner/Simulation.h"
 
 #include <algorithm>
-#include <atomic>
+#include <condition_variable>
 #include <cstdint>
 #include <limits>
+#include <mutex>
 #include <optional>
 #include <stdexcept>
 #include <string>
@@ -199,6 +200,41 @@ std::optional<Issue> readCheckpoint(const json& value, const std::string& place,
     return in.ok() ? std::nullopt : std::optional<Issue>(in.problem());
 }
 
+/// The most steps a run can make from one checkpoint to the next (or to its end) with this
+/// journal: a checkpoint is taken where an episode begins once the spacing has passed, so a gap
+/// is at most the spacing plus one episode (of at most max_steps steps), and each thinning merges
+/// two gaps (spacing doubled, episodes doubled).
+std::size_t mostStepsBetweenCheckpoints(const RunJournal& journal) {
+    int longestEpisode = journal.learningRun.maxSteps;
+    for (const RunCheckpoint& c : journal.checkpoints)
+        longestEpisode = std::max(longestEpisode, c.params.maxSteps);
+    for (const RunInput& input : journal.inputs)
+        if (input.kind == RunInput::Kind::Params)
+            longestEpisode = std::max(longestEpisode, input.params.maxSteps);
+    const std::size_t thinnings = journal.checkpointSpacingSteps / RunJournal::kCheckpointSteps;
+    return journal.checkpointSpacingSteps +
+           thinnings * static_cast<std::size_t>(std::max(longestEpisode, 1));
+}
+
+/// A step count no journal of this shape can lead to (such as "steps": 1e11 with one checkpoint)
+/// is refused here rather than replayed for hours.
+std::optional<Issue> stepsBeyondTheCheckpoints(const SavedRun& run) {
+    const std::size_t most = mostStepsBetweenCheckpoints(run.journal);
+    const auto& checkpoints = run.journal.checkpoints;
+    for (std::size_t i = 1; i < checkpoints.size(); ++i)
+        if (checkpoints[i].step - checkpoints[i - 1].step > most)
+            return errorAt("/checkpoints/" + std::to_string(i) + "/step",
+                           "more than " + std::to_string(most) +
+                               " steps after the checkpoint before it; a run of these parameters "
+                               "takes a checkpoint sooner");
+    if (run.steps - checkpoints.back().step > most)
+        return errorAt("/steps", std::to_string(run.steps) + " steps, but a run of these "
+                                     "parameters would have taken a checkpoint after step " +
+                                     std::to_string(checkpoints.back().step + most) +
+                                     "; the file is damaged");
+    return std::nullopt;
+}
+
 }  // namespace
 
 SavedRun savedRunOf(const Simulation& simulation) {
@@ -272,15 +308,123 @@ Result<SavedRun> savedRunFromJson(const json& value) {
             return errorAt(place, "beyond the run's steps or inputs");
         run.journal.checkpoints.push_back(std::move(c));
     }
+    if (run.journal.checkpoints.size() > RunJournal::kMaxCheckpoints)
+        return errorAt("/checkpoints", "more than " + std::to_string(RunJournal::kMaxCheckpoints) +
+                                           " checkpoints; a run keeps at most that many");
+    if (auto problem = stepsBeyondTheCheckpoints(run))
+        return *problem;
     return run;
 }
 
+namespace {
+
+/// The stretches of a journal replayed on every core and handed back in step order: a stretch
+/// (checkpoint k to k + 1) is begun only while fewer than kAheadPerThread stretches per thread
+/// are ahead of the one to hand back next, so that their histories are never all held at once.
+class StretchReplays {
+  public:
+    StretchReplays(const Maze& maze, const RunJournal& journal, unsigned threads)
+        : maze_(maze), journal_(journal), stretches_(journal.checkpoints.size() - 1),
+          pieces_(stretches_), ready_(stretches_, false), window_(kAheadPerThread * threads) {}
+
+    /// Replays stretches until none is left or stop() (a helper thread's loop).
+    void work() {
+        for (;;) {
+            std::size_t k = 0;
+            {
+                std::unique_lock lock(mutex_);
+                changed_.wait(lock, [&] { return stopped_ || next_ >= stretches_ || mayBegin(); });
+                if (stopped_ || next_ >= stretches_)
+                    return;
+                k = next_++;
+            }
+            replay(k);
+        }
+    }
+
+    /// The next stretch's simulation in step order, replaying stretches itself while it waits;
+    /// nullptr when a stretch failed (failure() says why) or after stop().
+    std::unique_ptr<Simulation> takeNext() {
+        std::unique_lock lock(mutex_);
+        for (;;) {
+            if (stopped_)
+                return nullptr;
+            if (ready_[handed_])
+                break;
+            if (mayBegin()) {
+                const std::size_t mine = next_++;
+                lock.unlock();
+                replay(mine);
+                lock.lock();
+            } else {
+                changed_.wait(lock);
+            }
+        }
+        auto piece = std::move(pieces_[handed_++]);
+        changed_.notify_all();
+        return piece;
+    }
+    /// Why a stretch did not replay (empty when none failed).
+    std::string failure() const {
+        std::lock_guard lock(mutex_);
+        return failure_;
+    }
+    void stop() {
+        std::lock_guard lock(mutex_);
+        stopped_ = true;
+        changed_.notify_all();
+    }
+
+  private:
+    static constexpr std::size_t kAheadPerThread = 2;
+
+    bool mayBegin() const { return next_ < stretches_ && next_ < handed_ + window_; }
+
+    void replay(std::size_t k) {
+        std::unique_ptr<Simulation> piece;
+        std::string failure;
+        try {
+            piece = Simulation::restore(maze_, journal_, k);
+            const std::size_t until = journal_.checkpoints[k + 1].step;
+            if (!piece->replayInputs(journal_, until) || piece->stepIndex() != until)
+                failure = "its inputs are out of step with its steps";
+        } catch (const std::exception& e) {
+            failure = e.what();
+        }
+        std::lock_guard lock(mutex_);
+        if (failure.empty()) {
+            pieces_[k] = std::move(piece);
+            ready_[k] = true;
+        } else if (failure_.empty()) {
+            failure_ = failure;
+            stopped_ = true;
+        }
+        changed_.notify_all();
+    }
+
+    const Maze& maze_;
+    const RunJournal& journal_;
+    const std::size_t stretches_;
+    std::vector<std::unique_ptr<Simulation>> pieces_;
+    std::vector<bool> ready_;
+    const std::size_t window_;
+    mutable std::mutex mutex_;
+    std::condition_variable changed_;
+    std::size_t next_ = 0;    ///< the next stretch to begin
+    std::size_t handed_ = 0;  ///< stretches handed back by takeNext()
+    std::string failure_;
+    bool stopped_ = false;
+};
+
+}  // namespace
+
 Result<std::unique_ptr<Simulation>> recreateRun(const Maze& maze, const SavedRun& saved,
-                                                const RecreateProgress& progress) {
+                                                const RecreateOptions& options) {
     const auto doesNotReplay = [&](const std::string& why) {
         return errorAt("/run", "the saved run does not replay (" + why +
                                    "); was it saved by another version of QNav?");
     };
+    const auto cancelled = [&] { return options.cancelRequested && options.cancelRequested(); };
     const RunJournal& journal = saved.journal;
     if (journal.checkpoints.empty())
         return doesNotReplay("it has no checkpoint");
@@ -288,41 +432,38 @@ Result<std::unique_ptr<Simulation>> recreateRun(const Maze& maze, const SavedRun
     // replay independently, on every core; the last one goes on to the saved step in the
     // simulation that is returned, its history the stretches' put together.
     const std::size_t stretches = journal.checkpoints.size() - 1;
-    std::vector<std::unique_ptr<Simulation>> pieces(stretches);
-    std::vector<std::string> failures(stretches);
-    std::atomic<std::size_t> nextStretch{0}, stepsDone{0};
-    const auto replayStretches = [&](bool reports) {
-        for (std::size_t k; (k = nextStretch++) < stretches;) {
-            try {
-                auto piece = Simulation::restore(maze, journal, k);
-                const std::size_t until = journal.checkpoints[k + 1].step;
-                if (!piece->replayInputs(journal, until) || piece->stepIndex() != until)
-                    failures[k] = "its inputs are out of step with its steps";
-                pieces[k] = std::move(piece);
-            } catch (const std::exception& e) {
-                failures[k] = e.what();
-            }
-            stepsDone += journal.checkpoints[k + 1].step - journal.checkpoints[k].step;
-            if (reports && progress)  // only the calling thread reports
-                progress(stepsDone, saved.steps);
-        }
-    };
+    History before;
+    if (options.prepareHistory)
+        options.prepareHistory(before);
     {
         const unsigned helpers =
             std::min<unsigned>(std::max(1u, std::thread::hardware_concurrency()) - 1,
                                static_cast<unsigned>(stretches));
+        StretchReplays replays(maze, journal, helpers + 1);
         std::vector<std::jthread> threads;
         for (unsigned i = 0; i < helpers; ++i)
-            threads.emplace_back([&replayStretches] { replayStretches(false); });
-        replayStretches(true);
-    }
-    for (const std::string& failure : failures)
-        if (!failure.empty())
-            return doesNotReplay(failure);
-    History before;
-    for (auto& piece : pieces) {
-        before.appendEpisodesOf(piece->history());
-        piece.reset();
+            threads.emplace_back([&replays] { replays.work(); });
+        // Whatever way this block is left, the helpers stop before they are joined.
+        struct StopOnExit {
+            StretchReplays& replays;
+            ~StopOnExit() { replays.stop(); }
+        } stopOnExit{replays};
+        for (std::size_t k = 0; k < stretches; ++k) {
+            if (cancelled()) {
+                replays.stop();
+                return errorAt("/run", kRecreateCancelled);
+            }
+            auto piece = replays.takeNext();
+            if (!piece) {
+                const std::string failure = replays.failure();
+                replays.stop();
+                return doesNotReplay(failure.empty() ? "a stretch failed" : failure);
+            }
+            before.appendEpisodesOf(piece->history());
+            piece.reset();
+            if (options.progress)
+                options.progress(journal.checkpoints[k + 1].step, saved.steps);
+        }
     }
 
     std::unique_ptr<Simulation> sim;
@@ -334,11 +475,13 @@ Result<std::unique_ptr<Simulation>> recreateRun(const Maze& maze, const SavedRun
     // In slices, so that a caller can show how far it has got.
     constexpr std::size_t kSliceSteps = 20'000;
     while (sim->stepIndex() < saved.steps) {
+        if (cancelled())
+            return errorAt("/run", kRecreateCancelled);
         const std::size_t until = std::min(saved.steps, sim->stepIndex() + kSliceSteps);
         if (!sim->replayInputs(journal, until))
             return doesNotReplay("its inputs are out of step with its steps");
-        if (progress)
-            progress(sim->stepIndex(), saved.steps);
+        if (options.progress)
+            options.progress(sim->stepIndex(), saved.steps);
     }
     if (!sim->replayInputs(journal, saved.steps))  // the inputs that came at the last step
         return doesNotReplay("its inputs are out of step with its steps");

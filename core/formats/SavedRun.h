@@ -10,6 +10,7 @@
 
 #include "core/common/Issues.h"
 #include "core/maze/Maze.h"
+#include "core/runner/History.h"
 #include "core/runner/RunJournal.h"
 
 #include <nlohmann/json.hpp>
@@ -40,10 +41,27 @@ Result<SavedRun> savedRunFromJson(const nlohmann::json& value);
 /// Called now and then while a run is re-created with the steps done so far, out of the total.
 using RecreateProgress = std::function<void(std::size_t done, std::size_t total)>;
 
+/// How recreateRun goes about it. Every callback is called on the calling thread only.
+struct RecreateOptions {
+    RecreateProgress progress;
+    /// Asked now and then; true stops the re-creation (recreateRun then returns the error
+    /// kRecreateCancelled), within about one stretch between checkpoints.
+    std::function<bool()> cancelRequested;
+    /// Called on the re-created run's history before its first step is put in, e.g. to keep it
+    /// within a memory budget (History::keepResidentWithin): the steps are then never all on the
+    /// heap at once.
+    std::function<void(History&)> prepareHistory;
+};
+
+/// The message of the error recreateRun returns when RecreateOptions::cancelRequested said so.
+inline constexpr const char* kRecreateCancelled = "cancelled";
+
 /// The run of `saved` on `maze` made again, step for step, up to where it was saved: its whole
 /// history and its state then. An error (placed "/run") when it does not replay to the saved
-/// Q-table and temperature, as with a file written by a QNav whose simulation differs.
+/// Q-table and temperature, as with a file written by a QNav whose simulation differs. The
+/// stretches between checkpoints replay on every core and are put together in order as they
+/// finish, at most a few at a time held apart, so the memory needed is that of the history.
 Result<std::unique_ptr<Simulation>> recreateRun(const Maze& maze, const SavedRun& saved,
-                                                const RecreateProgress& progress = {});
+                                                const RecreateOptions& options = {});
 
 }  // namespace qnav

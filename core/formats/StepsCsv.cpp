@@ -97,6 +97,15 @@ std::size_t runWritingStepsCsv(Simulation& simulation, std::ostream& out) {
     return mostBytes;
 }
 
+void runReleasingSteps(Simulation& simulation) {
+    while (!simulation.allEpisodesDone()) {
+        simulation.step();
+        if (simulation.history().size() - simulation.history().firstHeldStep() >=
+            kStreamedStepsAtOnce)
+            simulation.releaseStepsBefore(simulation.history().size());
+    }
+}
+
 std::string stepsCsv(const History& history, const StateEncoder& encoder) {
     std::ostringstream out;
     writeStepsCsv(out, history, encoder);

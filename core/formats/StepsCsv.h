@@ -52,5 +52,8 @@ inline constexpr std::size_t kStreamedStepsAtOnce = std::size_t{1} << 16;
 /// holds at most about kStreamedStepsAtOnce steps plus the episodes' records. The bytes are those
 /// of runAll() then writeStepsCsv(). Returns the most History::memoryBytes() held at any time.
 std::size_t runWritingStepsCsv(Simulation& simulation, std::ostream& out);
+/// Runs `simulation` to the end of its episodes as runWritingStepsCsv does, writing nothing:
+/// the steps are let go as they are made (`qnav-cli run --no-steps-csv` of millions of steps).
+void runReleasingSteps(Simulation& simulation);
 
 }  // namespace qnav

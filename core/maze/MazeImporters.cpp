@@ -15,19 +15,12 @@ using importing::ImportIssueList;
 /// Reads at most kMaxMazeFileBytes + 1 bytes of `path` (enough to tell that it is too large).
 std::optional<std::string> readMazeFileBytes(const std::filesystem::path& path,
                                              ImportIssueList& issues) {
-    std::error_code error;
-    if (!std::filesystem::exists(path, error)) {
-        issues.error("", "no such file");
-        return std::nullopt;
-    }
-    if (std::filesystem::is_directory(path, error)) {
-        issues.error("", "is a directory, not a maze file");
-        return std::nullopt;
-    }
     auto bytes = readFileBytes(path, kMaxMazeFileBytes);
-    if (!bytes)
-        issues.error("", "cannot open the file for reading");
-    return bytes;
+    if (!bytes.ok()) {
+        issues.error("", bytes.firstError()->message);
+        return std::nullopt;
+    }
+    return std::move(bytes.value);
 }
 
 }  // namespace

@@ -1,6 +1,7 @@
 #include "core/maze/MazeJson.h"
 
 #include "core/common/AtomicFileSet.h"
+#include "core/common/FileBytes.h"
 #include "core/common/JsonText.h"
 #include "core/common/TextPlace.h"
 #include "core/maze/MazeValidator.h"
@@ -310,27 +311,11 @@ Result<Maze> parseMazeJson(std::string_view text) {
 }
 
 Result<Maze> loadMazeFile(const std::filesystem::path& path) {
-    Result<Maze> result;
-    std::error_code error;
-    if (!std::filesystem::exists(path, error)) {
-        result.issues.push_back({Issue::Severity::Error, "", "no such file"});
-        return result;
-    }
-    if (std::filesystem::is_directory(path, error)) {
-        result.issues.push_back({Issue::Severity::Error, "", "is a directory, not a maze file"});
-        return result;
-    }
-    const auto size = std::filesystem::file_size(path, error);
-    if (!error && size > kMaxMazeFileBytes)
-        return parseMazeJson(std::string(kMaxMazeFileBytes + 1, ' '));
-    std::ifstream stream(path, std::ios::binary);
-    if (!stream) {
-        result.issues.push_back({Issue::Severity::Error, "", "cannot open the file for reading"});
-        return result;
-    }
-    const std::string text((std::istreambuf_iterator<char>(stream)),
-                           std::istreambuf_iterator<char>());
-    return parseMazeJson(text);
+    // At most one byte past the limit is read: parseMazeJson says that it is too large.
+    const auto text = readFileBytes(path, kMaxMazeFileBytes);
+    if (!text.ok())
+        return *text.firstError();
+    return parseMazeJson(*text);
 }
 
 json mazeToJsonValue(const Maze& maze) {

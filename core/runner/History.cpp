@@ -111,10 +111,25 @@ void History::keepResidentWithin(std::unique_ptr<MappedChunkStore> stepStore,
                                  std::unique_ptr<MappedChunkStore> episodeStore,
                                  std::size_t residentBytes) {
     constexpr std::size_t kStepChunkBytes = ChunkedLog<StepRecord>::kChunkSize * sizeof(StepRecord);
+    if (usesStore()) {
+        // Its records may live in the stores it has: those stay, only the budget changes.
+        steps_.setResidentChunks(residentBytes / kStepChunkBytes);
+        return;
+    }
     steps_.useStore(std::move(stepStore), residentBytes / kStepChunkBytes);
     // A few thousand recent episodes stay resident: the charts and the scenario figures read
     // the latest ones as the run goes.
     episodes_.useStore(std::move(episodeStore), 4);
+}
+
+void History::keepResidentWithin(std::size_t residentBytes, const std::filesystem::path& directory,
+                                 std::size_t storeBytes) {
+    if (usesStore()) {
+        keepResidentWithin(nullptr, nullptr, residentBytes);
+        return;
+    }
+    keepResidentWithin(std::make_unique<MappedChunkStore>(directory, storeBytes),
+                       std::make_unique<MappedChunkStore>(directory, storeBytes), residentBytes);
 }
 
 std::size_t History::memoryBytes() const {

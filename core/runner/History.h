@@ -18,6 +18,7 @@
 
 #include <cstddef>
 #include <cstdint>
+#include <filesystem>
 #include <memory>
 #include <span>
 #include <vector>
@@ -105,9 +106,17 @@ class History {
     /// Keeps at most about `residentBytes` of step and episode records in resident memory from
     /// now on: the older ones go into the stores (files mapped into memory) and are read back
     /// from there when asked for, exactly (ChunkedLog::useStore). The GUI's bounded memory.
+    /// A history that already uses stores keeps them (its records may live there): a second
+    /// call only changes `residentBytes`.
     void keepResidentWithin(std::unique_ptr<MappedChunkStore> stepStore,
                             std::unique_ptr<MappedChunkStore> episodeStore,
                             std::size_t residentBytes);
+    /// keepResidentWithin was called: the old records go into stores.
+    bool usesStore() const { return steps_.usesStore(); }
+    /// keepResidentWithin, the two stores' files made in `directory`, each holding at most
+    /// `storeBytes`. Throws std::runtime_error naming the directory when it cannot.
+    void keepResidentWithin(std::size_t residentBytes, const std::filesystem::path& directory,
+                            std::size_t storeBytes);
     /// A store ran out of room: later records are on the heap.
     bool storeFull() const { return steps_.storeFull() || episodes_.storeFull(); }
     /// Sends the old records out of resident memory again after a reader walked them.

@@ -19,8 +19,10 @@ void RunJournal::addCheckpoint(RunCheckpoint checkpoint) {
     // The even-numbered ones stay: the first, and the one just added (an even index, since
     // kMaxCheckpoints is even).
     static_assert(kMaxCheckpoints % 2 == 0);
-    std::size_t kept = 0;
-    for (std::size_t i = 0; i < checkpoints.size(); i += 2)
+    // The first stays where it is: moving an element onto itself would empty its vectors and
+    // strings (a self-move leaves a standard container unspecified, and libstdc++ clears it).
+    std::size_t kept = 1;
+    for (std::size_t i = 2; i < checkpoints.size(); i += 2)
         checkpoints[kept++] = std::move(checkpoints[i]);
     checkpoints.resize(kept);
     checkpointSpacingSteps *= 2;

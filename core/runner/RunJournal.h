@@ -47,6 +47,12 @@ struct RunCheckpoint {
     std::vector<double> qTable;  ///< row-major
     double tau = 0.0;
     Rng::State rng;  ///< the generator before the episode's first sensing
+    bool operator==(const RunCheckpoint& other) const {
+        return step == other.step && episode == other.episode && inputs == other.inputs &&
+               params == other.params && pose.positionM == other.pose.positionM &&
+               pose.headingRad == other.pose.headingRad && qTable == other.qTable &&
+               tau == other.tau && rng == other.rng;
+    }
 };
 
 struct RunJournal {

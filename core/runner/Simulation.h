@@ -131,9 +131,7 @@ class Simulation {
     void keepHistoryResidentWithin(
         std::size_t residentBytes, const std::filesystem::path& directory,
         std::size_t storeBytes = MappedChunkStore::kDefaultCapacityBytes) {
-        history_.keepResidentWithin(std::make_unique<MappedChunkStore>(directory, storeBytes),
-                                    std::make_unique<MappedChunkStore>(directory, storeBytes),
-                                    residentBytes);
+        history_.keepResidentWithin(residentBytes, directory, storeBytes);
     }
     /// History::evictOldRecords.
     void evictOldHistory() { history_.evictOldRecords(); }

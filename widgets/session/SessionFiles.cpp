@@ -1,5 +1,7 @@
 #include "widgets/session/SessionFiles.h"
 
+#include "core/common/AtomicFileSet.h"
+#include "core/common/FileBytes.h"
 #include "core/formats/ExperimentFile.h"
 #include "core/formats/QTableFiles.h"
 #include "core/formats/StepsCsv.h"
@@ -9,74 +11,34 @@
 #include <QFile>
 #include <QFileDialog>
 #include <QFileInfo>
+#include <QEventLoop>
 #include <QMessageBox>
-#include <QSaveFile>
+#include <QProgressDialog>
+#include <QTimer>
 #include <QSettings>
 
-#include <array>
+#include <atomic>
+#include <climits>
 #include <functional>
+#include <thread>
 #include <ostream>
-#include <streambuf>
 
 namespace qnav {
 
 namespace {
 constexpr int kMaxRecent = 8;
 
-/// A std::ostream's buffer over a Qt device, so that the core's streaming writers (steps.csv of
-/// a long run) write into a QSaveFile in pieces instead of through one string of the whole file.
-class DeviceStreamBuffer final : public std::streambuf {
-  public:
-    explicit DeviceStreamBuffer(QIODevice& device) : device_(device) {
-        setp(buffer_.data(), buffer_.data() + buffer_.size());
-    }
-    ~DeviceStreamBuffer() override { sync(); }
-    bool failed() const { return failed_; }
-
-  protected:
-    int_type overflow(int_type c) override {
-        if (sync() != 0)
-            return traits_type::eof();
-        if (!traits_type::eq_int_type(c, traits_type::eof())) {
-            *pptr() = traits_type::to_char_type(c);
-            pbump(1);
-        }
-        return traits_type::not_eof(c);
-    }
-    int sync() override {
-        const qint64 pending = pptr() - pbase();
-        if (pending > 0 && device_.write(pbase(), pending) != pending)
-            failed_ = true;
-        setp(buffer_.data(), buffer_.data() + buffer_.size());
-        return failed_ ? -1 : 0;
-    }
-
-  private:
-    QIODevice& device_;
-    std::array<char, 1 << 16> buffer_{};
-    bool failed_ = false;
-};
-
-/// Writes what `write` streams to `path` through a QSaveFile: whole or not at all.
+/// Writes what `write` streams to `path` through the core's atomic writer (core/common/
+/// AtomicFileSet.h), as qnav-cli does: whole or not at all, flushed to the disk, mode and links
+/// kept, a read-only file refused, and a failure said in one line (a full disk as one).
 bool writeStreamed(const QString& path, const std::function<void(std::ostream&)>& write,
                    QString* error) {
-    QSaveFile file(path);
-    if (!file.open(QIODevice::WriteOnly)) {
-        *error = QObject::tr("%1: cannot write: %2").arg(path, file.errorString());
-        return false;
-    }
-    bool failed = false;
-    {
-        DeviceStreamBuffer buffer(file);
-        std::ostream out(&buffer);
-        write(out);
-        out.flush();
-        failed = buffer.failed();
-    }
-    if (failed)
-        file.cancelWriting();
-    if (failed || !file.commit()) {
-        *error = QObject::tr("%1: cannot write: %2").arg(path, file.errorString());
+    try {
+        AtomicFileSet files;
+        files.stage(path.toStdString(), write);
+        files.commit();
+    } catch (const std::exception& e) {
+        *error = QString::fromUtf8(e.what());
         return false;
     }
     return true;
@@ -91,18 +53,21 @@ bool writeText(const QString& path, const std::string& text, QString* error) {
         error);
 }
 
-bool readText(const QString& path, std::string& text, QString* error, qint64 limit = 64 << 20) {
-    QFile file(path);
-    if (!file.open(QIODevice::ReadOnly)) {
-        *error = QObject::tr("%1: cannot open: %2").arg(path, file.errorString());
+/// Reads `path` through the core's reader (core/common/FileBytes.h): only a regular file, at
+/// most `limit` bytes.
+bool readText(const QString& path, std::string& text, QString* error, std::size_t limit) {
+    auto bytes = readFileBytes(path.toStdString(), limit);
+    if (!bytes.ok()) {
+        *error = path + ": " + QString::fromStdString(bytes.errorText());
         return false;
     }
-    if (file.size() > limit) {
-        *error = QObject::tr("%1: the file is too large").arg(path);
+    if (bytes->size() > limit) {
+        *error = QObject::tr("%1: the file is larger than %2 MiB; no such file is that large")
+                     .arg(path)
+                     .arg(limit >> 20);
         return false;
     }
-    const QByteArray bytes = file.readAll();
-    text.assign(bytes.constData(), static_cast<std::size_t>(bytes.size()));
+    text = std::move(*bytes);
     return true;
 }
 }  // namespace
@@ -169,7 +134,7 @@ bool SessionFiles::openExperiment(const QString& path, QString* error, bool quie
                                   const QString& mazePath) {
     std::string text;
     QString problem;
-    if (!readText(path, text, &problem))
+    if (!readText(path, text, &problem, kMaxExperimentFileBytes))
         return fail(tr("Cannot open the experiment"), problem, error, quiet);
     const auto loaded = experimentFromJson(text);
     if (!loaded.ok())
@@ -178,7 +143,14 @@ bool SessionFiles::openExperiment(const QString& path, QString* error, bool quie
     const Experiment& experiment = *loaded;
     if (experiment.run) {
         // The whole run, made again step for step; nothing changes until it has been.
-        auto recreated = recreateRun(experiment.maze, *experiment.run);
+        auto recreated = recreateWithProgress(experiment, path);
+        if (!recreated.ok() && recreated.firstError()->message == kRecreateCancelled) {
+            if (error)
+                *error = tr("Opening %1 was cancelled").arg(path);
+            emit statusMessage(tr("Opening %1 was cancelled; the session is as it was")
+                                   .arg(QFileInfo(path).fileName()));
+            return false;
+        }
         if (!recreated.ok())
             return fail(tr("Cannot open the experiment"),
                         path + ": " + QString::fromStdString(recreated.errorText()), error, quiet);
@@ -214,7 +186,61 @@ Experiment SessionFiles::experiment() const {
     // The run itself (inputs plus checkpoints): opening it re-creates every step, so the charts,
     // the timeline and the run's state come back, and going on gives the same steps.
     return {controller_->maze(), controller_->params(), controller_->simulation().qTable(),
-            savedRunOf(controller_->simulation())};
+            savedRunOf(controller_->simulation()), {}};
+}
+
+Result<std::unique_ptr<Simulation>> SessionFiles::recreateWithProgress(
+    const Experiment& experiment, const QString& path) {
+    // On a thread of its own, so that the window stays alive: a run of millions of steps takes
+    // seconds to re-create. The dialog shows how far it has got and can cancel it; the
+    // re-created history gets the session's memory budget before its first step.
+    std::atomic<std::size_t> stepsDone{0};
+    std::atomic<bool> cancel{false}, finished{false};
+    std::string budgetProblem;
+    RecreateOptions options;
+    options.progress = [&stepsDone](std::size_t done, std::size_t) { stepsDone = done; };
+    options.cancelRequested = [&cancel] { return cancel.load(); };
+    options.prepareHistory = [this, &budgetProblem](History& history) {
+        try {
+            controller_->prepareHistory(history);
+        } catch (const std::exception& e) {
+            budgetProblem = e.what();  // nothing lost: the history stays on the heap
+        }
+    };
+    Result<std::unique_ptr<Simulation>> result;
+    std::thread worker([&] {
+        result = recreateRun(experiment.maze, *experiment.run, options);
+        finished = true;
+    });
+    const std::size_t total = std::max<std::size_t>(experiment.run->steps, 1);
+    QProgressDialog progress(tr("Re-creating the %n step(s) of %1...", nullptr,
+                                static_cast<int>(std::min<std::size_t>(total, INT_MAX)))
+                                 .arg(QFileInfo(path).fileName()),
+                             tr("Cancel"), 0, kProgressSteps, dialogParent_);
+    progress.setWindowTitle(tr("Opening the experiment"));
+    progress.setWindowModality(Qt::WindowModal);
+    progress.setMinimumDuration(kProgressShownAfterMs);
+    progress.setAutoClose(false);
+    progress.setAutoReset(false);
+    QEventLoop loop;
+    QTimer poll;
+    QObject::connect(&poll, &QTimer::timeout, &loop, [&] {
+        if (progress.wasCanceled())
+            cancel = true;
+        if (finished) {
+            loop.quit();
+            return;
+        }
+        progress.setValue(static_cast<int>(stepsDone * kProgressSteps / total));
+    });
+    poll.start(kProgressPollMs);
+    if (!finished)
+        loop.exec();
+    worker.join();
+    if (!budgetProblem.empty())
+        emit statusMessage(tr("The reopened run's history stays in memory: %1")
+                               .arg(QString::fromStdString(budgetProblem)));
+    return result;
 }
 
 bool SessionFiles::saveExperiment(const QString& path, QString* error) {

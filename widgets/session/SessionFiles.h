@@ -10,6 +10,7 @@
 #include <QStringList>
 
 #include <functional>
+#include <memory>
 
 class QWidget;
 
@@ -63,6 +64,15 @@ class SessionFiles : public QObject {
     void statusMessage(const QString& text);
 
   private:
+    /// The progress dialog's steps, and how it polls the re-creation.
+    static constexpr int kProgressSteps = 1000;
+    static constexpr int kProgressPollMs = 50;
+    /// A re-creation shorter than this shows no dialog at all.
+    static constexpr int kProgressShownAfterMs = 400;
+    /// recreateRun of `experiment`'s run on a worker thread, with a progress dialog that can
+    /// cancel it (the error kRecreateCancelled then); the window stays responsive meanwhile.
+    Result<std::unique_ptr<Simulation>> recreateWithProgress(const Experiment& experiment,
+                                                             const QString& path);
     void rememberMaze(const QString& path);
     bool fail(const QString& title, const QString& message, QString* error, bool quiet);
     SimulationController* controller_;

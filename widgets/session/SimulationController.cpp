@@ -41,6 +41,13 @@ void SimulationController::setHistoryMemoryBudget(std::size_t residentBytes,
     applyHistoryBudget(*simulation_);
 }
 
+void SimulationController::prepareHistory(History& history) const {
+    if (historyBudgetBytes_ == 0)
+        return;
+    history.keepResidentWithin(historyBudgetBytes_, historyStoreDirectory_.toStdString(),
+                               historyStoreBytes_);
+}
+
 void SimulationController::applyHistoryBudget(Simulation& simulation) {
     if (historyBudgetBytes_ == 0)
         return;

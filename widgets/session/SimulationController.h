@@ -110,6 +110,10 @@ class SimulationController : public QObject {
     /// refuses until Reset learning or another run), so neither memory nor disk grows further.
     void setHistoryMemoryBudget(std::size_t residentBytes, const QString& directory,
                                 std::size_t storeBytes = MappedChunkStore::kDefaultCapacityBytes);
+    /// Gives `history` (of a run being re-created, on any thread) this session's memory budget,
+    /// so that a reopened run is held as a live one is. Throws std::runtime_error naming the
+    /// folder when the store cannot be made (the history then stays on the heap).
+    void prepareHistory(History& history) const;
     /// The history's store is full (see setHistoryMemoryBudget): why running is refused.
     bool historyFull() const;
     /// Sends the history's old steps out of resident memory again (after a reader walked them).

@@ -136,8 +136,8 @@ bool Autosave::restore(const QString& sessionFolder, QString* error) {
     };
     // The editor's part first: if it does not read, nothing has changed yet.
     const auto text = readFileBytes(editorPath.toStdString(), kMaxEditorFileBytes);
-    if (!text)
-        return fail(tr("%1: cannot open the file").arg(editorPath));
+    if (!text.ok())
+        return fail(tr("%1: %2").arg(editorPath, QString::fromStdString(text.errorText())));
     const auto parsed = parseJsonText(*text);
     if (!parsed.ok() || !parsed->is_object() ||
         stringMember(*parsed, "format") != "qnav-autosave-editor")

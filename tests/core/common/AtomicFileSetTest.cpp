@@ -3,6 +3,7 @@
 
 #include <gtest/gtest.h>
 
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <iterator>
@@ -205,6 +206,92 @@ TEST_F(AtomicFileSetTest, TwoSetsStagingTheSameFileDoNotShareATemporary) {
     second.commit();
     EXPECT_EQ(read(dir_ / "out.csv"), "second");
     EXPECT_EQ(entryCount(), 1u);
+}
+
+/// What stage() threw, or "" when it did not.
+std::string stagingProblem(const fs::path& destination, const std::string& contents) {
+    try {
+        AtomicFileSet files;
+        files.stage(destination, contents);
+        files.commit();
+    } catch (const std::runtime_error& e) {
+        return e.what();
+    }
+    return "";
+}
+
+TEST_F(AtomicFileSetTest, AReadOnlyFileIsNotReplaced) {
+    // A rename asks only the folder: without the check a chmod 444 file would be replaced.
+    write(dir_ / "maze.json", "kept");
+    fs::permissions(dir_ / "maze.json", fs::perms::owner_read | fs::perms::group_read |
+                                            fs::perms::others_read);
+    EXPECT_EQ(stagingProblem(dir_ / "maze.json", "new"),
+              (dir_ / "maze.json").string() +
+                  ": is read-only, so it was not replaced (save under another name, or make it "
+                  "writable first)");
+    EXPECT_EQ(read(dir_ / "maze.json"), "kept");
+    EXPECT_EQ(entryCount(), 1u);
+}
+
+TEST_F(AtomicFileSetTest, ADeviceOrAFolderIsNoDestination) {
+    EXPECT_EQ(stagingProblem("/dev/null", "x"),
+              "/dev/null: is a device, a pipe or a socket, not a file; not written");
+    fs::create_directory(dir_ / "folder.json");
+    EXPECT_EQ(stagingProblem(dir_ / "folder.json", "x"),
+              (dir_ / "folder.json").string() + ": is a folder; choose a file name");
+}
+
+TEST_F(AtomicFileSetTest, AWriterThatThrowsLeavesNoHalfFile) {
+    AtomicFileSet files;
+    EXPECT_THROW(files.stage(dir_ / "steps.csv",
+                             [](std::ostream& out) {
+                                 out << "half";
+                                 throw std::runtime_error("the run failed");
+                             }),
+                 std::runtime_error);
+    EXPECT_EQ(entryCount(), 0u);
+}
+
+/// A small file system of its own (a tmpfs), mounted for the test: root only, skipped otherwise.
+class MountedFolder {
+  public:
+    MountedFolder(const fs::path& at, const std::string& options) : at_(at) {
+        fs::create_directories(at_);
+        const std::string command =
+            "mount -t tmpfs -o " + options + " qnav-test " + at_.string() + " 2>/dev/null";
+        mounted_ = ::geteuid() == 0 && std::system(command.c_str()) == 0;
+    }
+    ~MountedFolder() {
+        if (mounted_)
+            std::system(("umount " + at_.string()).c_str());
+    }
+    bool mounted() const { return mounted_; }
+
+  private:
+    fs::path at_;
+    bool mounted_ = false;
+};
+
+TEST_F(AtomicFileSetTest, AFullDiskAndAReadOnlyDiskSaySo) {
+    {
+        MountedFolder small(dir_ / "small", "size=64k");
+        if (!small.mounted())
+            GTEST_SKIP() << "needs root and tmpfs to make a full disk";
+        write(dir_ / "small" / "steps.csv", "the old file");
+        EXPECT_EQ(stagingProblem(dir_ / "small" / "steps.csv", std::string(1 << 20, 'x')),
+                  (dir_ / "small" / "steps.csv").string() +
+                      ": the disk is full; nothing was written (free some space, or save "
+                      "elsewhere)");
+        EXPECT_EQ(read(dir_ / "small" / "steps.csv"), "the old file");
+        EXPECT_EQ(static_cast<std::size_t>(std::distance(fs::directory_iterator(dir_ / "small"),
+                                                         fs::directory_iterator())),
+                  1u);  // no temporary left
+    }
+    MountedFolder readOnly(dir_ / "read-only", "ro,size=64k");
+    ASSERT_TRUE(readOnly.mounted());
+    EXPECT_EQ(stagingProblem(dir_ / "read-only" / "out.csv", "x"),
+              (dir_ / "read-only" / "out.csv").string() +
+                  ": the folder is on a read-only disk; nothing was written (save elsewhere)");
 }
 
 }  // namespace

@@ -8,6 +8,7 @@
 #include <filesystem>
 #include <string>
 
+#include <sys/stat.h>
 #include <unistd.h>
 
 namespace qnav {
@@ -28,29 +29,42 @@ class FileBytesTest : public ::testing::Test {
 TEST_F(FileBytesTest, AFileWithinTheLimitIsReadWhole) {
     const std::string text(200'000, 'x');  // several read pieces
     testing::writeFile(dir_ / "a.json", text);
-    EXPECT_EQ(readFileBytes(dir_ / "a.json", 200'000), text);
+    EXPECT_EQ(*readFileBytes(dir_ / "a.json", 200'000), text);
     testing::writeFile(dir_ / "empty.json", "");
-    EXPECT_EQ(readFileBytes(dir_ / "empty.json", 10), "");
+    EXPECT_EQ(*readFileBytes(dir_ / "empty.json", 10), "");
 }
 
 TEST_F(FileBytesTest, ALargerFileGivesOneByteMoreThanTheLimit) {
     testing::writeFile(dir_ / "big.json", std::string(5000, 'y'));
     const auto bytes = readFileBytes(dir_ / "big.json", 1000);
-    ASSERT_TRUE(bytes.has_value());
+    ASSERT_TRUE(bytes.ok());
     EXPECT_EQ(bytes->size(), 1001u);
 }
 
-TEST_F(FileBytesTest, AnEndlessFileIsCutAtTheLimit) {
-    if (!fs::exists("/dev/zero"))
-        GTEST_SKIP() << "no /dev/zero";
-    const auto bytes = readFileBytes("/dev/zero", 1u << 20);
-    ASSERT_TRUE(bytes.has_value());
-    EXPECT_EQ(bytes->size(), (1u << 20) + 1);
+TEST_F(FileBytesTest, DevicesPipesAndFoldersAreRefusedBeforeAnyRead) {
+    // /dev/zero would give bytes without end, a pipe with no writer would wait for ever.
+    const auto zero = readFileBytes("/dev/zero", 1u << 20);
+    ASSERT_FALSE(zero.ok());
+    EXPECT_EQ(zero.errorText(), "is a device, a pipe or a socket, not a file; only files are read");
+    const fs::path fifo = dir_ / "pipe.json";
+    ASSERT_EQ(::mkfifo(fifo.c_str(), 0600), 0);
+    const auto piped = readFileBytes(fifo, 100);  // returns at once: the test would hang else
+    ASSERT_FALSE(piped.ok());
+    EXPECT_EQ(piped.errorText(), zero.errorText());
+    EXPECT_EQ(readFileBytes(dir_, 100).errorText(), "is a folder, not a file");
 }
 
-TEST_F(FileBytesTest, AMissingFileOrADirectoryGivesNothing) {
-    EXPECT_FALSE(readFileBytes(dir_ / "missing.json", 100).has_value());
-    EXPECT_FALSE(readFileBytes(dir_, 100).has_value());
+TEST_F(FileBytesTest, AMissingOrUnreadableFileSaysWhy) {
+    EXPECT_EQ(readFileBytes(dir_ / "missing.json", 100).errorText(), "no such file");
+    testing::writeFile(dir_ / "secret.json", "{}");
+    fs::permissions(dir_ / "secret.json", fs::perms::none);
+    const auto unreadable = readFileBytes(dir_ / "secret.json", 100);
+    if (::geteuid() == 0)  // root reads any file
+        EXPECT_TRUE(unreadable.ok());
+    else
+        EXPECT_EQ(unreadable.errorText(), "permission denied: the file may not be read by you");
+    EXPECT_EQ(readFileBytes(dir_ / "secret.json" / "x", 100).errorText(),
+              "a folder on the way to it is no folder");
 }
 
 }  // namespace

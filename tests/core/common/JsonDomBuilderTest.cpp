@@ -1,5 +1,5 @@
-// The SAX handler behind the maze loader builds the same value as json::parse, and keeps a parse
-// error's position, token and message instead of throwing.
+// The SAX handler behind the maze loader builds the same value as json::parse, keeps a parse
+// error's position, token and message instead of throwing, and refuses a key given twice.
 #include "core/common/JsonDomBuilder.h"
 
 #include <gtest/gtest.h>
@@ -43,12 +43,19 @@ TEST(JsonDomBuilder, BuildsTheValueJsonParseBuilds) {
     }
 }
 
-TEST(JsonDomBuilder, ALaterDuplicateKeyReplacesTheEarlierAsInJsonParse) {
-    const std::string text = R"({"k": {"k": 1, "k": [2]}, "a": 0, "k": {"x": null}})";
-    const Built built(text);
-    EXPECT_FALSE(built.builder.failed());
-    EXPECT_EQ(built.root, json::parse(text));
-    EXPECT_EQ(built.root.dump(), R"({"a":0,"k":{"x":null}})");
+TEST(JsonDomBuilder, ADuplicateKeyStopsTheParseAtItsPlace) {
+    // json::parse keeps the later value without a word; a file that says a thing twice is
+    // refused instead, its place a JSON pointer.
+    const Built nested(R"({"k": {"k": 1, "k": [2]}, "a": 0})");
+    EXPECT_TRUE(nested.builder.failed());
+    EXPECT_EQ(nested.builder.duplicateKeyPlace(), "/k/k");
+    const Built inArray(R"({"walls": [{"to": 1}, {"from": 2, "from": 3}]})");
+    EXPECT_EQ(inArray.builder.duplicateKeyPlace(), "/walls/1/from");
+    const Built top(R"({"a": 0, "k": {"x": null}, "k": 1})");
+    EXPECT_EQ(top.builder.duplicateKeyPlace(), "/k");
+    const Built none(R"({"k": {"k": 1}, "a": [{"k": 2}, {"k": 3}]})");
+    EXPECT_FALSE(none.builder.failed());
+    EXPECT_EQ(none.builder.duplicateKeyPlace(), "");
 }
 
 TEST(JsonDomBuilder, KeepsTheErrorInsteadOfThrowing) {

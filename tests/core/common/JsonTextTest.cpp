@@ -46,5 +46,32 @@ TEST(JsonText, StringMemberReadsOnlyStrings) {
     EXPECT_EQ(stringMember(nlohmann::json::array(), "name"), std::nullopt);
 }
 
+TEST(JsonText, AKeyTwiceInOneObjectIsRefusedAtItsPlace) {
+    // json::parse would keep the last value without a word: {"eta": 0.5, "eta": 0.9} is 0.9.
+    const auto top = parseJsonText(R"({"eta": 0.5, "beta": 0.2, "eta": 0.9})");
+    ASSERT_FALSE(top.ok());
+    EXPECT_EQ(top.firstError()->text(),
+              "/eta: this key comes twice in its object; a file names each key once");
+    const auto nested = parseJsonText(R"({"walls": [{"from": [0, 0]}, {"to": 1, "to": 2}]})");
+    ASSERT_FALSE(nested.ok());
+    EXPECT_EQ(nested.firstError()->place, "/walls/1/to");
+    const auto escaped = parseJsonText(R"({"a/b": {"~": 1, "~": 2}})");
+    ASSERT_FALSE(escaped.ok());
+    EXPECT_EQ(escaped.firstError()->place, "/a~1b/~0");
+    // The same key in two objects is no duplicate.
+    EXPECT_TRUE(parseJsonText(R"({"a": {"x": 1}, "b": {"x": 2}, "c": [{"x": 3}, {"x": 4}]})").ok());
+}
+
+TEST(JsonText, ATruncatedFileSaysSoInOneShortLine) {
+    // Cut inside the generator's state of an experiment file: the message quotes only the start
+    // of what was read, not thousands of digits.
+    const std::string text = "{\"rng\": {\"engine\": \"" + std::string(5000, '7');
+    const auto parsed = parseJsonText(text);
+    ASSERT_FALSE(parsed.ok());
+    EXPECT_LT(parsed.firstError()->text().size(), 200u) << parsed.firstError()->text();
+    EXPECT_NE(parsed.firstError()->message.find("5001 characters"), std::string::npos)
+        << parsed.firstError()->message;
+}
+
 }  // namespace
 }  // namespace qnav

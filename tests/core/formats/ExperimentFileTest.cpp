@@ -13,7 +13,7 @@ namespace qnav {
 namespace {
 
 Experiment sampleExperiment() {
-    Experiment experiment{testing::bundledMaze(), SimulationParams{}, QTable(6), std::nullopt};
+    Experiment experiment{testing::bundledMaze(), SimulationParams{}, QTable(6), std::nullopt, {}};
     experiment.params.eta = 0.3;
     experiment.params.rewards.health[2][1] = 4.5;
     experiment.qTable->setValue(2, Action::Right, 0.1 + 0.2);
@@ -59,7 +59,7 @@ TEST(ExperimentFile, BadFilesArePlacedNeverThrown) {
 }
 
 TEST(ExperimentFile, AMissingFileIsAnError) {
-    EXPECT_EQ(loadExperimentFile("/nonexistent/qnav.json").errorText(), "cannot open the file");
+    EXPECT_EQ(loadExperimentFile("/nonexistent/qnav.json").errorText(), "no such file");
 }
 
 }  // namespace

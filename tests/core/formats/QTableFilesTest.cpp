@@ -54,6 +54,10 @@ TEST(QTableFiles, BadJsonIsPlacedNeverThrown) {
          "/states/123/1: expected a finite number"},
         {R"({"format": "qnav-qtable", "states": {"123": [1, 2, 3]}})",
          "/states: state 132 is missing"},
+        {R"({"format": "qnav-qtable", "version": 99, "states": {}})",
+         "/version: expected 1 (a newer QNav wrote this table?)"},
+        {R"({"format": "qnav-qtable", "states": {"123": [1, 2, 3], "123": [4, 5, 6]}})",
+         "/states/123: this key comes twice in its object; a file names each key once"},
         {"{\"format\": \"qnav-qtable\",\n \"states\": {\"123\": [1e400, 0, 0]}}",
          "line 2, column 21: invalid JSON: number overflow parsing '1e400'"},
     };
@@ -73,6 +77,8 @@ TEST(QTableFiles, BadCsvIsPlacedByLineAndColumn) {
     EXPECT_EQ(qTableFromCsv("state,L,R,F\n123,1,nan,2\n", kRank).errorText(),
               "line 2, column 3: expected a finite number");
     EXPECT_EQ(qTableFromCsv("state,L,R,F\n123,1,2,3\n", kRank).errorText(), "state 132 is missing");
+    EXPECT_EQ(qTableFromCsv("state,L,R,F\n123,1,2,3\n132,0,0,0\n\n123,4,5,6\n", kRank).errorText(),
+              "line 5: state 123 again (it was on line 2); a table has one row a state");
 }
 
 }  // namespace

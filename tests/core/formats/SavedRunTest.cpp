@@ -12,6 +12,9 @@
 
 #include <gtest/gtest.h>
 
+#include <filesystem>
+#include <memory>
+
 namespace qnav {
 namespace {
 
@@ -70,7 +73,7 @@ TEST(SavedRun, OpeningAndGoingOnGivesTheStepsOfNeverHavingSaved) {
     Simulation saving(maze, lessonParams());
     runTo(saving, 4321);
     ASSERT_TRUE(saving.episodeRunning() && saving.stepInEpisode() > 0);
-    const Experiment experiment{maze, saving.params(), saving.qTable(), savedRunOf(saving)};
+    const Experiment experiment{maze, saving.params(), saving.qTable(), savedRunOf(saving), {}};
     const auto read = experimentFromJson(experimentToJson(experiment));
     ASSERT_TRUE(read.ok()) << read.errorText();
     ASSERT_TRUE(read->run.has_value());
@@ -144,15 +147,109 @@ TEST(SavedRun, AProgressCallbackSeesTheRecreationAdvance) {
     Simulation saving(maze, lessonParams());
     runTo(saving, 50'000);
     std::vector<std::size_t> seen;
-    auto opened =
-        recreateRun(maze, savedRunOf(saving), [&seen](std::size_t done, std::size_t total) {
-            EXPECT_EQ(total, 50'000u);
-            seen.push_back(done);
-        });
+    RecreateOptions options;
+    options.progress = [&seen](std::size_t done, std::size_t total) {
+        EXPECT_EQ(total, 50'000u);
+        seen.push_back(done);
+    };
+    auto opened = recreateRun(maze, savedRunOf(saving), options);
     ASSERT_TRUE(opened.ok()) << opened.errorText();
     ASSERT_GE(seen.size(), 2u);
     EXPECT_TRUE(std::is_sorted(seen.begin(), seen.end()));
     EXPECT_EQ(seen.back(), 50'000u);
+}
+
+TEST(SavedRun, ACancelledRecreationStopsAndSaysSo) {
+    const Maze maze = testing::bundledMaze();
+    Simulation saving(maze, lessonParams());
+    runTo(saving, 60'000);  // 14 stretches between checkpoints
+    std::size_t asked = 0;
+    RecreateOptions options;
+    options.cancelRequested = [&asked] { return ++asked > 3; };
+    const auto cancelled = recreateRun(maze, savedRunOf(saving), options);
+    ASSERT_FALSE(cancelled.ok());
+    EXPECT_EQ(cancelled.firstError()->message, kRecreateCancelled);
+    EXPECT_EQ(asked, 4u);  // it stopped at once when told
+    // Told at the very end (in the last stretch's slices, after every stretch was asked once)
+    // it stops there too.
+    const std::size_t stretches = saving.journal().checkpoints.size() - 1;
+    ASSERT_GE(stretches, 10u);
+    asked = 0;
+    options.cancelRequested = [&] { return ++asked > stretches; };
+    const auto late = recreateRun(maze, savedRunOf(saving), options);
+    ASSERT_FALSE(late.ok());
+    EXPECT_EQ(late.firstError()->message, kRecreateCancelled);
+    EXPECT_EQ(asked, stretches + 1);
+}
+
+TEST(SavedRun, TheRecreatedHistoryIsPreparedBeforeItsFirstStep) {
+    // The GUI keeps a reopened run within its memory budget: the history it gets is the one it
+    // prepared, with every step of the run in order.
+    const Maze maze = testing::bundledMaze();
+    Simulation saving(maze, lessonParams());
+    runTo(saving, 40'000);
+    std::size_t stepsWhenPrepared = 99;
+    constexpr std::size_t kResidentBytes = 1 << 20;
+    RecreateOptions options;
+    options.prepareHistory = [&](History& history) {
+        stepsWhenPrepared = history.size();
+        history.keepResidentWithin(
+            std::make_unique<MappedChunkStore>(std::filesystem::temp_directory_path(), 1 << 28),
+            std::make_unique<MappedChunkStore>(std::filesystem::temp_directory_path(), 1 << 28),
+            kResidentBytes);
+    };
+    const auto opened = recreateRun(maze, savedRunOf(saving), options);
+    ASSERT_TRUE(opened.ok()) << opened.errorText();
+    EXPECT_EQ(stepsWhenPrepared, 0u);
+    // The straight run holds every step on the heap; the re-created one at most the budget
+    // (plus the episodes' records and the starting tables).
+    EXPECT_GT(saving.history().memoryBytes(), 2 * kResidentBytes);
+    EXPECT_LT((*opened)->history().memoryBytes(), kResidentBytes + (kResidentBytes / 2));
+    EXPECT_EQ(csvOf(**opened), csvOf(saving));
+}
+
+TEST(SavedRun, StepsNoJournalOfItsShapeCanReachAreRefused) {
+    // "steps": 10^11 with the checkpoints of a short run would replay for days: refused as read.
+    const Maze maze = testing::bundledMaze();
+    Simulation saving(maze, lessonParams());
+    runTo(saving, 9'000);
+    nlohmann::json file = savedRunToJson(savedRunOf(saving));
+    ASSERT_TRUE(savedRunFromJson(file).ok());
+    const std::size_t lastCheckpoint = file["checkpoints"].back()["step"];
+    // A checkpoint is due where an episode begins 4096 steps after the last; an episode has at
+    // most max_steps (700) steps.
+    file["steps"] = lastCheckpoint + 4096 + 700;
+    EXPECT_TRUE(savedRunFromJson(file).ok());
+    file["steps"] = lastCheckpoint + 4096 + 701;
+    auto refused = savedRunFromJson(file);
+    ASSERT_FALSE(refused.ok());
+    EXPECT_EQ(refused.firstError()->place, "/steps");
+    file["steps"] = 100'000'000'000ULL;
+    refused = savedRunFromJson(file);
+    ASSERT_FALSE(refused.ok());
+    EXPECT_EQ(refused.firstError()->place, "/steps");
+    // A gap between two checkpoints likewise.
+    file = savedRunToJson(savedRunOf(saving));
+    ASSERT_GE(file["checkpoints"].size(), 2u);
+    file["checkpoints"].erase(file["checkpoints"].begin() + 2, file["checkpoints"].end());
+    file["checkpoints"][1]["step"] = 4096 + 700 + 1;
+    file["steps"] = 4096 + 700 + 1;
+    refused = savedRunFromJson(file);
+    ASSERT_FALSE(refused.ok());
+    EXPECT_EQ(refused.firstError()->place, "/checkpoints/1/step");
+    // More checkpoints than a journal keeps.
+    file = savedRunToJson(savedRunOf(saving));
+    nlohmann::json many = nlohmann::json::array();
+    for (std::size_t i = 0; i <= RunJournal::kMaxCheckpoints; ++i) {
+        nlohmann::json c = file["checkpoints"][0];
+        c["step"] = i * 4096;
+        many.push_back(c);
+    }
+    file["checkpoints"] = many;
+    file["steps"] = RunJournal::kMaxCheckpoints * 4096;
+    refused = savedRunFromJson(file);
+    ASSERT_FALSE(refused.ok());
+    EXPECT_EQ(refused.firstError()->place, "/checkpoints");
 }
 
 TEST(SavedRun, ARunThatDoesNotReplayIsRefused) {
@@ -175,9 +272,24 @@ TEST(SavedRun, AThinnedJournalKeepsItsSpacingInTheFile) {
     // spacing; a file of it says so, so that the run goes on checkpointing as it would have.
     RunJournal journal;
     for (std::size_t i = 0; i <= RunJournal::kMaxCheckpoints; ++i)
-        journal.addCheckpoint({.step = i * RunJournal::kCheckpointSteps});
+        journal.addCheckpoint({.step = i * RunJournal::kCheckpointSteps,
+                               .episode = 1,
+                               .inputs = 0,
+                               .params = {},
+                               .pose = {},
+                               .qTable = {double(i), 1.0},
+                               .tau = 0.0,
+                               .rng = {.engineWords = {i + 1, 7},
+                                       .hasSpareNormal = false,
+                                       .spareNormal = 0.0}});
     ASSERT_EQ(journal.checkpoints.size(), RunJournal::kMaxCheckpoints / 2 + 1);
     EXPECT_EQ(journal.checkpoints.front().step, 0u);
+    // Every checkpoint kept keeps its contents, the first too (it is never moved onto itself).
+    for (std::size_t k = 0; k < journal.checkpoints.size(); ++k) {
+        const RunCheckpoint& kept = journal.checkpoints[k];
+        ASSERT_EQ(kept.qTable, (std::vector<double>{double(2 * k), 1.0})) << k;
+        ASSERT_EQ(kept.rng.engineWords, (std::vector<std::uint64_t>{2 * k + 1, 7})) << k;
+    }
     EXPECT_EQ(journal.checkpoints[1].step, 2 * RunJournal::kCheckpointSteps);
     EXPECT_EQ(journal.checkpoints.back().step,
               RunJournal::kMaxCheckpoints * RunJournal::kCheckpointSteps);  // the newest stays
@@ -243,7 +355,7 @@ TEST(SavedRun, AMalformedRunNamesItsPlace) {
     EXPECT_FALSE(recreateRun(maze, broken).ok());
 
     // In an experiment file the place is the file's.
-    Experiment experiment{maze, saving.params(), saving.qTable(), savedRunOf(saving)};
+    Experiment experiment{maze, saving.params(), saving.qTable(), savedRunOf(saving), {}};
     nlohmann::json file = nlohmann::json::parse(experimentToJson(experiment));
     file["run"]["tau"] = "hot";
     const auto read = experimentFromJson(file.dump());

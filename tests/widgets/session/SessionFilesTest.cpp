@@ -4,9 +4,16 @@
 #include "widgets/session/SessionFiles.h"
 #include "widgets/session/SimulationController.h"
 
+#include <QApplication>
+#include <QElapsedTimer>
+#include <QJsonDocument>
+#include <QJsonObject>
 #include <QProcess>
+#include <QProgressDialog>
 #include <QTemporaryDir>
 #include <QtTest>
+
+#include <sys/stat.h>
 
 using namespace qnav;
 
@@ -107,6 +114,106 @@ class SessionFilesTest : public QObject {
         QVERIFY(error.contains("/walls/0"));
         QCOMPARE(c.simulation().history().size(), std::size_t(30));
         QCOMPARE(c.maze(), testing::bundledMaze());
+    }
+
+    /// An experiment file of about `episodes` x 200 steps, made by qnav-cli.
+    static QString longExperiment(const QTemporaryDir& dir, int episodes) {
+        QProcess cli;
+        const QString file = dir.filePath(QStringLiteral("long-%1.json").arg(episodes));
+        cli.start(QNAV_CLI_PATH, {"run", "--maze", "spiral", "--seed", "5", "--episodes",
+                                  QString::number(episodes), "--no-steps-csv", "--out",
+                                  dir.filePath("out"), "--save-experiment", file});
+        if (!cli.waitForFinished(120000) || cli.exitCode() != 0)
+            qWarning() << cli.readAllStandardError();
+        return file;
+    }
+
+    void aLongRunReopensWithinTheMemoryBudget() {
+        QTemporaryDir dir;
+        const QString file = longExperiment(dir, 2500);  // about 500,000 steps: 32 MB of records
+        SimulationController c;
+        constexpr std::size_t kBudgetBytes = 4 << 20;
+        c.setHistoryMemoryBudget(kBudgetBytes, dir.path(), std::size_t{1} << 30);
+        SessionFiles files(&c, nullptr);
+        QString error;
+        QVERIFY2(files.openExperiment(file, &error, true), qPrintable(error));
+        const auto& history = c.simulation().history();
+        QVERIFY(history.size() > 400'000);
+        QVERIFY(history.usesStore());
+        // The step records beyond the budget are in the store, not on the heap.
+        QVERIFY2(history.memoryBytes() < kBudgetBytes + (2 << 20),
+                 qPrintable(QString::number(history.memoryBytes())));
+        // And they read back exactly: the run saves again to the same bytes.
+        QVERIFY2(files.saveExperiment(dir.filePath("again.json"), &error), qPrintable(error));
+        QJsonDocument original = QJsonDocument::fromJson(testing::readFile(file));
+        QJsonObject withoutName = original.object();
+        withoutName.remove("maze_file");  // the CLI names the maze file; the window does not know it
+        QCOMPARE(QJsonDocument::fromJson(testing::readFile(dir.filePath("again.json"))).object(),
+                 withoutName);
+    }
+
+    void openingALongRunCanBeCancelledAndKeepsTheSession() {
+        QTemporaryDir dir;
+        const QString file = longExperiment(dir, 6000);  // over a million steps: seconds to open
+        SimulationController c;
+        SessionFiles files(&c, nullptr);
+        QVERIFY(files.openMaze(QString(QNAV_MAZE_DIR) + "/spiral.json", nullptr, true));
+        c.runSteps(40);
+        const QTable learned = c.simulation().qTable();
+        // The progress dialog appears while it re-creates the run; Cancel it as a user would.
+        bool sawProgress = false;
+        QTimer cancelWhenShown;
+        connect(&cancelWhenShown, &QTimer::timeout, this, [&] {
+            for (QWidget* window : QApplication::topLevelWidgets())
+                if (auto* progress = qobject_cast<QProgressDialog*>(window);
+                    progress && progress->isVisible()) {
+                    sawProgress = true;
+                    progress->cancel();
+                }
+        });
+        cancelWhenShown.start(20);
+        QElapsedTimer clock;
+        clock.start();
+        QString error;
+        QVERIFY(!files.openExperiment(file, &error, true));
+        cancelWhenShown.stop();
+        QVERIFY(sawProgress);
+        QVERIFY2(error.contains("cancelled"), qPrintable(error));
+        QCOMPARE(c.simulation().history().size(), std::size_t(40));
+        QCOMPARE(c.simulation().qTable(), learned);
+    }
+
+    void devicesPipesAndReadOnlyFilesAreRefused() {
+        SimulationController c;
+        SessionFiles files(&c, nullptr);
+        QVERIFY(files.openMaze(QString(QNAV_MAZE_DIR) + "/spiral.json", nullptr, true));
+        c.runSteps(25);
+        QTemporaryDir dir;
+        const QString fifo = dir.filePath("pipe.json");
+        QCOMPARE(::mkfifo(fifo.toLocal8Bit().constData(), 0600), 0);
+        for (const QString& device : {QStringLiteral("/dev/zero"), fifo}) {
+            QString error;
+            QVERIFY(!files.openMaze(device, &error, true));  // at once: no endless read, no wait
+            QVERIFY2(error.contains(device) && error.contains("not a file"), qPrintable(error));
+            QVERIFY(!files.openExperiment(device, &error, true));
+            QVERIFY2(error.contains(device) && error.contains("not a file"), qPrintable(error));
+            QVERIFY(!files.importQTable(device, &error, true));
+            QVERIFY2(error.contains("not a file"), qPrintable(error));
+        }
+        QCOMPARE(c.simulation().history().size(), std::size_t(25));
+        // A read-only file is not replaced by a save.
+        const QString kept = dir.filePath("kept.json");
+        QFile protectedFile(kept);
+        QVERIFY(protectedFile.open(QIODevice::WriteOnly));
+        protectedFile.write("the teacher's file");
+        protectedFile.close();
+        QVERIFY(protectedFile.setPermissions(QFile::ReadOwner | QFile::ReadGroup | QFile::ReadOther));
+        QString error;
+        QVERIFY(!files.saveExperiment(kept, &error));
+        QVERIFY2(error.contains("read-only"), qPrintable(error));
+        QVERIFY(!files.exportStepsCsv(kept, &error));
+        QVERIFY(!files.exportQTable(kept, &error));
+        QCOMPARE(testing::readFile(kept), QByteArray("the teacher's file"));
     }
 };
 

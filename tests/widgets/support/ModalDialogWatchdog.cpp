@@ -6,6 +6,7 @@
 #include <QInputDialog>
 #include <QLabel>
 #include <QMessageBox>
+#include <QProgressDialog>
 #include <QtTest>
 
 #include <cstdio>
@@ -47,7 +48,8 @@ void ModalDialogWatchdog::check() {
     if (qobject_cast<QApplication*>(QCoreApplication::instance()) == nullptr)
         return;  // a QCoreApplication or QGuiApplication test has no widgets
     QWidget* modal = openModalWindow();
-    if (modal == nullptr) {
+    // A progress dialog closes by itself when its work is done (opening a long experiment).
+    if (modal == nullptr || qobject_cast<QProgressDialog*>(modal) != nullptr) {
         seen_ = nullptr;
         return;
     }
