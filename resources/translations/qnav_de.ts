@@ -999,6 +999,37 @@
 <context>
     <name>qnav::Autosave</name>
     <message>
+        <source>&amp;Restore</source>
+        <translation>&amp;Wiederherstellen</translation>
+    </message>
+    <message>
+        <source>&amp;Keep for later</source>
+        <translation>&amp;Für später aufheben</translation>
+    </message>
+    <message>
+        <source>&amp;Delete</source>
+        <translation>&amp;Löschen</translation>
+    </message>
+    <message>
+        <source>Keep for later leaves the copy in %1 and offers it again at the next start; only Delete removes it.</source>
+        <translation>Für später aufheben lässt die Kopie in %1 und bietet sie beim nächsten Start wieder an; nur Löschen entfernt sie.</translation>
+    </message>
+    <message numerus="yes">
+        <source>%n older session(s) stay in %1 as they are.</source>
+        <translation>
+            <numerusform>%n ältere Sitzung bleibt unverändert in %1.</numerusform>
+            <numerusform>%n ältere Sitzungen bleiben unverändert in %1.</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>%1
+
+The copy stays in %2: QNav offers it again at the next start, and the folder can be sent with a report of the problem.</source>
+        <translation>%1
+
+Die Kopie bleibt in %2: QNav bietet sie beim nächsten Start wieder an, und der Ordner kann mit einer Beschreibung des Problems verschickt werden.</translation>
+    </message>
+    <message>
         <source>%1: cannot open the file</source>
         <translation>%1: Die Datei lässt sich nicht öffnen</translation>
     </message>
@@ -1303,6 +1334,10 @@
 </context>
 <context>
     <name>qnav::MainWindow</name>
+    <message>
+        <source>Ran %L1 s live (--run-seconds); paused. Space runs on.</source>
+        <translation>%L1 s live gelaufen (--run-seconds); pausiert. Mit der Leertaste geht es weiter.</translation>
+    </message>
     <message>
         <source>QNav — Q-learning robot navigation</source>
         <translation>QNav — Roboternavigation mit Q-Learning</translation>
@@ -2151,6 +2186,17 @@
 </context>
 <context>
     <name>qnav::SessionFiles</name>
+    <message>
+        <source>Unsaved run</source>
+        <translation>Nicht gespeicherter Lauf</translation>
+    </message>
+    <message numerus="yes">
+        <source>The run of %n step(s) has changes that are not saved. Save the experiment first, or discard the run?</source>
+        <translation>
+            <numerusform>Der Lauf mit %n Schritt hat nicht gespeicherte Änderungen. Zuerst das Experiment speichern oder den Lauf verwerfen?</numerusform>
+            <numerusform>Der Lauf mit %n Schritten hat nicht gespeicherte Änderungen. Zuerst das Experiment speichern oder den Lauf verwerfen?</numerusform>
+        </translation>
+    </message>
     <message>
         <source>Cannot open the maze</source>
         <translation>Labyrinth kann nicht geöffnet werden</translation>

@@ -41,6 +41,13 @@
             <numerusform>Restored the session saved at %1: %n steps%2</numerusform>
         </translation>
     </message>
+    <message numerus="yes">
+        <source>%n older session(s) stay in %1 as they are.</source>
+        <translation>
+            <numerusform>%n older session stays in %1 as it is.</numerusform>
+            <numerusform>%n older sessions stay in %1 as they are.</numerusform>
+        </translation>
+    </message>
 </context>
 <context>
     <name>qnav::MazeEditor</name>
@@ -66,6 +73,16 @@
         <translation>
             <numerusform>Every cell runs every seed with the window&apos;s other parameters (%n episode of at most %1 steps); the heat maps use episode 1.</numerusform>
             <numerusform>Every cell runs every seed with the window&apos;s other parameters (%n episodes of at most %1 steps); the heat maps use episode 1.</numerusform>
+        </translation>
+    </message>
+</context>
+<context>
+    <name>qnav::SessionFiles</name>
+    <message numerus="yes">
+        <source>The run of %n step(s) has changes that are not saved. Save the experiment first, or discard the run?</source>
+        <translation>
+            <numerusform>The run of %n step has changes that are not saved. Save the experiment first, or discard the run?</numerusform>
+            <numerusform>The run of %n steps has changes that are not saved. Save the experiment first, or discard the run?</numerusform>
         </translation>
     </message>
 </context>

@@ -1,5 +1,7 @@
 # One test executable per source file, in the folder of the class it tests, linking the narrowest
 # target that has it.
+qnav_widget_test(test_widgets_text_value_text SOURCES text/ValueTextTest.cpp
+                 LINKS qnav_text Qt6::Widgets)
 qnav_widget_test(test_widgets_charts_downsampler SOURCES charts/MinMaxDownsamplerTest.cpp
                  LINKS qnav_charts)
 qnav_widget_test(test_widgets_charts_plot_layer SOURCES charts/PlotLineLayerTest.cpp
@@ -77,3 +79,4 @@ qnav_widget_test(test_widgets_support_watchdog SOURCES support/ModalDialogWatchd
 target_compile_definitions(test_widgets_support_watchdog PRIVATE
   QNAV_PROVOKED_PATH="$<TARGET_FILE:test_widgets_support_watchdog_provoked>")
 add_dependencies(test_widgets_support_watchdog test_widgets_support_watchdog_provoked)
+qnav_widget_test(test_widgets_shell_unsaved_run SOURCES shell/UnsavedRunTest.cpp LINKS qnav_shell)

@@ -1,9 +1,11 @@
 #pragma once
-// Helpers shared by the widget tests: the bundled mazes (tests/support/TestMazes.h) and reading
-// back the files a test wrote.
+// Helpers shared by the widget tests: the bundled mazes (tests/support/TestMazes.h), reading
+// back the files a test wrote, and finding a window's action by its text.
 #include "tests/support/TestMazes.h"
 
+#include <QAction>
 #include <QFile>
+#include <QWidget>
 #include <QtTest>
 
 namespace qnav::testing {
@@ -19,6 +21,14 @@ inline QByteArray readFile(const QString& path) {
 /// The same as text.
 inline std::string readText(const QString& path) {
     return readFile(path).toStdString();
+}
+
+/// The action of `window` whose text, without its & accelerator, is `text`; null if none.
+inline QAction* actionNamed(QWidget* window, const QString& text) {
+    for (QAction* action : window->findChildren<QAction*>())
+        if (action->text().remove('&') == text)
+            return action;
+    return nullptr;
 }
 
 }  // namespace qnav::testing

@@ -4,6 +4,8 @@
 #include <QValueAxis>
 
 #include <algorithm>
+#include <cmath>
+#include <limits>
 
 namespace qnav {
 
@@ -47,7 +49,17 @@ void applyAxisRange(QValueAxis* axis, double lo, double hi, bool growing) {
         hi += 1.0;
     }
     const double span = hi - lo;
-    axis->setRange(growing ? lo : lo - 0.05 * span, hi + (growing ? 0.25 : 0.05) * span);
+    const double from = growing ? lo : lo - 0.05 * span;
+    const double to = hi + (growing ? 0.25 : 0.05) * span;
+    if (!std::isfinite(from) || !std::isfinite(to)) {
+        // Values near the largest double (a finite Q-value of 1e308): their margins, and round
+        // ticks around them, would be infinite. The widest finite range instead.
+        constexpr double kLargest = std::numeric_limits<double>::max();
+        axis->setRange(std::max(from, -kLargest), std::min(to, kLargest));
+        capTicks(axis);
+        return;
+    }
+    axis->setRange(from, to);
     axis->applyNiceNumbers();
     capTicks(axis);
 }

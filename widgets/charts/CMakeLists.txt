@@ -19,4 +19,5 @@ add_library(qnav_charts STATIC
   StepRangeChartView.h StepRangeChartView.cpp
   ActionValueToggleGrid.h ActionValueToggleGrid.cpp
 )
-target_link_libraries(qnav_charts PUBLIC qnav_runner Qt6::Widgets Qt6::Charts PRIVATE qnav_warnings)
+target_link_libraries(qnav_charts PUBLIC qnav_runner qnav_text Qt6::Widgets Qt6::Charts
+                      PRIVATE qnav_warnings)

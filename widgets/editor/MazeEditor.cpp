@@ -30,7 +30,6 @@
 #include <QMenu>
 #include <QMessageBox>
 #include <QRegularExpression>
-#include <QStandardPaths>
 #include <QStatusBar>
 #include <QToolBar>
 #include <QUndoView>
@@ -477,8 +476,7 @@ QString MazeEditor::proposedSavePath() const {
     name = name.simplified();
     if (name.isEmpty())
         name = current.isEmpty() ? tr("maze") : QFileInfo(current).completeBaseName();
-    const QString documents = QStandardPaths::writableLocation(QStandardPaths::DocumentsLocation);
-    return QDir(documents.isEmpty() ? QDir::homePath() : documents).filePath(name + ".json");
+    return QDir(SessionFiles::saveFolder()).filePath(name + ".json");
 }
 
 void MazeEditor::chooseAndSaveMazeAs() {

@@ -1,6 +1,7 @@
 #include "widgets/panels/ActionValueTableModel.h"
 
 #include "widgets/panels/TableViews.h"
+#include "widgets/text/ValueText.h"
 
 #include <QBrush>
 #include <QColor>
@@ -70,7 +71,7 @@ QVariant ActionValueTableModel::data(const QModelIndex& index, int role) const {
         case Qt::DisplayRole:
             if (isQ) {
                 const double v = snapshot_.q.value(row, static_cast<Action>(column));
-                return QLocale().toString(v, 'f', 2) +
+                return valueText(v) +
                        (isGreedy(row, column) ? QStringLiteral(" \u2605") : QString());
             }
             return QLocale().toString(probability(), 'f', 3);

@@ -1,16 +1,13 @@
 #include "widgets/panels/DecisionText.h"
 
 #include "widgets/panels/ActionValueTableModel.h"
+#include "widgets/text/ValueText.h"
 
 #include <QLocale>
 
 namespace qnav {
 
 namespace {
-/// A number in the user's format (QLocale's default, set at start-up: "0,25" in German).
-QString num(double v, int decimals = 2) {
-    return QLocale().toString(v, 'f', decimals);
-}
 /// A parameter or a reward as it was set ("0.2", "5"), in the user's format.
 QString setting(double v) {
     return QLocale().toString(v, 'g', 6);
@@ -52,13 +49,13 @@ QString updateFormula(const DecisionDetail& d, const StateEncoder& encoder,
         return QObject::tr("No update on a protection move.");
     if (!r.has(StepRecord::kLearned))
         return QObject::tr("No update: the %1 policy does not learn.").arg(policyText(p.policy));
-    const QString target = d.terminated
-                               ? num(r.reward, 2)
-                               : QStringLiteral("%1 + %2 \u00D7 %3")
-                                     .arg(num(r.reward, 2), setting(p.beta), num(d.bootstrap));
+    const QString target =
+        d.terminated ? valueText(r.reward, 2)
+                     : QStringLiteral("%1 + %2 \u00D7 %3")
+                           .arg(valueText(r.reward, 2), setting(p.beta), valueText(d.bootstrap));
     return QStringLiteral("Q(%1, %2) \u2190 (1 \u2212 %3) \u00D7 %4 + %3 \u00D7 (%5) = %6")
         .arg(label(encoder, r.state), QString::fromUtf8(actionLetter(r.action).data()),
-             setting(p.eta), num(d.qBefore), target, num(r.qAfter));
+             setting(p.eta), valueText(d.qBefore), target, valueText(r.qAfter));
 }
 
 QString decisionHtml(const DecisionDetail& d, const SonarScan& scan, const StateEncoder& encoder,
@@ -68,7 +65,7 @@ QString decisionHtml(const DecisionDetail& d, const SonarScan& scan, const State
     html += QObject::tr("<b>Step %1</b> of episode %2 &nbsp; t = %3 s<br>")
                 .arg(stepInEpisode)
                 .arg(episode)
-                .arg(num(r.tEpisodeS, 1));
+                .arg(valueText(r.tEpisodeS, 1));
     html += QObject::tr("<b>Sonar</b> (mm): ");
     const char* colors[] = {"#286edc", "#286edc", "#1ea046", "#1ea046", "#e17814", "#e17814"};
     for (int i = 0; i < 6; ++i)
@@ -117,8 +114,8 @@ QString decisionHtml(const DecisionDetail& d, const SonarScan& scan, const State
         html +=
             QObject::tr(
                 "<b>Probabilities</b>: P(L) = %1 &nbsp; P(R) = %2 &nbsp; P(F) = %3 &nbsp;(%4)<br>")
-                .arg(num(d.probabilities[0], 3), num(d.probabilities[1], 3),
-                     num(d.probabilities[2], 3), how);
+                .arg(valueText(d.probabilities[0], 3), valueText(d.probabilities[1], 3),
+                     valueText(d.probabilities[2], 3), how);
     }
     html += QObject::tr("<b>Action</b>: %1%2<br>")
                 .arg(actionName(r.action, p),

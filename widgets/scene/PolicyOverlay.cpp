@@ -2,11 +2,11 @@
 
 #include "core/robot/AmigoBot.h"
 #include "widgets/scene/RobotItem.h"
+#include "widgets/text/ValueText.h"
 
 #include <QApplication>
 #include <QFontMetricsF>
 #include <QGraphicsView>
-#include <QLocale>
 #include <QPainter>
 #include <QPainterPath>
 
@@ -117,8 +117,7 @@ QStringList QRowCard::lines() const {
         out << QString("%1  %2%3")
                    .arg(QString::fromUtf8(actionLetter(a).data(),
                                           static_cast<qsizetype>(actionLetter(a).size())),
-                        QLocale().toString(q, 'f', 2),
-                        values_.isGreedy(a) ? QStringLiteral(" \u2605") : QString());
+                        valueText(q), values_.isGreedy(a) ? QStringLiteral(" \u2605") : QString());
     }
     return out;
 }

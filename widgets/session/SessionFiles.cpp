@@ -6,13 +6,16 @@
 #include "core/maze/MazeJson.h"
 #include "widgets/session/SimulationController.h"
 
+#include <QDir>
 #include <QFile>
 #include <QFileDialog>
 #include <QFileInfo>
 #include <QMessageBox>
 #include <QSaveFile>
 #include <QSettings>
+#include <QStandardPaths>
 
+#include <algorithm>
 #include <array>
 #include <functional>
 #include <ostream>
@@ -108,7 +111,14 @@ bool readText(const QString& path, std::string& text, QString* error, qint64 lim
 }  // namespace
 
 SessionFiles::SessionFiles(SimulationController* controller, QWidget* dialogParent)
-    : QObject(dialogParent), controller_(controller), dialogParent_(dialogParent) {}
+    : QObject(dialogParent), controller_(controller), dialogParent_(dialogParent) {
+    const auto changed = [this] { runChangedSinceSave_ = true; };
+    connect(controller_, &SimulationController::stepped, this, changed);
+    connect(controller_, &SimulationController::paramsChanged, this, changed);
+    // The run of an experiment file is that file's (an autosave's is not: Autosave says so).
+    connect(controller_, &SimulationController::savedRunAdopted, this,
+            [this] { runChangedSinceSave_ = false; });
+}
 
 bool SessionFiles::fail(const QString& title, const QString& message, QString* error, bool quiet) {
     if (error)
@@ -126,8 +136,36 @@ void SessionFiles::setReplaceMazeGuard(std::function<bool()> guard) {
     replaceMazeGuard_ = std::move(guard);
 }
 
-bool SessionFiles::confirmReplaceMaze() const {
-    return !replaceMazeGuard_ || replaceMazeGuard_();
+bool SessionFiles::confirmReplaceMaze() {
+    return (!replaceMazeGuard_ || replaceMazeGuard_()) && confirmDiscardRun();
+}
+
+bool SessionFiles::runUnsaved() const {
+    if (!runChangedSinceSave_)
+        return false;
+    const Simulation& sim = controller_->simulation();
+    const auto& values = sim.qTable().values();
+    return sim.history().size() > 0 ||
+           std::any_of(values.begin(), values.end(), [](double q) { return q != 0.0; });
+}
+
+bool SessionFiles::confirmDiscardRun() {
+    if (!asksBeforeDiscardingRun_ || !runUnsaved())
+        return true;
+    const auto answer = QMessageBox::question(
+        dialogParent_, tr("Unsaved run"),
+        tr("The run of %n step(s) has changes that are not saved. Save the experiment first, or "
+           "discard the run?",
+           nullptr, static_cast<int>(controller_->simulation().history().size())),
+        QMessageBox::Save | QMessageBox::Discard | QMessageBox::Cancel, QMessageBox::Save);
+    if (answer == QMessageBox::Save)
+        return chooseAndSaveExperiment();   // a cancelled or failed save keeps the run
+    return answer == QMessageBox::Discard;  // Cancel, or the box closed: keep everything
+}
+
+QString SessionFiles::saveFolder() {
+    const QString documents = QStandardPaths::writableLocation(QStandardPaths::DocumentsLocation);
+    return !documents.isEmpty() && QFileInfo(documents).isDir() ? documents : QDir::homePath();
 }
 
 bool SessionFiles::openMazeAfterConfirm(const QString& path) {
@@ -161,6 +199,7 @@ bool SessionFiles::openMaze(const QString& path, QString* error, bool quiet) {
                     quiet);
     }
     rememberMaze(path);
+    runChangedSinceSave_ = false;  // a new run, nothing learned yet
     emit statusMessage(tr("Opened %1").arg(QFileInfo(path).fileName()));
     return true;
 }
@@ -221,6 +260,7 @@ bool SessionFiles::saveExperiment(const QString& path, QString* error) {
     QString problem;
     if (!writeText(path, experimentToJson(experiment()), &problem))
         return fail(tr("Cannot save"), problem, error, error != nullptr);
+    runChangedSinceSave_ = false;
     emit statusMessage(tr("Saved experiment %1").arg(QFileInfo(path).fileName()));
     return true;
 }
@@ -280,27 +320,29 @@ void SessionFiles::chooseAndOpenMaze() {
 void SessionFiles::chooseAndOpenExperiment() {
     const QString path = QFileDialog::getOpenFileName(dialogParent_, tr("Open experiment"), {},
                                                       tr("QNav experiments (*.json)"));
-    if (!path.isEmpty() && confirmReplaceMaze())
-        openExperiment(path);
+    if (!path.isEmpty() && confirmReplaceMaze() && openExperiment(path))
+        runChangedSinceSave_ = false;  // a version 1 file's Q-table is the file's too
 }
 
-void SessionFiles::chooseAndSaveExperiment() {
+bool SessionFiles::chooseAndSaveExperiment() {
     const QString path = QFileDialog::getSaveFileName(
-        dialogParent_, tr("Save experiment"), "experiment.json", tr("QNav experiments (*.json)"));
-    if (!path.isEmpty())
-        saveExperiment(path);
+        dialogParent_, tr("Save experiment"), QDir(saveFolder()).filePath("experiment.json"),
+        tr("QNav experiments (*.json)"));
+    return !path.isEmpty() && saveExperiment(path);
 }
 
 void SessionFiles::chooseAndExportStepsCsv() {
-    const QString path = QFileDialog::getSaveFileName(dialogParent_, tr("Export steps.csv"),
-                                                      "steps.csv", tr("CSV (*.csv)"));
+    const QString path =
+        QFileDialog::getSaveFileName(dialogParent_, tr("Export steps.csv"),
+                                     QDir(saveFolder()).filePath("steps.csv"), tr("CSV (*.csv)"));
     if (!path.isEmpty())
         exportStepsCsv(path);
 }
 
 void SessionFiles::chooseAndExportQTable() {
-    const QString path = QFileDialog::getSaveFileName(
-        dialogParent_, tr("Export Q-table"), "qtable.csv", tr("CSV (*.csv);;JSON (*.json)"));
+    const QString path = QFileDialog::getSaveFileName(dialogParent_, tr("Export Q-table"),
+                                                      QDir(saveFolder()).filePath("qtable.csv"),
+                                                      tr("CSV (*.csv);;JSON (*.json)"));
     if (!path.isEmpty())
         exportQTable(path);
 }

@@ -43,17 +43,35 @@ class SessionFiles : public QObject {
     /// Installs the question asked before a user's action replaces the current maze (the maze
     /// editor asks about unsaved edits); it returns false to keep the current maze.
     void setReplaceMazeGuard(std::function<bool()> guard);
-    /// Asks the guard (true when none is installed). The programmatic openMaze and
-    /// openExperiment do not ask; the user's ways of opening (dialogs, recent files, drops,
-    /// scenarios) ask first.
-    bool confirmReplaceMaze() const;
+    /// Asks the guard (true when none is installed), then confirmDiscardRun. The programmatic
+    /// openMaze and openExperiment do not ask; the user's ways of opening (dialogs, recent
+    /// files, drops, scenarios) ask first.
+    bool confirmReplaceMaze();
+
+    /// A learned run that no save holds: steps made, or the parameters or the Q-table changed,
+    /// since the last save or open, and something learned (a step, or a Q-value not zero).
+    bool runUnsaved() const;
+    /// After the run was put back from somewhere the user did not save it to (an autosave): the
+    /// next replacement asks again.
+    void markRunUnsaved() { runChangedSinceSave_ = true; }
+    /// When the user's action would throw away an unsaved run: asks Save / Discard / Cancel.
+    /// True when the run may go: nothing unsaved, saved (Save experiment's dialog) or discarded;
+    /// false on Cancel or a cancelled or failed save.
+    bool confirmDiscardRun();
+    /// Off for a scripted window (--screenshot): nothing asks, whatever is unsaved.
+    void setAsksBeforeDiscardingRun(bool asks) { asksBeforeDiscardingRun_ = asks; }
+
+    /// Where save dialogs start: Documents when it exists, else the home folder (never the
+    /// working folder, which a menu entry makes "/" or the install folder).
+    static QString saveFolder();
     /// confirmReplaceMaze, then openMaze; false when the user kept the maze or the file failed.
     bool openMazeAfterConfirm(const QString& path);
 
   public slots:
     void chooseAndOpenMaze();
     void chooseAndOpenExperiment();
-    void chooseAndSaveExperiment();
+    /// True when the experiment was saved.
+    bool chooseAndSaveExperiment();
     void chooseAndExportStepsCsv();
     void chooseAndExportQTable();
     void chooseAndImportQTable();
@@ -68,6 +86,8 @@ class SessionFiles : public QObject {
     SimulationController* controller_;
     QWidget* dialogParent_;
     std::function<bool()> replaceMazeGuard_;
+    bool runChangedSinceSave_ = false;
+    bool asksBeforeDiscardingRun_ = true;
 };
 
 }  // namespace qnav

@@ -1,5 +1,6 @@
 #include "widgets/session/SimulationController.h"
 
+#include "core/robot/AmigoBot.h"
 #include "core/runner/StepReplay.h"
 
 #include <algorithm>
@@ -107,9 +108,11 @@ void SimulationController::adoptSavedRun(const Maze& maze, const QString& path,
     mazePath_ = path;
     params_ = params;
     adoptSimulation(std::move(run));
-    clearRunCounters();
-    // "This step" explains the last step made, as it did when the run was saved.
+    // The escapes of the run as saved (the status bar's count, as the learning curve has them).
     const auto& history = simulation_->history();
+    escapes_ = static_cast<int>(std::count_if(history.episodes().begin(), history.episodes().end(),
+                                              [](const EpisodeRecord& e) { return e.escaped; }));
+    // "This step" explains the last step made, as it did when the run was saved.
     if (history.size() > 0)
         if (auto last = StepReplay(*simulation_).at(history.size() - 1)) {
             lastDecision_ = last->detail;
@@ -119,6 +122,7 @@ void SimulationController::adoptSavedRun(const Maze& maze, const QString& path,
     emit paramsChanged();
     emit mazeChanged();
     announceRestart(true);
+    emit savedRunAdopted();
 }
 
 void SimulationController::setParams(const SimulationParams& params) {
@@ -242,7 +246,19 @@ bool SimulationController::animatingMove() const {
 SonarScan SimulationController::displayScan() const {
     if (animatingMove())
         return simulation_->idealScanAt(displayPose());
-    return simulation_->currentScan();
+    return withRearReadings(simulation_->currentScan());
+}
+
+SonarScan SimulationController::withRearReadings(SonarScan scan) const {
+    if (scan.rearScanned)
+        return scan;
+    // A re-created run took its last scan without the rear units (the replay does not draw):
+    // they are never noisy, so the noise-free scan at the robot's pose has their readings.
+    const SonarScan ideal = simulation_->idealScanAt(simulation_->robotPose());
+    for (int i = amigo::kFrontSonarCount; i < amigo::kSonarUnitCount; ++i)
+        scan.units[static_cast<std::size_t>(i)] = ideal.units[static_cast<std::size_t>(i)];
+    scan.rearScanned = true;
+    return scan;
 }
 
 Pose2 SimulationController::displayPose() const {
@@ -265,7 +281,7 @@ bool SimulationController::decide(bool animate) {
     // The next episode begins as the step would begin it, without an input in the journal (a
     // long run's journal would grow by one an episode).
     simulation_->beginNextEpisode();
-    lastDecisionScan_ = simulation_->currentScan();
+    lastDecisionScan_ = withRearReadings(simulation_->currentScan());
     const StepRecord record = animate ? simulation_->step(recordPose, &lastDecision_)
                                       : simulation_->step({}, &lastDecision_);
     hasDecision_ = true;

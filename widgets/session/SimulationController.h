@@ -138,6 +138,8 @@ class SimulationController : public QObject {
     void paramsChanged();
     void speedChanged(int index);
     void episodeFinished(int episode, bool escaped, int steps);
+    /// adoptSavedRun has made a saved run the session (after its other signals).
+    void savedRunAdopted();
     /// Running was asked for and refused (runBlocker()); message() says why.
     void runRefused();
     void message(const QString& text);
@@ -150,6 +152,8 @@ class SimulationController : public QObject {
     void clearRunCounters();
     /// Makes `next` the simulation, forgetting the last decision's animation.
     void adoptSimulation(std::unique_ptr<Simulation> next);
+    /// `scan` with the rear units read if it lacks them.
+    SonarScan withRearReadings(SonarScan scan) const;
     /// Forgets the sub-step poses and pending time of the last decision.
     void clearAnimation();
     /// Tells the views the episode (and, with `learningToo`, the learning) starts over.

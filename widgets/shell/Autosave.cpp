@@ -11,6 +11,7 @@
 #include "widgets/session/SessionFiles.h"
 #include "widgets/session/SimulationController.h"
 
+#include <QAbstractButton>
 #include <QCoreApplication>
 #include <QDateTime>
 #include <QDir>
@@ -167,6 +168,7 @@ bool Autosave::restore(const QString& sessionFolder, QString* error) {
     }
     if (editing)
         mazeEditor.setEditMode(true);
+    hooks_.files->markRunUnsaved();  // the autosave was the only copy: quitting asks
     emit hooks_.files->statusMessage(
         tr("Restored the session saved at %1: %n step(s)%2", nullptr,
            static_cast<int>(hooks_.controller->simulation().history().size()))
@@ -180,22 +182,47 @@ bool offerAutosaveRestore(Autosave& autosave, QWidget* parent) {
     if (orphans.isEmpty())
         return false;
     const QFileInfo newest(orphans.front());
-    const auto answer = QMessageBox::question(
-        parent, Autosave::tr("Restore the last session?"),
-        Autosave::tr("QNav did not close properly last time. Restore the session it saved at "
-                     "%1, with its run and any unsaved maze edits?")
-            .arg(QLocale().toString(newest.lastModified(), QLocale::ShortFormat)),
-        QMessageBox::Yes | QMessageBox::No, QMessageBox::Yes);
-    bool restored = false;
-    if (answer == QMessageBox::Yes) {
-        QString error;
-        restored = autosave.restore(newest.filePath(), &error);
-        if (!restored)
-            QMessageBox::warning(parent, Autosave::tr("Cannot restore the session"), error);
+    const QString where = QDir::toNativeSeparators(newest.filePath());
+    QMessageBox box(QMessageBox::Question, Autosave::tr("Restore the last session?"),
+                    Autosave::tr("QNav did not close properly last time. Restore the session it "
+                                 "saved at %1, with its run and any unsaved maze edits?")
+                        .arg(QLocale().toString(newest.lastModified(), QLocale::ShortFormat)),
+                    QMessageBox::Yes | QMessageBox::No | QMessageBox::Discard, parent);
+    box.button(QMessageBox::Yes)->setText(Autosave::tr("&Restore"));
+    box.button(QMessageBox::No)->setText(Autosave::tr("&Keep for later"));
+    box.button(QMessageBox::Discard)->setText(Autosave::tr("&Delete"));
+    box.setDefaultButton(QMessageBox::Yes);
+    box.setEscapeButton(QMessageBox::No);  // a closed box keeps the copy
+    QString details = Autosave::tr(
+                          "Keep for later leaves the copy in %1 and offers it again at the next "
+                          "start; only Delete removes it.")
+                          .arg(where);
+    if (orphans.size() > 1)
+        details += QStringLiteral(" ") + Autosave::tr("%n older session(s) stay in %1 as they are.",
+                                                      nullptr, static_cast<int>(orphans.size() - 1))
+                                             .arg(QDir::toNativeSeparators(Autosave::folder()));
+    box.setInformativeText(details);
+    box.exec();
+    const auto answer = box.standardButton(box.clickedButton());
+    if (answer == QMessageBox::Discard) {
+        QDir(newest.filePath()).removeRecursively();
+        return false;
     }
-    for (const QString& orphan : orphans)
-        QDir(orphan).removeRecursively();
-    return restored;
+    if (answer != QMessageBox::Yes)
+        return false;
+    QString error;
+    if (!autosave.restore(newest.filePath(), &error)) {
+        QMessageBox::warning(parent, Autosave::tr("Cannot restore the session"),
+                             Autosave::tr("%1\n\nThe copy stays in %2: QNav offers it again at "
+                                          "the next start, and the folder can be sent with a "
+                                          "report of the problem.")
+                                 .arg(error, where));
+        return false;
+    }
+    // The old copy goes once the restored session is saved as this process's own.
+    if (autosave.saveNow())
+        QDir(newest.filePath()).removeRecursively();
+    return true;
 }
 
 }  // namespace qnav

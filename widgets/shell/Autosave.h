@@ -4,8 +4,9 @@
 // run as an experiment file of version 2 (its inputs plus checkpoints: opening it re-creates every
 // step, core/formats/SavedRun.h) and the maze editor's unsaved edits. Each save is atomic
 // (core/common/AtomicFileSet.h: the two files appear together, whole, or not at all). A clean
-// exit removes the folder; a folder whose process is gone (a crash, a kill -9) is offered for
-// restoring at the next start, and removed whatever the answer.
+// exit with nothing unsaved removes the folder; a folder whose process is gone (a crash, a kill
+// -9) is offered for restoring at the next start, and stays until the user deletes it or it has
+// been restored and saved again as this process's session.
 
 #include <QObject>
 #include <QString>
@@ -60,8 +61,10 @@ class Autosave : public QObject {
     bool changed_ = true;
 };
 
-/// At start-up: when QNav processes that are gone left sessions, asks (in `parent`) whether to
-/// restore the newest and does; the leftovers are removed either way. True when one was restored.
+/// At start-up: when QNav processes that are gone left sessions, offers (in `parent`) the newest:
+/// Restore, Keep for later (also Esc) or Delete. Only Delete, or a restore that worked and has
+/// been autosaved as this process's session, removes its folder; a restore that fails says where
+/// the copy stays. The older sessions stay as they are. True when one was restored.
 bool offerAutosaveRestore(Autosave& autosave, QWidget* parent);
 
 }  // namespace qnav

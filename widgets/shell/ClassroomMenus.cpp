@@ -11,7 +11,6 @@
 #include "widgets/shell/BundledMazes.h"
 
 #include <QAction>
-#include <QDir>
 #include <QDockWidget>
 #include <QFileDialog>
 #include <QFileInfo>
@@ -20,7 +19,6 @@
 #include <QMenuBar>
 #include <QMessageBox>
 #include <QSettings>
-#include <QStandardPaths>
 #include <QStatusBar>
 
 namespace qnav {
@@ -76,8 +74,7 @@ QString ClassroomMenus::exportStartFolder(const QString& remembered) {
     // The last one used if it is still there, else the user's documents (or home).
     if (!remembered.isEmpty() && QFileInfo(remembered).isDir())
         return remembered;
-    const QString documents = QStandardPaths::writableLocation(QStandardPaths::DocumentsLocation);
-    return !documents.isEmpty() && QFileInfo(documents).isDir() ? documents : QDir::homePath();
+    return SessionFiles::saveFolder();
 }
 
 void ClassroomMenus::chooseDirectoryAndExport() {

@@ -2,6 +2,7 @@
 
 #include "core/config/ParamRegistry.h"
 #include "widgets/session/ParameterEditing.h"
+#include "widgets/session/SessionFiles.h"
 #include "widgets/session/SimulationController.h"
 #include "widgets/shell/ParameterSweepDialog.h"
 
@@ -30,7 +31,11 @@ ParameterSweepDialog* ExperimentsMenu::openSweepDialog() {
         dialog_ = new ParameterSweepDialog(hooks_.controller->maze(), mazeFile,
                                            hooks_.controller->params(), hooks_.window);
         dialog_->setAttribute(Qt::WA_DeleteOnClose);
-        connect(dialog_, &ParameterSweepDialog::cellChosen, this, &ExperimentsMenu::watch);
+        connect(dialog_, &ParameterSweepDialog::cellChosen, this,
+                [this](const SimulationParams& params) {
+                    if (hooks_.files->confirmDiscardRun())
+                        watch(params);
+                });
     }
     dialog_->show();
     dialog_->raise();

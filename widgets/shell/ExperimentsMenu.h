@@ -13,6 +13,7 @@ namespace qnav {
 
 class ParameterEditing;
 class ParameterSweepDialog;
+class SessionFiles;
 class SimulationController;
 struct SimulationParams;
 
@@ -24,13 +25,15 @@ class ExperimentsMenu : public QObject {
         QMainWindow* window = nullptr;
         QAction* menuBefore = nullptr;  ///< the menu goes before this one (null: at the end)
         SimulationController* controller = nullptr;
+        SessionFiles* files = nullptr;  ///< asks before a cell replaces an unsaved run
         ParameterEditing* parameters = nullptr;
     };
     explicit ExperimentsMenu(const Hooks& hooks);
 
     /// Opens the dialog (a new one for the current maze and parameters unless one is open).
     ParameterSweepDialog* openSweepDialog();
-    /// Loads a sweep cell's parameters and seed into the window, learning reset.
+    /// Loads a sweep cell's parameters and seed into the window, learning reset (a click on a
+    /// cell asks first when the run it replaces is not saved; this does not).
     void watch(const SimulationParams& params);
 
   private:

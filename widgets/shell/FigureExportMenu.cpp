@@ -2,8 +2,10 @@
 
 #include "widgets/figures/FigureExport.h"
 #include "widgets/panels/ChartsPanel.h"
+#include "widgets/session/SessionFiles.h"
 
 #include <QChartView>
+#include <QDir>
 #include <QFileDialog>
 #include <QMainWindow>
 #include <QMessageBox>
@@ -25,9 +27,9 @@ FigureExportMenu::FigureExportMenu(QWidget* mazeView, ChartsPanel* charts, QMain
 }
 
 void FigureExportMenu::exportFigure(QWidget* source, const QString& baseName) {
-    const QString path =
-        QFileDialog::getSaveFileName(window_, tr("Export figure"), baseName + ".png",
-                                     tr("PNG image (*.png);;SVG drawing (*.svg)"));
+    const QString path = QFileDialog::getSaveFileName(
+        window_, tr("Export figure"), QDir(SessionFiles::saveFolder()).filePath(baseName + ".png"),
+        tr("PNG image (*.png);;SVG drawing (*.svg)"));
     if (path.isEmpty())
         return;
     QString error;

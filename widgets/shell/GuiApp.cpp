@@ -212,6 +212,7 @@ int runGui(int argc, char** argv) {
         QSettings().clear();  // a screenshot shows the default layout, not the user's
 
     MainWindow window;
+    window.files()->setAsksBeforeDiscardingRun(!takeScreenshot);  // a script has nobody to ask
     window.controller()->setParams(params);
     window.parameterEditing()->showParams(params);
     if (!mazePath.isEmpty()) {
@@ -241,19 +242,24 @@ int runGui(int argc, char** argv) {
         const std::size_t stepsBefore = window.controller()->simulation().history().size();
         QElapsedTimer clock;
         clock.start();
-        window.controller()->run();
-        QEventLoop live;
-        QTimer::singleShot(static_cast<int>(liveSeconds * 1000.0), &live, &QEventLoop::quit);
-        live.exec();
-        if (takeScreenshot)
-            window.controller()->pause();
-        // What the run did live, for the README's speed table (scripts/bench.sh).
-        const auto& history = window.controller()->simulation().history();
-        const double seconds = static_cast<double>(clock.elapsed()) / 1000.0;
-        const auto decisions = static_cast<double>(history.size() - stepsBefore);
-        std::cout << "qnav: " << history.size() - stepsBefore << " decisions in " << seconds
-                  << " s live (" << static_cast<long long>(decisions / seconds) << " per second), "
-                  << history.episodes().size() << " episodes\n";
+        QObject::connect(
+            &window, &MainWindow::liveRunEnded, &window, [&window, stepsBefore, clock] {
+                // What the run did live, for the README's speed table (scripts/bench.sh).
+                const auto& history = window.controller()->simulation().history();
+                const double seconds = static_cast<double>(clock.elapsed()) / 1000.0;
+                const auto decisions = static_cast<double>(history.size() - stepsBefore);
+                std::cout << "qnav: " << history.size() - stepsBefore << " decisions in " << seconds
+                          << " s live (" << static_cast<long long>(decisions / seconds)
+                          << " per second), " << history.episodes().size() << " episodes"
+                          << std::endl;
+            });
+        window.runLiveFor(liveSeconds);
+        if (takeScreenshot) {
+            // Until the time is up, or the window is closed (which ends every event loop).
+            QEventLoop live;
+            QObject::connect(&window, &MainWindow::liveRunEnded, &live, &QEventLoop::quit);
+            live.exec();
+        }
     }
 
     if (takeScreenshot) {
@@ -274,7 +280,12 @@ int runGui(int argc, char** argv) {
         return 0;
     }
     const int status = QApplication::exec();
-    autosave.discard();  // a clean exit: nothing to restore next time
+    // A clean exit with nothing unsaved: nothing to restore next time. Else the copy stays, to
+    // be offered at the next start.
+    if (window.closedWithNothingUnsaved())
+        autosave.discard();
+    else if (interactive)
+        autosave.saveNow();
     return status;
 }
 

@@ -40,6 +40,7 @@
 #include <QStatusBar>
 #include <QTableView>
 #include <QTextBrowser>
+#include <QTimer>
 #include <QToolBar>
 #include <QVBoxLayout>
 
@@ -137,6 +138,7 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
     experimentsMenu_ = new ExperimentsMenu({.window = this,
                                             .menuBefore = helpMenuAction_,
                                             .controller = controller_,
+                                            .files = files_,
                                             .parameters = parameterEditing_});
     // In edit mode the arrow keys nudge the selection.
     connect(editor_->editAction(), &QAction::toggled, this, [this](bool editing) {
@@ -457,12 +459,29 @@ void MainWindow::fitToScreen() {
 }
 
 void MainWindow::closeEvent(QCloseEvent* event) {
+    // The maze editor has asked about unsaved edits (its event filter); now the run.
+    if (!files_->confirmDiscardRun()) {
+        event->ignore();
+        return;
+    }
+    closedWithNothingUnsaved_ = true;
     QSettings settings;
     settings.setValue("geometry", saveGeometry());
     settings.setValue("windowState", saveState());
     settings.setValue("speed", controller_->speedIndex());
     controller_->pause();
     event->accept();
+}
+
+void MainWindow::runLiveFor(double seconds) {
+    controller_->run();
+    // A timer, not a loop of its own: closing the window meanwhile ends the program as usual.
+    QTimer::singleShot(static_cast<int>(seconds * 1000.0), this, [this, seconds] {
+        controller_->pause();
+        liveView_->showMessage(
+            tr("Ran %L1 s live (--run-seconds); paused. Space runs on.").arg(seconds));
+        emit liveRunEnded();
+    });
 }
 
 void MainWindow::dragEnterEvent(QDragEnterEvent* event) {

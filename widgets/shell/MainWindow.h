@@ -76,6 +76,16 @@ class MainWindow : public QMainWindow {
     QString shortcutsHtml() const;
     /// Help > About: the version, what QNav is and the paper it reimplements.
     QString aboutHtml() const;
+    /// The window has closed with nothing left unsaved: saved, discarded by the user, or
+    /// nothing to lose. Until then an autosave is the only copy of the run.
+    bool closedWithNothingUnsaved() const { return closedWithNothingUnsaved_; }
+    /// Plays the run live for `seconds`, then pauses it and says so (--run-seconds without
+    /// --screenshot); the window stays open.
+    void runLiveFor(double seconds);
+
+  signals:
+    /// runLiveFor's time is up: the run is paused.
+    void liveRunEnded();
 
   protected:
     void closeEvent(QCloseEvent* event) override;
@@ -133,6 +143,7 @@ class MainWindow : public QMainWindow {
     MazeEditor* editor_ = nullptr;
     ClassroomMenus* classroomMenus_ = nullptr;
     ExperimentsMenu* experimentsMenu_ = nullptr;
+    bool closedWithNothingUnsaved_ = false;
 };
 
 }  // namespace qnav

@@ -8,6 +8,7 @@
 #include "core/experiments/SweepJournal.h"
 #include "core/experiments/SweepResults.h"
 #include "widgets/figures/SweepHeatMapView.h"
+#include "widgets/session/SessionFiles.h"
 
 #include <QComboBox>
 #include <QDialogButtonBox>
@@ -191,16 +192,21 @@ bool ParameterSweepDialog::start(QString* error) {
         return false;
     }
     joinWorker();  // the last run's thread has ended; collect it
+    // The same inputs as the last sweep (its id, as `qnav-cli sweep --resume` checks a folder's):
+    // the finished runs stay and only the others run, as a resume does.
+    const bool resuming = !results_.empty() && sweepId(spec) == sweepId(spec_);
     spec_ = std::move(spec);
-    results_.clear();
-    heatMap_ = SweepHeatMapData{};
-    heatMap_.axes = spec_.grid.axes();
-    heatMap_.cells.assign(spec_.grid.cellCount(), std::nullopt);
-    heatMap_.seedCount = spec_.seedCount();
-    heatMap_.maxSteps = spec_.params.maxSteps;
-    view_->setData(heatMap_);
+    if (!resuming) {
+        results_.clear();
+        heatMap_ = SweepHeatMapData{};
+        heatMap_.axes = spec_.grid.axes();
+        heatMap_.cells.assign(spec_.grid.cellCount(), std::nullopt);
+        heatMap_.seedCount = spec_.seedCount();
+        heatMap_.maxSteps = spec_.params.maxSteps;
+        view_->setData(heatMap_);
+    }
     progress_->setRange(0, static_cast<int>(spec_.unitCount()));
-    progress_->setValue(0);
+    progress_->setValue(static_cast<int>(results_.size()));
     cancel_ = false;
     workerDone_ = false;
     clock_.start();
@@ -208,9 +214,11 @@ bool ParameterSweepDialog::start(QString* error) {
     cancelButton_->setEnabled(true);
     exportButton_->setEnabled(false);
     updateProgress();
-    std::vector<std::size_t> units(spec_.unitCount());
-    for (std::size_t u = 0; u < units.size(); ++u)
-        units[u] = u;
+    std::vector<std::size_t> units;
+    for (std::size_t u = 0; u < spec_.unitCount(); ++u)
+        if (!results_.count(u))
+            units.push_back(u);
+    resumedUnits_ = results_.size();
     // The runs read spec_, which stays as it is until the thread has been joined.
     worker_ = std::thread([this, units = std::move(units)] {
         runSweepUnits(
@@ -272,8 +280,8 @@ void ParameterSweepDialog::onWorkerDone() {
 void ParameterSweepDialog::updateProgress() {
     const std::size_t done = results_.size(), total = spec_.unitCount();
     progress_->setValue(static_cast<int>(done));
-    const auto remaining =
-        remainingSeconds(0, done, total, static_cast<double>(clock_.elapsed()) / 1000.0);
+    const auto remaining = remainingSeconds(resumedUnits_, done, total,
+                                            static_cast<double>(clock_.elapsed()) / 1000.0);
     status_->setText(tr("%1 of %2 runs, %3; ETA %4")
                          .arg(done)
                          .arg(total)
@@ -338,8 +346,9 @@ bool ParameterSweepDialog::exportTo(const QString& dir, QString* error) const {
 }
 
 void ParameterSweepDialog::exportClicked() {
+    // A folder that exists: the dialog cannot choose one that does not.
     const QString dir = QFileDialog::getExistingDirectory(this, tr("Export the sweep into"),
-                                                          QDir::home().filePath("qnav-sweep"));
+                                                          SessionFiles::saveFolder());
     if (dir.isEmpty())
         return;
     QString error;

@@ -37,8 +37,9 @@ class ParameterSweepDialog : public QDialog {
     /// The form's key and values of row `row` (0..2; key "" leaves the row out), and the seeds.
     void setRow(int row, const QString& key, const QString& values);
     void setSeeds(const QString& seeds);
-    /// Reads the form and starts the sweep. False and `error` (naming the field) on bad input,
-    /// with nothing started and the last results kept.
+    /// Reads the form and starts the sweep; the same sweep again after a Cancel goes on from the
+    /// finished runs. False and `error` (naming the field) on bad input, with nothing started
+    /// and the last results kept.
     bool start(QString* error);
     /// Stops starting runs; the finished cells stay.
     void cancel();
@@ -73,6 +74,7 @@ class ParameterSweepDialog : public QDialog {
     QString mazeFile_;
     SweepSpec spec_;
     std::map<std::size_t, SweepUnitResult> results_;  ///< GUI thread only
+    std::size_t resumedUnits_ = 0;  ///< results_ from before this start (a resumed sweep)
     SweepHeatMapData heatMap_;
     std::thread worker_;
     std::atomic<bool> cancel_{false};

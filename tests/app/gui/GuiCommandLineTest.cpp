@@ -1,5 +1,7 @@
 // The qnav command line, run as a user runs it: a screenshot after N decisions, presets and
 // scenarios, and bad input refused with exit status 2 and nothing written.
+#include <QElapsedTimer>
+#include <QFile>
 #include <QImage>
 #include <QProcess>
 #include <QTemporaryDir>
@@ -25,6 +27,17 @@ Result runQnav(const QStringList& arguments) {
         return {};
     return {process.exitStatus() == QProcess::NormalExit ? process.exitCode() : -1,
             QString::fromUtf8(process.readAllStandardError())};
+}
+
+/// The CPU time process `pid` has used, in clock ticks (utime + stime of /proc/PID/stat), or -1.
+qint64 cpuTicksOf(qint64 pid) {
+    QFile stat(QStringLiteral("/proc/%1/stat").arg(pid));
+    if (!stat.open(QIODevice::ReadOnly))
+        return -1;
+    const QByteArray text = stat.readAll();
+    // "PID (name) STATE ..." with utime and stime the 14th and 15th fields.
+    const QList<QByteArray> fields = text.mid(text.lastIndexOf(')') + 2).split(' ');
+    return fields.size() > 12 ? fields[11].toLongLong() + fields[12].toLongLong() : -1;
 }
 
 }  // namespace
@@ -72,6 +85,38 @@ class GuiCommandLineTest : public QObject {
                                   "--screenshot", shot});
         QCOMPARE(r.exitCode, 0);
         QVERIFY(QFileInfo::exists(shot));
+    }
+
+    void runSecondsWithoutAScreenshotPausesAndLeavesTheWindowOpen() {
+        QProcess process;
+        QProcessEnvironment env = QProcessEnvironment::systemEnvironment();
+        env.insert("QT_QPA_PLATFORM", "offscreen");
+        QTemporaryDir home;
+        env.insert("XDG_CONFIG_HOME", home.filePath("config"));
+        env.insert("XDG_DATA_HOME", home.filePath("data"));
+        process.setProcessEnvironment(env);
+        process.start(QStringLiteral(QNAV_GUI_PATH),
+                      {QStringLiteral(QNAV_MAZE_DIR "/spiral.json"), "--speed", "max", "--set",
+                       "episodes=1000", "--run-seconds", "1"});
+        QVERIFY(process.waitForStarted(10'000));
+        // The live run's report comes when the time is up and the run pauses.
+        QByteArray said;
+        QElapsedTimer clock;
+        clock.start();
+        while (!said.contains("decisions in") && clock.elapsed() < 60'000 &&
+               process.state() == QProcess::Running)
+            if (process.waitForReadyRead(1000))
+                said += process.readAllStandardOutput();
+        QVERIFY2(said.contains("decisions in"), said.constData());
+        // ... and the window stays open, paused: a run at full speed would keep a core busy.
+        const qint64 busyBefore = cpuTicksOf(process.processId());
+        QVERIFY(!process.waitForFinished(2000));
+        QCOMPARE(process.state(), QProcess::Running);
+        const qint64 busy = cpuTicksOf(process.processId()) - busyBefore;
+        QVERIFY2(busyBefore >= 0 && busy < 60,  // of 200 ticks in 2 s
+                 qPrintable(QString("%1 ticks of CPU in 2 s after the pause").arg(busy)));
+        process.kill();
+        QVERIFY(process.waitForFinished(10'000));
     }
 
     void badInputExitsTwoAndWritesNothing_data() {

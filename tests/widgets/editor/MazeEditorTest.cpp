@@ -366,12 +366,11 @@ class MazeEditorTest : public QObject {
         QVERIFY(window_->files()->openMaze(bundled, nullptr, true));
         editor_->setEditMode(true);
         QCOMPARE(doc_->path(), bundled);
-        // Save as starts in the user's documents, named after the maze, never over the template.
+        // Save as starts in the user's documents (home when there are none), named after the
+        // maze, never over the template.
         const QString proposed = editor_->proposedSavePath();
         QVERIFY2(!proposed.startsWith(QString(QNAV_MAZE_DIR)), qPrintable(proposed));
-        QVERIFY2(proposed.startsWith(
-                     QStandardPaths::writableLocation(QStandardPaths::DocumentsLocation)),
-                 qPrintable(proposed));
+        QVERIFY2(proposed.startsWith(SessionFiles::saveFolder() + "/"), qPrintable(proposed));
         QVERIFY(proposed.endsWith(".json"));
         editor_->tools()->setTool(EditorTools::Tool::Cone);
         click(0.5, 0.5);

@@ -1,11 +1,15 @@
 // The session's files: steps.csv equal to the CLI's bytes, Q-table and experiment round trips,
-// and a bad file leaving the state as it was.
+// a bad file leaving the state as it was, and save dialogs that open in a folder that exists.
 #include "tests/widgets/TestSupport.h"
 #include "widgets/session/SessionFiles.h"
 #include "widgets/session/SimulationController.h"
 
+#include <QApplication>
+#include <QFileDialog>
 #include <QProcess>
+#include <QStandardPaths>
 #include <QTemporaryDir>
+#include <QTimer>
 #include <QtTest>
 
 using namespace qnav;
@@ -13,6 +17,35 @@ using namespace qnav;
 class SessionFilesTest : public QObject {
     Q_OBJECT
   private slots:
+    void saveDialogsOpenInAFolderThatExists() {
+        const QString documents =
+            QStandardPaths::writableLocation(QStandardPaths::DocumentsLocation);
+        QVERIFY2(!QFileInfo::exists(documents), "the test's HOME has Documents: remove it");
+        QCOMPARE(SessionFiles::saveFolder(), QDir::homePath());
+        SimulationController c;
+        SessionFiles files(&c, nullptr);
+        const auto proposedBySaveExperiment = [&files] {
+            QString proposed;
+            QTimer answer;
+            QObject::connect(&answer, &QTimer::timeout, [&] {
+                if (auto* dialog = qobject_cast<QFileDialog*>(QApplication::activeModalWidget())) {
+                    answer.stop();
+                    proposed = dialog->directory().absolutePath() + "/" +
+                               dialog->selectedFiles().value(0).section('/', -1);
+                    dialog->reject();
+                }
+            });
+            answer.start(30);
+            const bool saved = files.chooseAndSaveExperiment();  // cancelled: false
+            return saved ? QStringLiteral("saved although cancelled") : proposed;
+        };
+        QCOMPARE(proposedBySaveExperiment(), QDir::homePath() + "/experiment.json");
+        QVERIFY(QDir().mkpath(documents));
+        QCOMPARE(SessionFiles::saveFolder(), documents);
+        QCOMPARE(proposedBySaveExperiment(), documents + "/experiment.json");
+        QVERIFY(QDir(documents).removeRecursively());
+    }
+
     void stepsCsvEqualsTheCliBytes() {
         QTemporaryDir dir;
         const QString maze = QString(QNAV_MAZE_DIR) + "/spiral.json";

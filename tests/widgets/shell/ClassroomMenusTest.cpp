@@ -89,6 +89,8 @@ class ClassroomMenusTest : public QObject {
 
     void scenarioMenuLoadsMazeParametersAndRewards() {
         MainWindow window;
+        // Each scenario replaces a run of 5 steps: the question before that is UnsavedRunTest's.
+        window.files()->setAsksBeforeDiscardingRun(false);
         QMenu* menu = nullptr;
         for (QAction* action : window.menuBar()->actions())
             if (action->menu() && action->menu()->title() == "&Scenarios")

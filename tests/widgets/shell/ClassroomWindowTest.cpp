@@ -4,6 +4,7 @@
 // on the charts; N and Space during a replay never make a hidden step; a refused Run says why;
 // the end of an episode is announced; the run keys work again after editing a field.
 #include "core/config/Scenarios.h"
+#include "core/robot/AmigoBot.h"
 #include "core/runner/QTableCursor.h"
 #include "tests/widgets/TestSupport.h"
 #include "widgets/charts/HistoryChart.h"
@@ -62,10 +63,14 @@ void expectOneMomentAtTheStart(MainWindow& window, const char* after) {
     QVERIFY2(sensed.grouped().minimumMm() > 0.0, after);  // sensed, not an empty reading
     const RobotSnapshot& drawn = window.mazeScene()->robot()->snapshot();
     QVERIFY2(drawn.pose.positionM == start.positionM, after);
-    for (std::size_t u = 0; u < sensed.units.size(); ++u) {
+    // The rear units too once the simulation reads them; before, the window draws them from the
+    // same pose (they are never noisy).
+    const std::size_t compared = sensed.rearScanned ? sensed.units.size() : amigo::kFrontSonarCount;
+    for (std::size_t u = 0; u < compared; ++u) {
         QVERIFY2(drawn.scan.units[u].rangeMm == sensed.units[u].rangeMm, after);
         QVERIFY2(drawn.scan.units[u].rayRangeMm == sensed.units[u].rayRangeMm, after);
     }
+    QVERIFY2(drawn.scan.rearScanned, after);
     const int state = sim.encoder().encode(sensed.grouped());
     QCOMPARE(window.actionValueModel()->snapshot().currentState, state);
     const QString label = QString::fromStdString(stateVectorText(sim.encoder().label(state)));

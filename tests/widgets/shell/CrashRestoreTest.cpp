@@ -97,17 +97,41 @@ bool waitForAutosave(const QString& folder, const std::function<bool(const Exper
     return false;
 }
 
-/// Answers the next question box with `button`.
-void answerNextQuestion(QMessageBox::StandardButton button) {
+/// Answers the next message box (titled `title`, if given) with `button`; its text and
+/// informative text go into `text` if given.
+void answerNextQuestion(QMessageBox::StandardButton button, QString* text = nullptr,
+                        const QString& title = {}) {
     auto* poll = new QTimer;
-    QObject::connect(poll, &QTimer::timeout, [poll, button] {
+    QObject::connect(poll, &QTimer::timeout, [poll, button, text, title] {
+        auto* box = qobject_cast<QMessageBox*>(QApplication::activeModalWidget());
+        if (!box || (!title.isEmpty() && box->windowTitle() != title))
+            return;
+        poll->stop();
+        poll->deleteLater();
+        if (text)
+            *text = box->text() + "\n" + box->informativeText();
+        box->button(button)->click();
+    });
+    poll->start(30);
+}
+
+/// Closes the next question box with Esc, as a user who only wants it gone.
+void pressEscapeOnNextQuestion() {
+    auto* poll = new QTimer;
+    QObject::connect(poll, &QTimer::timeout, [poll] {
         if (auto* box = qobject_cast<QMessageBox*>(QApplication::activeModalWidget())) {
             poll->stop();
             poll->deleteLater();
-            box->button(button)->click();
+            QTest::keyClick(box, Qt::Key_Escape);
         }
     });
     poll->start(30);
+}
+
+void writeFile(const QString& path, const QByteArray& bytes) {
+    QFile file(path);
+    QVERIFY(file.open(QIODevice::WriteOnly));
+    file.write(bytes);
 }
 
 }  // namespace
@@ -146,8 +170,11 @@ class CrashRestoreTest : public QObject {
         QCOMPARE(sim.qTable().values(), saved->run->qTable);
         QCOMPARE(sim.tau(), saved->run->tau);
         QVERIFY(!window.controller()->isRunning());
+        // The copy moved: saved again as this process's session, the old folder gone.
         QVERIFY(!QDir(folder).exists());
+        QVERIFY(QFileInfo::exists(QDir(autosave.sessionFolder()).filePath("experiment.json")));
         QVERIFY(Autosave::orphanedSessions().isEmpty());
+        QVERIFY(window.files()->runUnsaved());  // no file of the user's holds it: quitting asks
     }
 
     void editsKilledWithSigkillAreRestoredUnsaved() {
@@ -183,7 +210,8 @@ class CrashRestoreTest : public QObject {
         QVERIFY(!QDir(folder).exists());
         QVERIFY(Autosave::orphanedSessions().isEmpty());
 
-        // A crash whose offer is declined: the session is dropped, and not offered again.
+        // A crash whose offer is put off (Keep for later, or Esc): the copy stays, offered again;
+        // only Delete removes it.
         const QString killed = startChild(child, "edit");
         QVERIFY(waitForAutosave(killed, [](const Experiment&) { return true; }));
         child.kill();
@@ -191,10 +219,60 @@ class CrashRestoreTest : public QObject {
         MainWindow window;
         QVERIFY(window.files()->openMaze(spiralPath(), nullptr, true));
         Autosave autosave({window.controller(), window.files(), window.mazeEditor()});
-        answerNextQuestion(QMessageBox::No);
+        QString question;
+        answerNextQuestion(QMessageBox::No, &question);
         QVERIFY(!offerAutosaveRestore(autosave, &window));
         QVERIFY(!window.mazeEditor()->document()->isDirty());
+        QCOMPARE(Autosave::orphanedSessions(), QStringList{killed});
+        QVERIFY2(question.contains(QDir::toNativeSeparators(killed)), qPrintable(question));
+        pressEscapeOnNextQuestion();
+        QVERIFY(!offerAutosaveRestore(autosave, &window));
+        QCOMPARE(Autosave::orphanedSessions(), QStringList{killed});
+        answerNextQuestion(QMessageBox::Discard);
+        QVERIFY(!offerAutosaveRestore(autosave, &window));
         QVERIFY(Autosave::orphanedSessions().isEmpty());
+        QVERIFY(!QDir(killed).exists());
+    }
+
+    void aFailedRestoreKeepsTheCopyAndSaysWhere() {
+        const QString broken = QDir(Autosave::folder()).filePath("session-2147480001");
+        QVERIFY(QDir().mkpath(broken));
+        writeFile(QDir(broken).filePath("editor.json"), "{\"format\": \"something else\"}");
+        MainWindow window;
+        QVERIFY(window.files()->openMaze(spiralPath(), nullptr, true));
+        window.controller()->runSteps(25);
+        Autosave autosave({window.controller(), window.files(), window.mazeEditor()});
+        QString warning;
+        answerNextQuestion(QMessageBox::Yes, nullptr, "Restore the last session?");
+        answerNextQuestion(QMessageBox::Ok, &warning, "Cannot restore the session");
+        QVERIFY(!offerAutosaveRestore(autosave, &window));
+        QVERIFY2(warning.contains("not a QNav autosave") &&
+                     warning.contains(QDir::toNativeSeparators(broken)),
+                 qPrintable(warning));
+        QVERIFY(QFileInfo::exists(QDir(broken).filePath("editor.json")));  // kept, to retry or send
+        QCOMPARE(window.controller()->simulation().history().size(), std::size_t(25));
+    }
+
+    void ofSeveralSessionsTheNewestIsOfferedAndTheOthersStay() {
+        QStringList folders;
+        for (const char* name :
+             {"session-2147480011", "session-2147480012", "session-2147480013"}) {
+            folders << QDir(Autosave::folder()).filePath(name);
+            QVERIFY(QDir().mkpath(folders.back()));
+            writeFile(QDir(folders.back()).filePath("editor.json"), "{}");
+            QTest::qWait(20);  // newest last, by time
+        }
+        QCOMPARE(Autosave::orphanedSessions().value(0), folders.back());
+        MainWindow window;
+        Autosave autosave({window.controller(), window.files(), window.mazeEditor()});
+        QString question;
+        answerNextQuestion(QMessageBox::Discard, &question);
+        QVERIFY(!offerAutosaveRestore(autosave, &window));
+        QVERIFY2(question.contains("2 older session") &&
+                     question.contains(QDir::toNativeSeparators(Autosave::folder())),
+                 qPrintable(question));
+        QVERIFY(!QDir(folders.back()).exists());  // the one deleted
+        QCOMPARE(Autosave::orphanedSessions(), (QStringList{folders[1], folders[0]}));
     }
 };
 

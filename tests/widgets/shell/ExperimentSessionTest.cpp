@@ -1,15 +1,20 @@
 // Issue 10, point 8: an experiment file restores the session as it was saved. Saved at step 500
 // and opened in another window, the run shows the same history, charts, timeline, Q-table, tau
 // and This step; running 500 more steps gives the same steps.csv bytes as running 1000 without
-// saving. A file that does not open leaves the session as it was.
+// saving; the status bar's numbers (escapes too) and the rear sonar cones are as they were. A
+// file that does not open leaves the session as it was.
+#include "core/robot/AmigoBot.h"
 #include "tests/widgets/TestSupport.h"
 #include "widgets/charts/PlotLineLayer.h"
+#include "widgets/scene/MazeScene.h"
+#include "widgets/scene/RobotItem.h"
 #include "widgets/session/LiveView.h"
 #include "widgets/session/SessionFiles.h"
 #include "widgets/session/SimulationController.h"
 #include "widgets/shell/MainWindow.h"
 
 #include <QChartView>
+#include <QLabel>
 #include <QSlider>
 #include <QTemporaryDir>
 #include <QTextBrowser>
@@ -113,6 +118,37 @@ class ExperimentSessionTest : public QObject {
         QVERIFY(a.count('\n') > 1000);
         QVERIFY2(a == testing::readFile(dir.filePath("opened.csv")),
                  "1000 steps with a save and open at 500 differ from 1000 without");
+    }
+
+    void theStatusBarAndTheRearConesAreAsTheyWereSaved() {
+        QTemporaryDir dir;
+        const QString file = dir.filePath("escapes.json");
+        QString error;
+        MainWindow saved;
+        openLesson(saved);
+        saved.controller()->runSteps(3000);
+        QVERIFY2(saved.controller()->escapes() > 0, "no escape in 3000 steps: pick another run");
+        saved.liveView()->refreshAll();
+        const QString statusAtSave = saved.findChild<QLabel*>("statusText")->text();
+        QVERIFY2(statusAtSave.contains(QString("escapes %1").arg(saved.controller()->escapes())),
+                 qPrintable(statusAtSave));
+        QVERIFY2(saved.files()->saveExperiment(file, &error), qPrintable(error));
+
+        MainWindow opened;
+        openLesson(opened);
+        QVERIFY2(opened.files()->openExperiment(file, &error, true), qPrintable(error));
+        opened.liveView()->refreshAll();
+        QCOMPARE(opened.controller()->escapes(), saved.controller()->escapes());
+        QCOMPARE(opened.findChild<QLabel*>("statusText")->text(), statusAtSave);
+        // The rear units drawn as before saving (the window scans them; the replay does not).
+        const SonarScan& drawn = opened.mazeScene()->robot()->snapshot().scan;
+        QVERIFY(drawn.rearScanned);
+        const SonarScan& before = saved.mazeScene()->robot()->snapshot().scan;
+        for (int unit = amigo::kFrontSonarCount; unit < amigo::kSonarUnitCount; ++unit) {
+            const auto index = static_cast<std::size_t>(unit);
+            QVERIFY(drawn.units[index].echoRangeMm > 0.0);
+            QCOMPARE(drawn.units[index].echoRangeMm, before.units[index].echoRangeMm);
+        }
     }
 
     void aFileThatDoesNotReplayLeavesTheSessionAsItWas() {

@@ -1,5 +1,6 @@
 // The whole window: every panel shows, Fig. 11 follows its state pickers, the timeline scrubs,
 // and dragging across a chart zooms into those steps.
+#include "core/formats/QTableFiles.h"
 #include "tests/widgets/TestSupport.h"
 #include "widgets/charts/AllActionValuesChart.h"
 #include "widgets/charts/ChosenStatesChart.h"
@@ -7,6 +8,8 @@
 #include "widgets/charts/PlotLineLayer.h"
 #include "widgets/charts/StepRangeChartView.h"
 #include "widgets/panels/ChartsPanel.h"
+#include "widgets/scene/MazeScene.h"
+#include "widgets/scene/PolicyOverlay.h"
 #include "widgets/session/LiveView.h"
 #include "widgets/session/SessionFiles.h"
 #include "widgets/session/SimulationController.h"
@@ -14,6 +17,11 @@
 
 #include <QChart>
 #include <QComboBox>
+#include <QLabel>
+#include <QRegularExpression>
+#include <QTableView>
+#include <QTemporaryDir>
+#include <QTextBrowser>
 #include <QToolButton>
 #include <QValueAxis>
 #include <QtTest>
@@ -23,6 +31,78 @@ using namespace qnav;
 class MainWindowTest : public QObject {
     Q_OBJECT
   private slots:
+    void aHugeFiniteQValueLeavesTheWindowItsWidth() {
+        QTemporaryDir dir;
+        MainWindow window;
+        QVERIFY(window.files()->openMaze(QString(QNAV_MAZE_DIR) + "/spiral.json", nullptr, true));
+        window.resize(1200, 800);
+        window.show();
+        QVERIFY(QTest::qWaitForWindowExposed(&window));
+        window.findChild<QAction*>("showPolicyOnRobot")->setChecked(true);  // the card too
+        window.controller()->runSteps(20);
+        window.prepareForScreenshot();
+        QCoreApplication::processEvents();
+        const int width = window.width();
+
+        // A table as File > Import Q-table reads it, every value near the largest double.
+        const Simulation& sim = window.controller()->simulation();
+        QTable huge = sim.qTable();
+        double sign = 1.0;
+        for (double& q : huge.mutableValues()) {
+            q = sign * 1.7e308;
+            sign = -sign;
+        }
+        const QString file = dir.filePath("huge.csv");
+        {
+            QFile out(file);
+            QVERIFY(out.open(QIODevice::WriteOnly));
+            out.write(QByteArray::fromStdString(qTableCsv(huge, sim.encoder())));
+        }
+        QString error;
+        if (!window.files()->importQTable(file, &error, true))
+            // Refused at import: a run with extreme parameters can still reach such values.
+            window.controller()->simulation().setQTable(huge);
+        window.controller()->runSteps(5);  // This step, the card and the charts see them
+        window.prepareForScreenshot();
+        QCoreApplication::processEvents();
+
+        QCOMPARE(window.width(), width);
+        auto* table = window.findChild<QTableView*>("qTableView");
+        for (int column = 0; column < table->model()->columnCount(); ++column)
+            QVERIFY2(table->columnWidth(column) < 160,
+                     qPrintable(
+                         QString("column %1: %2 px").arg(column).arg(table->columnWidth(column))));
+        QVERIFY2(table->model()->index(0, 0).data().toString().contains("e+308"),
+                 qPrintable(table->model()->index(0, 0).data().toString()));
+        static const QRegularExpression longNumber(QStringLiteral("\\d{12}"));
+        const QString thisStep = window.findChild<QTextBrowser*>("decisionText")->toPlainText();
+        QVERIFY2(!thisStep.contains(longNumber), qPrintable(thisStep));
+        for (QGraphicsItem* item : window.mazeScene()->items())
+            if (auto* card = dynamic_cast<QRowCard*>(item))
+                QVERIFY2(card->boundingRect().width() < 200, qPrintable(card->lines().join(" | ")));
+        for (QValueAxis* axis : window.findChildren<QValueAxis*>())
+            QVERIFY(std::isfinite(axis->min()) && std::isfinite(axis->max()));
+    }
+
+    void runLiveForPausesAfterItsTimeAndSaysSo() {
+        MainWindow window;
+        QVERIFY(window.files()->openMaze(QString(QNAV_MAZE_DIR) + "/spiral.json", nullptr, true));
+        window.show();
+        QSignalSpy ended(&window, &MainWindow::liveRunEnded);
+        window.runLiveFor(0.4);
+        QVERIFY(window.controller()->isRunning());
+        QVERIFY(ended.wait(10000));
+        QVERIFY(!window.controller()->isRunning());
+        QVERIFY(window.isVisible());  // the window stays for the user
+        const QString said = window.findChild<QLabel*>("statusMessage")->text();
+        QVERIFY2(said.contains("paused"), qPrintable(said));
+        // Closed while it runs (no nested event loop holds the program): the run stops.
+        window.files()->setAsksBeforeDiscardingRun(false);
+        window.runLiveFor(30);
+        QVERIFY(window.close());
+        QVERIFY(!window.controller()->isRunning());
+    }
+
     void theWindowShowsEverything() {
         MainWindow window;
         window.resize(1500, 950);

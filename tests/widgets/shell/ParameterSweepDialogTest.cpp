@@ -1,17 +1,23 @@
 // Experiments > Parameter sweep: bad input is refused naming the field; a sweep runs in the
 // background and fills the heat map; its export is the bytes of `qnav-cli sweep` for the same
 // inputs; Cancel stops it with the finished cells kept; clicking a cell loads its parameters and
-// typical seed into the window.
+// typical seed into the window. Start after Cancel goes on from the finished runs, as
+// `qnav-cli sweep --resume` does; the export proposes a folder that exists.
 #include "core/maze/MazeJson.h"
 #include "tests/widgets/TestSupport.h"
+#include "tests/widgets/shell/SweepForm.h"
 #include "widgets/figures/SweepHeatMapView.h"
+#include "widgets/session/SessionFiles.h"
 #include "widgets/session/SimulationController.h"
 #include "widgets/shell/ExperimentsMenu.h"
 #include "widgets/shell/MainWindow.h"
 #include "widgets/shell/ParameterSweepDialog.h"
 
+#include <QFileDialog>
 #include <QMenuBar>
 #include <QProcess>
+#include <QProgressBar>
+#include <QPushButton>
 #include <QTemporaryDir>
 #include <QtTest>
 
@@ -110,6 +116,70 @@ class ParameterSweepDialogTest : public QObject {
         QCOMPARE(params.beta, 0.6);
         QCOMPARE(params.seed, summary->typicalSeed);
         QCOMPARE(window.controller()->simulation().history().size(), std::size_t{0});
+    }
+
+    void startAfterCancelGoesOnFromTheFinishedRunsAsAResumeDoes() {
+        MainWindow window;
+        const SimulationParams quick = testing::shortRuns(150);
+        window.controller()->setParams(quick);
+        ParameterSweepDialog* dialog = window.experimentsMenu()->openSweepDialog();
+        testing::fillOneAxis(*dialog, "eta", "0.3,0.7", "1..1500");
+        QSignalSpy ended(dialog, &ParameterSweepDialog::sweepEnded);
+        QString error;
+        QVERIFY2(dialog->start(&error), qPrintable(error));
+        QTRY_VERIFY_WITH_TIMEOUT(dialog->finishedUnits() > 0, 60000);
+        dialog->cancel();
+        QVERIFY(ended.wait(60000));
+        const std::size_t finished = dialog->finishedUnits();
+        QVERIFY2(finished < dialog->unitCount(), "the sweep ended before Cancel: make it longer");
+        QVERIFY(dialog->start(&error));
+        QCOMPARE(dialog->finishedUnits(), finished);  // kept, not run again
+        QCOMPARE(dialog->findChild<QProgressBar*>("sweepProgress")->value(),
+                 static_cast<int>(finished));
+        QVERIFY(ended.wait(120000));
+        QCOMPARE(ended.at(1).at(0).toBool(), true);
+        QCOMPARE(dialog->finishedUnits(), dialog->unitCount());
+        QTemporaryDir dir;
+        QVERIFY2(dialog->exportTo(dir.filePath("resumed"), &error), qPrintable(error));
+
+        // The same as the sweep run without a stop.
+        ParameterSweepDialog straight(window.controller()->maze(), "", quick);
+        testing::fillOneAxis(straight, "eta", "0.3,0.7", "1..1500");
+        QVERIFY(testing::sweepToTheEnd(straight));
+        QVERIFY(straight.exportTo(dir.filePath("straight"), &error));
+        for (const char* name : {"journal.csv", "sweep.csv", "cells.csv"})
+            QVERIFY2(testing::readFile(dir.filePath("resumed/") + name) ==
+                         testing::readFile(dir.filePath("straight/") + name),
+                     name);
+
+        // Other inputs start afresh.
+        dialog->setSeeds("1..3");
+        QVERIFY(dialog->start(&error));
+        QCOMPARE(dialog->finishedUnits(), std::size_t(0));
+        QVERIFY(ended.wait(60000));
+    }
+
+    void theExportProposesAFolderThatExists() {
+        MainWindow window;
+        const SimulationParams quick = testing::shortRuns(50);
+        window.controller()->setParams(quick);
+        ParameterSweepDialog* dialog = window.experimentsMenu()->openSweepDialog();
+        testing::fillOneAxis(*dialog, "eta", "0.5", "1..2");
+        QVERIFY(testing::sweepToTheEnd(*dialog));
+        QString proposed;
+        QTimer answer;
+        QObject::connect(&answer, &QTimer::timeout, [&] {
+            if (auto* files = qobject_cast<QFileDialog*>(QApplication::activeModalWidget())) {
+                answer.stop();
+                proposed = files->directory().absolutePath();
+                files->reject();
+            }
+        });
+        answer.start(30);
+        dialog->findChild<QPushButton*>("sweepExport")->click();
+        QVERIFY(!proposed.isEmpty());
+        QVERIFY2(QFileInfo(proposed).isDir(), qPrintable(proposed));
+        QCOMPARE(proposed, QDir(SessionFiles::saveFolder()).absolutePath());
     }
 
     void cancelStopsTheRunsAndKeepsTheFinishedCells() {

@@ -139,6 +139,7 @@ class ScreenFitTest : public QObject {
         // Every dock where it was, the same size (the fonts and pens: PresentationModeTest).
         QCOMPARE(dockRects(window), normalDocks);
         expectEverythingReachable(window, window.rect(), where + " after presentation");
+        window.files()->setAsksBeforeDiscardingRun(false);  // the run's question: UnsavedRunTest
         window.close();  // saves its geometry and layout, as a user's session does
     }
 

@@ -196,13 +196,6 @@ QStringList textsOfDialogOpenedBy(const std::function<void()>& trigger) {
     return texts;
 }
 
-QAction* actionNamed(QWidget* window, const QString& text) {
-    for (QAction* action : window->findChildren<QAction*>())
-        if (action->text().remove('&') == text)
-            return action;
-    return nullptr;
-}
-
 }  // namespace
 
 class TranslationTest : public QObject {
@@ -304,7 +297,7 @@ class TranslationTest : public QObject {
 
         // The dialogs a teacher opens from the menus.
         for (const QString& name : {QStringLiteral("Tastenkürzel"), QStringLiteral("Über QNav")}) {
-            QAction* action = actionNamed(&window, name);
+            QAction* action = testing::actionNamed(&window, name);
             QVERIFY2(action, qPrintable("no Help action \"" + name + "\" in German"));
             const QStringList texts = textsOfDialogOpenedBy([action] { action->trigger(); });
             QVERIFY2(texts.size() > 2, qPrintable(name + " opened no dialog"));
