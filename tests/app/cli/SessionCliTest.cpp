@@ -15,6 +15,8 @@
 #include <fstream>
 #include <string>
 
+#include <sys/stat.h>
+
 namespace qnav {
 namespace {
 
@@ -158,6 +160,64 @@ TEST_F(SessionCliTest, ABadExperimentIsRefusedWithItsPlace) {
                              testing::shellQuoted(fresh("out")));
     EXPECT_EQ(missing.status, 2);
     EXPECT_NE(missing.err.find("/nonexistent/run.json"), std::string::npos) << missing.err;
+}
+
+TEST_F(SessionCliTest, DevicesPipesReadOnlyTargetsAndDuplicatesAreRefused) {
+    // Inputs: only regular files are read, at once (a FIFO would wait, /dev/zero never ends).
+    const fs::path fifo = fresh("pipe").replace_extension(".json");
+    ASSERT_EQ(::mkfifo(fifo.c_str(), 0600), 0);
+    const std::string notAFile = ": is a device, a pipe or a socket, not a file; only files are read";
+    for (const std::string& input : {std::string("/dev/zero"), fifo.string()}) {
+        SCOPED_TRACE(input);
+        const fs::path out = fresh("out");
+        auto r = cli("run --maze " + testing::shellQuoted(input) + " --out " +
+                         testing::shellQuoted(out),
+                     "", 10);
+        EXPECT_EQ(r.status, 2);
+        EXPECT_NE(r.err.find(input + notAFile), std::string::npos) << r.err;
+        r = cli("run --maze spiral --config " + testing::shellQuoted(input) + " --out " +
+                    testing::shellQuoted(out),
+                "", 10);
+        EXPECT_EQ(r.status, 2);
+        EXPECT_NE(r.err.find(input + notAFile), std::string::npos) << r.err;
+        r = cli("replay " + testing::shellQuoted(input) + " --out " + testing::shellQuoted(out),
+                "", 10);
+        EXPECT_EQ(r.status, 2);
+        EXPECT_NE(r.err.find(input + notAFile), std::string::npos) << r.err;
+        r = cli("convert " + testing::shellQuoted(input) + " --format micromouse " +
+                    testing::shellQuoted(fresh("m").replace_extension(".json")),
+                "", 10);
+        EXPECT_EQ(r.status, 2);
+        EXPECT_NE(r.err.find(input + notAFile), std::string::npos) << r.err;
+    }
+    // A config that names a key twice is refused at its place, not read as its last value.
+    const fs::path config = fresh("twice").replace_extension(".json");
+    writeFile(config, R"({"eta": 0.5, "beta": 0.2, "eta": 0.9})");
+    const auto twice = cli("run --maze spiral --config " + testing::shellQuoted(config) +
+                           " --out " + testing::shellQuoted(fresh("out")));
+    EXPECT_EQ(twice.status, 2);
+    EXPECT_NE(twice.err.find(config.string() +
+                             ": /eta: this key comes twice in its object; a file names each key once"),
+              std::string::npos)
+        << twice.err;
+    // Outputs: a read-only file is not replaced by generate, convert or run --save-experiment.
+    const fs::path kept = fresh("kept").replace_extension(".json");
+    writeFile(kept, "the teacher's maze");
+    fs::permissions(kept, fs::perms::owner_read | fs::perms::group_read | fs::perms::others_read);
+    const std::string readOnly = kept.string() + ": is read-only, so it was not replaced";
+    const fs::path micromouse = fresh("mm").replace_extension(".txt");
+    writeFile(micromouse, "o---o\n|   |\no   o\n");
+    for (const std::string& args :
+         {"generate spiral " + testing::shellQuoted(kept),
+          "convert " + testing::shellQuoted(micromouse) + " " + testing::shellQuoted(kept),
+          "run --maze spiral --episodes 1 --save-experiment " + testing::shellQuoted(kept) +
+              " --out " + testing::shellQuoted(fresh("out"))}) {
+        SCOPED_TRACE(args);
+        const auto r = cli(args);
+        EXPECT_EQ(r.status, 2);
+        EXPECT_NE(r.err.find(readOnly), std::string::npos) << r.err;
+        EXPECT_EQ(readFile(kept), "the teacher's maze");
+    }
 }
 
 }  // namespace

@@ -102,6 +102,25 @@ class SessionFilesTest : public QObject {
         QVERIFY(!files.importQTable(dir.filePath("bad.csv"), &error, true));
         QVERIFY(error.contains("line 2"));
         QCOMPARE(c.simulation().qTable(), learned);
+        // A table of another version, and a state's row twice, are refused too.
+        const auto writeTable = [&dir](const char* name, const QByteArray& text) {
+            QFile file(dir.filePath(name));
+            QVERIFY(file.open(QIODevice::WriteOnly));
+            file.write(text);
+        };
+        QByteArray future = testing::readFile(dir.filePath("q.json"));
+        future.replace("\"version\": 1", "\"version\": 99");
+        QVERIFY(future.contains("\"version\": 99"));
+        writeTable("future.json", future);
+        QVERIFY(!files.importQTable(dir.filePath("future.json"), &error, true));
+        QVERIFY2(error.contains("/version: expected 1"), qPrintable(error));
+        QByteArray twice = testing::readFile(dir.filePath("q.csv"));
+        twice += twice.mid(twice.indexOf('\n') + 1, twice.indexOf('\n', twice.indexOf('\n') + 1) -
+                                                        twice.indexOf('\n'));
+        writeTable("twice.csv", twice);
+        QVERIFY(!files.importQTable(dir.filePath("twice.csv"), &error, true));
+        QVERIFY2(error.contains("again (it was on line 2)"), qPrintable(error));
+        QCOMPARE(c.simulation().qTable(), learned);
     }
 
     void experimentRoundTrips() {
