@@ -58,6 +58,11 @@ qnav_widget_test(test_widgets_shell_experiment_session SOURCES shell/ExperimentS
                  LINKS qnav_shell)
 qnav_widget_test(test_widgets_shell_crash_restore SOURCES shell/CrashRestoreTest.cpp
                  LINKS qnav_shell)
+# Opt-in (`ctest -L slow`): a run of about 10^7 steps reopened and crash-restored in the window.
+qnav_widget_test(test_widgets_shell_long_session SOURCES shell/LongSessionTest.cpp
+                 LINKS qnav_shell TIMEOUT 3600)
+set_tests_properties(test_widgets_shell_long_session PROPERTIES LABELS slow)
+add_dependencies(test_widgets_shell_long_session qnav-cli)
 # The window on a screen of each size: one program, run once per screen by the offscreen platform
 # given that screen (tests/data/screens).
 qnav_widget_test(test_widgets_shell_screen_fit SOURCES shell/ScreenFitTest.cpp LINKS qnav_shell

@@ -21,6 +21,7 @@
 #include <QFileInfo>
 #include <QScreen>
 #include <QSettings>
+#include <QTemporaryDir>
 #include <QTimer>
 
 #include <iostream>
@@ -208,8 +209,15 @@ int runGui(int argc, char** argv) {
     }
     if (mazePath.isEmpty())
         mazePath = bundledMazePath("spiral.json");  // the paper's maze, wherever QNav is
-    if (takeScreenshot)
-        QSettings().clear();  // a screenshot shows the default layout, not the user's
+    // A screenshot shows the default layout, not the user's, and must leave the user's settings
+    // (recent files, layout, last maze) alone: its settings live in a folder of their own,
+    // thrown away when it ends.
+    QTemporaryDir screenshotSettings;
+    if (takeScreenshot) {
+        QSettings::setPath(QSettings::NativeFormat, QSettings::UserScope,
+                           screenshotSettings.path());
+        QSettings::setPath(QSettings::IniFormat, QSettings::UserScope, screenshotSettings.path());
+    }
 
     MainWindow window;
     window.files()->setAsksBeforeDiscardingRun(!takeScreenshot);  // a script has nobody to ask

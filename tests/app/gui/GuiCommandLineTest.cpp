@@ -1,5 +1,6 @@
 // The qnav command line, run as a user runs it: a screenshot after N decisions, presets and
 // scenarios, and bad input refused with exit status 2 and nothing written.
+#include <QDir>
 #include <QElapsedTimer>
 #include <QFile>
 #include <QImage>
@@ -55,6 +56,36 @@ class GuiCommandLineTest : public QObject {
         QVERIFY(!image.isNull());
         QVERIFY2(image.width() >= 1400 && image.height() >= 900,
                  qPrintable(QString("%1 x %2").arg(image.width()).arg(image.height())));
+    }
+
+    void aScreenshotLeavesTheUsersSettingsAlone() {
+        // A teacher who makes a slide picture keeps recent files, layout and last maze.
+        QTemporaryDir home;
+        QDir().mkpath(home.filePath("config/QNav"));
+        const QString conf = home.filePath("config/QNav/QNav.conf");
+        {
+            QFile file(conf);
+            QVERIFY(file.open(QIODevice::WriteOnly));
+            file.write("[General]\nlastMaze=/home/teacher/lesson.json\nrecentMazes=/home/teacher/"
+                       "lesson.json\n");
+        }
+        const auto contents = [&conf] {
+            QFile file(conf);
+            return file.open(QIODevice::ReadOnly) ? file.readAll() : QByteArray();
+        };
+        const QByteArray before = contents();
+        QProcess process;
+        QProcessEnvironment env = QProcessEnvironment::systemEnvironment();
+        env.insert("QT_QPA_PLATFORM", "offscreen");
+        env.insert("XDG_CONFIG_HOME", home.filePath("config"));
+        env.insert("XDG_DATA_HOME", home.filePath("data"));
+        process.setProcessEnvironment(env);
+        process.start(QStringLiteral(QNAV_GUI_PATH),
+                      {"spiral", "--steps", "20", "--screenshot", home.filePath("shot.png")});
+        QVERIFY(process.waitForFinished(120'000));
+        QCOMPARE(process.exitCode(), 0);
+        QVERIFY(!QImage(home.filePath("shot.png")).isNull());
+        QCOMPARE(contents(), before);
     }
 
     void aGermanWindowIsWhatLangDeShows() {
