@@ -479,6 +479,10 @@
 <context>
     <name>QObject</name>
     <message>
+        <source>%1: the file is larger than %2 MiB; no such file is that large</source>
+        <translation>%1: Die Datei ist größer als %2 MiB; keine solche Datei ist so groß</translation>
+    </message>
+    <message>
         <source>parameter set</source>
         <translation>Parametersatz</translation>
     </message>
@@ -2186,6 +2190,33 @@ Die Kopie bleibt in %2: QNav bietet sie beim nächsten Start wieder an, und der 
 </context>
 <context>
     <name>qnav::SessionFiles</name>
+    <message>
+        <source>Opening %1 was cancelled</source>
+        <translation>Das Öffnen von %1 wurde abgebrochen</translation>
+    </message>
+    <message>
+        <source>Opening %1 was cancelled; the session is as it was</source>
+        <translation>Das Öffnen von %1 wurde abgebrochen; die Sitzung ist unverändert</translation>
+    </message>
+    <message numerus="yes">
+        <source>Re-creating the %Ln step(s) of %1...</source>
+        <translation>
+            <numerusform>Der %Ln Schritt von %1 wird neu berechnet …</numerusform>
+            <numerusform>Die %Ln Schritte von %1 werden neu berechnet …</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>Cancel</source>
+        <translation>Abbrechen</translation>
+    </message>
+    <message>
+        <source>Opening the experiment</source>
+        <translation>Experiment wird geöffnet</translation>
+    </message>
+    <message>
+        <source>The reopened run&apos;s history stays in memory: %1</source>
+        <translation>Der Verlauf des geöffneten Laufs bleibt im Arbeitsspeicher: %1</translation>
+    </message>
     <message>
         <source>Unsaved run</source>
         <translation>Nicht gespeicherter Lauf</translation>

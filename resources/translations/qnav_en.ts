@@ -79,6 +79,13 @@
 <context>
     <name>qnav::SessionFiles</name>
     <message numerus="yes">
+        <source>Re-creating the %Ln step(s) of %1...</source>
+        <translation>
+            <numerusform>Re-creating the %Ln step of %1...</numerusform>
+            <numerusform>Re-creating the %Ln steps of %1...</numerusform>
+        </translation>
+    </message>
+    <message numerus="yes">
         <source>The run of %n step(s) has changes that are not saved. Save the experiment first, or discard the run?</source>
         <translation>
             <numerusform>The run of %n step has changes that are not saved. Save the experiment first, or discard the run?</numerusform>

@@ -252,7 +252,7 @@ Result<std::unique_ptr<Simulation>> SessionFiles::recreateWithProgress(
         finished = true;
     });
     const std::size_t total = std::max<std::size_t>(experiment.run->steps, 1);
-    QProgressDialog progress(tr("Re-creating the %n step(s) of %1...", nullptr,
+    QProgressDialog progress(tr("Re-creating the %Ln step(s) of %1...", nullptr,
                                 static_cast<int>(std::min<std::size_t>(total, INT_MAX)))
                                  .arg(QFileInfo(path).fileName()),
                              tr("Cancel"), 0, kProgressSteps, dialogParent_);
