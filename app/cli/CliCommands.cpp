@@ -381,7 +381,9 @@ int runCli(int argc, char** argv) {
     ReplayOptions replayOptions;
     CLI::App* replay = app.add_subcommand(
         "replay", "Re-creates the run of an experiment file: writes what run wrote (same bytes)");
-    replay->add_option("experiment", replayOptions.experiment, "Experiment file (saved by the GUI or by run --save-experiment)")
+    replay
+        ->add_option("experiment", replayOptions.experiment,
+                     "Experiment file (saved by the GUI or by run --save-experiment)")
         ->required();
     replay->add_option("--out", replayOptions.out, "Output directory (created if missing)")
         ->required();

@@ -5,8 +5,8 @@
 #include <charconv>
 #include <cstring>
 #include <ostream>
-#include <streambuf>
 #include <stdexcept>
+#include <streambuf>
 #include <system_error>
 
 #include <fcntl.h>
@@ -198,7 +198,9 @@ void AtomicFileSet::stage(const fs::path& requested,
                                  ": is read-only, so it was not replaced (save under another "
                                  "name, or make it writable first)");
     {
-        const int fd = ::open(temporary.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC, 0666);
+        // O_TRUNC, not O_EXCL: a temporary of this name left by a process whose id was reused
+        // is overwritten, as a stream opened with std::ios::trunc did.
+        const int fd = ::open(temporary.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0666);
         if (fd < 0)
             throw std::runtime_error(requested.string() + ": " + writeProblem(errno));
         DescriptorBuffer buffer(fd);

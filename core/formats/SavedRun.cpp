@@ -228,7 +228,8 @@ std::optional<Issue> stepsBeyondTheCheckpoints(const SavedRun& run) {
                                " steps after the checkpoint before it; a run of these parameters "
                                "takes a checkpoint sooner");
     if (run.steps - checkpoints.back().step > most)
-        return errorAt("/steps", std::to_string(run.steps) + " steps, but a run of these "
+        return errorAt("/steps", std::to_string(run.steps) +
+                                     " steps, but a run of these "
                                      "parameters would have taken a checkpoint after step " +
                                      std::to_string(checkpoints.back().step + most) +
                                      "; the file is damaged");
@@ -324,8 +325,12 @@ namespace {
 class StretchReplays {
   public:
     StretchReplays(const Maze& maze, const RunJournal& journal, unsigned threads)
-        : maze_(maze), journal_(journal), stretches_(journal.checkpoints.size() - 1),
-          pieces_(stretches_), ready_(stretches_, false), window_(kAheadPerThread * threads) {}
+        : maze_(maze),
+          journal_(journal),
+          stretches_(journal.checkpoints.size() - 1),
+          pieces_(stretches_),
+          ready_(stretches_, false),
+          window_(kAheadPerThread * threads) {}
 
     /// Replays stretches until none is left or stop() (a helper thread's loop).
     void work() {

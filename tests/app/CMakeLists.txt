@@ -2,8 +2,8 @@
 qnav_core_test(test_app_cli cli/CliTest.cpp cli/ClassroomCliTest.cpp cli/SweepCliTest.cpp
                cli/SessionCliTest.cpp)
 add_dependencies(test_app_cli qnav-cli)
-# The session files' long sizes (runs of 5 x 10^6 and 10^7 decisions saved and replayed): opt-in,
-# `ctest -L slow`, some minutes each; skipped in the default suite.
+# The session files' long sizes (runs of about 6.5 x 10^6 and 1.3 x 10^7 decisions saved and
+# replayed): opt-in, `ctest -L slow`, some minutes each; skipped in the default suite.
 add_test(NAME test_app_cli_long_sessions
          COMMAND test_app_cli --gtest_filter=SessionCliTest.LongRuns*)
 set_tests_properties(test_app_cli_long_sessions PROPERTIES LABELS slow TIMEOUT 7200

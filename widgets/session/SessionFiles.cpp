@@ -9,22 +9,22 @@
 #include "widgets/session/SimulationController.h"
 
 #include <QDir>
+#include <QEventLoop>
 #include <QFile>
 #include <QFileDialog>
 #include <QFileInfo>
-#include <QEventLoop>
 #include <QMessageBox>
 #include <QProgressDialog>
-#include <QTimer>
 #include <QSettings>
 #include <QStandardPaths>
+#include <QTimer>
 
 #include <algorithm>
 #include <atomic>
 #include <climits>
 #include <functional>
-#include <thread>
 #include <ostream>
+#include <thread>
 
 namespace qnav {
 
@@ -224,12 +224,15 @@ bool SessionFiles::openExperiment(const QString& path, QString* error, bool quie
 Experiment SessionFiles::experiment() const {
     // The run itself (inputs plus checkpoints): opening it re-creates every step, so the charts,
     // the timeline and the run's state come back, and going on gives the same steps.
-    return {controller_->maze(), controller_->params(), controller_->simulation().qTable(),
-            savedRunOf(controller_->simulation()), {}};
+    return {controller_->maze(),
+            controller_->params(),
+            controller_->simulation().qTable(),
+            savedRunOf(controller_->simulation()),
+            {}};
 }
 
-Result<std::unique_ptr<Simulation>> SessionFiles::recreateWithProgress(
-    const Experiment& experiment, const QString& path) {
+Result<std::unique_ptr<Simulation>> SessionFiles::recreateWithProgress(const Experiment& experiment,
+                                                                       const QString& path) {
     // On a thread of its own, so that the window stays alive: a run of millions of steps takes
     // seconds to re-create. The dialog shows how far it has got and can cancel it; the
     // re-created history gets the session's memory budget before its first step.

@@ -39,11 +39,11 @@ class SessionCliTest : public testing::CliProcessTest<kSuiteTag> {
         const std::string extra = noStepsCsv ? " --no-steps-csv" : "";
         Pair pair{fresh("run"), fresh("replay"), fresh("experiment")};
         pair.experiment += ".json";
-        const auto run = cli("run --maze spiral --seed 11 --episodes " + std::to_string(episodes) +
-                                 " " + runOptions + extra + " --out " +
-                                 testing::shellQuoted(pair.run) +
-                                 " --save-experiment " + testing::shellQuoted(pair.experiment),
-                             "", timeLimitSeconds);
+        const auto run =
+            cli("run --maze spiral --seed 11 --episodes " + std::to_string(episodes) + " " +
+                    runOptions + extra + " --out " + testing::shellQuoted(pair.run) +
+                    " --save-experiment " + testing::shellQuoted(pair.experiment),
+                "", timeLimitSeconds);
         EXPECT_EQ(run.status, 0) << run.err;
         const auto replay = cli("replay " + testing::shellQuoted(pair.experiment) + " " + extra +
                                     " --out " + testing::shellQuoted(pair.replay),
@@ -114,12 +114,12 @@ TEST_F(SessionCliTest, AMillionStepsReplayToTheSameBytes) {
     fs::remove_all(pair.replay);
 }
 
-// Past every thinning threshold: 5 x 10^6 and 10^7 decisions (1024 checkpoints are passed at
-// about 4.2 x 10^6). Opt-in (label "slow"): each takes minutes.
+// Past every thinning threshold: about 6.5 x 10^6 and 1.3 x 10^7 decisions (1024 checkpoints
+// are passed at about 4.2 x 10^6). Opt-in (label "slow"): each takes minutes.
 TEST_F(SessionCliTest, LongRunsPastTheJournalsThinningReplayToTheSameBytes) {
     if (!std::getenv("QNAV_SLOW_TESTS"))
-        GTEST_SKIP() << "set QNAV_SLOW_TESTS=1 (ctest -L slow does) for runs of 5 x 10^6 and "
-                        "10^7 decisions";
+        GTEST_SKIP() << "set QNAV_SLOW_TESTS=1 (ctest -L slow does) for runs of about "
+                        "6.5 x 10^6 and 1.3 x 10^7 decisions";
     for (const int episodes : {25'000, 50'000}) {
         const Pair pair = runThenReplay(episodes, "--steps 1000", false, 3000);
         expectSameFiles(pair);
@@ -142,8 +142,7 @@ TEST_F(SessionCliTest, ABadExperimentIsRefusedWithItsPlace) {
         const auto replay =
             cli("replay " + testing::shellQuoted(bad) + " --out " + testing::shellQuoted(out));
         EXPECT_EQ(replay.status, 2) << replay.err;
-        EXPECT_NE(replay.err.find(bad.string() + ": " + expected), std::string::npos)
-            << replay.err;
+        EXPECT_NE(replay.err.find(bad.string() + ": " + expected), std::string::npos) << replay.err;
         EXPECT_TRUE(!fs::exists(out) || fs::is_empty(out));
     };
     json tooLong = file;
@@ -156,8 +155,8 @@ TEST_F(SessionCliTest, ABadExperimentIsRefusedWithItsPlace) {
     noRun.erase("run");
     noRun["version"] = 1;
     refusal(noRun, "holds no run");
-    const auto missing = cli("replay /nonexistent/run.json --out " +
-                             testing::shellQuoted(fresh("out")));
+    const auto missing =
+        cli("replay /nonexistent/run.json --out " + testing::shellQuoted(fresh("out")));
     EXPECT_EQ(missing.status, 2);
     EXPECT_NE(missing.err.find("/nonexistent/run.json"), std::string::npos) << missing.err;
 }
@@ -166,13 +165,14 @@ TEST_F(SessionCliTest, DevicesPipesReadOnlyTargetsAndDuplicatesAreRefused) {
     // Inputs: only regular files are read, at once (a FIFO would wait, /dev/zero never ends).
     const fs::path fifo = fresh("pipe").replace_extension(".json");
     ASSERT_EQ(::mkfifo(fifo.c_str(), 0600), 0);
-    const std::string notAFile = ": is a device, a pipe or a socket, not a file; only files are read";
+    const std::string notAFile =
+        ": is a device, a pipe or a socket, not a file; only files are read";
     for (const std::string& input : {std::string("/dev/zero"), fifo.string()}) {
         SCOPED_TRACE(input);
         const fs::path out = fresh("out");
-        auto r = cli("run --maze " + testing::shellQuoted(input) + " --out " +
-                         testing::shellQuoted(out),
-                     "", 10);
+        auto r =
+            cli("run --maze " + testing::shellQuoted(input) + " --out " + testing::shellQuoted(out),
+                "", 10);
         EXPECT_EQ(r.status, 2);
         EXPECT_NE(r.err.find(input + notAFile), std::string::npos) << r.err;
         r = cli("run --maze spiral --config " + testing::shellQuoted(input) + " --out " +
@@ -180,8 +180,8 @@ TEST_F(SessionCliTest, DevicesPipesReadOnlyTargetsAndDuplicatesAreRefused) {
                 "", 10);
         EXPECT_EQ(r.status, 2);
         EXPECT_NE(r.err.find(input + notAFile), std::string::npos) << r.err;
-        r = cli("replay " + testing::shellQuoted(input) + " --out " + testing::shellQuoted(out),
-                "", 10);
+        r = cli("replay " + testing::shellQuoted(input) + " --out " + testing::shellQuoted(out), "",
+                10);
         EXPECT_EQ(r.status, 2);
         EXPECT_NE(r.err.find(input + notAFile), std::string::npos) << r.err;
         r = cli("convert " + testing::shellQuoted(input) + " --format micromouse " +
@@ -196,9 +196,10 @@ TEST_F(SessionCliTest, DevicesPipesReadOnlyTargetsAndDuplicatesAreRefused) {
     const auto twice = cli("run --maze spiral --config " + testing::shellQuoted(config) +
                            " --out " + testing::shellQuoted(fresh("out")));
     EXPECT_EQ(twice.status, 2);
-    EXPECT_NE(twice.err.find(config.string() +
-                             ": /eta: this key comes twice in its object; a file names each key once"),
-              std::string::npos)
+    EXPECT_NE(
+        twice.err.find(config.string() +
+                       ": /eta: this key comes twice in its object; a file names each key once"),
+        std::string::npos)
         << twice.err;
     // Outputs: a read-only file is not replaced by generate, convert or run --save-experiment.
     const fs::path kept = fresh("kept").replace_extension(".json");

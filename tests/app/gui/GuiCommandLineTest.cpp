@@ -66,8 +66,9 @@ class GuiCommandLineTest : public QObject {
         {
             QFile file(conf);
             QVERIFY(file.open(QIODevice::WriteOnly));
-            file.write("[General]\nlastMaze=/home/teacher/lesson.json\nrecentMazes=/home/teacher/"
-                       "lesson.json\n");
+            file.write(
+                "[General]\nlastMaze=/home/teacher/lesson.json\nrecentMazes=/home/teacher/"
+                "lesson.json\n");
         }
         const auto contents = [&conf] {
             QFile file(conf);

@@ -223,8 +223,8 @@ std::string stagingProblem(const fs::path& destination, const std::string& conte
 TEST_F(AtomicFileSetTest, AReadOnlyFileIsNotReplaced) {
     // A rename asks only the folder: without the check a chmod 444 file would be replaced.
     write(dir_ / "maze.json", "kept");
-    fs::permissions(dir_ / "maze.json", fs::perms::owner_read | fs::perms::group_read |
-                                            fs::perms::others_read);
+    fs::permissions(dir_ / "maze.json",
+                    fs::perms::owner_read | fs::perms::group_read | fs::perms::others_read);
     EXPECT_EQ(stagingProblem(dir_ / "maze.json", "new"),
               (dir_ / "maze.json").string() +
                   ": is read-only, so it was not replaced (save under another name, or make it "

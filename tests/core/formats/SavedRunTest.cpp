@@ -272,16 +272,15 @@ TEST(SavedRun, AThinnedJournalKeepsItsSpacingInTheFile) {
     // spacing; a file of it says so, so that the run goes on checkpointing as it would have.
     RunJournal journal;
     for (std::size_t i = 0; i <= RunJournal::kMaxCheckpoints; ++i)
-        journal.addCheckpoint({.step = i * RunJournal::kCheckpointSteps,
-                               .episode = 1,
-                               .inputs = 0,
-                               .params = {},
-                               .pose = {},
-                               .qTable = {double(i), 1.0},
-                               .tau = 0.0,
-                               .rng = {.engineWords = {i + 1, 7},
-                                       .hasSpareNormal = false,
-                                       .spareNormal = 0.0}});
+        journal.addCheckpoint(
+            {.step = i * RunJournal::kCheckpointSteps,
+             .episode = 1,
+             .inputs = 0,
+             .params = {},
+             .pose = {},
+             .qTable = {double(i), 1.0},
+             .tau = 0.0,
+             .rng = {.engineWords = {i + 1, 7}, .hasSpareNormal = false, .spareNormal = 0.0}});
     ASSERT_EQ(journal.checkpoints.size(), RunJournal::kMaxCheckpoints / 2 + 1);
     EXPECT_EQ(journal.checkpoints.front().step, 0u);
     // Every checkpoint kept keeps its contents, the first too (it is never moved onto itself).

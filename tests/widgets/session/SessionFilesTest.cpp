@@ -115,8 +115,8 @@ class SessionFilesTest : public QObject {
         QVERIFY(!files.importQTable(dir.filePath("future.json"), &error, true));
         QVERIFY2(error.contains("/version: expected 1"), qPrintable(error));
         QByteArray twice = testing::readFile(dir.filePath("q.csv"));
-        twice += twice.mid(twice.indexOf('\n') + 1, twice.indexOf('\n', twice.indexOf('\n') + 1) -
-                                                        twice.indexOf('\n'));
+        twice += twice.mid(twice.indexOf('\n') + 1,
+                           twice.indexOf('\n', twice.indexOf('\n') + 1) - twice.indexOf('\n'));
         writeTable("twice.csv", twice);
         QVERIFY(!files.importQTable(dir.filePath("twice.csv"), &error, true));
         QVERIFY2(error.contains("again (it was on line 2)"), qPrintable(error));
@@ -198,7 +198,8 @@ class SessionFilesTest : public QObject {
         QVERIFY2(files.saveExperiment(dir.filePath("again.json"), &error), qPrintable(error));
         QJsonDocument original = QJsonDocument::fromJson(testing::readFile(file));
         QJsonObject withoutName = original.object();
-        withoutName.remove("maze_file");  // the CLI names the maze file; the window does not know it
+        withoutName.remove(
+            "maze_file");  // the CLI names the maze file; the window does not know it
         QCOMPARE(QJsonDocument::fromJson(testing::readFile(dir.filePath("again.json"))).object(),
                  withoutName);
     }
@@ -258,7 +259,8 @@ class SessionFilesTest : public QObject {
         QVERIFY(protectedFile.open(QIODevice::WriteOnly));
         protectedFile.write("the teacher's file");
         protectedFile.close();
-        QVERIFY(protectedFile.setPermissions(QFile::ReadOwner | QFile::ReadGroup | QFile::ReadOther));
+        QVERIFY(
+            protectedFile.setPermissions(QFile::ReadOwner | QFile::ReadGroup | QFile::ReadOther));
         QString error;
         QVERIFY(!files.saveExperiment(kept, &error));
         QVERIFY2(error.contains("read-only"), qPrintable(error));

@@ -74,10 +74,11 @@ class LongSessionTest : public QObject {
         const double seconds = static_cast<double>(clock.elapsed()) / 1000.0;
         const auto& history = window.controller()->simulation().history();
         QCOMPARE(history.size(), steps_);
-        qInfo("opened %zu steps in %.1f s; resident now %.0f MB, at most %.0f MB; history %.0f MB "
-              "resident",
-              steps_, seconds, statusMb("VmRSS"), statusMb("VmHWM"),
-              static_cast<double>(history.memoryBytes()) / 1048576.0);
+        qInfo(
+            "opened %zu steps in %.1f s; resident now %.0f MB, at most %.0f MB; history %.0f MB "
+            "resident",
+            steps_, seconds, statusMb("VmRSS"), statusMb("VmHWM"),
+            static_cast<double>(history.memoryBytes()) / 1048576.0);
         QVERIFY(history.usesStore());
         QVERIFY(history.memoryBytes() < (MainWindow::kDefaultHistoryMemoryMB + 16) << 20);
         QVERIFY2(window.files()->saveExperiment(dir_.filePath("again.json"), &error),
