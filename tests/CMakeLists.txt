@@ -78,8 +78,13 @@ function(qnav_widget_test name)
   endif()
   add_test(NAME ${name} COMMAND ${name})
   math(EXPR function_timeout_ms "(${test_TIMEOUT} - 5) * 1000")
+  # A home of its own: widget tests run in parallel and save settings (a window that closes
+  # writes its layout and speed), so a shared settings file would let one test read another's.
+  file(MAKE_DIRECTORY ${QNAV_TEST_HOME}/${name})
+  string(REPLACE "${QNAV_TEST_HOME}" "${QNAV_TEST_HOME}/${name}" test_environment
+         "${QNAV_WIDGET_TEST_ENVIRONMENT}")
   set_tests_properties(${name} PROPERTIES TIMEOUT ${test_TIMEOUT} ENVIRONMENT
-                       "QT_QPA_PLATFORM=offscreen;QTEST_FUNCTION_TIMEOUT=${function_timeout_ms};${QNAV_WIDGET_TEST_ENVIRONMENT}")
+                       "QT_QPA_PLATFORM=offscreen;QTEST_FUNCTION_TIMEOUT=${function_timeout_ms};${test_environment}")
 endfunction()
 
 add_subdirectory(core)

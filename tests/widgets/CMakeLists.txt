@@ -69,8 +69,12 @@ qnav_widget_test(test_widgets_shell_screen_fit SOURCES shell/ScreenFitTest.cpp L
                  NO_TEST)
 foreach(screen 1024x768 1366x768 1600x900 1920x1080)
   add_test(NAME test_widgets_shell_screen_fit_${screen} COMMAND test_widgets_shell_screen_fit)
+  # Each screen's run with a home of its own, as every widget test (tests/CMakeLists.txt).
+  file(MAKE_DIRECTORY ${QNAV_TEST_HOME}/screen_fit_${screen})
+  string(REPLACE "${QNAV_TEST_HOME}" "${QNAV_TEST_HOME}/screen_fit_${screen}" screen_environment
+         "${QNAV_WIDGET_TEST_ENVIRONMENT}")
   set_tests_properties(test_widgets_shell_screen_fit_${screen} PROPERTIES TIMEOUT 60 ENVIRONMENT
-    "QT_QPA_PLATFORM=offscreen:configfile=${QNAV_TEST_DATA_DIR}/screens/${screen}.json;QTEST_FUNCTION_TIMEOUT=55000;${QNAV_WIDGET_TEST_ENVIRONMENT}")
+    "QT_QPA_PLATFORM=offscreen:configfile=${QNAV_TEST_DATA_DIR}/screens/${screen}.json;QTEST_FUNCTION_TIMEOUT=55000;${screen_environment}")
 endforeach()
 qnav_widget_test(test_widgets_shell_translation SOURCES shell/TranslationTest.cpp LINKS qnav_shell)
 target_compile_definitions(test_widgets_shell_translation PRIVATE

@@ -46,8 +46,9 @@ class SettingsIsolationTest : public QObject {
     }
 
     void underCTestEverythingIsInTheBuildTree() {
-        if (qEnvironmentVariable("HOME") != QNAV_TEST_HOME)
-            QSKIP("run outside CTest: HOME is not the test home");
+        // Each widget test has a home of its own under the test home (tests/CMakeLists.txt).
+        if (!qEnvironmentVariable("HOME").startsWith(QNAV_TEST_HOME "/"))
+            QSKIP("run outside CTest: HOME is not under the test home");
         QVERIFY(QSettings().fileName().startsWith(QNAV_TEST_HOME "/"));
         QVERIFY(qEnvironmentVariable("XDG_CONFIG_HOME").startsWith(QNAV_TEST_HOME "/"));
         QVERIFY(QStandardPaths::writableLocation(QStandardPaths::AppDataLocation)
