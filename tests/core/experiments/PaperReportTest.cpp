@@ -88,9 +88,10 @@ TEST(PaperReport, LooseThresholdSettlesAndStrictDoesNot) {
     loose.settle.thresholdQ = 100.0;  // wider than any change: settled from the start
     EXPECT_EQ(analysePaperRun(simulation, loose).qSettleStep, 0u);
     const auto found = analysePaperRun(simulation, strict);
-    if (found.qSettleStep) {
-        EXPECT_LE(*found.qSettleStep, found.steps);
-    }
+    // Strict (no Q-value moving by more than 0.5 within 50 steps): in this one-episode run of 185
+    // steps every stretch still has a larger move (a reward of 5 at eta 0.5 moves a value by up
+    // to 2.5), so it never settles; the greedy policy's last change is within the run.
+    EXPECT_FALSE(found.qSettleStep.has_value()) << *found.qSettleStep;
     EXPECT_LE(found.greedySettleStep, found.steps);
 }
 

@@ -40,11 +40,11 @@ class ParametersPanelTest : public QObject {
         seed->setText("42");
         emit seed->editingFinished();
         QCOMPARE(panel.params().seed, std::uint64_t(42));
-        // Every registry key has an editor with a tooltip.
-        for (const char* key : {"tau0", "tau_min", "protect_mm", "subhealth_mm", "sonar_noise_mm",
-                                "protection", "encoding"}) {
-            QVERIFY2(panel.editorFor(key), key);
-            QVERIFY(!panel.editorFor(key)->toolTip().isEmpty());
+        // Every registry key has an editor with a tooltip: the registry's own list, not a copy.
+        QVERIFY(parameterSpecs().size() > 20);
+        for (const ParamSpec& spec : parameterSpecs()) {
+            QVERIFY2(panel.editorFor(spec.key), spec.key.c_str());
+            QVERIFY2(!panel.editorFor(spec.key)->toolTip().isEmpty(), spec.key.c_str());
         }
     }
 
