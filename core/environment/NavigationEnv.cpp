@@ -1,5 +1,7 @@
 #include "core/environment/NavigationEnv.h"
 
+#include "core/robot/AmigoBot.h"
+
 namespace qnav {
 
 NavigationEnv::NavigationEnv(Maze maze, EnvironmentSettings settings, Rng& noise)
@@ -58,6 +60,18 @@ PhysicsCounters NavigationEnv::physicsCounters() const {
     if (world_)
         total += world_->counters();
     return total;
+}
+
+void NavigationEnv::setScanRear(bool on) {
+    scanRear_ = on;
+    if (!on || observation_.scan.rearScanned)
+        return;
+    // The rear units are never noisy: the noise-free scan at the robot's pose has their readings.
+    const SonarScan ideal = idealScanAt(robotPose());
+    for (int i = amigo::kFrontSonarCount; i < amigo::kSonarUnitCount; ++i)
+        observation_.scan.units[static_cast<std::size_t>(i)] =
+            ideal.units[static_cast<std::size_t>(i)];
+    observation_.scan.rearScanned = true;
 }
 
 SonarScan NavigationEnv::idealScanAt(const Pose2& pose) const {

@@ -86,8 +86,9 @@ class NavigationEnv {
     /// benchmarks.
     PhysicsCounters physicsCounters() const;
     /// Scans the rear units too (for drawing; they are never noisy, so the random sequence is
-    /// the same either way).
-    void setScanRear(bool on) { scanRear_ = on; }
+    /// the same either way). Switched on, the current observation gets its rear readings at
+    /// once (a re-created run's last scan was taken without them).
+    void setScanRear(bool on);
     /// A noise-free scan of all eight units from any pose in this maze, for drawing a past step.
     /// Uses no random numbers and changes nothing.
     SonarScan idealScanAt(const Pose2& pose) const;

@@ -224,11 +224,10 @@ bool SessionFiles::openExperiment(const QString& path, QString* error, bool quie
 Experiment SessionFiles::experiment() const {
     // The run itself (inputs plus checkpoints): opening it re-creates every step, so the charts,
     // the timeline and the run's state come back, and going on gives the same steps.
-    return {controller_->maze(),
-            controller_->params(),
-            controller_->simulation().qTable(),
-            savedRunOf(controller_->simulation()),
-            {}};
+    // The parameters are the session's: edits that wait for the next episode or reset included.
+    Experiment session = experimentOf(controller_->simulation());
+    session.params = controller_->params();
+    return session;
 }
 
 Result<std::unique_ptr<Simulation>> SessionFiles::recreateWithProgress(const Experiment& experiment,

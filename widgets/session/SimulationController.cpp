@@ -1,6 +1,5 @@
 #include "widgets/session/SimulationController.h"
 
-#include "core/robot/AmigoBot.h"
 #include "core/runner/StepReplay.h"
 
 #include <algorithm>
@@ -253,19 +252,7 @@ bool SimulationController::animatingMove() const {
 SonarScan SimulationController::displayScan() const {
     if (animatingMove())
         return simulation_->idealScanAt(displayPose());
-    return withRearReadings(simulation_->currentScan());
-}
-
-SonarScan SimulationController::withRearReadings(SonarScan scan) const {
-    if (scan.rearScanned)
-        return scan;
-    // A re-created run took its last scan without the rear units (the replay does not draw):
-    // they are never noisy, so the noise-free scan at the robot's pose has their readings.
-    const SonarScan ideal = simulation_->idealScanAt(simulation_->robotPose());
-    for (int i = amigo::kFrontSonarCount; i < amigo::kSonarUnitCount; ++i)
-        scan.units[static_cast<std::size_t>(i)] = ideal.units[static_cast<std::size_t>(i)];
-    scan.rearScanned = true;
-    return scan;
+    return simulation_->currentScan();
 }
 
 Pose2 SimulationController::displayPose() const {
@@ -288,7 +275,7 @@ bool SimulationController::decide(bool animate) {
     // The next episode begins as the step would begin it, without an input in the journal (a
     // long run's journal would grow by one an episode).
     simulation_->beginNextEpisode();
-    lastDecisionScan_ = withRearReadings(simulation_->currentScan());
+    lastDecisionScan_ = simulation_->currentScan();
     const StepRecord record = animate ? simulation_->step(recordPose, &lastDecision_)
                                       : simulation_->step({}, &lastDecision_);
     hasDecision_ = true;

@@ -156,8 +156,6 @@ class SimulationController : public QObject {
     void clearRunCounters();
     /// Makes `next` the simulation, forgetting the last decision's animation.
     void adoptSimulation(std::unique_ptr<Simulation> next);
-    /// `scan` with the rear units read if it lacks them.
-    SonarScan withRearReadings(SonarScan scan) const;
     /// Forgets the sub-step poses and pending time of the last decision.
     void clearAnimation();
     /// Tells the views the episode (and, with `learningToo`, the learning) starts over.

@@ -183,8 +183,7 @@ TEST(ParamRegistry, ConfigFile) {
     // Places are inside the file; the caller names the file (qnav-cli: "FILE: PLACE: ...").
     EXPECT_EQ(syntax.rfind("line 1, column 13: invalid JSON: ", 0), 0u) << syntax;
     EXPECT_EQ(p.eta, 0.4);  // unchanged
-    EXPECT_EQ(testing::apply(p, applyConfigFile(p, dir / "missing.json")),
-              "no such file");
+    EXPECT_EQ(testing::apply(p, applyConfigFile(p, dir / "missing.json")), "no such file");
     std::ofstream(dir / "huge.json") << R"({"eta": 1e400})";
     EXPECT_EQ(testing::apply(p, applyConfigFile(p, dir / "huge.json"))
                   .rfind("line 1, column 9: invalid JSON: number overflow", 0),

@@ -122,8 +122,7 @@ TEST_F(MazeImportFile, TheAriaFixtureHasItsLinesStartAndGoal) {
 
 TEST_F(MazeImportFile, UnreadableFilesGiveErrors) {
     EXPECT_TRUE(mentions(firstError(importMazeFile(dir_ / "missing.txt", {})), "no such file"));
-    EXPECT_TRUE(
-        mentions(firstError(importMazeFile(dir_, {MazeFileFormat::MazBinary})), "folder"));
+    EXPECT_TRUE(mentions(firstError(importMazeFile(dir_, {MazeFileFormat::MazBinary})), "folder"));
     EXPECT_TRUE(mentions(firstError(importMazeFile(write("x.png", "abc"), {})), "extension"));
     const fs::path huge = dir_ / "huge.txt";
     fs::resize_file(write("huge.txt", ""), kMaxMazeFileBytes + 100);
