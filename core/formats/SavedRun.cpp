@@ -11,6 +11,7 @@
 #include <limits>
 #include <mutex>
 #include <optional>
+#include <span>
 #include <stdexcept>
 #include <string>
 #include <thread>
@@ -440,6 +441,12 @@ Result<std::unique_ptr<Simulation>> recreateRun(const Maze& maze, const SavedRun
     History before;
     if (options.prepareHistory)
         options.prepareHistory(before);
+    // A run longer than the prepared store lets its oldest steps go as they are put together,
+    // as a live run does; they are made again once the run exists (Simulation::restore connects
+    // its StepRecreator). Nothing reads them before.
+    before.setStepRefill([](std::size_t, std::span<StepRecord>) {
+        throw std::logic_error("a step let go was read before its run was re-created");
+    });
     {
         const unsigned helpers =
             std::min<unsigned>(std::max(1u, std::thread::hardware_concurrency()) - 1,

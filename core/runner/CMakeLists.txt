@@ -9,5 +9,6 @@ add_library(qnav_runner STATIC
   RunJournal.h RunJournal.cpp
   Simulation.h Simulation.cpp
   StepReplay.h StepReplay.cpp
+  StepRecreator.h StepRecreator.cpp
 )
 target_link_libraries(qnav_runner PUBLIC qnav_environment qnav_learning PRIVATE qnav_warnings)

@@ -117,8 +117,20 @@ class History {
     /// `storeBytes`. Throws std::runtime_error naming the directory when it cannot.
     void keepResidentWithin(std::size_t residentBytes, const std::filesystem::path& directory,
                             std::size_t storeBytes);
-    /// A store ran out of room: later records are on the heap.
+    /// A store ran out of room and nothing could be let go: later records are on the heap.
     bool storeFull() const { return steps_.storeFull() || episodes_.storeFull(); }
+    /// From now on, steps let go (by a full store, or releaseStepsBefore) are read by making
+    /// them again with `refill` (the run's StepRecreator), and a full step store lets its oldest
+    /// steps go instead of filling the heap (ChunkedLog::setRefill): only the run's checkpoints
+    /// then bound how long it can grow. The episodes stay (a few dozen bytes each).
+    void setStepRefill(ChunkedLog<StepRecord>::Refill refill) {
+        steps_.setRefill(std::move(refill));
+    }
+    /// Steps let go from the full store so far, and the first step after them.
+    std::size_t stepsLetGo() const {
+        return steps_.chunksLetGo() * ChunkedLog<StepRecord>::kChunkSize;
+    }
+    std::size_t firstStoredStep() const { return steps_.firstStored(); }
     /// Sends the old records out of resident memory again after a reader walked them.
     void evictOldRecords() {
         steps_.evictOldChunks();

@@ -57,6 +57,7 @@ Simulation::Simulation(Maze maze, SimulationParams params)
       rng_(params.seed),
       env_(std::move(maze), environmentSettingsOf(params), rng_),
       agent_(agentSettingsOf(params)) {
+    connectStepRefill();
     resetLearning();
 }
 
@@ -68,9 +69,19 @@ Simulation::Simulation(Maze maze, const SimulationParams& learningRun, RestoreTa
       env_(std::move(maze), environmentSettingsOf(learningRun), rng_),
       agent_(agentSettingsOf(learningRun)) {
     journal_.learningRun = learningRun;
+    connectStepRefill();
 }
 
 Simulation::~Simulation() = default;
+
+void Simulation::connectStepRefill() {
+    if (!recreator_)
+        recreator_ = std::make_unique<StepRecreator>(*this);
+    history_.setStepRefill(
+        [recreator = recreator_.get()](std::size_t first, std::span<StepRecord> records) {
+            recreator->fill(first, records);
+        });
+}
 
 void Simulation::record(RunInput input) {
     input.step = stepIndex();
@@ -119,6 +130,7 @@ void Simulation::resetLearning() {
     env_.setSettings(environmentSettingsOf(params_));
     rng_.reseed(params_.seed);
     history_.clear();
+    recreator_->clear();
     env_.endRun();
     journal_ = RunJournal{};
     journal_.learningRun = learningRunParams_;
@@ -231,7 +243,8 @@ std::unique_ptr<Simulation> Simulation::restore(Maze maze, const RunJournal& jou
         throw std::invalid_argument("the checkpoint's generator state is not one");
     sim->stepsBefore_ = at.step - before.size();
     sim->history_ = std::move(before);
-    sim->tableFed_ = true;  // the checkpoint's table begins a stretch of its own
+    sim->connectStepRefill();  // `before` came without one
+    sim->tableFed_ = true;     // the checkpoint's table begins a stretch of its own
     sim->journal_.checkpoints.assign(
         journal.checkpoints.begin(),
         journal.checkpoints.begin() + static_cast<std::ptrdiff_t>(checkpoint) + 1);

@@ -19,6 +19,7 @@
 #include "core/runner/History.h"
 #include "core/runner/RunJournal.h"
 #include "core/runner/SimulationParams.h"
+#include "core/runner/StepRecreator.h"
 
 #include <filesystem>
 #include <functional>
@@ -133,6 +134,8 @@ class Simulation {
         std::size_t storeBytes = MappedChunkStore::kDefaultCapacityBytes) {
         history_.keepResidentWithin(residentBytes, directory, storeBytes);
     }
+    /// Steps of this run's history made again from its journal (those the history let go).
+    const StepRecreator& stepRecreator() const { return *recreator_; }
     /// History::evictOldRecords.
     void evictOldHistory() { history_.evictOldRecords(); }
     /// The current observation's sonar scan (all eight units), for drawing.
@@ -152,6 +155,8 @@ class Simulation {
     /// The run's simulation before anything is begun (restore() takes it from there).
     Simulation(Maze maze, const SimulationParams& learningRun, RestoreTag);
     void beginEpisode();
+    /// Lets the history read the steps it let go by making them again (History::setStepRefill).
+    void connectStepRefill();
     /// The checkpoint of an episode about to begin, when one is due.
     void checkpointIfDue();
     void record(RunInput input);
@@ -171,7 +176,8 @@ class Simulation {
     Agent agent_;
     History history_;
     RunJournal journal_;
-    std::size_t stepsBefore_ = 0;  ///< steps of the run before history_'s first
+    std::unique_ptr<StepRecreator> recreator_;  ///< makes the steps history_ let go again
+    std::size_t stepsBefore_ = 0;               ///< steps of the run before history_'s first
     bool episodeRunning_ = false;
     /// A Q-table was put in since the last step: the next episode's starting table must be kept
     /// (History::beginEpisode).

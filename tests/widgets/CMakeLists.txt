@@ -63,6 +63,11 @@ qnav_widget_test(test_widgets_shell_long_session SOURCES shell/LongSessionTest.c
                  LINKS qnav_shell TIMEOUT 3600)
 set_tests_properties(test_widgets_shell_long_session PROPERTIES LABELS slow)
 add_dependencies(test_widgets_shell_long_session qnav-cli)
+# Opt-in (`ctest -L slow -R soak`): an hour at the fastest speed (QNAV_SOAK_MINUTES), memory
+# sampled, then a scrub to the first minute's steps, let go by the full store and made again.
+qnav_widget_test(test_widgets_shell_soak SOURCES shell/SoakTest.cpp LINKS qnav_shell
+                 TIMEOUT 7200)
+set_tests_properties(test_widgets_shell_soak PROPERTIES LABELS slow)
 # The window on a screen of each size: one program, run once per screen by the offscreen platform
 # given that screen (tests/data/screens).
 qnav_widget_test(test_widgets_shell_screen_fit SOURCES shell/ScreenFitTest.cpp LINKS qnav_shell

@@ -1,6 +1,7 @@
 #pragma once
 // Helpers shared by the widget tests: the bundled mazes (tests/support/TestMazes.h), reading
-// back the files a test wrote, and finding a window's action by its text.
+// back the files a test wrote, finding a window's action by its text, and the process's
+// resident memory.
 #include "tests/support/TestMazes.h"
 
 #include <QAction>
@@ -29,6 +30,18 @@ inline QAction* actionNamed(QWidget* window, const QString& text) {
         if (action->text().remove('&') == text)
             return action;
     return nullptr;
+}
+
+/// A line of /proc/self/status, in MB ("VmRSS": resident now; "VmHWM": the most so far); -1
+/// when it cannot be read.
+inline double statusMb(const char* key) {
+    QFile status("/proc/self/status");
+    if (!status.open(QIODevice::ReadOnly))
+        return -1;
+    for (const QByteArray& line : status.readAll().split('\n'))
+        if (line.startsWith(key))
+            return line.mid(line.indexOf(':') + 1).trimmed().split(' ').front().toDouble() / 1024;
+    return -1;
 }
 
 }  // namespace qnav::testing

@@ -21,10 +21,30 @@ void HistorySeries::clear() {
     reward_.clear();
     episodes_.clear();
     episodesFolded_ = 0;
+    wholeRun_.reset();
     ++revision_;
 }
 
+HistorySeries::StepSeries HistorySeries::takeStepSeries() {
+    StepSeries taken{processed_,          std::move(cursor_), std::move(q_),
+                     std::move(actions_), std::move(tau_),    std::move(reward_)};
+    cursor_.reset();
+    processed_ = 0;
+    return taken;
+}
+
+void HistorySeries::putStepSeries(StepSeries series) {
+    processed_ = series.processed;
+    cursor_ = std::move(series.cursor);
+    q_ = std::move(series.q);
+    actions_ = std::move(series.actions);
+    tau_ = std::move(series.tau);
+    reward_ = std::move(series.reward);
+}
+
 void HistorySeries::setStepWindow(std::size_t first, std::size_t last) {
+    if (!windowed_)
+        wholeRun_ = takeStepSeries();
     windowed_ = true;
     windowFirst_ = first;
     windowLast_ = std::max(first + 1, last);
@@ -35,14 +55,23 @@ void HistorySeries::clearStepWindow() {
     if (!windowed_)
         return;
     windowed_ = false;
+    if (wholeRun_) {
+        putStepSeries(std::move(*wholeRun_));
+        wholeRun_.reset();
+        ++revision_;
+        return;
+    }
     restartKeepingStates();
 }
 
 void HistorySeries::restartKeepingStates() {
-    const int states = stateCount_;
-    clear();
-    stateCount_ = states;
-    q_.assign(static_cast<std::size_t>(states) * 3, MinMaxDownsampler(maxBuckets_));
+    cursor_.reset();
+    processed_ = 0;
+    actions_ = MinMaxDownsampler(maxBuckets_);
+    tau_ = MinMaxDownsampler(maxBuckets_);
+    reward_ = MinMaxDownsampler(maxBuckets_);
+    q_.assign(static_cast<std::size_t>(stateCount_) * 3, MinMaxDownsampler(maxBuckets_));
+    ++revision_;
 }
 
 std::size_t HistorySeries::windowLast() const {
@@ -58,10 +87,16 @@ void HistorySeries::consume(const History& history, int stateCount) {
         stateCount_ = stateCount;
         q_.assign(static_cast<std::size_t>(stateCount) * 3, MinMaxDownsampler(maxBuckets_));
     }
-    if (!cursor_)
+    if (!cursor_) {
         cursor_.emplace(history);
+        // A zoomed series starts at its window: the Q-table there from the nearest kept one.
+        if (windowed_ && windowFirst_ > 0 && history.size() >= windowFirst_) {
+            cursor_->seek(windowFirst_ - 1);
+            processed_ = cursor_->stepsWalked();
+        }
+    }
     bool changed = false;
-    while (cursor_->advance()) {
+    while (!(windowed_ && processed_ >= windowLast_) && cursor_->advance()) {
         const StepRecord& step = cursor_->step();
         const std::vector<double>& table = cursor_->table();
         if (!windowed_ || (processed_ >= windowFirst_ && processed_ < windowLast_)) {
@@ -74,6 +109,9 @@ void HistorySeries::consume(const History& history, int stateCount) {
         }
         ++processed_;
     }
+    // The steps after the window are not shown: counted as taken, never read.
+    if (windowed_ && processed_ >= windowLast_)
+        processed_ = std::max(processed_, history.size());
     // Episode outcomes: the episodes finished since the last call (they finish in order; only
     // the last may be running).
     const auto& episodes = history.episodes();

@@ -25,9 +25,12 @@ class HistorySeries {
     void clear();
 
     /// Keeps only steps [first, last) (0-based) in the step-indexed series, at full resolution
-    /// for that range: a chart zoomed into those steps. The Q-table is still followed from the
-    /// first step. Clears the series; the next consume() reads the history again.
+    /// for that range: a chart zoomed into those steps. The next consume() reads only those
+    /// steps, from the kept Q-table nearest before them (QTableCursor::seek): a zoom into a run
+    /// of hours costs the steps shown, not the run. The whole run's series are put aside.
     void setStepWindow(std::size_t first, std::size_t last);
+    /// Back to the whole run: the series put aside by the first setStepWindow come back and go
+    /// on from where they were (nothing read again but the steps made since).
     void clearStepWindow();
     bool hasStepWindow() const { return windowed_; }
     std::size_t windowFirst() const { return windowed_ ? windowFirst_ : 0; }
@@ -48,8 +51,17 @@ class HistorySeries {
     std::uint64_t revision() const { return revision_; }
 
   private:
-    /// Empties the series for a new read of the history, keeping the state count.
+    /// The step-indexed series and where the history was read to for them.
+    struct StepSeries {
+        std::size_t processed = 0;
+        std::optional<QTableCursor> cursor;
+        std::vector<MinMaxDownsampler> q;
+        MinMaxDownsampler actions, tau, reward;
+    };
+    /// Empties the step-indexed series for a new read of the history, keeping the state count.
     void restartKeepingStates();
+    StepSeries takeStepSeries();
+    void putStepSeries(StepSeries series);
 
     std::size_t maxBuckets_;
     int stateCount_ = 0;
@@ -62,6 +74,7 @@ class HistorySeries {
     std::uint64_t revision_ = 0;
     bool windowed_ = false;
     std::size_t windowFirst_ = 0, windowLast_ = 0;
+    std::optional<StepSeries> wholeRun_;  ///< the whole run's series, while zoomed
 };
 
 }  // namespace qnav

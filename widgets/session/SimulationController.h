@@ -106,15 +106,19 @@ class SimulationController : public QObject {
     /// back exactly whenever the timeline, a chart zoom or an export asks (History::
     /// keepHistoryResidentWithin). Applies to this run from now on and to every later one; 0 keeps
     /// everything in memory.
-    /// The file holds at most `storeBytes`: when it is full the run pauses and says so (Run then
-    /// refuses until Reset learning or another run), so neither memory nor disk grows further.
+    /// The file holds at most `storeBytes`: when it is full, its oldest steps are let go and
+    /// made again from the run's checkpoints whenever they are read (core/runner/
+    /// StepRecreator.h), so neither memory nor disk grows further however long the run. Only
+    /// when nothing can be let go (a file smaller than the resident budget) does the run pause
+    /// and say so (Run then refuses until Reset learning or another run).
     void setHistoryMemoryBudget(std::size_t residentBytes, const QString& directory,
                                 std::size_t storeBytes = MappedChunkStore::kDefaultCapacityBytes);
     /// Gives `history` (of a run being re-created, on any thread) this session's memory budget,
     /// so that a reopened run is held as a live one is. Throws std::runtime_error naming the
     /// folder when the store cannot be made (the history then stays on the heap).
     void prepareHistory(History& history) const;
-    /// The history's store is full (see setHistoryMemoryBudget): why running is refused.
+    /// The history's store is full and could let nothing go (see setHistoryMemoryBudget): why
+    /// running is refused.
     bool historyFull() const;
     /// Sends the history's old steps out of resident memory again (after a reader walked them).
     void evictOldHistory() { simulation_->evictOldHistory(); }

@@ -46,7 +46,9 @@ class MainWindow : public QMainWindow {
     /// runs (scripts/soak.sh).
     static constexpr int kDefaultHistoryMemoryMB = 160;
     /// The setting historyStoreMB when unset: the file the older steps go to holds at most this
-    /// (about 150 million steps, some 50 minutes at the fastest speed); then the run pauses.
+    /// (about 150 million steps, some 35 minutes at the fastest speed); then its oldest steps
+    /// are let go, and made again from the run's checkpoints when the timeline, a chart or an
+    /// export reads them.
     static constexpr int kDefaultHistoryStoreMB = 8192;
 
     explicit MainWindow(QWidget* parent = nullptr);

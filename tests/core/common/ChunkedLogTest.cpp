@@ -10,6 +10,8 @@
 #include <algorithm>
 #include <iterator>
 #include <numeric>
+#include <span>
+#include <vector>
 
 namespace qnav {
 namespace {
@@ -161,6 +163,76 @@ TEST(ChunkedLogTest, AStoredLogKeepsOnlyItsLastChunksResidentAndReadsTheOthersBa
     EXPECT_TRUE(log.empty());
     log.push_back({1.0, 1, {}});
     EXPECT_EQ(log[0].index, 1);
+}
+
+// Runs of hours: a log that can make its records again lets the oldest stored chunks go when
+// its store is full, reuses their room, and reads a chunk let go by making it again, exactly.
+TEST(ChunkedLogTest, AFullStoreLetsItsOldestChunksGoAndReadsThemByMakingThemAgain) {
+    struct Record {
+        long index;
+        double value;
+        char pad[48];  // 64 bytes: a chunk is 64 pages
+    };
+    const auto recordOf = [](std::size_t i) {
+        return Record{static_cast<long>(i), static_cast<double>(i) * 0.25, {}};
+    };
+    constexpr std::size_t kChunk = ChunkedLog<Record>::kChunkSize;
+    constexpr std::size_t kChunkBytes = kChunk * sizeof(Record);
+    ChunkedLog<Record> log;
+    // Room for 5 chunks in the store; 2 of them stay resident.
+    log.useStore(
+        std::make_unique<MappedChunkStore>(std::filesystem::temp_directory_path(), 5 * kChunkBytes),
+        2);
+    std::vector<std::size_t> refills;
+    log.setRefill([&](std::size_t first, std::span<Record> records) {
+        refills.push_back(first);
+        for (std::size_t i = 0; i < records.size(); ++i)
+            records[i] = recordOf(first + i);
+    });
+    constexpr std::size_t kChunks = 30;
+    for (std::size_t i = 0; i < kChunks * kChunk + 7; ++i)
+        log.push_back(recordOf(i));
+    // 31 chunks in a store of 5: the oldest 26 were let go, none went to the heap.
+    EXPECT_FALSE(log.storeFull());
+    EXPECT_EQ(log.chunksLetGo(), 26u);
+    EXPECT_EQ(log.firstStored(), 26 * kChunk);
+    EXPECT_TRUE(refills.empty());  // letting go makes nothing
+    // The stored chunks read as they were written (their room was reused in no order)...
+    for (std::size_t i = log.firstStored(); i < log.size(); ++i)
+        ASSERT_EQ(log[i].index, static_cast<long>(i));
+    EXPECT_TRUE(refills.empty());
+    // ... and those let go are made again, a chunk at a time, and kept for a while.
+    EXPECT_EQ(log[3 * kChunk + 17].value, static_cast<double>(3 * kChunk + 17) * 0.25);
+    EXPECT_EQ(log[3 * kChunk].index, static_cast<long>(3 * kChunk));
+    ASSERT_EQ(refills, std::vector<std::size_t>{3 * kChunk});
+    for (std::size_t i = 0; i < log.firstStored(); ++i)
+        ASSERT_EQ(log[i].index, static_cast<long>(i));
+    EXPECT_EQ(refills.size(), 26u);  // one refill a chunk, walking forwards
+    // The refilled chunks are counted, within the few kept.
+    EXPECT_LE(log.memoryBytes() / kChunkBytes,
+              ChunkedLog<Record>::kRefilledChunks + 2 + 1);  // resident window + the last one
+    log.evictOldChunks();  // stored chunks in no order: evicted one by one
+    EXPECT_EQ(log[log.size() - 1].index, static_cast<long>(log.size() - 1));
+    log.clear();
+    EXPECT_EQ(log.chunksLetGo(), 0u);
+    log.push_back(recordOf(5));
+    EXPECT_EQ(log[0].index, 5);
+}
+
+// Without a way to make its records again, a full store puts the next chunks on the heap and
+// says so: nothing is let go.
+TEST(ChunkedLogTest, AFullStoreWithoutARefillKeepsEveryRecordOnTheHeap) {
+    constexpr std::size_t kChunk = ChunkedLog<std::uint64_t, 9>::kChunkSize;  // a page a chunk
+    ChunkedLog<std::uint64_t, 9> log;
+    log.useStore(std::make_unique<MappedChunkStore>(std::filesystem::temp_directory_path(),
+                                                    3 * kChunk * sizeof(std::uint64_t)),
+                 1);
+    for (std::uint64_t i = 0; i < 10 * kChunk; ++i)
+        log.push_back(i);
+    EXPECT_TRUE(log.storeFull());
+    EXPECT_EQ(log.chunksLetGo(), 0u);
+    for (std::uint64_t i = 0; i < log.size(); ++i)
+        ASSERT_EQ(log[i], i);
 }
 
 }  // namespace

@@ -208,6 +208,32 @@ TEST(SavedRun, TheRecreatedHistoryIsPreparedBeforeItsFirstStep) {
     EXPECT_EQ(csvOf(**opened), csvOf(saving));
 }
 
+TEST(SavedRun, ARunLongerThanItsPreparedStoreLetsItsOldestStepsGoAndReadsThemExactly) {
+    // A run of hours reopened: its store fills as it is put together, its oldest steps are let
+    // go (not put on the heap, which would pause the run), and reading them makes them again.
+    const Maze maze = testing::bundledMaze();
+    Simulation saving(maze, lessonParams());
+    runTo(saving, 40'000);
+    constexpr std::size_t kChunkBytes = ChunkedLog<StepRecord>::kChunkSize * sizeof(StepRecord);
+    RecreateOptions options;
+    options.prepareHistory = [&](History& history) {
+        history.keepResidentWithin(
+            std::make_unique<MappedChunkStore>(std::filesystem::temp_directory_path(),
+                                               3 * kChunkBytes),
+            std::make_unique<MappedChunkStore>(std::filesystem::temp_directory_path(), 1 << 28),
+            kChunkBytes);
+    };
+    const auto opened = recreateRun(maze, savedRunOf(saving), options);
+    ASSERT_TRUE(opened.ok()) << opened.errorText();
+    const History& history = (*opened)->history();
+    EXPECT_FALSE(history.storeFull());
+    EXPECT_GT(history.stepsLetGo(), 20'000u);
+    EXPECT_EQ(csvOf(**opened), csvOf(saving));
+    // And it runs on as the saved run does.
+    for (int i = 0; i < 300; ++i)
+        ASSERT_EQ((*opened)->step().xM, saving.step().xM) << "step " << i;
+}
+
 TEST(SavedRun, StepsNoJournalOfItsShapeCanReachAreRefused) {
     // "steps": 10^11 with the checkpoints of a short run would replay for days: refused as read.
     const Maze maze = testing::bundledMaze();

@@ -4,10 +4,16 @@
 // checkpoint goes on as the run did.
 #include "core/runner/StepReplay.h"
 
+#include "core/formats/StepsCsv.h"
+#include "core/runner/QTableCursor.h"
+
 #include "tests/support/TestMazes.h"
 
 #include <gtest/gtest.h>
 
+#include <filesystem>
+#include <random>
+#include <sstream>
 #include <vector>
 
 namespace qnav {
@@ -118,6 +124,55 @@ TEST(StepReplay, ARestoredCheckpointGoesOnAsTheRunDid) {
         const StepRecord a = sim.step(), b = restored->step();
         ASSERT_TRUE(sameRecord(a, b)) << "step " << i;
     }
+}
+
+// Runs of hours: a history whose store is full lets its oldest steps go, and reading them makes
+// them again from the journal, exactly; the run goes on without pausing and without the heap.
+TEST(StepRecreator, AHistoryLongerThanItsStoreReadsTheStepsItLetGoExactly) {
+    SimulationParams params;
+    params.maxSteps = 500;
+    params.episodes = 1000;
+    Simulation straight(testing::bundledMaze(), params);
+    Simulation bounded(testing::bundledMaze(), params);
+    constexpr std::size_t kChunk = ChunkedLog<StepRecord>::kChunkSize;
+    constexpr std::size_t kChunkBytes = kChunk * sizeof(StepRecord);
+    // One chunk resident, four in the store: a run of twelve chunks lets most of them go.
+    bounded.keepHistoryResidentWithin(kChunkBytes, std::filesystem::temp_directory_path(),
+                                      4 * kChunkBytes);
+    std::vector<Made> made, madeBounded;
+    const int steps = 12 * static_cast<int>(kChunk) + 333;
+    runWithInputs(straight, made, steps);
+    runWithInputs(bounded, madeBounded, steps);
+    const History& history = bounded.history();
+    ASSERT_EQ(history.size(), straight.history().size());
+    EXPECT_FALSE(history.storeFull());
+    EXPECT_GE(history.stepsLetGo(), 8 * kChunk);
+    EXPECT_EQ(bounded.stepRecreator().restores(), 0u);  // letting go makes nothing
+    // Walking forwards through the whole run: every step as it was made, one replay in all.
+    for (std::size_t i = 0; i < history.size(); ++i)
+        ASSERT_TRUE(sameRecord(history.steps()[i], made[i].detail.record)) << "step " << i;
+    EXPECT_EQ(bounded.stepRecreator().restores(), 1u);
+    // Out of order too, and the readers that walk the history: the Q-table after an early step,
+    // steps.csv byte for byte.
+    std::mt19937 order(7);
+    for (int k = 0; k < 200; ++k) {
+        const std::size_t i = order() % history.size();
+        ASSERT_TRUE(sameRecord(history.steps()[i], made[i].detail.record)) << "step " << i;
+    }
+    EXPECT_EQ(QTableCursor::tableAfter(history, 1000),
+              QTableCursor::tableAfter(straight.history(), 1000));
+    std::ostringstream csvBounded, csvStraight;
+    writeStepsCsv(csvBounded, history, bounded.encoder());
+    writeStepsCsv(csvStraight, straight.history(), straight.encoder());
+    EXPECT_EQ(csvBounded.str(), csvStraight.str());
+    // What the history holds stays bounded: the resident window, the chunks made again.
+    EXPECT_LT(history.memoryBytes(),
+              (ChunkedLog<StepRecord>::kRefilledChunks + 3) * kChunkBytes + 200'000);
+    // And the run goes on as the straight one does.
+    for (int i = 0; i < 500; ++i)
+        ASSERT_TRUE(sameRecord(bounded.step(), straight.step())) << "step " << i;
+    bounded.resetLearning();
+    EXPECT_EQ(bounded.history().stepsLetGo(), 0u);
 }
 
 }  // namespace

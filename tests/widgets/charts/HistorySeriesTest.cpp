@@ -8,6 +8,7 @@
 #include <QtTest>
 
 #include <algorithm>
+#include <filesystem>
 
 using namespace qnav;
 
@@ -91,6 +92,64 @@ class HistorySeriesTest : public QObject {
         series.clearStepWindow();
         series.consume(history, 6);
         QCOMPARE(series.actions().sampleCount(), std::size_t(3000));
+    }
+
+    // A run of hours keeps only its recent steps; its early ones are made again when read
+    // (core/runner/StepRecreator.h). A zoom reads only the steps it shows, and going back to the
+    // whole run reads nothing again: only an early zoom makes early steps again.
+    void aZoomReadsOnlyItsStepsAndTheWholeRunComesBackUnread() {
+        SimulationParams params;
+        params.maxSteps = 500;
+        params.episodes = 1000;
+        Simulation straight(testing::bundledMaze(), params);
+        Simulation bounded(testing::bundledMaze(), params);
+        constexpr std::size_t kChunkBytes = ChunkedLog<StepRecord>::kChunkSize * sizeof(StepRecord);
+        bounded.keepHistoryResidentWithin(kChunkBytes, std::filesystem::temp_directory_path(),
+                                          4 * kChunkBytes);
+        HistorySeries series(256);
+        const int states = bounded.encoder().stateCount();
+        for (int i = 0; i < 50'000; ++i) {
+            straight.step();
+            bounded.step();
+            if (i % 1000 == 0)
+                series.consume(bounded.history(), states);  // the charts follow the run
+        }
+        series.consume(bounded.history(), states);
+        const History& history = bounded.history();
+        QVERIFY(history.stepsLetGo() > 30'000);
+        QCOMPARE(bounded.stepRecreator().restores(), std::size_t(0));
+        QCOMPARE(series.actions().sampleCount(), std::size_t(50'000));
+        // Zoomed into recent steps: no step made again, each point the Q-value after its step.
+        series.setStepWindow(49'700, 49'900);
+        series.consume(history, states);
+        QCOMPARE(bounded.stepRecreator().restores(), std::size_t(0));
+        QCOMPARE(series.actions().sampleCount(), std::size_t(200));
+        QCOMPARE(series.stepCount(), std::size_t(50'000));
+        const auto sameAsStraight = [&](std::size_t first, std::size_t last) {
+            for (int cell = 0; cell < states * 3; ++cell)
+                for (const QPointF& p :
+                     series.q(cell / 3, cell % 3).points(static_cast<double>(first))) {
+                    const auto index = static_cast<std::size_t>(p.x()) - 1;
+                    if (index < first || index >= last)
+                        return false;
+                    if (p.y() != QTableCursor::tableAfter(straight.history(),
+                                                          index)[static_cast<std::size_t>(cell)])
+                        return false;
+                }
+            return true;
+        };
+        QVERIFY(sameAsStraight(49'700, 49'900));
+        // The whole run again: as it was, without reading it again.
+        series.clearStepWindow();
+        series.consume(history, states);
+        QCOMPARE(bounded.stepRecreator().restores(), std::size_t(0));
+        QCOMPARE(series.actions().sampleCount(), std::size_t(50'000));
+        // An early zoom makes those steps again, exactly.
+        series.setStepWindow(1'000, 1'300);
+        series.consume(history, states);
+        QVERIFY(bounded.stepRecreator().restores() >= 1);
+        QCOMPARE(series.actions().sampleCount(), std::size_t(300));
+        QVERIFY(sameAsStraight(1'000, 1'300));
     }
 };
 

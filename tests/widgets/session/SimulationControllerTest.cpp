@@ -11,6 +11,20 @@ using namespace qnav;
 
 class SimulationControllerTest : public QObject {
     Q_OBJECT
+  private:
+    static constexpr std::size_t kChunkBytes =
+        ChunkedLog<StepRecord>::kChunkSize * sizeof(StepRecord);
+    /// A long run on the spiral whose history file holds three chunks of steps, `residentChunks`
+    /// of them in memory.
+    static void onTheSpiralWithAStoreOfThreeChunks(SimulationController& c, const QString& folder,
+                                                   std::size_t residentChunks) {
+        SimulationParams p;
+        p.episodes = 100000;
+        c.setParams(p);
+        c.setMaze(testing::bundledMaze(), "spiral.json");
+        c.setHistoryMemoryBudget(residentChunks * kChunkBytes, folder, 3 * kChunkBytes);
+    }
+
   private slots:
     void runPauseAndToggle() {
         SimulationController c;
@@ -167,16 +181,31 @@ class SimulationControllerTest : public QObject {
         QVERIFY(c.isRunning());
     }
 
-    void aFullHistoryStorePausesTheRunAndSaysWhy() {
-        SimulationParams p;
-        p.episodes = 100000;
+    void aFullHistoryStoreLetsItsOldestStepsGoAndTheRunGoesOn() {
         SimulationController c;
-        c.setParams(p);
-        c.setMaze(testing::bundledMaze(), "spiral.json");
         QTemporaryDir store;
-        constexpr std::size_t kChunkBytes = ChunkedLog<StepRecord>::kChunkSize * sizeof(StepRecord);
-        // One chunk resident, three in the file: then the history is full.
-        c.setHistoryMemoryBudget(kChunkBytes, store.path(), 3 * kChunkBytes);
+        // One chunk resident, three in the file: the file is full after 12,288 steps.
+        onTheSpiralWithAStoreOfThreeChunks(c, store.path(), 1);
+        QSignalSpy message(&c, &SimulationController::message);
+        c.runSteps(100000);
+        const History& history = c.simulation().history();
+        QCOMPARE(history.size(), std::size_t(100000));
+        QVERIFY(!c.historyFull());
+        QVERIFY(history.stepsLetGo() > 80000);
+        QVERIFY(history.memoryBytes() < 16 * kChunkBytes);
+        for (const QList<QVariant>& said : message)
+            QVERIFY(!said.at(0).toString().contains("history is full"));
+        c.run();
+        QVERIFY(c.isRunning());
+        c.pause();
+    }
+
+    void aStoreSmallerThanItsResidentWindowPausesTheRunAndSaysWhy() {
+        SimulationController c;
+        QTemporaryDir store;
+        // Four chunks resident, three in the file: every stored step is in the resident window,
+        // so none can be let go, and the history is full.
+        onTheSpiralWithAStoreOfThreeChunks(c, store.path(), 4);
         QSignalSpy message(&c, &SimulationController::message);
         c.runSteps(100000);
         const std::size_t stored = 3 * ChunkedLog<StepRecord>::kChunkSize;

@@ -7,6 +7,7 @@
 #include "core/robot/AmigoBot.h"
 #include "core/runner/QTableCursor.h"
 #include "tests/widgets/TestSupport.h"
+#include "tests/widgets/shell/ShownStep.h"
 #include "widgets/charts/HistoryChart.h"
 #include "widgets/charts/HistoryCharts.h"
 #include "widgets/panels/ActionValueTableModel.h"
@@ -265,15 +266,56 @@ class ClassroomWindowTest : public QObject {
             twin.step({});
         const StepRecord& recorded = twin.history().steps()[99];
         window.liveView()->showStep(99);
-        const Pose2 drawn = window.mazeScene()->robot()->snapshot().pose;
-        QCOMPARE(drawn.positionM.x(), static_cast<double>(recorded.xM));
-        QCOMPARE(drawn.positionM.y(), static_cast<double>(recorded.yM));
-        QCOMPARE(window.actionValueModel()->snapshot().currentState,
-                 static_cast<int>(recorded.state));
-        QCOMPARE(window.actionValueModel()->snapshot().q.values(), twin.qTable().values());
+        testing::compareShownStep(window, recorded, twin.qTable().values());
+        if (QTest::currentTestFailed())
+            return;
         QVERIFY2(textOf(window, "statusText").startsWith("Replaying step 100 of 40000"),
                  qPrintable(textOf(window, "statusText")));
         window.liveView()->goLive();
+    }
+
+    // A run longer than its store (a run of hours, in small): the window goes on without
+    // pausing, its oldest steps are let go, and scrubbing to one of them shows it exactly, made
+    // again from the run's checkpoints (core/runner/StepRecreator.h).
+    void scrubbingAStepTheFullStoreLetGoShowsItExactly() {
+        MainWindow window;
+        QTemporaryDir store;
+        constexpr std::size_t kChunkBytes = ChunkedLog<StepRecord>::kChunkSize * sizeof(StepRecord);
+        // Before the maze: its run is made with this store.
+        window.controller()->setHistoryMemoryBudget(kChunkBytes, store.path(), 3 * kChunkBytes);
+        QVERIFY(window.files()->openMaze(QString(QNAV_MAZE_DIR) + "/spiral.json", nullptr, true));
+        window.show();
+        SimulationParams params = window.controller()->params();
+        params.episodes = 5000;
+        window.controller()->setParams(params);
+        window.controller()->resetLearning();
+        window.controller()->runSteps(60000);
+        const History& history = window.controller()->simulation().history();
+        QCOMPARE(history.size(), std::size_t(60000));
+        QVERIFY(!window.controller()->historyFull());
+        QVERIFY(history.stepsLetGo() > 40000);
+        QVERIFY(history.firstStoredStep() > 40000);
+        Simulation twin(window.controller()->maze(), params);
+        twin.setScanRear(true);
+        for (int i = 0; i < 30000; ++i)
+            twin.step({});
+        for (const int index : {99, 29999}) {
+            const StepRecord& recorded = twin.history().steps()[static_cast<std::size_t>(index)];
+            window.liveView()->showStep(index);
+            testing::compareShownStep(
+                window, recorded,
+                QTableCursor::tableAfter(twin.history(), static_cast<std::size_t>(index)));
+            if (QTest::currentTestFailed())
+                return;
+            const QString expected = QString("Replaying step %1 of 60000").arg(index + 1);
+            QVERIFY2(textOf(window, "statusText").startsWith(expected),
+                     qPrintable(textOf(window, "statusText")));
+        }
+        window.liveView()->goLive();
+        // And the run goes on where it was.
+        window.controller()->runSteps(10);
+        QCOMPARE(history.size(), std::size_t(60010));
+        QVERIFY(!window.controller()->historyFull());
     }
 
     void theRunKeysNeverMakeAHiddenStepDuringAReplay() {

@@ -23,17 +23,6 @@ using namespace qnav;
 
 namespace {
 
-/// A line of /proc/self/status, in MB ("VmHWM": the most resident memory so far).
-double statusMb(const char* key) {
-    QFile status("/proc/self/status");
-    if (!status.open(QIODevice::ReadOnly))
-        return -1;
-    for (const QByteArray& line : status.readAll().split('\n'))
-        if (line.startsWith(key))
-            return line.mid(line.indexOf(':') + 1).trimmed().split(' ').front().toDouble() / 1024;
-    return -1;
-}
-
 /// The experiment file's JSON without the maze's file name (the CLI knows it, the window not).
 QJsonObject withoutMazeFile(const QByteArray& text) {
     QJsonObject object = QJsonDocument::fromJson(text).object();
@@ -77,7 +66,7 @@ class LongSessionTest : public QObject {
         qInfo(
             "opened %zu steps in %.1f s; resident now %.0f MB, at most %.0f MB; history %.0f MB "
             "resident",
-            steps_, seconds, statusMb("VmRSS"), statusMb("VmHWM"),
+            steps_, seconds, testing::statusMb("VmRSS"), testing::statusMb("VmHWM"),
             static_cast<double>(history.memoryBytes()) / 1048576.0);
         QVERIFY(history.usesStore());
         QVERIFY(history.memoryBytes() < (MainWindow::kDefaultHistoryMemoryMB + 16) << 20);
