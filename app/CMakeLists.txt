@@ -21,9 +21,9 @@ if(QNAV_BUILD_GUI)
 endif()
 
 # The classroom commands: reproduce, compare and scenarios. reproduce and compare draw their
-# figures with the figures library (widgets/figures: DESIGN.md lets the CLI link it and run Qt
-# offscreen; never the window or the editor), so they exist only in a GUI build; without it they
-# say so.
+# figures with the figures library (widgets/figures: docs/architecture.md lets the CLI link it
+# and run Qt offscreen; never the window or the editor), so they exist only in a GUI build;
+# without it they say so.
 target_sources(qnav_cli_commands PRIVATE
   cli/ClassroomCommands.h cli/ClassroomCommands.cpp
   cli/FigureCommands.h

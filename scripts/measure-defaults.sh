@@ -1,5 +1,6 @@
 #!/usr/bin/env bash
-# Re-measures the table behind QNav's default parameters (README, "Choosing the defaults"):
+# Re-measures the table behind QNav's default parameters (docs/algorithm.md, "Choosing the
+# defaults"):
 # 100 seeds of the spiral per row, one factor varied at a time from the defaults, the paper-literal
 # preset, the baselines, and the other spirals with the defaults unchanged. Prints Markdown.
 set -euo pipefail

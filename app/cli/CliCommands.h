@@ -2,7 +2,7 @@
 
 namespace qnav::cli {
 
-/// Exit codes of DESIGN.md section 6.
+/// Exit codes of docs/cli.md.
 inline constexpr int kExitSuccess = 0;
 inline constexpr int kExitFailure = 1;
 inline constexpr int kExitBadInput = 2;

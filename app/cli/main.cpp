@@ -1,4 +1,4 @@
-// qnav-cli: the headless front end of the QNav core (DESIGN.md section 6).
+// qnav-cli: the headless front end of the QNav core (docs/cli.md).
 #include "app/cli/CliCommands.h"
 
 int main(int argc, char** argv) {

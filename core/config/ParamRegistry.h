@@ -1,8 +1,8 @@
 #pragma once
 // The one list of parameter keys: their unit, meaning in the paper, bounds and how to read and
-// write them as text. The CLI's --set and config files, summary.json's "params", the README's
-// table and the GUI's parameter dock all come from it, so a key cannot exist in one and not the
-// others.
+// write them as text. The CLI's --set and config files, summary.json's "params",
+// docs/parameters.md's table and the GUI's parameter dock all come from it, so a key cannot exist
+// in one and not the others.
 
 #include "core/common/Issues.h"
 #include "core/runner/SimulationParams.h"

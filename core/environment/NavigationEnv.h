@@ -7,8 +7,8 @@
 // rewards and Q-values belong to the agent (core/learning/Agent.h); core/runner composes the two.
 //
 // The sonar noise draws from a generator the caller owns and passes in: a run has exactly one
-// generator (DESIGN.md section 7), shared by the environment's noise and the agent's choices, in
-// the order the steps of DESIGN.md section 2 ask for them.
+// generator (docs/architecture.md, "Determinism"), shared by the environment's noise and the
+// agent's choices, in the order the steps of docs/algorithm.md ask for them.
 
 #include "core/common/Action.h"
 #include "core/common/Rng.h"

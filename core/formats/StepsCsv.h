@@ -1,5 +1,5 @@
 #pragma once
-// steps.csv and qtable.csv of DESIGN.md section 6. Numbers are written in their shortest exact
+// steps.csv and qtable.csv of docs/cli.md. Numbers are written in their shortest exact
 // form, so a reader can replay every row with the paper's rules and get the same values.
 //
 // steps.csv columns: episode,step,t_episode,x_m,y_m,heading_deg,left_mm,right_mm,front_mm,state,

@@ -2,7 +2,7 @@
 // The learning robot of the paper, without a body: it sees three distances (left, right, front in
 // mm), turns them into a state, decides (the protective backward move, or a choice drawn from its
 // policy) and learns from the next observation (health or sub-health reward, temporal-difference
-// update, temperature decay): DESIGN.md section 2, steps 2-5 and 7-10. It knows nothing of Box2D,
+// update, temperature decay): docs/algorithm.md, steps 2-5 and 7-10. It knows nothing of Box2D,
 // sonar rays or mazes; core/runner feeds it the environment's observations (core/environment).
 
 #include "core/common/GroupedDistances.h"

@@ -1,5 +1,5 @@
 #pragma once
-// The maze file formats QNav reads (DESIGN.md section 5), and how a file's format is told: by the
+// The maze file formats QNav reads (docs/mazes.md), and how a file's format is told: by the
 // name given on the command line or in the import dialog, else by the file's extension.
 //
 //   format           name          extension

@@ -1,5 +1,5 @@
 #pragma once
-// Importers of other maze formats (DESIGN.md section 5): micromouse text mazes, 256-byte binary
+// Importers of other maze formats (docs/mazes.md): micromouse text mazes, 256-byte binary
 // .maz files and the LINES section of ARIA .map files. Each takes the file's text or bytes and a
 // size choice, and returns a QNav maze (checked by validateMaze) or every problem it found, each
 // naming its place: "line L, column C" for text, "byte offset N" for .maz, a JSON pointer for

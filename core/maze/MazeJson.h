@@ -1,5 +1,5 @@
 #pragma once
-// The QNav maze file, format "qnav-maze" version 1 (DESIGN.md section 5):
+// The QNav maze file, format "qnav-maze" version 1 (docs/mazes.md):
 //
 //   {
 //     "format": "qnav-maze", "version": 1, "name": "Spiral",

@@ -30,7 +30,7 @@ void checkExitReachable(const Maze& maze, Issues& issues);
 /// no wider way leads from the start to the exit. Inside such a gap the shell is less than the
 /// protection distance from an obstacle on one side at least; the side sonars sit just inside
 /// the shell, so they read under the threshold and the robot takes the protective backward move
-/// over and over instead of learning to pass (DESIGN.md section 3, step 4). With the paper's
+/// over and over instead of learning to pass (docs/algorithm.md, step 4). With the paper's
 /// 170 mm: passages under 619 mm. (Centred and aligned, sonars 0 and 5, 100 mm off the axis,
 /// read under 170 mm below 540 mm; the 619 mm bound leaves the robot the margin it needs for not
 /// driving exactly centred.) "No wider way" is checked on a grid in which the robot keeps the

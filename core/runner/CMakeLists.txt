@@ -1,5 +1,5 @@
 # The episode runner: the parameters struct, the step record and history, and the Simulation that
-# runs DESIGN.md section 2 step by step.
+# runs docs/algorithm.md step by step.
 add_library(qnav_runner STATIC
   SimulationParams.h
   StepRecord.h

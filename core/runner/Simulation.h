@@ -1,5 +1,5 @@
 #pragma once
-// The episode runner of DESIGN.md section 2. It composes the environment (core/environment:
+// The episode runner of docs/algorithm.md. It composes the environment (core/environment:
 // maze, physics, sonar; knows nothing of learning) and the agent (core/learning/Agent.h: states,
 // rewards, policy, update; knows nothing of Box2D) and records what they do: per decision step
 // the agent decides on the environment's observation (steps 2-5), the environment executes the

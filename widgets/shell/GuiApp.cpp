@@ -252,7 +252,7 @@ int runGui(int argc, char** argv) {
         clock.start();
         QObject::connect(
             &window, &MainWindow::liveRunEnded, &window, [&window, stepsBefore, clock] {
-                // What the run did live, for the README's speed table (scripts/bench.sh).
+                // What the run did live, for the speed table of docs/speed.md (scripts/bench.sh).
                 const auto& history = window.controller()->simulation().history();
                 const double seconds = static_cast<double>(clock.elapsed()) / 1000.0;
                 const auto decisions = static_cast<double>(history.size() - stepsBefore);

@@ -30,8 +30,8 @@ namespace qnav {
 
 namespace {
 
-/// The rows the form starts with: the README's question, how eta and beta together change
-/// whether the robot gets out.
+/// The rows the form starts with: the question of docs/experiments.md, how eta and beta together
+/// change whether the robot gets out.
 const char* const kStartKeys[kMaxSweepKeys] = {"eta", "beta", ""};
 const char* const kStartValues[kMaxSweepKeys] = {"0.1:0.9:0.2", "0:0.8:0.2", ""};
 

@@ -1,4 +1,4 @@
-// qnav-cli as a user runs it: the output files of DESIGN.md section 6, byte-identical reruns,
+// qnav-cli as a user runs it: the output files of docs/cli.md, byte-identical reruns,
 // thread-independent batches, and exit status 2 with a located message for every bad input.
 #include "tests/app/cli/CliProcess.h"
 

@@ -21,7 +21,7 @@ namespace {
 using json = nlohmann::json;
 
 TEST(ParamRegistry, EveryContractKeyExists) {
-    // DESIGN.md section 6.
+    // docs/cli.md.
     for (const char* key : {"eta", "beta", "tau0", "tau_decay", "tau_min", "protect_mm",
                             "subhealth_mm", "forward_mm", "backward_mm", "turn_deg",
                             "sonar_noise_mm", "sonar_rays", "max_steps", "episodes", "seed"})

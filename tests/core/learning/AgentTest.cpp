@@ -1,5 +1,5 @@
 // The agent on its own, fed distances by hand: steps 2-5 (state, protection and its guard, the
-// policy's draw) and 7-10 (sub-health, reward, update, temperature) of DESIGN.md section 2.
+// policy's draw) and 7-10 (sub-health, reward, update, temperature) of docs/algorithm.md.
 #include "core/learning/Agent.h"
 
 #include <gtest/gtest.h>

@@ -1,4 +1,4 @@
-// The paper's reward tables (Figs. 5 and 6), as listed in DESIGN.md section 2.
+// The paper's reward tables (Figs. 5 and 6), as listed in docs/algorithm.md.
 #include "core/learning/RewardTables.h"
 
 #include <gtest/gtest.h>

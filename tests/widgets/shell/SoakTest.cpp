@@ -1,10 +1,10 @@
 // A run of hours in the window (issue 22, point 12): the spiral at the fastest speed for
 // QNAV_SOAK_MINUTES minutes (default 60), the window's own history budget (MainWindow's
 // defaults: 160 MB resident, an 8192 MB store that fills after about 35 minutes here). The run
-// must never pause, its resident memory must stay within the README's 256 MB, and once the store
-// is full its oldest steps are let go; a scrub to the run's first minutes then shows those steps
-// exactly, made again from the run's checkpoints. QNAV_SOAK_STORE_MB makes the store smaller, so
-// that a short soak lets steps go too. Opt-in (label "slow"): `ctest -L slow -R soak`; prints a
+// must never pause, its resident memory must stay within 256 MB (docs/hardening.md), and once the
+// store is full its oldest steps are let go; a scrub to the run's first minutes then shows those
+// steps exactly, made again from the run's checkpoints. QNAV_SOAK_STORE_MB makes the store smaller,
+// so that a short soak lets steps go too. Opt-in (label "slow"): `ctest -L slow -R soak`; prints a
 // line a minute (the figures for the notes).
 #include "core/runner/QTableCursor.h"
 #include "tests/widgets/TestSupport.h"
@@ -39,7 +39,7 @@ class SoakTest : public QObject {
     void anHourAtFullSpeedNeverPausesStaysInItsBudgetAndScrubsBackExactly() {
         const int minutes = environmentInt("QNAV_SOAK_MINUTES", 60);
         const int storeMb = environmentInt("QNAV_SOAK_STORE_MB", 0);
-        constexpr double kBudgetMb = 256.0;  // the README's promise for a live run
+        constexpr double kBudgetMb = 256.0;  // docs/hardening.md's promise for a live run
         MainWindow window;
         QTemporaryDir store;
         if (storeMb > 0)  // before the maze: its run is made with this store
