@@ -60,8 +60,8 @@ printf '{"format": "qnav-maze", "version": 1, "walls": [{"from": [0, 0], "to": [
 
 if [ -x "$gui" ]; then
   export QT_QPA_PLATFORM=offscreen
-  "$gui" mazes/spiral.json --steps 200 --screenshot "$out/screenshot-spiral-200-steps.png"
-  "$gui" mazes/field-test.json --steps 150 --seed 3 --screenshot "$out/screenshot-field-test.png"
+  "$gui" mazes/spiral.json --decisions 200 --screenshot "$out/screenshot-spiral-200-steps.png"
+  "$gui" mazes/field-test.json --decisions 150 --seed 3 --screenshot "$out/screenshot-field-test.png"
   for editor_test in test_widgets_editor test_widgets_maze_editor; do
     if [ -x "$build/bin/$editor_test" ]; then
       mkdir -p "$out/editor"

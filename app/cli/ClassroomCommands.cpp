@@ -38,13 +38,10 @@ ClassroomCommands::ClassroomCommands(CLI::App& app) {
         "--maze", r.maze,
         "Maze file (default: the scenario's maze for --preset SCENARIO, else the "
         "bundled mazes/spiral.json)");
-    reproduce_->add_option("--preset", r.preset, "Preset or scenario (default: paper)");
+    addParamOptions(reproduce_, r.layers, "Preset or scenario (default: paper)");
     reproduce_->add_option("--seed", r.seed,
                            "Seed of the run (default: the median run of --context-seeds, a typical "
                            "run rather than a lucky one)");
-    reproduce_->add_option("--steps", r.steps, "Step limit of the episode (max_steps)");
-    reproduce_->add_option("--set", r.settings, "key=value, repeatable (see qnav-cli params)")
-        ->allow_extra_args(false);
     reproduce_->add_option("--context-seeds", r.contextSeeds,
                            "Seeds A..B run too, to place this run among them, or \"none\" "
                            "(default 1..100)");
@@ -66,11 +63,7 @@ ClassroomCommands::ClassroomCommands(CLI::App& app) {
         ->delimiter(',');
     compare_->add_option("--seeds", c.seeds, "Seeds A..B (inclusive), the same for every set")
         ->required();
-    compare_->add_option("--episodes", c.episodes,
-                         "Episodes per run, the Q-table kept between them (learning curve)");
-    compare_->add_option("--steps", c.steps, "Step limit of each episode (max_steps)");
-    compare_->add_option("--set", c.settings, "key=value over every set, repeatable")
-        ->allow_extra_args(false);
+    addParamOptions(compare_, c.layers, nullptr);  // the sets' presets are --presets
     compare_->add_option("--threads", c.threads, "Worker threads (default: all cores)");
     compare_->add_option("--out", c.out, "Output directory (created if missing)")->required();
 

@@ -37,14 +37,10 @@ namespace fs = std::filesystem;
 
 struct RunOptions {
     std::string maze;
-    /// Kept as text and parsed by the parameter registry: CLI11 would read "-3" into an unsigned
-    /// seed as 2^64 - 3 instead of refusing it.
-    std::optional<std::string> seed;
-    std::optional<int> steps;
-    std::optional<int> episodes;
-    std::string config;
-    std::string preset;
-    std::vector<std::string> settings;
+    /// --steps, --episodes, --preset, --config, --set and --seed (run). The seed is kept as text
+    /// and read by the parameter registry: CLI11 would read "-3" into an unsigned seed as
+    /// 2^64 - 3 instead of refusing it.
+    ParamLayers layers;
     std::string out;
     std::string seeds;
     unsigned threads = 0;
@@ -54,21 +50,8 @@ struct RunOptions {
 
 void addSimulationOptions(CLI::App* command, RunOptions& o) {
     command->add_option("--maze", o.maze, "Maze file (qnav-maze JSON)")->required();
-    command->add_option("--steps", o.steps, "Step limit of each episode (max_steps)");
-    command->add_option("--episodes", o.episodes,
-                        "Episodes per run, the Q-table kept between them");
-    command->add_option("--config", o.config,
-                        "JSON file of parameters (and \"preset\", \"rewards\")");
-    command->add_option(
-        "--preset", o.preset,
-        "Named parameter set or scenario (see qnav-cli presets, qnav-cli scenarios)");
-    command->add_option("--set", o.settings, "key=value, repeatable (see qnav-cli params)")
-        ->allow_extra_args(false);
+    addParamOptions(command, o.layers);
     command->add_option("--out", o.out, "Output directory (created if missing)")->required();
-}
-
-ParamSources paramSources(const RunOptions& o) {
-    return {o.preset, o.config, o.settings, o.steps, o.episodes, o.seed};
 }
 
 /// Stages qtable.csv and summary.json of a finished run, prints the run's one-line summary,
@@ -95,7 +78,7 @@ void finishRunOutputs(AtomicFileSet& files, const fs::path& dir, const Simulatio
 
 int commandRun(const RunOptions& o) {
     const Maze maze = loadMazeOrThrow(o.maze);
-    const SimulationParams params = resolveParams(paramSources(o));
+    const SimulationParams params = resolveParams(o.layers);
     const fs::path dir = prepareOutputDir(o.out);
     Simulation simulation(maze, params);
     AtomicFileSet files;
@@ -179,7 +162,7 @@ int commandReplay(const ReplayOptions& o) {
 
 int commandBatch(const RunOptions& o) {
     const Maze maze = loadMazeOrThrow(o.maze);
-    const SimulationParams params = resolveParams(paramSources(o));
+    const SimulationParams params = resolveParams(o.layers);
     const auto [first, last] = parseSeedRange(o.seeds, "--seeds");
     const fs::path dir = prepareOutputDir(o.out);
     ProgressBar progress("batch");
@@ -371,7 +354,7 @@ int runCli(int argc, char** argv) {
     CLI::App* run = app.add_subcommand(
         "run", "One run: writes DIR/steps.csv, DIR/qtable.csv, DIR/summary.json");
     addSimulationOptions(run, runOptions);
-    run->add_option("--seed", runOptions.seed, "Seed of the run's random generator");
+    run->add_option("--seed", runOptions.layers.seed, "Seed of the run's random generator");
     run->add_option("--save-experiment", runOptions.saveExperiment,
                     "Also save the run as an experiment file (the GUI opens it; qnav-cli replay "
                     "re-creates it)");

@@ -6,6 +6,8 @@
 #include "core/config/Scenarios.h"
 #include "core/experiments/Sweep.h"
 
+#include <CLI/CLI.hpp>
+
 #include <iostream>
 #include <sstream>
 #include <string_view>
@@ -66,25 +68,20 @@ SimulationParams valueOrThrow(Result<SimulationParams> result, const std::string
     return std::move(*result);
 }
 
-SimulationParams resolveParams(const ParamSources& sources) {
-    SimulationParams params;
-    if (!sources.preset.empty())
-        params = valueOrThrow(applyPresetOrScenario(params, sources.preset), "--preset");
-    if (!sources.config.empty())
-        params = valueOrThrow(applyConfigFile(params, sources.config), sources.config);
-    for (const auto& setting : sources.settings)
-        params = valueOrThrow(applySetting(params, setting), "--set");
-    auto set = [&](const char* key, const std::optional<std::string>& value, const char* flag) {
-        if (value)
-            params = valueOrThrow(setParameter(params, key, *value), flag);
-    };
-    auto text = [](const std::optional<int>& value) {
-        return value ? std::optional<std::string>(std::to_string(*value)) : std::nullopt;
-    };
-    set("max_steps", text(sources.steps), "--steps");
-    set("episodes", text(sources.episodes), "--episodes");
-    set("seed", sources.seed, "--seed");
-    return valueOrThrow(checkParamsConsistent(params), "");
+void addParamOptions(CLI::App* command, ParamLayers& layers, const char* presetHelp) {
+    command->add_option("--steps", layers.maxSteps, "Step limit of each episode (max_steps)");
+    command->add_option("--episodes", layers.episodes,
+                        "Episodes per run, the Q-table kept between them");
+    if (presetHelp)
+        command->add_option("--preset", layers.preset, presetHelp);
+    command->add_option("--config", layers.configFile,
+                        "JSON file of parameters (and \"preset\", \"rewards\")");
+    command->add_option("--set", layers.settings, "key=value, repeatable (see qnav-cli params)")
+        ->allow_extra_args(false);
+}
+
+SimulationParams resolveParams(const ParamLayers& layers) {
+    return valueOrThrow(layerParams(layers), "");
 }
 
 std::pair<std::uint64_t, std::uint64_t> parseSeedRange(const std::string& text, const char* flag) {

@@ -3,9 +3,10 @@
 // located messages, layering parameters (defaults, preset or scenario, config file, --set,
 // --steps, --episodes, --seed), seed ranges, the bundled mazes/ directory and output directories.
 
+#include "core/config/ParamSources.h"
 #include "core/maze/Maze.h"
 #include "core/maze/MazeJson.h"
-#include "core/runner/SimulationParams.h"
+#include "core/params/SimulationParams.h"
 
 #include <cstdint>
 #include <filesystem>
@@ -14,6 +15,10 @@
 #include <string>
 #include <utility>
 #include <vector>
+
+namespace CLI {
+class App;
+}
 
 namespace qnav::cli {
 
@@ -32,17 +37,17 @@ std::string formatIssueLines(const std::string& file, const Issues& issues,
 Maze mazeOrThrow(const std::string& file, const Result<Maze>& result);
 Maze loadMazeOrThrow(const std::string& file);
 
-/// Where a command's parameters come from, applied in this order over the defaults.
-struct ParamSources {
-    std::string preset;                 ///< a preset or scenario name, or empty
-    std::string config;                 ///< a JSON config file, or empty
-    std::vector<std::string> settings;  ///< key=value
-    std::optional<int> steps;           ///< max_steps
-    std::optional<int> episodes;
-    std::optional<std::string> seed;  ///< as text, parsed by the parameter registry
-};
-/// Throws BadInput naming the option at fault.
-SimulationParams resolveParams(const ParamSources& sources);
+/// What --preset means when a command says nothing of its own.
+inline constexpr const char* kPresetHelp =
+    "Named parameter set or scenario (see qnav-cli presets, qnav-cli scenarios)";
+/// Registers the parameter options of every command that makes runs, read into `layers`:
+/// --steps (each episode's step limit), --episodes, --preset (with the command's own
+/// `presetHelp`; none when null: compare names its sets with --presets), --config and --set,
+/// each meaning the same everywhere. --seed and --seeds differ by command and stay theirs.
+void addParamOptions(CLI::App* command, ParamLayers& layers, const char* presetHelp = kPresetHelp);
+/// The parameters `layers` make (core's layerParams). Throws BadInput naming the option or file
+/// at fault.
+SimulationParams resolveParams(const ParamLayers& layers);
 /// The parameters of `result`, or BadInput "SOURCE: PLACE: message" (the option or file).
 SimulationParams valueOrThrow(Result<SimulationParams> result, const std::string& source);
 

@@ -31,7 +31,9 @@ int runCompareCommand(const CompareOptions& o) {
             throw BadInput("--presets: " + name + " is named twice");
         ComparedSet set;
         set.name = name;
-        set.params = resolveParams({name, {}, o.settings, o.steps, o.episodes, std::nullopt});
+        ParamLayers layers = o.layers;
+        layers.preset = name;
+        set.params = resolveParams(layers);
         if (const Preset* preset = findPreset(name))
             set.title = preset->title;
         else if (const Scenario* scenario = findScenario(name))

@@ -3,6 +3,7 @@
 // `reproduce` (the paper's Figs. 8 to 11 and report.md for one run) and `compare` (parameter sets
 // over the same seeds). Both throw BadInput for bad input.
 
+#include "core/config/ParamSources.h"
 #include "core/experiments/SweepResults.h"
 
 #include <optional>
@@ -13,10 +14,9 @@ namespace qnav::cli {
 
 struct ReproduceOptions {
     std::string maze;  ///< empty: the bundled spiral
-    std::string preset = "paper";
-    std::optional<std::string> seed;  ///< empty: the median run of the context seeds
-    std::optional<int> steps;
-    std::vector<std::string> settings;
+    /// --steps, --episodes, --preset (default paper), --config, --set.
+    ParamLayers layers{.preset = "paper"};
+    std::optional<std::string> seed;      ///< empty: the median run of the context seeds
     std::string contextSeeds = "1..100";  ///< "none" for no context
     int settleWindowSteps = 50;
     double settleThresholdQ = 0.5;
@@ -26,11 +26,9 @@ struct ReproduceOptions {
 
 struct CompareOptions {
     std::string maze;
-    std::vector<std::string> presets;
+    std::vector<std::string> presets;  ///< each set's preset, under `layers`
     std::string seeds;
-    std::optional<int> episodes;
-    std::optional<int> steps;
-    std::vector<std::string> settings;
+    ParamLayers layers;  ///< --steps, --episodes, --config, --set over every set
     unsigned threads = 0;
     std::string out;
 };

@@ -23,10 +23,15 @@ std::string rerunCommand(const ReproduceOptions& o, std::uint64_t seed) {
     std::string command = "qnav-cli reproduce";
     if (!o.maze.empty())
         command += " --maze " + o.maze;
-    command += " --preset " + o.preset + " --seed " + std::to_string(seed);
-    if (o.steps)
-        command += " --steps " + std::to_string(*o.steps);
-    for (const auto& setting : o.settings)
+    const ParamLayers& layers = o.layers;
+    command += " --preset " + layers.preset + " --seed " + std::to_string(seed);
+    if (layers.maxSteps)
+        command += " --steps " + std::to_string(*layers.maxSteps);
+    if (layers.episodes)
+        command += " --episodes " + std::to_string(*layers.episodes);
+    if (!layers.configFile.empty())
+        command += " --config " + layers.configFile.string();
+    for (const auto& setting : layers.settings)
         command += " --set " + setting;
     return "`" + command + "`";
 }
@@ -39,12 +44,11 @@ bool figureCommandsAvailable() {
 
 int runReproduceCommand(const ReproduceOptions& o) {
     // No --maze: the scenario's maze when --preset names a scenario, else the paper's spiral.
-    const Scenario* scenario = findScenario(o.preset);
+    const Scenario* scenario = findScenario(o.layers.preset);
     const std::string bundled = scenario ? scenario->mazeFile : std::string("spiral.json");
     const std::string mazeFile = o.maze.empty() ? bundledMazeFile(bundled).string() : o.maze;
     const Maze maze = loadMazeOrThrow(mazeFile);
-    SimulationParams params =
-        resolveParams({o.preset, {}, o.settings, o.steps, std::nullopt, std::nullopt});
+    SimulationParams params = resolveParams(o.layers);
     if (o.settleWindowSteps < 1)
         throw BadInput("--settle-window: expected at least 1 step");
     if (!(o.settleThresholdQ > 0.0))

@@ -85,7 +85,7 @@ SweepFile sweepFromOptions(const SweepOptions& o) {
     SweepFile file;
     file.spec.mazeFile = o.maze;
     file.spec.maze = loadMazeOrThrow(o.maze);
-    file.spec.params = resolveParams({o.preset, o.config, o.settings, o.steps, o.episodes, {}});
+    file.spec.params = resolveParams(o.layers);
     std::vector<SweepAxis> axes;
     for (const auto& text : o.grid) {
         auto axis = parseSweepAxis(text);
@@ -130,12 +130,7 @@ SweepCommands::SweepCommands(CLI::App& app) {
                      "KEY=A:B:STEP (inclusive) or KEY=v1,v2,...; one to three, repeatable")
         ->allow_extra_args(false);
     sweep_->add_option("--seeds", s.seeds, "Seeds A..B of every cell (default 1..100)");
-    sweep_->add_option("--episodes", s.episodes, "Episodes per run, the Q-table kept");
-    sweep_->add_option("--steps", s.steps, "Step limit of each episode (max_steps)");
-    sweep_->add_option("--preset", s.preset, "Preset or scenario under the grid");
-    sweep_->add_option("--config", s.config, "Config file under the grid");
-    sweep_->add_option("--set", s.settings, "key=value under the grid, repeatable")
-        ->allow_extra_args(false);
+    addParamOptions(sweep_, s.layers, "Preset or scenario under the grid");
     sweep_->add_option("--threads", s.threads, "Worker threads (default: all cores)");
     sweep_->add_option("--out", s.out, "Output directory (created if missing)");
     sweep_->add_option("--shard", s.shard,
@@ -165,9 +160,10 @@ int runSweepCommand(const SweepOptions& o) {
     SweepFile file;
     fs::path dir;
     if (!o.resume.empty()) {
-        const bool others = !o.maze.empty() || !o.grid.empty() || !o.seeds.empty() || o.episodes ||
-                            o.steps || !o.preset.empty() || !o.config.empty() ||
-                            !o.settings.empty() || !o.out.empty() || !o.shard.empty() || o.yes;
+        const ParamLayers& l = o.layers;
+        const bool others = !o.maze.empty() || !o.grid.empty() || !o.seeds.empty() || l.episodes ||
+                            l.maxSteps || !l.preset.empty() || !l.configFile.empty() ||
+                            !l.settings.empty() || !o.out.empty() || !o.shard.empty() || o.yes;
         if (others)
             throw BadInput(
                 "--resume: the sweep's inputs are in its folder; give no other option "

@@ -4,6 +4,8 @@
 //          optionally one shard of it (--shard K/N) for several machines
 //   merge  the shards of one sweep into the same files as the sweep run whole
 
+#include "core/config/ParamSources.h"
+
 #include <CLI/CLI.hpp>
 
 #include <optional>
@@ -16,11 +18,7 @@ struct SweepOptions {
     std::string maze;
     std::vector<std::string> grid;  ///< KEY=A:B:STEP or KEY=v1,v2,...
     std::string seeds;              ///< A..B; empty: 1..100
-    std::optional<int> episodes;
-    std::optional<int> steps;
-    std::string preset;
-    std::string config;
-    std::vector<std::string> settings;
+    ParamLayers layers;  ///< --steps, --episodes, --preset, --config, --set under the grid
     unsigned threads = 0;
     std::string out;
     std::string shard;      ///< "K/N", empty for the whole sweep

@@ -7,6 +7,6 @@ add_library(qnav_config STATIC
   ParamSources.h ParamSources.cpp
   BundledMazes.h BundledMazes.cpp
 )
-target_link_libraries(qnav_config PUBLIC qnav_runner nlohmann_json::nlohmann_json
+target_link_libraries(qnav_config PUBLIC qnav_params nlohmann_json::nlohmann_json
                       PRIVATE qnav_warnings)
 target_compile_definitions(qnav_config PRIVATE QNAV_MAZE_DIR="${QNAV_MAZE_DIR}")

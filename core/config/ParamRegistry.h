@@ -5,7 +5,7 @@
 // in one and not the others.
 
 #include "core/common/Issues.h"
-#include "core/runner/SimulationParams.h"
+#include "core/params/SimulationParams.h"
 
 #include <nlohmann/json.hpp>
 

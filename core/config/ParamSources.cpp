@@ -4,6 +4,7 @@
 #include "core/common/JsonText.h"
 #include "core/config/ParamRegistry.h"
 #include "core/config/Presets.h"
+#include "core/config/Scenarios.h"
 
 namespace qnav {
 
@@ -71,6 +72,39 @@ Result<SimulationParams> checkParamsConsistent(SimulationParams params) {
         return errorAt("", "far_mm must exceed subhealth_mm for the binned encoding");
     if (params.tauMin > params.tau0)
         return errorAt("", "tau_min must not exceed tau0");
+    return params;
+}
+
+Result<SimulationParams> layerParams(const ParamLayers& layers) {
+    SimulationParams params;
+    std::optional<Issue> problem;
+    // Each layer over the last; the first problem, placed inside its source, ends the layering.
+    const auto apply = [&](Result<SimulationParams> layered, const std::string& source) {
+        if (problem)
+            return;
+        if (!layered.ok()) {
+            problem = *layered.firstError();
+            if (!source.empty())
+                problem->place = source + (problem->place.empty() ? "" : ": " + problem->place);
+            return;
+        }
+        params = std::move(*layered);
+    };
+    if (!layers.preset.empty())
+        apply(applyPresetOrScenario(params, layers.preset), "--preset");
+    if (!layers.configFile.empty())
+        apply(applyConfigFile(params, layers.configFile), layers.configFile.string());
+    for (const std::string& setting : layers.settings)
+        apply(applySetting(params, setting), "--set");
+    if (layers.maxSteps)
+        apply(setParameter(params, "max_steps", std::to_string(*layers.maxSteps)), "--steps");
+    if (layers.episodes)
+        apply(setParameter(params, "episodes", std::to_string(*layers.episodes)), "--episodes");
+    if (layers.seed)
+        apply(setParameter(params, "seed", *layers.seed), "--seed");
+    apply(checkParamsConsistent(params), "");
+    if (problem)
+        return Result<SimulationParams>(*problem);
     return params;
 }
 

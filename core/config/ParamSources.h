@@ -1,13 +1,14 @@
 #pragma once
 // Parameter sources layered in order: defaults, then --preset, then --config FILE.json, then each
-// --set key=value. A config file is a JSON object:
+// --set key=value, then the step limit, the episodes and the seed (layerParams, the one
+// implementation qnav and qnav-cli both use). A config file is a JSON object:
 //   { "preset": "paper", "eta": 0.5, "beta": 0.5, ...,
 //     "rewards": { "health": { "123": [0, 1, 5], ... }, "sub_health": { ... } } }
 // Every problem is reported with its place; nothing is half-applied (each function returns new
 // parameters or the error, never half of the change).
 
 #include "core/common/Issues.h"
-#include "core/runner/SimulationParams.h"
+#include "core/params/SimulationParams.h"
 
 #include <nlohmann/json.hpp>
 
@@ -15,6 +16,7 @@
 #include <optional>
 #include <string>
 #include <string_view>
+#include <vector>
 
 namespace qnav {
 
@@ -31,6 +33,21 @@ Result<SimulationParams> applyConfigFile(SimulationParams params,
                                          const std::filesystem::path& path);
 /// `params` with "key=value" applied; errors are placed at the key.
 Result<SimulationParams> applySetting(SimulationParams params, const std::string& assignment);
+/// Where a run's parameters come from, each applied over the ones before, over the defaults.
+struct ParamLayers {
+    std::string preset;                 ///< a preset or classroom scenario name, or empty
+    std::filesystem::path configFile;   ///< a JSON config file, or empty
+    std::vector<std::string> settings;  ///< each "key=value", in order
+    std::optional<int> maxSteps;        ///< the step limit of each episode
+    std::optional<int> episodes;
+    std::optional<std::string> seed;  ///< as text, read by the parameter registry
+};
+/// The parameters `layers` make, checked for consistency, or the first problem. Its place starts
+/// with the source that made it, as both programs name their options: "--preset", the config
+/// file's name, "--set", "--steps", "--episodes", "--seed" (none for a consistency problem); so
+/// errorText() reads "--set: eta: value 1.5 is outside (0, 1]".
+Result<SimulationParams> layerParams(const ParamLayers& layers);
+
 /// `params` if the keys agree with each other (e.g. far_mm > subhealth_mm), which no single key's
 /// bounds can check; else the error.
 Result<SimulationParams> checkParamsConsistent(SimulationParams params);

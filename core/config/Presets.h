@@ -4,7 +4,7 @@
 // shown, combined with --set and written into summary.json as plain parameters.
 
 #include "core/common/Issues.h"
-#include "core/runner/SimulationParams.h"
+#include "core/params/SimulationParams.h"
 
 #include <optional>
 #include <string>

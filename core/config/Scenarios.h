@@ -6,7 +6,7 @@
 
 #include "core/common/Action.h"
 #include "core/common/Issues.h"
-#include "core/runner/SimulationParams.h"
+#include "core/params/SimulationParams.h"
 
 #include <optional>
 #include <string>

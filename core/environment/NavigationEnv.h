@@ -11,6 +11,7 @@
 // agent's choices, in the order the steps of docs/algorithm.md ask for them.
 
 #include "core/common/Action.h"
+#include "core/common/ParamDefaults.h"
 #include "core/common/Rng.h"
 #include "core/maze/Maze.h"
 #include "core/physics/PhysicsWorld.h"
@@ -29,10 +30,10 @@ namespace qnav {
 struct EnvironmentSettings {
     SonarSettings sonar;
     PhysicsSettings physics;
-    double forwardMm = 100.0;   ///< action F (paper: 100 mm)
-    double backwardMm = 100.0;  ///< action B, the protective move (paper: 100 mm)
-    double turnDeg = 15.0;      ///< actions L and R (paper: 15 degrees)
-    int maxSteps = 1000;        ///< steps per episode before it is truncated
+    double forwardMm = defaults::kForwardMm;    ///< action F
+    double backwardMm = defaults::kBackwardMm;  ///< action B, the protective move
+    double turnDeg = defaults::kTurnDeg;        ///< actions L and R
+    int maxSteps = defaults::kMaxSteps;         ///< steps per episode before it is truncated
 };
 
 /// What the robot senses from where it stands.

@@ -4,8 +4,8 @@
 // count.
 
 #include "core/maze/Maze.h"
+#include "core/params/SimulationParams.h"
 #include "core/runner/EpisodeOutcome.h"
-#include "core/runner/SimulationParams.h"
 
 #include <nlohmann/json.hpp>
 

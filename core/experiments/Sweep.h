@@ -11,8 +11,8 @@
 
 #include "core/experiments/SweepGrid.h"
 #include "core/maze/Maze.h"
+#include "core/params/SimulationParams.h"
 #include "core/runner/EpisodeOutcome.h"
-#include "core/runner/SimulationParams.h"
 
 #include <nlohmann/json.hpp>
 

@@ -10,7 +10,7 @@
 //                                                   beta 0.5
 
 #include "core/common/Issues.h"
-#include "core/runner/SimulationParams.h"
+#include "core/params/SimulationParams.h"
 
 #include <cstddef>
 #include <string>

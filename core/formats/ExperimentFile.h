@@ -12,7 +12,7 @@
 #include "core/formats/SavedRun.h"
 #include "core/learning/QTable.h"
 #include "core/maze/Maze.h"
-#include "core/runner/SimulationParams.h"
+#include "core/params/SimulationParams.h"
 
 #include <filesystem>
 #include <optional>

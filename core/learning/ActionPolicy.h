@@ -5,6 +5,7 @@
 
 #include "core/common/Action.h"
 #include "core/common/GroupedDistances.h"
+#include "core/common/ParamDefaults.h"
 #include "core/common/Rng.h"
 
 #include <array>
@@ -45,7 +46,7 @@ enum class ExplorationKind { Boltzmann, EpsilonGreedy };
 struct PolicySettings {
     PolicyKind policy = PolicyKind::Learned;
     ExplorationKind exploration = ExplorationKind::Boltzmann;
-    double epsilon = 0.1;  ///< for epsilon_greedy
+    double epsilon = defaults::kEpsilon;  ///< for epsilon_greedy
 };
 
 /// P(a | s) under the policy: for a learned one from the row Q(s, .), by Boltzmann at

@@ -6,6 +6,7 @@
 // sonar rays or mazes; core/runner feeds it the environment's observations (core/environment).
 
 #include "core/common/GroupedDistances.h"
+#include "core/common/ParamDefaults.h"
 #include "core/common/Rng.h"
 #include "core/learning/ActionPolicy.h"
 #include "core/learning/QTable.h"
@@ -18,18 +19,18 @@ namespace qnav {
 /// Everything the agent is configured with. encoding, farMm and tau0 belong to a learning run:
 /// they act from the next reset() only (the state count, and tau's start, cannot change midway).
 struct AgentSettings {
-    StateEncoding encoding = StateEncoding::Rank;
-    double subHealthMm = 300.0;  ///< sub-health when any distance is below this (paper: 300)
-    double farMm = 1000.0;       ///< binned encoding: mid/far boundary
+    StateEncoding encoding = StateEncoding::Rank;  ///< the paper's rank state
+    double subHealthMm = defaults::kSubHealthMm;   ///< sub-health when any distance is below this
+    double farMm = defaults::kFarMm;               ///< binned encoding: mid/far boundary
     PolicySettings policy;
-    LearnerKind learner = LearnerKind::QLearning;
-    double eta = 0.5;          ///< learning rate
-    double beta = 0.2;         ///< discount factor
-    double tau0 = 0.9;         ///< initial Boltzmann temperature (paper: 0.9)
-    double tauDecay = 0.9;     ///< tau <- max(tau_min, tau * tau_decay) after each learning step
-    double tauMin = 0.8;       ///< temperature floor; 0 is the paper taken literally
-    bool protection = true;    ///< the protective backward move at all
-    double protectMm = 170.0;  ///< back up when any distance is below this (paper: 170)
+    LearnerKind learner = LearnerKind::QLearning;  ///< the paper's
+    double eta = defaults::kEta;                   ///< learning rate
+    double beta = defaults::kBeta;                 ///< discount factor
+    double tau0 = defaults::kTau0;                 ///< initial Boltzmann temperature
+    double tauDecay = defaults::kTauDecay;  ///< tau <- max(tau_min, tau * tau_decay) after learning
+    double tauMin = defaults::kTauMin;      ///< temperature floor; 0 is the paper taken literally
+    bool protection = true;                 ///< the protective backward move at all (the paper's)
+    double protectMm = defaults::kProtectMm;  ///< back up when any distance is below this
     RewardTables rewards = RewardTables::paper();
 };
 

@@ -5,6 +5,7 @@
 // GUI can draw the cones.
 
 #include "core/common/GroupedDistances.h"
+#include "core/common/ParamDefaults.h"
 #include "core/common/Rng.h"
 #include "core/robot/AmigoBot.h"
 #include "core/robot/RayCaster.h"
@@ -17,8 +18,10 @@ namespace qnav {
 inline constexpr int kMaxRaysPerCone = 15;
 
 struct SonarSettings {
-    int raysPerCone = 5;        ///< rays spread evenly across the cone, edges included
-    double noiseSigmaMm = 0.0;  ///< Gaussian noise added to each unit's range
+    int raysPerCone = defaults::kSonarRaysPerCone;  ///< rays spread evenly over the cone, edges in
+    /// Gaussian noise added to each front unit's range: none unless a run asks (a model of the
+    /// sonar alone is noiseless; a run's default is defaults::kSonarNoiseMm).
+    double noiseSigmaMm = 0.0;
     double minRangeMm = 100.0;  ///< readings are clipped to [minRangeMm, maxRangeMm]
     double maxRangeMm = amigo::kSonarMaxRangeMm;
     double fieldOfViewDeg = amigo::kSonarFieldOfViewDeg;

@@ -1,7 +1,6 @@
-# The episode runner: the parameters struct, the step record and history, and the Simulation that
-# runs docs/algorithm.md step by step.
+# The episode runner: the step record and history, and the Simulation that runs
+# docs/algorithm.md step by step, handing each part its share of the run's parameters.
 add_library(qnav_runner STATIC
-  SimulationParams.h
   StepRecord.h
   History.h History.cpp
   EpisodeOutcome.h EpisodeOutcome.cpp
@@ -11,4 +10,4 @@ add_library(qnav_runner STATIC
   StepReplay.h StepReplay.cpp
   StepRecreator.h StepRecreator.cpp
 )
-target_link_libraries(qnav_runner PUBLIC qnav_environment qnav_learning PRIVATE qnav_warnings)
+target_link_libraries(qnav_runner PUBLIC qnav_environment qnav_params PRIVATE qnav_warnings)

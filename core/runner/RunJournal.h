@@ -14,7 +14,7 @@
 
 #include "core/common/Geometry.h"
 #include "core/common/Rng.h"
-#include "core/runner/SimulationParams.h"
+#include "core/params/SimulationParams.h"
 
 #include <cstddef>
 #include <vector>

@@ -16,9 +16,9 @@
 #include "core/environment/NavigationEnv.h"
 #include "core/learning/Agent.h"
 #include "core/maze/Maze.h"
+#include "core/params/SimulationParams.h"
 #include "core/runner/History.h"
 #include "core/runner/RunJournal.h"
-#include "core/runner/SimulationParams.h"
 #include "core/runner/StepRecreator.h"
 
 #include <filesystem>

@@ -2,7 +2,7 @@
 // The state encoders a Q-table file may be read for: one of each encoding, at the defaults.
 
 #include "core/learning/StateEncoder.h"
-#include "core/runner/SimulationParams.h"
+#include "core/params/SimulationParams.h"
 
 #include <array>
 

@@ -31,7 +31,7 @@ mkdir -p "$work"
 
 # The installed GUI opens the bundled spiral with no argument and saves a screenshot.
 QT_QPA_PLATFORM=offscreen HOME="$stage/home" XDG_CONFIG_HOME="$stage/home/.config" \
-  "$usr/bin/qnav" --steps 20 --screenshot "$work/shot.png" >/dev/null 2>&1 ||
+  "$usr/bin/qnav" --decisions 20 --screenshot "$work/shot.png" >/dev/null 2>&1 ||
   fail "installed qnav --screenshot"
 [ "$(head -c 8 "$work/shot.png" | od -An -tx1 | tr -d ' \n')" = "89504e470d0a1a0a" ] ||
   fail "the installed GUI's screenshot is no PNG"

@@ -6,7 +6,7 @@
 #include "core/learning/ActionPolicy.h"
 #include "core/learning/QTable.h"
 #include "core/learning/StateEncoder.h"
-#include "core/runner/SimulationParams.h"
+#include "core/params/SimulationParams.h"
 
 #include <QStringList>
 

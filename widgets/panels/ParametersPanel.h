@@ -6,7 +6,7 @@
 // the field turns red and says why.
 
 #include "core/config/ParamRegistry.h"
-#include "core/runner/SimulationParams.h"
+#include "core/params/SimulationParams.h"
 
 #include <QWidget>
 

@@ -70,7 +70,17 @@ int runGui(int argc, char** argv) {
     parser.addVersionOption();
     parser.addPositionalArgument("maze", "Maze file to open (default: the paper's spiral).",
                                  "[MAZE]");
-    QCommandLineOption steps("steps", "Run N decisions at start (no animation).", "N");
+    QCommandLineOption decisions("decisions", "Make N decisions at start (no animation).", "N");
+    // qnav-cli's --steps is each episode's step limit; the window's old --steps made decisions.
+    QCommandLineOption steps("steps",
+                             "The old name of --decisions (qnav-cli --steps is the step "
+                             "limit of each episode; here use --set max_steps=N).",
+                             "N");
+    QCommandLineOption episodes("episodes", "Episodes of the run, the Q-table kept between them.",
+                                "N");
+    QCommandLineOption config(
+        "config", "JSON file of parameters (and \"preset\", \"rewards\"), as qnav-cli reads it.",
+        "FILE");
     QCommandLineOption screenshot(
         "screenshot", "Save the whole window to FILE (PNG) after --steps, then exit.", "FILE");
     QCommandLineOption set("set", "Set a parameter, key=value (repeatable; see qnav-cli params).",
@@ -98,8 +108,8 @@ int runGui(int argc, char** argv) {
     QCommandLineOption size("size",
                             "Window size for --screenshot, WIDTHxHEIGHT (default 1600x1000).",
                             "WxH", "1600x1000");
-    for (const auto* o :
-         {&steps, &screenshot, &set, &preset, &seed, &size, &speed, &runSeconds, &lang})
+    for (const auto* o : {&decisions, &steps, &screenshot, &set, &preset, &config, &episodes, &seed,
+                          &size, &speed, &runSeconds, &lang})
         parser.addOption(*o);
     if (!parser.parse(QCoreApplication::arguments()))
         return usageError(parser.errorText());
@@ -127,34 +137,41 @@ int runGui(int argc, char** argv) {
                   << QLocale::languageToString(locale.language()).toStdString()
                   << " translation of QNav; the window is in English\n";
 
-    SimulationParams params;
-    // Each source over the last, as qnav-cli layers them; the first problem names its option.
-    auto apply = [&params](Result<SimulationParams> result, const QString& option) {
-        if (!result.ok())
-            return std::optional<QString>((option.isEmpty() ? QString() : option + ": ") +
-                                          QString::fromStdString(result.errorText()));
-        params = std::move(*result);
-        return std::optional<QString>();
-    };
-    std::optional<QString> problem;
-    if (parser.isSet(preset))
-        problem =
-            apply(applyPresetOrScenario(params, parser.value(preset).toStdString()), "--preset");
+    // Each source over the last, as qnav-cli layers them (core's layerParams); the first problem
+    // names its option or file.
+    ParamLayers layers;
+    layers.preset = parser.value(preset).toStdString();
+    layers.configFile = parser.value(config).toStdString();
     for (const QString& assignment : parser.values(set))
-        if (!problem)
-            problem = apply(applySetting(params, assignment.toStdString()), "--set");
-    if (!problem && parser.isSet(seed))
-        problem = apply(applySetting(params, "seed=" + parser.value(seed).toStdString()), "--seed");
-    if (!problem)
-        problem = apply(checkParamsConsistent(params), QString());
+        layers.settings.push_back(assignment.toStdString());
+    std::optional<QString> problem;
+    if (parser.isSet(episodes)) {
+        bool ok = false;
+        layers.episodes = parser.value(episodes).toInt(&ok);
+        if (!ok)
+            problem = "--episodes: expected a whole number, got \"" + parser.value(episodes) + "\"";
+    }
+    if (parser.isSet(seed))
+        layers.seed = parser.value(seed).toStdString();
+    const Result<SimulationParams> layered = layerParams(layers);
+    if (!problem && !layered.ok())
+        problem = QString::fromStdString(layered.errorText());
+    const SimulationParams params = layered.ok() ? *layered : SimulationParams{};
     if (problem)
         return usageError(*problem);
     int stepCount = 0;
-    if (parser.isSet(steps)) {
+    const QCommandLineOption& decisionsGiven = parser.isSet(decisions) ? decisions : steps;
+    if (parser.isSet(decisions) && parser.isSet(steps))
+        return usageError("--steps is the old name of --decisions: give one of them");
+    if (parser.isSet(decisionsGiven)) {
         bool ok = false;
-        stepCount = parser.value(steps).toInt(&ok);
+        const QString name = "--" + decisionsGiven.names().front();
+        stepCount = parser.value(decisionsGiven).toInt(&ok);
         if (!ok || stepCount < 0 || stepCount > 10'000'000)
-            return usageError("--steps: expected a whole number from 0 to 10000000");
+            return usageError(name + ": expected a whole number from 0 to 10000000");
+        if (parser.isSet(steps))
+            std::cerr << "qnav: note: --steps is the old name of --decisions (decisions to make "
+                         "now; qnav-cli's --steps is each episode's step limit)\n";
     }
     int speedIndex = -1;
     if (parser.isSet(speed)) {

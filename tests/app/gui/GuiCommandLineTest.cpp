@@ -49,8 +49,8 @@ class GuiCommandLineTest : public QObject {
     void screenshotAfterStepsIsTheWholeWindow() {
         QTemporaryDir dir;
         const QString shot = dir.filePath("shot.png");
-        const Result r = runQnav(
-            {QStringLiteral(QNAV_MAZE_DIR "/spiral.json"), "--steps", "200", "--screenshot", shot});
+        const Result r = runQnav({QStringLiteral(QNAV_MAZE_DIR "/spiral.json"), "--decisions",
+                                  "200", "--screenshot", shot});
         QCOMPARE(r.exitCode, 0);
         const QImage image(shot);
         QVERIFY(!image.isNull());
@@ -82,7 +82,7 @@ class GuiCommandLineTest : public QObject {
         env.insert("XDG_DATA_HOME", home.filePath("data"));
         process.setProcessEnvironment(env);
         process.start(QStringLiteral(QNAV_GUI_PATH),
-                      {"spiral", "--steps", "20", "--screenshot", home.filePath("shot.png")});
+                      {"spiral", "--decisions", "20", "--screenshot", home.filePath("shot.png")});
         QVERIFY(process.waitForFinished(120'000));
         QCOMPARE(process.exitCode(), 0);
         QVERIFY(!QImage(home.filePath("shot.png")).isNull());
@@ -101,11 +101,38 @@ class GuiCommandLineTest : public QObject {
         QVERIFY2(french.errors.contains("no French translation"), qPrintable(french.errors));
     }
 
+    void theParametersAreLayeredAsQnavCliLayersThem() {
+        // --config and --episodes as in qnav-cli, by the same code: a config file's problem is
+        // placed in the file, a good one runs.
+        QTemporaryDir dir;
+        const QString good = dir.filePath("good.json"), bad = dir.filePath("bad.json");
+        QFile goodFile(good), badFile(bad);
+        QVERIFY(goodFile.open(QIODevice::WriteOnly) && badFile.open(QIODevice::WriteOnly));
+        goodFile.write(R"({"preset": "paper", "eta": 0.3, "max_steps": 40})");
+        badFile.write(R"({"eta": 0.3, "beta": 7})");
+        goodFile.close();
+        badFile.close();
+        const QString shot = dir.filePath("config.png");
+        const Result r = runQnav({"--config", good, "--episodes", "3", "--set", "beta=0.4",
+                                  "--decisions", "30", "--screenshot", shot});
+        QCOMPARE(r.exitCode, 0);
+        QVERIFY(QFileInfo::exists(shot));
+        const Result refused = runQnav({"--config", bad, "--screenshot", dir.filePath("no.png")});
+        QCOMPARE(refused.exitCode, 2);
+        QVERIFY2(refused.errors.contains(bad + ": /beta"), qPrintable(refused.errors));
+        QVERIFY(!QFileInfo::exists(dir.filePath("no.png")));
+        // The window's old --steps still makes decisions, and says it is the old name.
+        const Result old = runQnav({"--steps", "20", "--screenshot", dir.filePath("old.png")});
+        QCOMPARE(old.exitCode, 0);
+        QVERIFY2(old.errors.contains("--steps is the old name of --decisions"),
+                 qPrintable(old.errors));
+    }
+
     void aScenarioNameOpensItsMaze() {
         QTemporaryDir dir;
         const QString shot = dir.filePath("scenario.png");
         const Result r =
-            runQnav({"--preset", "field-test-cones", "--steps", "20", "--screenshot", shot});
+            runQnav({"--preset", "field-test-cones", "--decisions", "20", "--screenshot", shot});
         QCOMPARE(r.exitCode, 0);
         QVERIFY(QFileInfo::exists(shot));
     }
@@ -160,6 +187,10 @@ class GuiCommandLineTest : public QObject {
         QTest::newRow("missing maze")
             << QStringList{"/nonexistent/maze.json"} << "/nonexistent/maze.json";
         QTest::newRow("bad steps") << QStringList{"--steps", "many"} << "--steps";
+        QTest::newRow("bad decisions") << QStringList{"--decisions", "many"} << "--decisions";
+        QTest::newRow("bad episodes") << QStringList{"--episodes", "0"} << "--episodes: episodes";
+        QTest::newRow("missing config")
+            << QStringList{"--config", "/nonexistent/params.json"} << "/nonexistent/params.json";
         QTest::newRow("bad speed") << QStringList{"--speed", "3"} << "--speed: expected";
         QTest::newRow("bad run time") << QStringList{"--run-seconds", "-1"} << "--run-seconds";
         QTest::newRow("unknown language")

@@ -206,6 +206,57 @@ TEST(ParamRegistry, SetAssignments) {
     EXPECT_FALSE(testing::apply(p, applySetting(p, "eta=")).empty());
 }
 
+// Both programs layer their sources with layerParams: each over the last, in one order, and the
+// first problem placed at the source that made it.
+TEST(ParamSources, LayersEachSourceOverTheLastAndPlacesTheFirstProblem) {
+    const auto dir =
+        std::filesystem::temp_directory_path() / ("qnav-layers-" + std::to_string(::getpid()));
+    std::filesystem::create_directories(dir);
+    std::ofstream(dir / "config.json") << R"({"tau_min": 0.2, "eta": 0.4, "beta": 0.3})";
+    ParamLayers layers;
+    layers.preset = "paper-literal";  // tau_min 0, noise 0
+    layers.configFile = dir / "config.json";
+    layers.settings = {"eta=0.6", "eta=0.7"};
+    layers.maxSteps = 250;
+    layers.episodes = 4;
+    layers.seed = "9";
+    const auto layered = layerParams(layers);
+    ASSERT_TRUE(layered.ok()) << layered.errorText();
+    EXPECT_EQ(layered->sonarNoiseMm, 0.0);  // the preset's, untouched since
+    EXPECT_EQ(layered->tauMin, 0.2);        // the config over the preset
+    EXPECT_EQ(layered->beta, 0.3);
+    EXPECT_EQ(layered->eta, 0.7);  // each --set over the config and the last one last
+    EXPECT_EQ(layered->maxSteps, 250);
+    EXPECT_EQ(layered->episodes, 4);
+    EXPECT_EQ(layered->seed, 9u);
+    // Nothing given: the defaults.
+    const auto plain = layerParams({});
+    ASSERT_TRUE(plain.ok());
+    EXPECT_EQ(*plain, SimulationParams{});
+    // The first problem, placed at its source.
+    const auto placed = [&](ParamLayers bad) { return layerParams(bad).errorText(); };
+    ParamLayers bad = layers;
+    bad.preset = "nope";
+    EXPECT_EQ(placed(bad).rfind("--preset: ", 0), 0u) << placed(bad);
+    bad = layers;
+    bad.settings = {"eta=7"};
+    EXPECT_EQ(placed(bad).rfind("--set: eta: ", 0), 0u) << placed(bad);
+    bad = layers;
+    bad.episodes = 0;
+    EXPECT_EQ(placed(bad).rfind("--episodes: episodes: ", 0), 0u) << placed(bad);
+    bad = layers;
+    bad.seed = "-3";
+    EXPECT_EQ(placed(bad).rfind("--seed: seed: ", 0), 0u) << placed(bad);
+    bad = layers;
+    bad.configFile = dir / "missing.json";
+    EXPECT_EQ(placed(bad), (dir / "missing.json").string() + ": no such file");
+    bad = layers;
+    bad.settings = {"tau_min=1"};  // above tau0: each key fine, together not
+    EXPECT_FALSE(placed(bad).empty());
+    EXPECT_NE(placed(bad).find("tau"), std::string::npos) << placed(bad);
+    std::filesystem::remove_all(dir);
+}
+
 TEST(ParamRegistry, ConsistencyChecks) {
     SimulationParams p;
     EXPECT_EQ(testing::apply(p, checkParamsConsistent(p)), "");

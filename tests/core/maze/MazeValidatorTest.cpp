@@ -5,8 +5,8 @@
 #include "core/maze/MazeJson.h"
 #include "core/maze/NarrowPassages.h"
 #include "core/maze/ReachabilityGrid.h"
+#include "core/params/SimulationParams.h"
 #include "core/robot/AmigoBot.h"
-#include "core/runner/SimulationParams.h"
 
 #include <gtest/gtest.h>
 

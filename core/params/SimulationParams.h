@@ -1,0 +1,54 @@
+#pragma once
+// Every parameter of a run in one struct (Gymnasium/mlpack style). Its defaults are those of
+// core/common/ParamDefaults.h, where each is typed once; the runner hands each part its share
+// (core/runner/Simulation.cpp), and the parameter registry (core/config/ParamRegistry.h) names
+// every field for files and the command line.
+
+#include "core/common/ParamDefaults.h"
+#include "core/learning/Agent.h"
+
+#include <cstdint>
+
+namespace qnav {
+
+struct SimulationParams {
+    // Learning (the paper's Section IV.A); the kinds are the agent's defaults (the paper's).
+    double eta = defaults::kEta;            ///< learning rate, 0 < eta <= 1
+    double beta = defaults::kBeta;          ///< discount factor, 0 <= beta <= 1
+    double tau0 = defaults::kTau0;          ///< initial Boltzmann temperature
+    double tauDecay = defaults::kTauDecay;  ///< tau <- max(tau_min, tau * tau_decay)
+    double tauMin = defaults::kTauMin;      ///< temperature floor
+    double epsilon = defaults::kEpsilon;    ///< for exploration = epsilon_greedy
+    ExplorationKind exploration = AgentSettings{}.policy.exploration;
+    LearnerKind learner = AgentSettings{}.learner;
+    PolicyKind policy = AgentSettings{}.policy.policy;
+    StateEncoding encoding = AgentSettings{}.encoding;
+    double farMm = defaults::kFarMm;  ///< binned encoding: mid/far boundary
+
+    // States and rewards (Sections IV.B, IV.C).
+    double protectMm = defaults::kProtectMm;       ///< protective backward move below this distance
+    double subHealthMm = defaults::kSubHealthMm;   ///< sub-health when any distance is below this
+    bool protection = AgentSettings{}.protection;  ///< the protective backward move at all
+    RewardTables rewards = AgentSettings{}.rewards;  ///< the paper's Figs. 5 and 6
+
+    // Actions (Section IV.B).
+    double forwardMm = defaults::kForwardMm;    ///< action F
+    double backwardMm = defaults::kBackwardMm;  ///< the protective move
+    double turnDeg = defaults::kTurnDeg;        ///< actions L and R
+
+    // Sensing and physics (modelling choices the paper does not need to state).
+    double sonarNoiseMm = defaults::kSonarNoiseMm;  ///< Gaussian sigma of each front reading
+    int sonarRays = defaults::kSonarRaysPerCone;    ///< rays per 30 degree cone
+    double driveSpeedMmPerS = defaults::kDriveSpeedMmPerS;
+    double turnSpeedDegPerS = defaults::kTurnSpeedDegPerS;
+    double physicsHz = defaults::kPhysicsHz;  ///< fixed physics sub-steps per second
+
+    // Episodes.
+    int maxSteps = defaults::kMaxSteps;  ///< decision steps per episode (protection moves count)
+    int episodes = defaults::kEpisodes;
+    std::uint64_t seed = defaults::kSeed;
+
+    bool operator==(const SimulationParams&) const = default;
+};
+
+}  // namespace qnav
