@@ -1,5 +1,5 @@
-// An experiment file of a long run (issue 10, point 8: 10^6 recorded steps save in under 64 MB and
-// open in under 2 s): its size, the time to write its text, and the time to open it, which reads
+// An experiment file of a long run (the aim: 10^6 recorded steps save in under 64 MB and open
+// in under 2 s): its size, the time to write its text, and the time to open it, which reads
 // the text and re-creates every step from the run's journal (core/formats/SavedRun.h).
 //
 // Run: build/bin/qnav-bench --benchmark_filter=BM_ExperimentFile  (scripts/bench.sh runs all).

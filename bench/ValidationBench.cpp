@@ -1,4 +1,4 @@
-// How long validation takes on the large mazes of issue 14, generated here (not stored): a grid
+// How long validation takes on large mazes, generated here (not stored): a grid
 // maze of 0.5 m corridors with 38,809 walls (the 38,563-wall file was of this kind) and a
 // 256 x 256 micromouse maze imported at 500 mm cells. Each should validate in well under 2 s:
 // validation is about n log n (NarrowPassages' sparse cell index, ReachabilityGrid's row runs).

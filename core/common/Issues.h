@@ -49,10 +49,6 @@ using Issues = std::vector<Issue>;
 inline Issue errorAt(std::string place, std::string message) {
     return {Issue::Severity::Error, std::move(place), std::move(message)};
 }
-/// A warning at `place`.
-inline Issue warningAt(std::string place, std::string message) {
-    return {Issue::Severity::Warning, std::move(place), std::move(message)};
-}
 
 /// A warning or error whose message is `messageTemplate` with %1, %2... replaced by `arguments`.
 Issue templatedIssue(Issue::Severity severity, std::string place, std::string messageTemplate,

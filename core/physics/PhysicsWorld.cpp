@@ -180,7 +180,7 @@ constexpr double kClearanceSafetyM = 0.01;
 
 }  // namespace
 
-bool PhysicsWorld::moveIsClear(double linearM, double angularRad, double perStep) const {
+bool PhysicsWorld::moveIsClear(double linearM, double angularRad) const {
     // Box2D only integrates a body that has no touching contact (its shell and an obstacle's
     // closer than their two skins, b2_polygonRadius each) and whose continuous collision finds
     // no impact (closer than that again). The contact flags the next move starts from lag one
@@ -210,7 +210,6 @@ bool PhysicsWorld::moveIsClear(double linearM, double angularRad, double perStep
         addBody(start);
         addBody({start.positionM + unitVector(start.headingRad) * linearM, start.headingRad});
     }
-    (void)perStep;
     const double required = kClearanceSafetyM + travelPerSubstep + sagittaM;
     b2DistanceProxy swept;
     swept.Set(cloud.data(), count, impl_->robotSkinM);
@@ -280,7 +279,7 @@ MotionResult PhysicsWorld::move(double linearM, double angularRad,
                  : static_cast<double>(h * commanded) * (h * commanded) < b2_maxTranslationSquared);
     if (settings_.kinematicClearMoves && withinStepLimits) {
         ++counters_.clearanceTests;
-        if (moveIsClear(linearM, angularRad, perStep)) {
+        if (moveIsClear(linearM, angularRad)) {
             // Exactly what b2Island::Solve does to a free body with no gravity, force or
             // damping: c += h * v, a += h * w, in single precision, sub-step by sub-step.
             b2Vec2 c = robot->GetPosition();

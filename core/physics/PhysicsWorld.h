@@ -95,7 +95,7 @@ class PhysicsWorld final : public RayCaster {
     /// True when the body, swept over the whole commanded move from where it is, stays farther
     /// than Box2D's contact and continuous-collision distances (plus one sub-step) from every
     /// obstacle: the move cannot collide, and its Box2D steps would only integrate.
-    bool moveIsClear(double linearM, double angularRad, double perStep) const;
+    bool moveIsClear(double linearM, double angularRad) const;
     PhysicsSettings settings_;
     std::unique_ptr<Impl> impl_;
     mutable PhysicsCounters counters_;

@@ -40,8 +40,6 @@ class StaticShapeIndex {
                 }
     }
 
-    std::size_t shapeCount() const { return shapes_.size(); }
-
   private:
     int cellX(float x) const;
     int cellY(float y) const;

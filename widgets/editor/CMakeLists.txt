@@ -1,4 +1,4 @@
-# The maze editor (issue 4): a maze document with undoable commands, the drawing tools on the maze
+# The maze editor: a maze document with undoable commands, the drawing tools on the maze
 # view, the property and validation panels, templates and imports, and the edit mode that hands
 # the maze to the session. It joins a window through MazeEditor::Hooks, never the window class.
 add_library(qnav_editor STATIC

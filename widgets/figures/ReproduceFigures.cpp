@@ -175,10 +175,4 @@ bool writePaperFigures(const Simulation& simulation, const QString& dir,
     return true;
 }
 
-bool writePaperFigures(const Simulation& simulation, const QString& dir, QString* error) {
-    PaperFigureOptions options;
-    options.report.madeBy = "QNav's File > Export figures";
-    return writePaperFigures(simulation, dir, options, error);
-}
-
 }  // namespace qnav

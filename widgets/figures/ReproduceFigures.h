@@ -31,7 +31,5 @@ struct PaperFigureOptions {
 bool writePaperFigures(const Simulation& simulation, const QString& dir,
                        const PaperFigureOptions& options, QString* error,
                        QStringList* written = nullptr);
-/// The same with default options (the GUI's export).
-bool writePaperFigures(const Simulation& simulation, const QString& dir, QString* error);
 
 }  // namespace qnav

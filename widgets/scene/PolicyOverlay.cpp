@@ -12,6 +12,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <numbers>
 
 namespace qnav {
 
@@ -94,10 +95,10 @@ void GreedyActionArrows::paint(QPainter* painter, const QStyleOptionGraphicsItem
         arc.arcTo(circle, -startDeg, -sweepDeg);
         painter->setBrush(Qt::NoBrush);
         painter->drawPath(arc);
-        const double endRad = (startDeg + sweepDeg) * M_PI / 180.0;
+        const double endRad = degToRad(startDeg + sweepDeg);
         const QPointF tip(r * std::cos(endRad), r * std::sin(endRad));
         // Along the arc at its end: perpendicular to the radius, in the turn's sense.
-        const double along = endRad + side * M_PI / 2;
+        const double along = endRad + side * std::numbers::pi / 2;
         painter->fillPath(arrowHead(tip, along, head), kArrowColor);
     }
 }

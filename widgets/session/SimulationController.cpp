@@ -260,7 +260,7 @@ Pose2 SimulationController::displayPose() const {
         return substepPoses_[substepCursor_ - 1];
     if (!substepPoses_.empty() && substepCursor_ == 0 && hasDecision_) {
         const auto& r = lastDecision_.record;
-        return {{r.xM, r.yM}, r.headingDeg * M_PI / 180.0};
+        return {{r.xM, r.yM}, degToRad(r.headingDeg)};
     }
     return simulation_->robotPose();
 }
@@ -276,8 +276,10 @@ bool SimulationController::decide(bool animate) {
     // long run's journal would grow by one an episode).
     simulation_->beginNextEpisode();
     lastDecisionScan_ = simulation_->currentScan();
-    const StepRecord record = animate ? simulation_->step(recordPose, &lastDecision_)
-                                      : simulation_->step({}, &lastDecision_);
+    if (animate)
+        simulation_->step(recordPose, &lastDecision_);
+    else
+        simulation_->step({}, &lastDecision_);
     hasDecision_ = true;
     ++decisionsThisSecond_;
     if (historyFull()) {
@@ -296,7 +298,6 @@ bool SimulationController::decide(bool animate) {
         if (pausing)
             return false;
     }
-    (void)record;
     return true;
 }
 

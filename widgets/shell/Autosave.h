@@ -1,5 +1,5 @@
 #pragma once
-// Nothing lost on a crash (issue 14, point 4). While QNav runs, the session is written every few
+// Nothing lost on a crash. While QNav runs, the session is written every few
 // seconds of change into the user's data folder (<AppDataLocation>/autosave/session-PID/): the
 // run as an experiment file of version 2 (its inputs plus checkpoints: opening it re-creates every
 // step, core/formats/SavedRun.h) and the maze editor's unsaved edits. Each save is atomic

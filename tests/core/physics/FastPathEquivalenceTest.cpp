@@ -1,4 +1,4 @@
-// The two shortcuts past Box2D's world (issue 12) change nothing: a move that cannot touch
+// The two shortcuts past Box2D's world change nothing: a move that cannot touch
 // anything is integrated without a world step, and sonar rays ask the static shapes on a grid
 // instead of the world's tree. Each is run here beside the plain Box2D path on every bundled maze,
 // decision by decision, and must give the same poses, collisions and ranges to the bit (the issue

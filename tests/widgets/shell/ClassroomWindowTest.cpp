@@ -1,4 +1,4 @@
-// The window as a class sees it on a projector (issue 10, points 3-6): after every kind of reset
+// The window as a class sees it on a projector: after every kind of reset
 // and a scenario load, what is shown belongs to one moment (the robot's sensing at its start
 // pose); replaying a step shows that step in This step, the Q-table, the status bar and a cursor
 // on the charts; N and Space during a replay never make a hidden step; a refused Run says why;

@@ -1,4 +1,4 @@
-// Issue 14, point 4: nothing lost on a crash. This program runs QNav's window in a child process
+// Nothing lost on a crash. This program runs QNav's window in a child process
 // of its own (the same program started with --child-run or --child-edit) that autosaves every
 // 150 ms; the test kills it with SIGKILL, during a run and during editing, then starts a window
 // as QNav starts, accepts the restore offer and finds the run (every step, the Q-table, tau) and

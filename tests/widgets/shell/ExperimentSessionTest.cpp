@@ -1,4 +1,4 @@
-// Issue 10, point 8: an experiment file restores the session as it was saved. Saved at step 500
+// An experiment file restores the session as it was saved. Saved at step 500
 // and opened in another window, the run shows the same history, charts, timeline, Q-table, tau
 // and This step; running 500 more steps gives the same steps.csv bytes as running 1000 without
 // saving; the status bar's numbers (escapes too) and the rear sonar cones are as they were. A

@@ -1,5 +1,5 @@
-// Issue 10, points 1 and 2, on a screen of each size (this replaces the test that only sized the
-// window for a screen): CTest runs this program once per screen of
+// The window fits the screen and no dock is squeezed, on a screen of each size (this replaces the
+// test that only sized the window for a screen): CTest runs this program once per screen of
 // tests/data/screens (the offscreen platform given that screen: QT_QPA_PLATFORM=offscreen:
 // configfile=...). The first window fits the screen; a geometry saved on a larger screen is
 // shrunk to fit; in normal and in presentation mode every visible dock lies on the screen, the

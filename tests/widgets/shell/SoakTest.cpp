@@ -1,4 +1,4 @@
-// A run of hours in the window (issue 22, point 12): the spiral at the fastest speed for
+// A run of hours in the window: the spiral at the fastest speed for
 // QNAV_SOAK_MINUTES minutes (default 60), the window's own history budget (MainWindow's
 // defaults: 160 MB resident, an 8192 MB store that fills after about 35 minutes here). The run
 // must never pause, its resident memory must stay within 256 MB (docs/hardening.md), and once the

@@ -1,4 +1,4 @@
-// Issue 11, part 5: the GUI started in German shows no English. The German catalogue
+// The GUI started in German shows no English. The German catalogue
 // (resources/translations/qnav_de.ts) is complete and keeps every placeholder; then the window in
 // run mode, replay and edit mode, its menus, tool tips, docks, tables and charts, and the dialogs
 // it opens, are read widget by widget, and no text may contain a word that only English uses:
