@@ -33,6 +33,11 @@ struct AgentSettings {
     double protectMm = defaults::kProtectMm;  ///< back up when any distance is below this
     RewardTables rewards = RewardTables::paper();
 };
+/// The agent's defaults, made once: a run's parameters start from them.
+inline const AgentSettings& defaultAgentSettings() {
+    static const AgentSettings settings;
+    return settings;
+}
 
 /// Steps 2-5 for one observation: what the agent saw and what it does.
 struct AgentDecision {

@@ -19,17 +19,17 @@ struct SimulationParams {
     double tauDecay = defaults::kTauDecay;  ///< tau <- max(tau_min, tau * tau_decay)
     double tauMin = defaults::kTauMin;      ///< temperature floor
     double epsilon = defaults::kEpsilon;    ///< for exploration = epsilon_greedy
-    ExplorationKind exploration = AgentSettings{}.policy.exploration;
-    LearnerKind learner = AgentSettings{}.learner;
-    PolicyKind policy = AgentSettings{}.policy.policy;
-    StateEncoding encoding = AgentSettings{}.encoding;
+    ExplorationKind exploration = defaultAgentSettings().policy.exploration;
+    LearnerKind learner = defaultAgentSettings().learner;
+    PolicyKind policy = defaultAgentSettings().policy.policy;
+    StateEncoding encoding = defaultAgentSettings().encoding;
     double farMm = defaults::kFarMm;  ///< binned encoding: mid/far boundary
 
     // States and rewards (Sections IV.B, IV.C).
-    double protectMm = defaults::kProtectMm;       ///< protective backward move below this distance
-    double subHealthMm = defaults::kSubHealthMm;   ///< sub-health when any distance is below this
-    bool protection = AgentSettings{}.protection;  ///< the protective backward move at all
-    RewardTables rewards = AgentSettings{}.rewards;  ///< the paper's Figs. 5 and 6
+    double protectMm = defaults::kProtectMm;      ///< protective backward move below this distance
+    double subHealthMm = defaults::kSubHealthMm;  ///< sub-health when any distance is below this
+    bool protection = defaultAgentSettings().protection;    ///< the protective backward move at all
+    RewardTables rewards = defaultAgentSettings().rewards;  ///< the paper's Figs. 5 and 6
 
     // Actions (Section IV.B).
     double forwardMm = defaults::kForwardMm;    ///< action F
