@@ -7,6 +7,8 @@ QNAV_PACKAGES=(
   libbox2d-dev libeigen3-dev nlohmann-json3-dev libcli11-dev
   libgtest-dev libgmock-dev googletest libbenchmark-dev
   xvfb xauth xdotool fonts-dejavu-core
+  # the sources of the German locale a test makes with localedef (the CLI writes the same bytes in it)
+  locales
   # the installed files: man pages from --help, PNG icons, and the validators the install test runs
   help2man librsvg2-bin desktop-file-utils appstream
   # GNU parallel: scripts/sweep-parallel.sh and its test

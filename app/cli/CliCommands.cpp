@@ -5,6 +5,7 @@
 #include "app/cli/ProgressBar.h"
 #include "app/cli/SweepCommands.h"
 #include "core/common/AtomicFileSet.h"
+#include "core/common/NumberFormat.h"
 #include "core/config/ParamRegistry.h"
 #include "core/config/ParamSources.h"
 #include "core/config/Presets.h"
@@ -231,10 +232,12 @@ int commandGenerate(const GenerateOptions& g) {
             spec.style = SpiralSpec::Style::ConesAndBoxes;
         else
             throw BadInput("--style: expected walls or cones, got \"" + g.style + "\"");
-        if (g.segments < 5 || g.segments > 40)
-            throw BadInput("--segments: expected 5..40");
-        if (!(g.widthMm >= 500 && g.widthMm <= 5000))
-            throw BadInput("--width-mm: expected 500..5000");
+        if (g.segments < kSpiralFewestSegments || g.segments > kSpiralMostSegments)
+            throw BadInput("--segments: expected " + std::to_string(kSpiralFewestSegments) + ".." +
+                           std::to_string(kSpiralMostSegments));
+        if (!(g.widthMm >= kSpiralNarrowestCorridorMm && g.widthMm <= kSpiralWidestCorridorMm))
+            throw BadInput("--width-mm: expected " + formatNumber(kSpiralNarrowestCorridorMm) +
+                           ".." + formatNumber(kSpiralWidestCorridorMm));
         maze = makeSpiral(spec);
     } else if (g.kind == "room") {
         maze = makeOpenRoom({6.0, 5.0}, 1.0, g.seed);

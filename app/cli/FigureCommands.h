@@ -12,10 +12,17 @@
 
 namespace qnav::cli {
 
+/// Layers that start from the paper preset (reproduce's and compare's default).
+inline ParamLayers paperPresetLayers() {
+    ParamLayers layers;
+    layers.preset = "paper";
+    return layers;
+}
+
 struct ReproduceOptions {
     std::string maze;  ///< empty: the bundled spiral
     /// --steps, --episodes, --preset (default paper), --config, --set.
-    ParamLayers layers{.preset = "paper"};
+    ParamLayers layers = paperPresetLayers();
     std::optional<std::string> seed;      ///< empty: the median run of the context seeds
     std::string contextSeeds = "1..100";  ///< "none" for no context
     int settleWindowSteps = 50;

@@ -12,6 +12,7 @@ add_library(qnav_experiments STATIC
   RunAnalysis.h RunAnalysis.cpp
   PaperFigureCsv.h PaperFigureCsv.cpp
   PaperFindings.h PaperFindings.cpp
+  PaperVerdicts.h PaperVerdicts.cpp
   PaperReportMarkdown.h PaperReportMarkdown.cpp
 )
 target_link_libraries(qnav_experiments PUBLIC qnav_formats Threads::Threads PRIVATE qnav_warnings)

@@ -33,8 +33,24 @@ PaperRunContext paperRunContext(const BatchResult& batch, std::size_t runSteps);
 /// smallest such seed on ties): a typical run rather than a lucky one.
 std::uint64_t medianRunSeed(const BatchResult& batch);
 
+/// What it takes for this run to agree with each claim.
+struct PaperClaimCriteria {
+    /// "only 300 learning steps can be obtained" (Fig. 10) and "the Q values converge after 300
+    /// steps": the paper's count, and how far from it a run may be and still be of the same order
+    /// (a factor of 3 either way: 100 to 900 steps).
+    std::size_t paperSteps = 300;
+    double sameOrderFactor = 3.0;
+    /// "after 150 steps, the action of moving backward has rarely appeared" (Fig. 9): the rate of
+    /// backward moves after the split must be at most this fraction of the rate before it.
+    double rarerFraction = 0.5;
+
+    std::size_t fewestSameOrderSteps() const;  ///< 100 for 300 and 3
+    std::size_t mostSameOrderSteps() const;    ///< 900 for 300 and 3
+};
+
 struct PaperReportOptions {
     SettleCriterion settle;
+    PaperClaimCriteria criteria;
     std::size_t backwardSplitStep = 150;  ///< the paper's "after 150 steps"
     std::string mazeFile;                 ///< as the user named it
     std::string seedNote;                 ///< why this seed, e.g. "the median run of seeds 1..100"

@@ -1,5 +1,7 @@
 #include "core/experiments/PaperReportMarkdown.h"
 
+#include "core/experiments/PaperVerdicts.h"
+
 #include "core/common/NumberFormat.h"
 #include "core/config/ParamRegistry.h"
 #include "core/learning/RewardTables.h"
@@ -23,6 +25,22 @@ namespace {
 
 std::string percent(double fraction) {
     return formatFixed(100.0 * fraction, 1) + "%";
+}
+
+double largestReward(const RewardTable& table) {
+    double largest = -INFINITY;
+    for (const auto& row : table)
+        for (double r : row)
+            largest = std::max(largest, r);
+    return largest;
+}
+
+double smallestReward(const RewardTable& table) {
+    double smallest = INFINITY;
+    for (const auto& row : table)
+        for (double r : row)
+            smallest = std::min(smallest, r);
+    return smallest;
 }
 
 }  // namespace
@@ -72,49 +90,37 @@ std::string paperReportMarkdown(const Simulation& simulation, const PaperFinding
                 : "no, not within " + std::to_string(f.steps) + " steps";
     const double rateBefore = f.backward.ratePer100Before();
     const double rateAfter = f.backward.ratePer100After();
-    std::string backwardVerdict;
-    if (f.backward.stepsAfter == 0)
-        backwardVerdict = "cannot tell: the run ended by step " + std::to_string(split);
-    else if (f.backward.before == 0 && f.backward.after == 0)
-        backwardVerdict = "no backward moves at all in this run";
-    else if (rateAfter <= 0.5 * rateBefore)
-        backwardVerdict = "agrees: backing up became rarer";
-    else
-        backwardVerdict = "differs: backing up did not become rarer";
-    std::string settleText, settleVerdict;
-    if (f.qSettleStep) {
+    std::string settleText;
+    if (f.qSettleStep)
         settleText = "settled after step " + std::to_string(*f.qSettleStep);
-        settleVerdict = "agrees";
-    } else {
+    else
         settleText =
             "not settled by the end: the largest " + window + "-step range was still " + finalRange;
-        settleVerdict = "differs for the Q-values (see below)";
-    }
     settleText += "; the greedy policy settled after step " + std::to_string(f.greedySettleStep);
-    std::string smoothVerdict;
-    if (f.backward.stepsAfter < 2)
-        smoothVerdict = "cannot tell: the run ended by step " + std::to_string(split);
-    else if (f.alternationAfter < f.alternationBefore)
-        smoothVerdict = "agrees: less back and forth later";
-    else
-        smoothVerdict = "differs: no less back and forth later";
+    const std::string learningText =
+        f.escape.firstEscapeRunStep
+            ? std::to_string(*f.escape.firstEscapeRunStep) +
+                  " steps to the first escape, counted over the run (" + std::to_string(f.steps) +
+                  " in the run)"
+            : std::to_string(f.steps) + " steps in the run, none of them out";
+    const PaperVerdicts verdict = judgePaperClaims(f, options);
 
     md << "## The paper's claims and this run\n\n"
        << "| the paper says | figure | this run | verdict |\n|---|---|---|---|\n"
        << "| the robot moves out of the spiral maze | Fig. 8 | " << escapeText << " | "
-       << (escaped ? "agrees" : "differs") << " |\n"
-       << "| \"only 300 learning steps can be obtained\" | Fig. 10 | " << f.steps
-       << " steps in the run | " << (escaped ? "same order" : "did not get out") << " |\n"
+       << verdict.escape.text << " |\n"
+       << "| \"only 300 learning steps can be obtained\" | Fig. 10 | " << learningText << " | "
+       << verdict.learningSteps.text << " |\n"
        << "| \"after 150 steps, the action of moving backward has rarely appeared\" | Fig. 9 | "
        << f.backward.before << " backward moves in steps 1 to " << split << " ("
        << formatFixed(rateBefore, 1) << " per 100 steps), " << f.backward.after << " after ("
-       << formatFixed(rateAfter, 1) << " per 100 steps) | " << backwardVerdict << " |\n"
+       << formatFixed(rateAfter, 1) << " per 100 steps) | " << verdict.backward.text << " |\n"
        << "| \"the Q values converge after 300 steps\" | Figs. 10 and 11 | " << settleText << " | "
-       << settleVerdict << " |\n"
+       << verdict.qSettle.text << " |\n"
        << "| early on the robot moves back and forth, later its trajectory is smoother | Fig. 8 "
           "| L-R alternations in "
        << percent(f.alternationBefore) << " of step pairs up to step " << split << ", "
-       << percent(f.alternationAfter) << " after | " << smoothVerdict << " |\n\n";
+       << percent(f.alternationAfter) << " after | " << verdict.smoother.text << " |\n\n";
 
     md << "### Key numbers\n\n| quantity | value |\n|---|---|\n"
        << "| " << keys::kSteps << " | " << f.steps << " |\n"
@@ -145,15 +151,21 @@ std::string paperReportMarkdown(const Simulation& simulation, const PaperFinding
        << " and after; rates are per 100 steps of each part.\n"
        << "- **L-R alternations**: of the pairs of consecutive steps in an episode, those that "
           "are a left turn then a right turn or the other way round: turning back and forth in "
-          "place.\n\n";
+          "place.\n\n"
+       << "### How the verdicts are reached\n\n"
+       << paperCriteriaMarkdown(options) << "\n";
 
     if (!f.qSettleStep)
         md << "Why the Q-values need not settle here: with eta = " << formatNumber(p.eta)
            << " each visit moves Q(s, a) " << formatNumber(100.0 * p.eta)
            << "% of the way to its new target, and the target of the same action in the same "
-              "state jumps with the next observation, between the health reward (Fig. 5, up to "
-              "5) and the sub-health one (Fig. 6, down to -3). The values stay in a band (here "
-           << formatFixed(f.minimumQ, 2) << " to " << formatFixed(f.maximumQ, 2)
+              "state jumps with the next observation, between the health reward ("
+           << (p.rewards == RewardTables::paper() ? "Fig. 5" : "edited") << ", up to "
+           << formatNumber(largestReward(p.rewards.health)) << ") and the sub-health one ("
+           << (p.rewards == RewardTables::paper() ? "Fig. 6" : "edited") << ", down to "
+           << formatNumber(smallestReward(p.rewards.subHealth))
+           << "). The values stay in a band (here " << formatFixed(f.minimumQ, 2) << " to "
+           << formatFixed(f.maximumQ, 2)
            << ") but keep moving within it; what the robot does, the greedy policy, settles much "
               "sooner. The paper's \"converge\" reads its plots by eye over 300 steps.\n\n";
 

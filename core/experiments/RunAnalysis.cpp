@@ -1,5 +1,6 @@
 #include "core/experiments/RunAnalysis.h"
 
+#include "core/learning/QTable.h"
 #include "core/runner/QTableCursor.h"
 
 #include <algorithm>
@@ -127,13 +128,9 @@ namespace {
 /// Greedy action of each state of a row-major table (first on ties).
 void greedyActions(const std::vector<double>& q, std::vector<int>& out) {
     out.resize(q.size() / kLearnedActionCount);
-    for (std::size_t s = 0; s < out.size(); ++s) {
-        int best = 0;
-        for (int a = 1; a < kLearnedActionCount; ++a)
-            if (q[s * kLearnedActionCount + a] > q[s * kLearnedActionCount + best])
-                best = a;
-        out[s] = best;
-    }
+    for (std::size_t s = 0; s < out.size(); ++s)
+        out[s] =
+            firstGreedyActionIndex(QRow(q.data() + s * kLearnedActionCount, kLearnedActionCount));
 }
 
 /// Fed the table before the run (step 0) and then the table after each step.

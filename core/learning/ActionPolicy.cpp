@@ -1,6 +1,7 @@
 #include "core/learning/ActionPolicy.h"
 
 #include "core/common/NameTable.h"
+#include "core/learning/QTable.h"
 
 #include <algorithm>
 #include <cmath>
@@ -10,13 +11,12 @@ namespace qnav {
 namespace {
 /// Equal shares for the entries equal to the row maximum.
 ActionProbabilities greedyShares(std::span<const double, kLearnedActionCount> q) {
-    const double best = std::max({q[0], q[1], q[2]});
     ActionProbabilities p{};
     int ties = 0;
-    for (std::size_t i = 0; i < p.size(); ++i)
-        ties += q[i] == best ? 1 : 0;
-    for (std::size_t i = 0; i < p.size(); ++i)
-        p[i] = q[i] == best ? 1.0 / ties : 0.0;
+    for (Action a : kLearnedActions)
+        ties += isGreedyAction(q, a) ? 1 : 0;
+    for (Action a : kLearnedActions)
+        p[static_cast<std::size_t>(actionIndex(a))] = isGreedyAction(q, a) ? 1.0 / ties : 0.0;
     return p;
 }
 }  // namespace
@@ -25,7 +25,7 @@ ActionProbabilities boltzmannProbabilities(std::span<const double, kLearnedActio
                                            double tau) {
     if (!(tau > 0.0))
         return greedyShares(q);
-    const double best = std::max({q[0], q[1], q[2]});
+    const double best = rowMaximum(q);
     ActionProbabilities p{};
     double sum = 0.0;
     for (std::size_t i = 0; i < p.size(); ++i) {

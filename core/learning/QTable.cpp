@@ -4,9 +4,24 @@
 
 namespace qnav {
 
+double rowMaximum(QRow q) {
+    return std::max({q[0], q[1], q[2]});
+}
+
+bool isGreedyAction(QRow q, Action a) {
+    return q[static_cast<std::size_t>(actionIndex(a))] == rowMaximum(q);
+}
+
+int firstGreedyActionIndex(QRow q) {
+    int best = 0;
+    for (int a = 1; a < kLearnedActionCount; ++a)
+        if (q[static_cast<std::size_t>(a)] > q[static_cast<std::size_t>(best)])
+            best = a;
+    return best;
+}
+
 double QTable::rowMax(int state) const {
-    const auto r = row(state);
-    return std::max({r[0], r[1], r[2]});
+    return rowMaximum(row(state));
 }
 
 void QTable::clear() {

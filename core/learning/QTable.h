@@ -6,6 +6,16 @@
 
 namespace qnav {
 
+/// A row of Q-values, Q(s, L), Q(s, R), Q(s, F): the greedy rule, in one place for the learner's
+/// policies, the analysis and every view that marks the greedy action.
+using QRow = std::span<const double, kLearnedActionCount>;
+/// The row's largest Q-value.
+double rowMaximum(QRow q);
+/// Whether `a` has the row's largest Q-value (on ties, each of the tied actions does).
+bool isGreedyAction(QRow q, Action a);
+/// The greedy action's index in the row, the first on ties (L before R before F).
+int firstGreedyActionIndex(QRow q);
+
 /// Q(s, a) for every state of an encoding and the three learned actions, zero-initialised as the
 /// paper says. Row-major: row s holds Q(s, L), Q(s, R), Q(s, F).
 class QTable {
@@ -16,9 +26,8 @@ class QTable {
     int stateCount() const { return static_cast<int>(values_.size() / kLearnedActionCount); }
     double value(int state, Action a) const { return values_[offset(state, a)]; }
     void setValue(int state, Action a, double q) { values_[offset(state, a)] = q; }
-    std::span<const double, kLearnedActionCount> row(int state) const {
-        return std::span<const double, kLearnedActionCount>(
-            values_.data() + offset(state, Action::Left), kLearnedActionCount);
+    QRow row(int state) const {
+        return QRow(values_.data() + offset(state, Action::Left), kLearnedActionCount);
     }
     double rowMax(int state) const;
     /// All values, row-major, for writers and the GUI.

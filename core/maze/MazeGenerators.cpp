@@ -48,10 +48,14 @@ void addBoxLine(Maze& maze, const Vec2& a, const Vec2& b, const Vec2& outward,
 }  // namespace
 
 Maze makeSpiral(const SpiralSpec& spec) {
-    if (spec.segments < 5)
-        throw std::invalid_argument("a spiral needs at least 5 segments");
-    if (!(spec.corridorWidthM > 0.4))
-        throw std::invalid_argument("corridor width must exceed 0.4 m");
+    if (spec.segments < kSpiralFewestSegments || spec.segments > kSpiralMostSegments)
+        throw std::invalid_argument("a spiral has " + std::to_string(kSpiralFewestSegments) +
+                                    " to " + std::to_string(kSpiralMostSegments) + " segments");
+    const double widthMm = spec.corridorWidthM * 1000.0;
+    if (!(widthMm >= kSpiralNarrowestCorridorMm && widthMm <= kSpiralWidestCorridorMm))
+        throw std::invalid_argument("a spiral's corridor is " +
+                                    std::to_string(int(kSpiralNarrowestCorridorMm)) + " to " +
+                                    std::to_string(int(kSpiralWidestCorridorMm)) + " mm wide");
     const double w = spec.corridorWidthM;
     // Canonical spiral (counter-clockwise, unrotated): vertices start at (0, 0) and head east,
     // north, west, south with lengths 1, 1, 2, 2, ... w; shifted by (-w/2, -w/2) so that the

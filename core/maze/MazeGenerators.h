@@ -10,11 +10,19 @@
 
 namespace qnav {
 
+/// The spirals the generator makes, and so the ranges qnav-cli generate and the editor's template
+/// dialog offer: 5 to 40 wall segments, corridors 450 mm to 5 m wide (a 450 mm corridor is narrower
+/// than the robot and its protection distance: the maze checker warns about it).
+inline constexpr int kSpiralFewestSegments = 5;
+inline constexpr int kSpiralMostSegments = 40;
+inline constexpr double kSpiralNarrowestCorridorMm = 450.0;
+inline constexpr double kSpiralWidestCorridorMm = 5000.0;
+
 struct SpiralSpec {
     /// Wall segments of the square spiral; lengths run 1, 1, 2, 2, 3, 3, ... corridor widths, so
-    /// 8 segments make two turns around the centre. At least 5.
+    /// 8 segments make two turns around the centre. kSpiralFewestSegments to kSpiralMostSegments.
     int segments = 8;
-    double corridorWidthM = 1.1;  ///< centre-to-centre distance of neighbouring walls
+    double corridorWidthM = 1.1;  ///< centre-to-centre distance of neighbouring walls (see above)
     bool clockwise = false;       ///< false: the robot turns left to follow it outwards
     double rotationDeg = 0.0;     ///< the whole maze rotated about the start
     /// Walls: thin segments. ConesAndBoxes: the field test of Fig. 7, inner wall of plastic

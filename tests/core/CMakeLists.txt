@@ -20,5 +20,5 @@ qnav_core_test(test_core_config config/ParamRegistryTest.cpp config/ScenariosTes
 qnav_core_test(test_core_formats formats/StepsCsvReplayTest.cpp formats/GoldenStepsCsvTest.cpp
                formats/QTableFilesTest.cpp formats/ExperimentFileTest.cpp formats/SavedRunTest.cpp)
 qnav_core_test(test_core_experiments experiments/StatisticsTest.cpp experiments/RunAnalysisTest.cpp
-               experiments/PaperReportTest.cpp experiments/ComparisonTest.cpp experiments/BatchTest.cpp
+               experiments/PaperReportTest.cpp experiments/PaperVerdictsTest.cpp experiments/ComparisonTest.cpp experiments/BatchTest.cpp
                experiments/SweepTest.cpp)

@@ -49,9 +49,12 @@ TemplateDialog::TemplateDialog(QWidget* parent)
     roomForm->addRow(tr("Doorway"), room_.door);
     auto* spiral = new QWidget;
     auto* spiralForm = new QFormLayout(spiral);
-    spiral_.turns = count("spiralTurns", 2, 2, 8);
+    // A turn is four segments: the turns whose segments the generator makes.
+    spiral_.turns =
+        count("spiralTurns", 2, (kSpiralFewestSegments + 3) / 4, kSpiralMostSegments / 4);
     spiralForm->addRow(tr("Turns"), spiral_.turns);
-    spiral_.width = millimetres("spiralWidth", 1100, 450, 5000);
+    spiral_.width =
+        millimetres("spiralWidth", 1100, kSpiralNarrowestCorridorMm, kSpiralWidestCorridorMm);
     spiralForm->addRow(tr("Corridor width"), spiral_.width);
     spiral_.clockwise = new QCheckBox(tr("Clockwise"));
     spiral_.clockwise->setObjectName("spiralClockwise");

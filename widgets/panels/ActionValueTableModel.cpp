@@ -52,7 +52,7 @@ QColor ActionValueTableModel::heatColor(double value, double scale) {
 bool ActionValueTableModel::isGreedy(int row, int column) const {
     if (column < QLeft || column > QForward)
         return false;
-    return snapshot_.q.value(row, static_cast<Action>(column)) == snapshot_.q.rowMax(row);
+    return isGreedyAction(snapshot_.q.row(row), static_cast<Action>(column));
 }
 
 QVariant ActionValueTableModel::data(const QModelIndex& index, int role) const {

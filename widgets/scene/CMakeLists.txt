@@ -8,5 +8,5 @@ add_library(qnav_scene STATIC
   MazeScene.h MazeScene.cpp
   MazeView.h MazeView.cpp
 )
-target_link_libraries(qnav_scene PUBLIC qnav_maze qnav_robot qnav_text Qt6::Widgets
+target_link_libraries(qnav_scene PUBLIC qnav_maze qnav_robot qnav_learning qnav_text Qt6::Widgets
                       PRIVATE qnav_warnings)

@@ -1,5 +1,6 @@
 #include "widgets/scene/PolicyOverlay.h"
 
+#include "core/learning/QTable.h"
 #include "core/robot/AmigoBot.h"
 #include "widgets/scene/RobotItem.h"
 #include "widgets/text/ValueText.h"
@@ -43,8 +44,7 @@ QPainterPath arrowHead(QPointF tip, double directionRad, double size) {
 }  // namespace
 
 bool PolicyOverlayValues::isGreedy(Action action) const {
-    const double best = *std::max_element(q.begin(), q.end());
-    return q[static_cast<std::size_t>(actionIndex(action))] == best;
+    return isGreedyAction(q, action);
 }
 
 GreedyActionArrows::GreedyActionArrows(RobotItem* robot) : QGraphicsItem(robot) {

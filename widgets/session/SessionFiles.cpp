@@ -6,6 +6,7 @@
 #include "core/formats/QTableFiles.h"
 #include "core/formats/StepsCsv.h"
 #include "core/maze/MazeJson.h"
+#include "widgets/session/SettingsKeys.h"
 #include "widgets/session/SimulationController.h"
 
 #include <QDir>
@@ -94,7 +95,7 @@ bool SessionFiles::fail(const QString& title, const QString& message, QString* e
 }
 
 QStringList SessionFiles::recentMazes() const {
-    return QSettings().value("recentMazes").toStringList();
+    return QSettings().value(settings_keys::kRecentMazes).toStringList();
 }
 
 void SessionFiles::setReplaceMazeGuard(std::function<bool()> guard) {
@@ -145,8 +146,8 @@ void SessionFiles::rememberMaze(const QString& path) {
     while (recent.size() > kMaxRecent)
         recent.removeLast();
     QSettings settings;
-    settings.setValue("recentMazes", recent);
-    settings.setValue("lastMaze", absolute);
+    settings.setValue(settings_keys::kRecentMazes, recent);
+    settings.setValue(settings_keys::kLastMaze, absolute);
     emit recentMazesChanged();
 }
 
@@ -338,9 +339,9 @@ bool SessionFiles::importQTable(const QString& path, QString* error, bool quiet)
 }
 
 void SessionFiles::chooseAndOpenMaze() {
-    const QString path = QFileDialog::getOpenFileName(dialogParent_, tr("Open maze"),
-                                                      QSettings().value("lastMaze").toString(),
-                                                      tr("QNav mazes (*.json);;All files (*)"));
+    const QString path = QFileDialog::getOpenFileName(
+        dialogParent_, tr("Open maze"), QSettings().value(settings_keys::kLastMaze).toString(),
+        tr("QNav mazes (*.json);;All files (*)"));
     if (!path.isEmpty())
         openMazeAfterConfirm(path);
 }

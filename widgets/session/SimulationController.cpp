@@ -2,6 +2,8 @@
 
 #include "core/runner/StepReplay.h"
 
+#include <QStringList>
+
 #include <algorithm>
 #include <cmath>
 
@@ -17,6 +19,23 @@ QString SimulationController::speedLabel(int index) {
     if (s == 0.0)
         return tr("as fast as possible");
     return tr("%L1\u00D7 real time").arg(s);
+}
+
+QString SimulationController::speedChoicesText() {
+    QStringList multiples;
+    for (double s : speeds())
+        if (s != 0.0)
+            multiples << QString::number(s);
+    return multiples.join(", ") + " or max";
+}
+
+int SimulationController::speedIndexOf(const QString& text) {
+    bool isNumber = false;
+    const double number = text.toDouble(&isNumber);
+    for (std::size_t i = 0; i < speeds().size(); ++i)
+        if (speeds()[i] == 0.0 ? text == "max" : (isNumber && number == speeds()[i]))
+            return static_cast<int>(i);
+    return -1;
 }
 
 SimulationController::SimulationController(QObject* parent) : QObject(parent) {

@@ -26,6 +26,10 @@ class SimulationController : public QObject {
     /// Playback speeds as multiples of real time; the last is "as fast as possible".
     static const std::vector<double>& speeds();
     static QString speedLabel(int index);
+    /// The speeds as the command line takes them: "0.25, 0.5, 1, 2, 5, 10, 50 or max".
+    static QString speedChoicesText();
+    /// The index in speeds() of a speed written as speedChoicesText() says, or -1.
+    static int speedIndexOf(const QString& text);
     static constexpr int kFrameIntervalMs = 16;
     /// The simulation's share of a frame. The rest is left for the views to update and the maze
     /// view to repaint (about 1 and 5 ms measured), so that no event holds the GUI thread for a

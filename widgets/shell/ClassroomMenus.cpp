@@ -7,6 +7,7 @@
 #include "widgets/panels/ScenarioPanel.h"
 #include "widgets/session/ParameterEditing.h"
 #include "widgets/session/SessionFiles.h"
+#include "widgets/session/SettingsKeys.h"
 #include "widgets/session/SimulationController.h"
 #include "widgets/shell/BundledMazes.h"
 
@@ -79,12 +80,13 @@ QString ClassroomMenus::exportStartFolder(const QString& remembered) {
 
 void ClassroomMenus::chooseDirectoryAndExport() {
     QSettings settings;
-    const QString start = exportStartFolder(settings.value("exportFiguresDir").toString());
+    const QString start =
+        exportStartFolder(settings.value(settings_keys::kExportFiguresDir).toString());
     const QString dir = QFileDialog::getExistingDirectory(
         hooks_.window, QObject::tr("Export the paper's figures into"), start);
     if (dir.isEmpty())
         return;
-    settings.setValue("exportFiguresDir", dir);
+    settings.setValue(settings_keys::kExportFiguresDir, dir);
     QString error;
     if (!exportPaperFigures(dir, &error)) {
         QMessageBox::warning(hooks_.window, QObject::tr("Cannot export the figures"), error);

@@ -7,6 +7,7 @@
 #include "widgets/session/AppIdentity.h"
 #include "widgets/session/ParameterEditing.h"
 #include "widgets/session/SessionFiles.h"
+#include "widgets/session/SettingsKeys.h"
 #include "widgets/session/SimulationController.h"
 #include "widgets/shell/Autosave.h"
 #include "widgets/shell/BundledMazes.h"
@@ -82,7 +83,7 @@ int runGui(int argc, char** argv) {
         "config", "JSON file of parameters (and \"preset\", \"rewards\"), as qnav-cli reads it.",
         "FILE");
     QCommandLineOption screenshot(
-        "screenshot", "Save the whole window to FILE (PNG) after --steps, then exit.", "FILE");
+        "screenshot", "Save the whole window to FILE (PNG) after --decisions, then exit.", "FILE");
     QCommandLineOption set("set", "Set a parameter, key=value (repeatable; see qnav-cli params).",
                            "key=value");
     QCommandLineOption preset(
@@ -92,12 +93,13 @@ int runGui(int argc, char** argv) {
         "NAME");
     QCommandLineOption seed("seed", "Seed of the run.", "N");
     QCommandLineOption speed("speed",
-                             "Speed: a multiple of real AmigoBot time (0.25, 0.5, 1, 2, 5, 10, "
-                             "50) or max (as fast as possible).",
+                             "Speed: a multiple of real AmigoBot time, " +
+                                 SimulationController::speedChoicesText() +
+                                 " (as fast as possible).",
                              "SPEED");
     QCommandLineOption runSeconds(
         "run-seconds",
-        "After --steps, press Run and let the window run live for S seconds (then, with "
+        "After --decisions, press Run and let the window run live for S seconds (then, with "
         "--screenshot, pause and save it).",
         "S");
     QCommandLineOption lang(
@@ -176,15 +178,10 @@ int runGui(int argc, char** argv) {
     int speedIndex = -1;
     if (parser.isSet(speed)) {
         const QString wanted = parser.value(speed);
-        bool isNumber = false;
-        const double number = wanted.toDouble(&isNumber);
-        const auto& values = SimulationController::speeds();
-        for (std::size_t i = 0; i < values.size(); ++i)
-            if (values[i] == 0.0 ? wanted == "max" : (isNumber && number == values[i]))
-                speedIndex = static_cast<int>(i);
+        speedIndex = SimulationController::speedIndexOf(wanted);
         if (speedIndex < 0)
-            return usageError("--speed: expected 0.25, 0.5, 1, 2, 5, 10, 50 or max, got \"" +
-                              wanted + "\"");
+            return usageError("--speed: expected " + SimulationController::speedChoicesText() +
+                              ", got \"" + wanted + "\"");
     }
     double liveSeconds = 0.0;
     if (parser.isSet(runSeconds)) {
@@ -220,7 +217,7 @@ int runGui(int argc, char** argv) {
         }
     if (mazePath.isEmpty() && !takeScreenshot) {
         // Where the user left off, if that file is still there.
-        const QString last = QSettings().value("lastMaze").toString();
+        const QString last = QSettings().value(settings_keys::kLastMaze).toString();
         if (!last.isEmpty() && QFileInfo::exists(last))
             mazePath = last;
     }
@@ -267,17 +264,18 @@ int runGui(int argc, char** argv) {
         const std::size_t stepsBefore = window.controller()->simulation().history().size();
         QElapsedTimer clock;
         clock.start();
-        QObject::connect(
-            &window, &MainWindow::liveRunEnded, &window, [&window, stepsBefore, clock] {
-                // What the run did live, for the speed table of docs/speed.md (scripts/bench.sh).
-                const auto& history = window.controller()->simulation().history();
-                const double seconds = static_cast<double>(clock.elapsed()) / 1000.0;
-                const auto decisions = static_cast<double>(history.size() - stepsBefore);
-                std::cout << "qnav: " << history.size() - stepsBefore << " decisions in " << seconds
-                          << " s live (" << static_cast<long long>(decisions / seconds)
-                          << " per second), " << history.episodes().size() << " episodes"
-                          << std::endl;
-            });
+        QObject::connect(&window, &MainWindow::liveRunEnded, &window,
+                         [&window, stepsBefore, clock] {
+                             // What the run did live, for the speed table of docs/speed.md
+                             // (scripts/bench.sh).
+                             const auto& history = window.controller()->simulation().history();
+                             const double seconds = static_cast<double>(clock.elapsed()) / 1000.0;
+                             const auto made = static_cast<double>(history.size() - stepsBefore);
+                             std::cout << "qnav: " << history.size() - stepsBefore
+                                       << " decisions in " << seconds << " s live ("
+                                       << static_cast<long long>(made / seconds) << " per second), "
+                                       << history.episodes().size() << " episodes" << std::endl;
+                         });
         window.runLiveFor(liveSeconds);
         if (takeScreenshot) {
             // Until the time is up, or the window is closed (which ends every event loop).

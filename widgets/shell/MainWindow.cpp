@@ -13,6 +13,7 @@
 #include "widgets/session/LiveView.h"
 #include "widgets/session/ParameterEditing.h"
 #include "widgets/session/SessionFiles.h"
+#include "widgets/session/SettingsKeys.h"
 #include "widgets/session/SimulationController.h"
 #include "widgets/shell/ClassroomMenus.h"
 #include "widgets/shell/ExperimentsMenu.h"
@@ -412,26 +413,28 @@ void MainWindow::restoreSettings() {
     resize(1500, 950);
     const QScreen* screen = this->screen() ? this->screen() : QGuiApplication::primaryScreen();
     const QSize available = screen ? screen->availableGeometry().size() : QSize(1500, 950);
-    const bool restored = restoreGeometry(settings.value("geometry").toByteArray());
+    const bool restored = restoreGeometry(settings.value(settings_keys::kGeometry).toByteArray());
     // A layout saved on a larger screen does not fit this one: lay the docks out afresh.
     const bool fits = restored && frameGeometry().width() <= available.width() &&
                       frameGeometry().height() <= available.height();
-    if (!fits || !restoreState(settings.value("windowState").toByteArray()))
+    if (!fits || !restoreState(settings.value(settings_keys::kWindowState).toByteArray()))
         arrangeDocksFor(available);
     fitToScreen();
     // "As fast as possible" is a choice for one run, not a way to start the next session.
     const int fastest = static_cast<int>(SimulationController::speeds().size()) - 1;
-    controller_->setSpeedIndex(
-        std::min(settings.value("speed", controller_->speedIndex()).toInt(), fastest - 1));
+    controller_->setSpeedIndex(std::min(
+        settings.value(settings_keys::kSpeed, controller_->speedIndex()).toInt(), fastest - 1));
     // The run's history keeps at most this much in memory (the rest in a file of the cache
     // folder, read back when asked for): an hour at full speed stays within the window's budget.
     const qlonglong historyMb = std::clamp<qlonglong>(
-        settings.value("historyMemoryMB", kDefaultHistoryMemoryMB).toLongLong(), 0, 1 << 20);
+        settings.value(settings_keys::kHistoryMemoryMb, kDefaultHistoryMemoryMB).toLongLong(), 0,
+        1 << 20);
     QString cache = QStandardPaths::writableLocation(QStandardPaths::CacheLocation);
     if (cache.isEmpty() || !QDir().mkpath(cache))
         cache = QDir::tempPath();
     const qlonglong storeMb = std::clamp<qlonglong>(
-        settings.value("historyStoreMB", kDefaultHistoryStoreMB).toLongLong(), 1, 1 << 26);
+        settings.value(settings_keys::kHistoryStoreMb, kDefaultHistoryStoreMB).toLongLong(), 1,
+        1 << 26);
     controller_->setHistoryMemoryBudget(static_cast<std::size_t>(historyMb) << 20, cache,
                                         static_cast<std::size_t>(storeMb) << 20);
 }
@@ -466,9 +469,9 @@ void MainWindow::closeEvent(QCloseEvent* event) {
     }
     closedWithNothingUnsaved_ = true;
     QSettings settings;
-    settings.setValue("geometry", saveGeometry());
-    settings.setValue("windowState", saveState());
-    settings.setValue("speed", controller_->speedIndex());
+    settings.setValue(settings_keys::kGeometry, saveGeometry());
+    settings.setValue(settings_keys::kWindowState, saveState());
+    settings.setValue(settings_keys::kSpeed, controller_->speedIndex());
     controller_->pause();
     event->accept();
 }

@@ -104,15 +104,35 @@ TEST_F(ClassroomCli, ReproduceIsByteIdenticalForTheSameSeedAndTakesItsOptions) {
     EXPECT_NE(readFile(a / "fig10_q_history.csv").find(",largest_q_range_30\n"), std::string::npos);
 }
 
-// The GUI follows the user's locale ("0,5"); the CLI's files never do: a German LANG gives the
+/// The environment of a German locale that the C library really uses, whatever locales the
+/// machine has generated: localedef makes de_DE.UTF-8 into `dir` from the sources of Debian's
+/// `locales` package (scripts/deps.sh installs it) and LOCPATH points there. Empty when it cannot.
+std::string germanLocaleEnvironment(const fs::path& dir) {
+    fs::create_directories(dir);
+    const std::string made = testing::shellQuoted((dir / "de_DE.UTF-8").string());
+    if (std::system(("localedef -i de_DE -f UTF-8 " + made + " >/dev/null 2>&1").c_str()) != 0)
+        return {};
+    return "LOCPATH=" + testing::shellQuoted(dir.string()) + " LANG=de_DE.UTF-8 LC_ALL=de_DE.UTF-8";
+}
+
+// The GUI follows the user's locale ("0,5"); the CLI's files never do: a German locale gives the
 // same bytes, tick labels included, as the C locale.
 TEST_F(ClassroomCli, ReproduceWritesTheSameBytesInAGermanLocale) {
     SKIP_WITHOUT_FIGURES();
+    const std::string germanLocale = germanLocaleEnvironment(fresh("locales"));
+    ASSERT_FALSE(germanLocale.empty()) << "localedef could not make de_DE.UTF-8";
+    // The locale is real: the C library writes a decimal comma in it.
+    const fs::path probe = fresh("decimal-point");
+    ASSERT_EQ(std::system(("env " + germanLocale + " locale -k decimal_point >" +
+                           testing::shellQuoted(probe.string()) + " 2>&1")
+                              .c_str()),
+              0);
+    ASSERT_EQ(readFile(probe), "decimal_point=\",\"\n");
     const fs::path c = fresh("c-locale"), german = fresh("german-locale");
     // 30 steps: Q-values within about 1 of 0, so the axis ticks have decimals.
     const std::string args = "reproduce --seed 4 --steps 30 --context-seeds none --out ";
     ASSERT_EQ(cli(args + "'" + c.string() + "'", "LANG=C LC_ALL=C").status, 0);
-    const Result r = cli(args + "'" + german.string() + "'", "LANG=de_DE.UTF-8 LC_ALL=de_DE.UTF-8");
+    const Result r = cli(args + "'" + german.string() + "'", germanLocale);
     ASSERT_EQ(r.status, 0) << r.err;
     for (const char* file : {"report.md", "fig8_trajectory.csv", "fig9_actions.csv",
                              "fig9_actions.svg", "fig10_q_history.svg", "fig11_q_states.svg"})

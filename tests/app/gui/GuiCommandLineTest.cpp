@@ -5,6 +5,7 @@
 #include <QFile>
 #include <QImage>
 #include <QProcess>
+#include <QRegularExpression>
 #include <QTemporaryDir>
 #include <QtTest>
 
@@ -13,6 +14,7 @@ namespace {
 struct Result {
     int exitCode = -1;
     QString errors;
+    QString output;
 };
 
 Result runQnav(const QStringList& arguments) {
@@ -27,7 +29,8 @@ Result runQnav(const QStringList& arguments) {
     if (!process.waitForFinished(120'000))
         return {};
     return {process.exitStatus() == QProcess::NormalExit ? process.exitCode() : -1,
-            QString::fromUtf8(process.readAllStandardError())};
+            QString::fromUtf8(process.readAllStandardError()),
+            QString::fromUtf8(process.readAllStandardOutput())};
 }
 
 /// The CPU time process `pid` has used, in clock ticks (utime + stime of /proc/PID/stat), or -1.
@@ -144,6 +147,11 @@ class GuiCommandLineTest : public QObject {
                                   "--screenshot", shot});
         QCOMPARE(r.exitCode, 0);
         QVERIFY(QFileInfo::exists(shot));
+        // "qnav: N decisions in T s live (...)": thousands, read from what the run says it made.
+        const QRegularExpressionMatch said =
+            QRegularExpression("qnav: (\\d+) decisions in").match(r.output);
+        QVERIFY2(said.hasMatch(), qPrintable(r.output));
+        QVERIFY2(said.captured(1).toLongLong() >= 1000, qPrintable(said.captured(0)));
     }
 
     void runSecondsWithoutAScreenshotPausesAndLeavesTheWindowOpen() {

@@ -1,15 +1,17 @@
-// The parameter panel: edits reach the parameters, bad text is refused, every key has an editor,
+// The parameter panel: every key's editor changes that key and no other, bad text is refused,
 // and the preset box names the preset in use.
 #include "core/config/ParamRegistry.h"
 #include "core/config/Presets.h"
 #include "widgets/panels/ParametersPanel.h"
 
+#include <QCheckBox>
 #include <QComboBox>
 #include <QDoubleSpinBox>
 #include <QLabel>
 #include <QLineEdit>
 #include <QPushButton>
 #include <QSignalSpy>
+#include <QSpinBox>
 #include "tests/support/ResultChecks.h"
 
 #include <QtTest>
@@ -46,6 +48,45 @@ class ParametersPanelTest : public QObject {
             QVERIFY2(panel.editorFor(spec.key), spec.key.c_str());
             QVERIFY2(!panel.editorFor(spec.key)->toolTip().isEmpty(), spec.key.c_str());
         }
+    }
+
+    void everyKeysEditorChangesThatKeyAndNoOther() {
+        // Each registry key in turn, through its own editor, to a value other than the one shown:
+        // the panel's parameters change in that key (read by the registry's getter) and no other.
+        ParametersPanel panel;
+        int edited = 0;
+        for (const ParamSpec& spec : parameterSpecs()) {
+            const SimulationParams before = panel.params();
+            QWidget* editor = panel.editorFor(spec.key);
+            QVERIFY2(editor, spec.key.c_str());
+            if (auto* real = qobject_cast<QDoubleSpinBox*>(editor)) {
+                const double step = real->singleStep();
+                real->setValue(real->value() + step <= real->maximum() ? real->value() + step
+                                                                       : real->value() - step);
+            } else if (auto* whole = qobject_cast<QSpinBox*>(editor)) {
+                whole->setValue(whole->value() < whole->maximum() ? whole->value() + 1
+                                                                  : whole->value() - 1);
+            } else if (auto* line = qobject_cast<QLineEdit*>(editor)) {
+                line->setText(QString::number(line->text().toULongLong() + 1));
+                emit line->editingFinished();
+            } else if (auto* choice = qobject_cast<QComboBox*>(editor)) {
+                QVERIFY2(choice->count() > 1, spec.key.c_str());
+                choice->setCurrentIndex((choice->currentIndex() + 1) % choice->count());
+            } else if (auto* check = qobject_cast<QCheckBox*>(editor)) {
+                check->toggle();
+            } else {
+                QFAIL(("no known editor for " + spec.key).c_str());
+            }
+            const SimulationParams after = panel.params();
+            QVERIFY2(spec.get(after) != spec.get(before),
+                     (spec.key + " stayed " + spec.get(before)).c_str());
+            for (const ParamSpec& other : parameterSpecs())
+                if (other.key != spec.key)
+                    QVERIFY2(other.get(after) == other.get(before),
+                             (spec.key + "'s editor changed " + other.key).c_str());
+            ++edited;
+        }
+        QCOMPARE(edited, static_cast<int>(parameterSpecs().size()));
     }
 
     void thePresetBoxNamesThePresetInUseOrSaysCustom() {

@@ -7,6 +7,7 @@
 // elided; leaving presentation mode gives back the layout it found.
 #include "tests/widgets/TestSupport.h"
 #include "widgets/session/SessionFiles.h"
+#include "widgets/session/SettingsKeys.h"
 #include "widgets/session/SimulationController.h"
 #include "widgets/shell/MainWindow.h"
 #include "widgets/shell/PresentationMode.h"
@@ -148,8 +149,8 @@ class ScreenFitTest : public QObject {
             MainWindow big;
             big.show();
             big.resize(3000, 2000);  // a 4K monitor's window
-            QSettings().setValue("geometry", big.saveGeometry());
-            QSettings().setValue("windowState", big.saveState());
+            QSettings().setValue(settings_keys::kGeometry, big.saveGeometry());
+            QSettings().setValue(settings_keys::kWindowState, big.saveState());
         }
         MainWindow window;
         QVERIFY(window.files()->openMaze(QString(QNAV_MAZE_DIR) + "/spiral.json", nullptr, true));
