@@ -14,12 +14,26 @@ set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
 option(QNAV_BUILD_GUI "Build the Qt GUI and widgets" ON)
 option(QNAV_BUILD_TESTS "Build the tests" ON)
 option(QNAV_BUILD_BENCHMARKS "Build the Google Benchmark programs" ON)
+# The heavy headers parsed once per kind of target (cmake/QNavPrecompiledHeaders.cmake); with
+# -Winvalid-pch, a header a target cannot use is a warning rather than a silent full parse.
+option(QNAV_PRECOMPILED_HEADERS "Precompile the heavy headers once per kind of target" ON)
 # Sanitizers for every target, as -fsanitize takes them: "address,undefined" or "thread"
 # (scripts/build.sh --sanitize LIST builds with them in a folder of its own).
 set(QNAV_SANITIZE "" CACHE STRING "Sanitizers for every target, e.g. address,undefined or thread")
 # The fuzz targets of tests/fuzz with libFuzzer (clang only; scripts/fuzz.sh). Off: they are built
 # with a plain main that runs them over their corpus, as a test.
 option(QNAV_FUZZ "Build the fuzz targets with libFuzzer (needs clang's -fsanitize=fuzzer)" OFF)
+
+# LLVM's linker where it is installed (scripts/deps.sh installs it): it links a widget test
+# program in 0.8 s where GNU ld takes 4.1 s, and a build links some sixty programs.
+option(QNAV_USE_LLD "Link with lld when the compiler can" ON)
+if(QNAV_USE_LLD)
+  include(CheckLinkerFlag)
+  check_linker_flag(CXX -fuse-ld=lld QNAV_HAVE_LLD)
+  if(QNAV_HAVE_LLD)
+    add_link_options(-fuse-ld=lld)
+  endif()
+endif()
 
 if(QNAV_SANITIZE)
   # Every report stops the program, so that a test with one fails; frame pointers for readable
@@ -50,7 +64,15 @@ endif()
 # Warnings for our own targets only (not for the imported libraries).
 add_library(qnav_warnings INTERFACE)
 target_compile_options(qnav_warnings INTERFACE -Wall -Wextra -Wpedantic -Wshadow -Wconversion
-                       -Wno-sign-conversion)
+                       -Wno-sign-conversion $<$<BOOL:${QNAV_PRECOMPILED_HEADERS}>:-Winvalid-pch>)
+# Through a precompiled header GCC 12 no longer treats the C++ library's inlined std::string
+# copies as system code and reports its known false "array bounds" and "string overflow"
+# warnings in them, in every file that joins two strings; our own code keeps these warnings in
+# a build without precompiled headers.
+if(QNAV_PRECOMPILED_HEADERS AND CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+  target_compile_options(qnav_warnings INTERFACE -Wno-array-bounds -Wno-stringop-overflow
+                         -Wno-stringop-overread)
+endif()
 
 find_package(box2d 2.4 REQUIRED)
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
@@ -97,3 +119,6 @@ if(QNAV_BUILD_BENCHMARKS)
   find_package(benchmark REQUIRED)
   add_subdirectory(bench)
 endif()
+
+include(cmake/QNavPrecompiledHeaders.cmake)
+qnav_use_precompiled_headers()

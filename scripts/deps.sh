@@ -5,6 +5,8 @@ QNAV_PACKAGES=(
   cmake ninja-build g++ pkg-config
   qt6-base-dev qt6-base-dev-tools qt6-charts-dev qt6-svg-dev libqt6opengl6-dev libgl-dev
   libbox2d-dev libeigen3-dev nlohmann-json3-dev libcli11-dev
+  # LLVM's linker: a build links some sixty programs, each five times faster than with GNU ld
+  lld
   libgtest-dev libgmock-dev googletest libbenchmark-dev
   xvfb xauth xdotool fonts-dejavu-core
   # the sources of the German locale a test makes with localedef (the CLI writes the same bytes in it)

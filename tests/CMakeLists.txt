@@ -47,8 +47,10 @@ endfunction()
 # (QTEST_FUNCTION_TIMEOUT) stops one test function that hangs otherwise, naming it, before CTest's
 # limit for the whole program (60 s unless told). NO_TEST builds a program another test runs.
 if(QNAV_BUILD_GUI)
+  # Compiled once for every widget test: the modal-dialog watchdog and the settings isolation.
   add_library(qnav_test_modal_watchdog OBJECT widgets/support/ModalDialogWatchdog.cpp
-                                              widgets/support/ModalDialogWatchdog.h)
+                                              widgets/support/ModalDialogWatchdog.h
+                                              widgets/SettingsIsolation.cpp)
   target_link_libraries(qnav_test_modal_watchdog PUBLIC Qt6::Widgets Qt6::Test)
   target_include_directories(qnav_test_modal_watchdog PRIVATE ${PROJECT_SOURCE_DIR})
   target_link_libraries(qnav_test_modal_watchdog PRIVATE qnav_warnings)
@@ -66,7 +68,7 @@ function(qnav_widget_test name)
   if(NOT test_TIMEOUT)
     set(test_TIMEOUT 60)
   endif()
-  add_executable(${name} ${test_SOURCES} ${PROJECT_SOURCE_DIR}/tests/widgets/SettingsIsolation.cpp)
+  add_executable(${name} ${test_SOURCES})
   target_link_libraries(${name} PRIVATE ${test_LINKS} qnav_test_modal_watchdog Qt6::Test
                         qnav_warnings)
   target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR})

@@ -19,6 +19,12 @@ set(QNAV_FUZZ_SOURCES_qtable_json FuzzQTableJson.cpp FuzzEncoders.h)
 # Inputs beyond a target's own corpus.
 set(QNAV_FUZZ_EXTRA_INPUTS_maze_json ${QNAV_MAZE_DIR})
 
+if(NOT QNAV_FUZZ)
+  # The plain main, compiled once for all the targets.
+  add_library(qnav_fuzz_regression_main OBJECT FuzzRegressionMain.cpp)
+  target_include_directories(qnav_fuzz_regression_main PRIVATE ${PROJECT_SOURCE_DIR})
+  target_link_libraries(qnav_fuzz_regression_main PRIVATE qnav_warnings)
+endif()
 foreach(name IN LISTS QNAV_FUZZ_TARGETS)
   add_executable(fuzz_${name} ${QNAV_FUZZ_SOURCES_${name}} FuzzCheck.h)
   target_link_libraries(fuzz_${name} PRIVATE qnav_formats qnav_warnings)
@@ -32,7 +38,7 @@ foreach(name IN LISTS QNAV_FUZZ_TARGETS)
     # -runs=0: run the inputs given, then stop (no fuzzing, nothing written).
     add_test(NAME fuzz_regression_${name} COMMAND fuzz_${name} -runs=0 ${inputs})
   else()
-    target_sources(fuzz_${name} PRIVATE FuzzRegressionMain.cpp)
+    target_link_libraries(fuzz_${name} PRIVATE qnav_fuzz_regression_main)
     add_test(NAME fuzz_regression_${name} COMMAND fuzz_${name} ${inputs})
   endif()
   set_tests_properties(fuzz_regression_${name} PROPERTIES TIMEOUT 120 LABELS fuzz
