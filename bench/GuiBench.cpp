@@ -131,7 +131,7 @@ void copyPrefix(const History& source, std::size_t count, History& target) {
             break;
         if (e.firstStep > 0)
             before.seek(e.firstStep - 1);
-        target.beginEpisode(e.episode, before.table());
+        target.beginEpisode(e.episode, before.table().values());
         for (std::size_t i = e.firstStep; i < std::min(count, e.firstStep + e.stepCount); ++i)
             target.append(source.steps()[i]);
     }
@@ -170,7 +170,7 @@ void chartRefresh(benchmark::State& state, const History& source, HistoryCharts:
                 next == source.episodes()[growing.episodes().size()].firstStep) {
                 const auto& e = source.episodes()[growing.episodes().size()];
                 before.seek(e.firstStep - 1);
-                growing.beginEpisode(e.episode, before.table());
+                growing.beginEpisode(e.episode, before.table().values());
             }
             growing.append(source.steps()[next++]);
         }

@@ -44,6 +44,8 @@ struct CompareOptions {
 /// `error` on failure.
 bool writeSweepHeatMaps(const SweepSpec& spec, const std::vector<SweepCellSummary>& cells,
                         const std::string& dir, std::string* error);
+/// The heat maps' file names, for the CLI's message.
+std::string sweepHeatMapFileNames();
 
 /// True when this qnav-cli was built with the figure commands (Qt available).
 bool figureCommandsAvailable();

@@ -16,6 +16,10 @@ int runCompareCommand(const CompareOptions&) {
     throw std::runtime_error("compare: this qnav-cli was built without Qt (QNAV_BUILD_GUI=OFF)");
 }
 
+std::string sweepHeatMapFileNames() {
+    return {};
+}
+
 bool writeSweepHeatMaps(const SweepSpec&, const std::vector<SweepCellSummary>&, const std::string&,
                         std::string* error) {
     *error = "sweep: the heat maps need a qnav-cli built with Qt (QNAV_BUILD_GUI=OFF)";

@@ -19,9 +19,6 @@ namespace fs = std::filesystem;
 
 namespace {
 
-constexpr const char* kSweepFile = "sweep.json";
-constexpr const char* kJournalFile = "journal.csv";
-
 std::string readText(const fs::path& path) {
     std::ifstream in(path, std::ios::binary);
     return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
@@ -29,10 +26,10 @@ std::string readText(const fs::path& path) {
 
 /// The sweep.json of `dir`, or BadInput naming the file and the place.
 SweepFile readSweepFile(const fs::path& dir) {
-    const fs::path path = dir / kSweepFile;
+    const fs::path path = dir / kSweepFileName;
     std::error_code error;
     if (!fs::is_regular_file(path, error))
-        throw BadInput(dir.string() + ": not a sweep's folder (no " + kSweepFile + ")");
+        throw BadInput(dir.string() + ": not a sweep's folder (no " + kSweepFileName + ")");
     auto file = sweepFileFromJson(readText(path));
     if (!file.ok())
         throw BadInput(path.string() + ": " + file.errorText());
@@ -48,12 +45,20 @@ std::vector<SweepUnitResult> inUnitOrder(const std::map<std::size_t, SweepUnitRe
     return ordered;
 }
 
-/// The finished sweep's files: sweep.csv, cells.csv, summary.json and the heat maps.
+/// What a finished sweep writes into its folder.
+enum class SweepFolder {
+    Results,  ///< sweep.csv, cells.csv, summary.json and the heat maps (sweep.json is there)
+    Whole,    ///< also sweep.json and the journal of the whole sweep (merge)
+};
+
+/// The finished sweep's files (see SweepFolder), the CSV and JSON files together or none.
 void writeOutputs(const fs::path& dir, const SweepSpec& spec,
-                  const std::vector<SweepUnitResult>& results) {
+                  const std::vector<SweepUnitResult>& results, SweepFolder folder) {
     const auto cells = summariseSweep(spec, results);
     AtomicFileSet files;
-    for (const auto& [name, bytes] : sweepResultFiles(spec, results, cells))
+    for (const auto& [name, bytes] : folder == SweepFolder::Whole
+                                         ? finishedSweepFolderFiles(spec, results, cells)
+                                         : sweepResultFiles(spec, results, cells))
         files.stage(dir / name, bytes);
     files.commit();
     std::string figures;
@@ -61,7 +66,7 @@ void writeOutputs(const fs::path& dir, const SweepSpec& spec,
         std::string error;
         if (!writeSweepHeatMaps(spec, cells, dir.string(), &error))
             throw std::runtime_error(error);
-        figures = ", heatmap_escape_rate.png/.svg, heatmap_median_steps.png/.svg";
+        figures = ", " + sweepHeatMapFileNames();
     }
     const SweepCellSummary* best = &cells.front();
     for (const auto& c : cells)
@@ -174,7 +179,7 @@ int runSweepCommand(const SweepOptions& o) {
         file = sweepFromOptions(o);  // every input checked before any work starts
         dir = prepareOutputDir(o.out);
         std::error_code error;
-        if (fs::exists(dir / kSweepFile, error)) {
+        if (fs::exists(dir / kSweepFileName, error)) {
             const SweepFile there = readSweepFile(dir);
             if (there.id != file.id || !(there.shard == file.shard))
                 throw BadInput("--out " + o.out + ": holds another sweep (id " + there.id +
@@ -182,19 +187,19 @@ int runSweepCommand(const SweepOptions& o) {
                                std::to_string(there.shard.count) +
                                "); choose another folder, or --resume it");
         } else {
-            writeFileAtomically(dir / kSweepFile,
+            writeFileAtomically(dir / kSweepFileName,
                                 sweepFileJson(file.spec, file.shard).dump(2) + "\n");
         }
     }
     const SweepSpec& spec = file.spec;
     const UnitRange range = shardUnits(spec.unitCount(), file.shard);
-    auto done = readSweepJournal(dir / kJournalFile, spec.unitCount());
+    auto done = readSweepJournal(dir / kSweepJournalName, spec.unitCount());
     std::vector<std::size_t> pending;
     for (std::size_t unit = range.first; unit < range.last; ++unit)
         if (!done.count(unit))
             pending.push_back(unit);
     {
-        SweepJournalWriter journal(dir / kJournalFile);
+        SweepJournalWriter journal(dir / kSweepJournalName);
         ProgressBar progress(
             "sweep", o.progress ? ProgressBar::Show::Always : ProgressBar::Show::OnTerminal);
         std::size_t finished = range.size() - pending.size();
@@ -209,11 +214,12 @@ int runSweepCommand(const SweepOptions& o) {
     }
     if (file.shard.count > 1) {
         std::cout << "qnav-cli sweep: shard " << file.shard.index << "/" << file.shard.count
-                  << " complete (" << range.size() << " runs in " << (dir / kJournalFile).string()
+                  << " complete (" << range.size() << " runs in "
+                  << (dir / kSweepJournalName).string()
                   << "); combine the shards with qnav-cli merge --out DIR SHARD_DIR...\n";
         return kExitSuccess;
     }
-    writeOutputs(dir, spec, inUnitOrder(done));
+    writeOutputs(dir, spec, inUnitOrder(done), SweepFolder::Results);
     return kExitSuccess;
 }
 
@@ -247,7 +253,8 @@ int runMergeCommand(const MergeOptions& o) {
     std::map<std::size_t, SweepUnitResult> all;
     for (std::size_t i = 0; i < files.size(); ++i) {
         const UnitRange range = shardUnits(spec.unitCount(), files[i].shard);
-        auto results = readSweepJournal(fs::path(o.shards[i]) / kJournalFile, spec.unitCount());
+        auto results =
+            readSweepJournal(fs::path(o.shards[i]) / kSweepJournalName, spec.unitCount());
         std::size_t have = 0;
         for (std::size_t unit = range.first; unit < range.last; ++unit)
             if (const auto it = results.find(unit); it != results.end()) {
@@ -263,14 +270,7 @@ int runMergeCommand(const MergeOptions& o) {
     const fs::path dir = prepareOutputDir(o.out);
     // The merged folder is the whole sweep, finished: its sweep.json and journal make a later
     // --resume of it a no-op.
-    AtomicFileSet files2;
-    files2.stage(dir / kSweepFile, sweepFileJson(spec, SweepShard{}).dump(2) + "\n");
-    std::string journal;
-    for (const auto& [unit, result] : all)
-        journal += sweepJournalLine(result);
-    files2.stage(dir / kJournalFile, journal);
-    files2.commit();
-    writeOutputs(dir, spec, inUnitOrder(all));
+    writeOutputs(dir, spec, inUnitOrder(all), SweepFolder::Whole);
     return kExitSuccess;
 }
 

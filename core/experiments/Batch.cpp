@@ -74,38 +74,26 @@ std::string batchRunsCsv(const BatchResult& result) {
     return out;
 }
 
-EpisodeStatistics episodeStatistics(const BatchResult& result, std::size_t episode) {
-    EpisodeStatistics stats;
-    std::vector<double> steps;
-    std::size_t count = 0;
-    for (const auto& o : episodeOutcomesOfRuns(result, episode)) {
-        ++count;
-        stats.escapeRate += o.escaped ? 1.0 : 0.0;
-        stats.meanCollisions += o.collisions;
-        stats.meanBackwardMoves += o.backwardMoves;
-        steps.push_back(o.steps);  // a run that did not escape counts as its step limit
-    }
-    if (count == 0)
-        return stats;
-    stats.escapeRate /= static_cast<double>(count);
-    stats.meanCollisions /= static_cast<double>(count);
-    stats.meanBackwardMoves /= static_cast<double>(count);
-    stats.medianSteps = quantile(steps, 0.5);
-    return stats;
+OutcomeSummary episodeSummary(const BatchResult& result, std::size_t episode) {
+    std::vector<std::uint64_t> seeds;
+    for (const auto& run : result.runs)
+        if (episode < run.episodes.size())
+            seeds.push_back(run.seed);
+    return summariseOutcomes(episodeOutcomesOfRuns(result, episode), seeds);
 }
 
 json batchSummaryJson(const BatchResult& result, const Maze& maze, const SimulationParams& params,
                       const std::string& mazeFile) {
     const std::size_t episodes = static_cast<std::size_t>(params.episodes);
-    const EpisodeStatistics first = episodeStatistics(result, 0);
+    const OutcomeSummary first = episodeSummary(result, 0);
     json perEpisode = json::array();
     for (std::size_t e = 0; e < episodes; ++e) {
-        const auto stats = episodeStatistics(result, e);
+        const OutcomeSummary episode = episodeSummary(result, e);
         perEpisode.push_back({{"episode", e + 1},
-                              {"escape_rate", stats.escapeRate},
-                              {"median_steps", stats.medianSteps},
-                              {"mean_collisions", stats.meanCollisions},
-                              {"mean_backward_moves", stats.meanBackwardMoves}});
+                              {"escape_rate", episode.escape.estimate},
+                              {"median_steps", episode.steps.median},
+                              {"mean_collisions", episode.collisions.mean},
+                              {"mean_backward_moves", episode.backwardMoves.mean}});
     }
     json escaped = json::array(), stepsToExit = json::array(), collisions = json::array(),
          backward = json::array();
@@ -126,10 +114,10 @@ json batchSummaryJson(const BatchResult& result, const Maze& maze, const Simulat
          {{"first", result.runs.empty() ? 0 : result.runs.front().seed},
           {"last", result.runs.empty() ? 0 : result.runs.back().seed}}},
         {"runs", result.runs.size()},
-        {"escape_rate", first.escapeRate},
-        {"median_steps_to_exit", first.medianSteps},
-        {"mean_collisions", first.meanCollisions},
-        {"mean_backward_moves", first.meanBackwardMoves},
+        {"escape_rate", first.escape.estimate},
+        {"median_steps_to_exit", first.steps.median},
+        {"mean_collisions", first.collisions.mean},
+        {"mean_backward_moves", first.backwardMoves.mean},
         {"escaped", escaped},
         {"steps_to_exit", stepsToExit},
         {"collisions", collisions},

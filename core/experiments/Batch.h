@@ -3,6 +3,7 @@
 // own generator, and results are stored by seed index, so the output is the same for any thread
 // count.
 
+#include "core/experiments/OutcomeSummary.h"
 #include "core/maze/Maze.h"
 #include "core/params/SimulationParams.h"
 #include "core/runner/EpisodeOutcome.h"
@@ -54,13 +55,7 @@ std::string batchRunsCsv(const BatchResult& result);
 nlohmann::json batchSummaryJson(const BatchResult& result, const Maze& maze,
                                 const SimulationParams& params, const std::string& mazeFile);
 
-/// Escape rate and median steps of episode `episode` (0-based) across runs.
-struct EpisodeStatistics {
-    double escapeRate = 0.0;
-    double medianSteps = 0.0;
-    double meanCollisions = 0.0;
-    double meanBackwardMoves = 0.0;
-};
-EpisodeStatistics episodeStatistics(const BatchResult& result, std::size_t episode);
+/// Episode `episode` (0-based) over the runs that have one (core/experiments/OutcomeSummary.h).
+OutcomeSummary episodeSummary(const BatchResult& result, std::size_t episode);
 
 }  // namespace qnav

@@ -8,6 +8,7 @@ add_library(qnav_experiments STATIC
   SweepJournal.h SweepJournal.cpp
   SweepResults.h SweepResults.cpp
   Statistics.h Statistics.cpp
+  OutcomeSummary.h OutcomeSummary.cpp
   Comparison.h Comparison.cpp
   RunAnalysis.h RunAnalysis.cpp
   PaperFigureCsv.h PaperFigureCsv.cpp

@@ -47,37 +47,17 @@ std::string csvField(const std::string& text) {
 
 ComparisonRow summariseBatch(const ComparedSet& set, const BatchResult& batch) {
     ComparisonRow row;
+    static_cast<OutcomeSummary&>(row) = summariseOutcomes(firstEpisodeOutcomes(batch));
     row.name = set.name;
     row.title = set.title;
     row.maxSteps = set.params.maxSteps;
-    std::size_t escaped = 0;
-    std::vector<double> steps, escapedSteps, collisions, backward;
     std::size_t episodes = 0;
     for (const auto& run : batch.runs)
         episodes = std::max(episodes, run.episodes.size());
-    for (const auto& o : firstEpisodeOutcomes(batch)) {
-        escaped += o.escaped ? 1 : 0;
-        steps.push_back(o.steps);  // a run that did not escape counts as its step limit
-        if (o.escaped)
-            escapedSteps.push_back(o.steps);
-        collisions.push_back(o.collisions);
-        backward.push_back(o.backwardMoves);
-    }
-    row.escape = wilsonInterval(escaped, batch.runs.size());
-    row.steps = quartiles(steps);
-    row.escapedSteps = quartiles(escapedSteps);
-    row.collisions = quartiles(collisions);
-    row.backwardMoves = quartiles(backward);
     for (std::size_t e = 0; e < episodes; ++e) {
-        std::size_t escapedInEpisode = 0, runs = 0;
-        std::vector<double> episodeSteps;
-        for (const auto& o : episodeOutcomesOfRuns(batch, e)) {
-            ++runs;
-            escapedInEpisode += o.escaped ? 1 : 0;
-            episodeSteps.push_back(o.steps);
-        }
-        row.escapePerEpisode.push_back(wilsonInterval(escapedInEpisode, runs));
-        row.stepsPerEpisode.push_back(quartiles(episodeSteps));
+        const OutcomeSummary episode = episodeSummary(batch, e);
+        row.escapePerEpisode.push_back(episode.escape);
+        row.stepsPerEpisode.push_back(episode.steps);
     }
     return row;
 }

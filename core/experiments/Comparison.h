@@ -22,16 +22,11 @@ struct ComparedSet {
     SimulationParams params;  ///< the seed is replaced by each run's
 };
 
-struct ComparisonRow {
+/// One set's row: episode 1 of each seed summarised (the OutcomeSummary it is), and the rest.
+struct ComparisonRow : OutcomeSummary {
     std::string name;
     std::string title;
     int maxSteps = 0;
-    /// Episode 1 of each seed.
-    Proportion escape;
-    Quartiles steps;         ///< a run that did not get out counts as its step limit
-    Quartiles escapedSteps;  ///< the runs that got out only
-    Quartiles collisions;
-    Quartiles backwardMoves;
     /// Per episode (index 0 = episode 1): the learning curve.
     std::vector<Proportion> escapePerEpisode;
     std::vector<Quartiles> stepsPerEpisode;

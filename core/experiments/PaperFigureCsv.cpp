@@ -27,11 +27,12 @@ std::vector<int> allStates(const StateEncoder& encoder) {
 
 /// Writes row 0 (the table before the run) and one row per step through `row`.
 void forEachTable(const History& history,
-                  const std::function<void(std::size_t step, int episode,
-                                           const std::vector<double>& q, const StepRecord*)>& row) {
+                  const std::function<void(std::size_t step, int episode, const QTable& q,
+                                           const StepRecord*)>& row) {
     if (history.episodes().empty())
         return;
-    row(0, history.episodes().front().episode, history.startTables().front().values, nullptr);
+    row(0, history.episodes().front().episode, QTable(history.startTables().front().values),
+        nullptr);
     for (QTableCursor cursor(history); cursor.advance();)
         row(cursor.stepsWalked(), cursor.episode().episode, cursor.table(), &cursor.step());
 }
@@ -100,12 +101,11 @@ std::string qHistoryCsv(const History& history, const StateEncoder& encoder, int
     const std::vector<double> ranges = trailingQRange(history, windowSteps);
     std::string out = "step,episode" + qColumns(encoder, allStates(encoder)) + ",largest_q_range_" +
                       std::to_string(windowSteps) + "\n";
-    forEachTable(history, [&](std::size_t step, int episode, const std::vector<double>& q,
-                              const StepRecord*) {
+    forEachTable(history, [&](std::size_t step, int episode, const QTable& q, const StepRecord*) {
         appendInteger(out, static_cast<long long>(step));
         out += ',';
         appendInteger(out, episode);
-        for (double v : q) {
+        for (double v : q.values()) {
             out += ',';
             appendNumber(out, v);
         }
@@ -120,15 +120,14 @@ std::string qHistoryCsv(const History& history, const StateEncoder& encoder, int
 std::string qStatesCsv(const History& history, const StateEncoder& encoder,
                        const std::vector<int>& states) {
     std::string out = "step,episode" + qColumns(encoder, states) + "\n";
-    forEachTable(history, [&](std::size_t step, int episode, const std::vector<double>& q,
-                              const StepRecord*) {
+    forEachTable(history, [&](std::size_t step, int episode, const QTable& q, const StepRecord*) {
         appendInteger(out, static_cast<long long>(step));
         out += ',';
         appendInteger(out, episode);
         for (int s : states)
             for (int a = 0; a < kLearnedActionCount; ++a) {
                 out += ',';
-                appendNumber(out, q[static_cast<std::size_t>(s * kLearnedActionCount + a)]);
+                appendNumber(out, q.row(s)[static_cast<std::size_t>(a)]);
             }
         out += '\n';
     });

@@ -7,44 +7,33 @@
 
 namespace qnav {
 
+namespace {
+std::vector<std::uint64_t> seedsOf(const BatchResult& batch) {
+    std::vector<std::uint64_t> seeds;
+    for (const auto& run : batch.runs)
+        seeds.push_back(run.seed);
+    return seeds;
+}
+}  // namespace
+
 PaperRunContext paperRunContext(const BatchResult& batch, std::size_t runSteps) {
-    PaperRunContext context;
     if (batch.runs.empty())
-        return context;
+        return {};
+    const std::vector<EpisodeOutcome> outcomes = firstEpisodeOutcomes(batch);
+    PaperRunContext context;
+    static_cast<OutcomeSummary&>(context) = summariseOutcomes(outcomes, seedsOf(batch));
     context.firstSeed = batch.runs.front().seed;
     context.lastSeed = batch.runs.back().seed;
-    std::size_t escaped = 0;
-    std::vector<double> steps, backward;
-    for (const auto& o : firstEpisodeOutcomes(batch)) {
-        escaped += o.escaped ? 1 : 0;
-        steps.push_back(o.steps);
-        backward.push_back(o.backwardMoves);
+    for (const auto& o : outcomes)
         if (static_cast<std::size_t>(o.steps) < runSteps)
             ++context.seedsFaster;
-    }
-    context.escape = wilsonInterval(escaped, batch.runs.size());
-    context.steps = quartiles(steps);
-    context.backwardMoves = quartiles(backward);
     return context;
 }
 
 std::uint64_t medianRunSeed(const BatchResult& batch) {
     if (batch.runs.empty())
         return 1;
-    std::vector<double> steps;
-    for (const auto& o : firstEpisodeOutcomes(batch))
-        steps.push_back(o.steps);
-    const double middle = quartiles(steps).median;
-    std::uint64_t best = batch.runs.front().seed;
-    double bestDistance = INFINITY;
-    for (std::size_t i = 0; i < batch.runs.size(); ++i) {
-        const double distance = std::abs(steps[i] - middle);
-        if (distance < bestDistance || (distance == bestDistance && batch.runs[i].seed < best)) {
-            best = batch.runs[i].seed;
-            bestDistance = distance;
-        }
-    }
-    return best;
+    return summariseOutcomes(firstEpisodeOutcomes(batch), seedsOf(batch)).typicalSeed;
 }
 
 PaperFindings analysePaperRun(const Simulation& simulation, const PaperReportOptions& options) {
@@ -60,7 +49,7 @@ PaperFindings analysePaperRun(const Simulation& simulation, const PaperReportOpt
     f.greedySettleStep = greedyPolicySettleStep(history);
     bool first = true;
     for (QTableCursor cursor(history); cursor.advance();)
-        for (double v : cursor.table()) {
+        for (double v : cursor.table().values()) {
             f.minimumQ = first ? v : std::min(f.minimumQ, v);
             f.maximumQ = first ? v : std::max(f.maximumQ, v);
             first = false;

@@ -18,12 +18,10 @@
 namespace qnav {
 
 /// Many seeds of the run's configuration, to tell a typical run from a lucky one.
-struct PaperRunContext {
+/// Episode 1 of each seed summarised (the OutcomeSummary it is), and this run's place among them.
+struct PaperRunContext : OutcomeSummary {
     std::uint64_t firstSeed = 1;
     std::uint64_t lastSeed = 100;
-    Proportion escape;  ///< episode 1 of each seed, Wilson 95% interval
-    Quartiles steps;    ///< episode 1; a run that did not escape counts as its step limit
-    Quartiles backwardMoves;
     /// Of the seeds, how many took fewer steps than this run (its rank, 0-based).
     std::size_t seedsFaster = 0;
 };

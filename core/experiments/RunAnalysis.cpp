@@ -69,7 +69,7 @@ std::vector<double> trailingQRange(const History& history, int windowSteps) {
     WindowRange window(history.startTables().front().values.size(),
                        static_cast<std::size_t>(windowSteps));
     for (QTableCursor cursor(history); cursor.advance();)
-        ranges.push_back(window.push(cursor.stepsWalked() - 1, cursor.table()));
+        ranges.push_back(window.push(cursor.stepsWalked() - 1, cursor.table().values()));
     return ranges;
 }
 
@@ -125,18 +125,17 @@ BackwardMoveSplit backwardMovesAround(const std::vector<int>& actionCodes, std::
 }
 
 namespace {
-/// Greedy action of each state of a row-major table (first on ties).
-void greedyActions(const std::vector<double>& q, std::vector<int>& out) {
-    out.resize(q.size() / kLearnedActionCount);
-    for (std::size_t s = 0; s < out.size(); ++s)
-        out[s] =
-            firstGreedyActionIndex(QRow(q.data() + s * kLearnedActionCount, kLearnedActionCount));
+/// Greedy action of each state (first on ties).
+void greedyActions(const QTable& q, std::vector<int>& out) {
+    out.resize(static_cast<std::size_t>(q.stateCount()));
+    for (int s = 0; s < q.stateCount(); ++s)
+        out[static_cast<std::size_t>(s)] = firstGreedyActionIndex(q.row(s));
 }
 
 /// Fed the table before the run (step 0) and then the table after each step.
 class GreedyTracker {
   public:
-    void push(const std::vector<double>& q) {
+    void push(const QTable& q) {
         greedyActions(q, current_);
         if (step_ > 0 && current_ != previous_)
             lastChange_ = step_;
@@ -156,7 +155,7 @@ std::size_t greedyPolicySettleStep(const History& history) {
     GreedyTracker tracker;
     if (history.episodes().empty())
         return 0;
-    tracker.push(history.startTables().front().values);
+    tracker.push(QTable(history.startTables().front().values));
     for (QTableCursor cursor(history); cursor.advance();)
         tracker.push(cursor.table());
     return tracker.settleStep();
@@ -165,7 +164,7 @@ std::size_t greedyPolicySettleStep(const History& history) {
 std::size_t greedyPolicySettleStep(const std::vector<std::vector<double>>& qPerStep) {
     GreedyTracker tracker;
     for (const auto& q : qPerStep)
-        tracker.push(q);
+        tracker.push(QTable(q));
     return tracker.settleStep();
 }
 

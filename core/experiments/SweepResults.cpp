@@ -3,6 +3,7 @@
 #include "core/common/NumberFormat.h"
 #include "core/config/ParamRegistry.h"
 #include "core/experiments/Batch.h"
+#include "core/experiments/SweepJournal.h"
 
 #include <cmath>
 #include <limits>
@@ -31,31 +32,16 @@ std::string valuesPrefix(const std::vector<std::string>& values) {
 
 SweepCellSummary summariseSweepCell(const SweepSpec& spec, std::size_t cell,
                                     const std::vector<SweepUnitResult>& seedResults) {
+    std::vector<EpisodeOutcome> outcomes;
+    std::vector<std::uint64_t> seeds;
+    for (const SweepUnitResult& r : seedResults) {
+        outcomes.push_back(r.episodes.empty() ? EpisodeOutcome{} : r.episodes.front());
+        seeds.push_back(r.seed);
+    }
     SweepCellSummary summary;
+    static_cast<OutcomeSummary&>(summary) = summariseOutcomes(outcomes, seeds);
     summary.cell = cell;
     summary.values = spec.grid.cellValues(cell);
-    const std::size_t seeds = seedResults.size();
-    std::size_t escaped = 0;
-    std::vector<double> steps;
-    for (const SweepUnitResult& r : seedResults) {
-        const EpisodeOutcome o = r.episodes.empty() ? EpisodeOutcome{} : r.episodes.front();
-        escaped += o.escaped ? 1 : 0;
-        steps.push_back(o.steps);
-        summary.meanCollisions += o.collisions;
-        summary.meanBackwardMoves += o.backwardMoves;
-    }
-    summary.escape = wilsonInterval(escaped, seeds);
-    summary.steps = quartiles(steps);
-    summary.meanCollisions /= static_cast<double>(seeds);
-    summary.meanBackwardMoves /= static_cast<double>(seeds);
-    double bestDistance = std::numeric_limits<double>::infinity();
-    for (std::size_t s = 0; s < seeds; ++s) {
-        const double distance = std::abs(steps[s] - summary.steps.median);
-        if (distance < bestDistance) {  // seeds rise, so the first is the smallest on ties
-            bestDistance = distance;
-            summary.typicalSeed = seedResults[s].seed;
-        }
-    }
     return summary;
 }
 
@@ -69,6 +55,20 @@ std::vector<SweepCellSummary> summariseSweep(const SweepSpec& spec,
             summariseSweepCell(spec, cell, {first, first + static_cast<std::ptrdiff_t>(seeds)}));
     }
     return cells;
+}
+
+std::vector<std::pair<std::string, std::string>> finishedSweepFolderFiles(
+    const SweepSpec& spec, const std::vector<SweepUnitResult>& results,
+    const std::vector<SweepCellSummary>& cells) {
+    std::string journal;
+    for (const SweepUnitResult& result : results)
+        journal += sweepJournalLine(result);
+    std::vector<std::pair<std::string, std::string>> files{
+        {kSweepFileName, sweepFileJson(spec, SweepShard{}).dump(2) + "\n"},
+        {kSweepJournalName, journal}};
+    for (auto& file : sweepResultFiles(spec, results, cells))
+        files.push_back(std::move(file));
+    return files;
 }
 
 std::vector<std::pair<std::string, std::string>> sweepResultFiles(
@@ -97,7 +97,7 @@ std::string sweepCellsCsv(const SweepSpec& spec, const std::vector<SweepCellSumm
                std::to_string(c.escape.successes);
         for (double v : {c.escape.estimate, c.escape.low, c.escape.high, c.steps.minimum,
                          c.steps.lower, c.steps.median, c.steps.upper, c.steps.maximum,
-                         c.meanCollisions, c.meanBackwardMoves}) {
+                         c.collisions.mean, c.backwardMoves.mean}) {
             out += ',';
             appendNumber(out, v);
         }
@@ -130,8 +130,8 @@ json sweepSummaryJson(const SweepSpec& spec, const std::vector<SweepCellSummary>
                             {"median_steps_to_exit", c.steps.median},
                             {"steps_q1", c.steps.lower},
                             {"steps_q3", c.steps.upper},
-                            {"mean_collisions", c.meanCollisions},
-                            {"mean_backward_moves", c.meanBackwardMoves},
+                            {"mean_collisions", c.collisions.mean},
+                            {"mean_backward_moves", c.backwardMoves.mean},
                             {"typical_seed", c.typicalSeed}});
         if (!best || c.escape.estimate > best->escape.estimate ||
             (c.escape.estimate == best->escape.estimate && c.steps.median < best->steps.median))

@@ -4,7 +4,7 @@
 // They are made from the units' results alone, so the same sweep gives the same bytes however it
 // was run: at once or resumed, on one machine or merged from shards, on any number of threads.
 
-#include "core/experiments/Statistics.h"
+#include "core/experiments/OutcomeSummary.h"
 #include "core/experiments/Sweep.h"
 
 #include <nlohmann/json.hpp>
@@ -18,16 +18,9 @@ namespace qnav {
 
 /// One cell of the grid over its seeds, episode 1 of each run (a run that did not get out counts
 /// as its step limit).
-struct SweepCellSummary {
+struct SweepCellSummary : OutcomeSummary {
     std::size_t cell = 0;
     std::vector<std::string> values;  ///< of each key
-    Proportion escape;                ///< with its Wilson 95% interval
-    Quartiles steps;
-    double meanCollisions = 0.0;
-    double meanBackwardMoves = 0.0;
-    /// The seed whose steps are closest to the cell's median (the smallest on ties): a run to
-    /// watch that is typical of the cell, not lucky.
-    std::uint64_t typicalSeed = 0;
 };
 
 /// `results` holds every unit's result, by unit (results[u].unit == u).
@@ -46,10 +39,20 @@ std::string sweepCellsCsv(const SweepSpec& spec, const std::vector<SweepCellSumm
 /// summary.json: the inputs, the id and every cell's numbers.
 nlohmann::json sweepSummaryJson(const SweepSpec& spec, const std::vector<SweepCellSummary>& cells);
 
+/// A sweep's folder: its definition and the journal of the runs done, which `--resume` reads.
+inline constexpr const char* kSweepFileName = "sweep.json";
+inline constexpr const char* kSweepJournalName = "journal.csv";
+
 /// The files of a finished sweep made from its results (by unit): sweep.csv, cells.csv and
-/// summary.json with their bytes, for the CLI and the GUI's export alike (the heat maps are
-/// drawn by widgets/figures).
+/// summary.json with their bytes (the heat maps are drawn by widgets/figures).
 std::vector<std::pair<std::string, std::string>> sweepResultFiles(
+    const SweepSpec& spec, const std::vector<SweepUnitResult>& results,
+    const std::vector<SweepCellSummary>& cells);
+
+/// A finished sweep's whole folder, for `qnav-cli merge` and the GUI's export alike: sweep.json
+/// of the whole sweep (no shard) and the journal of every run, so that a later --resume of the
+/// folder runs nothing, then the result files of sweepResultFiles().
+std::vector<std::pair<std::string, std::string>> finishedSweepFolderFiles(
     const SweepSpec& spec, const std::vector<SweepUnitResult>& results,
     const std::vector<SweepCellSummary>& cells);
 

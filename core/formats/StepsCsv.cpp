@@ -72,7 +72,7 @@ void StepsCsvWriter::writeNewSteps() {
                 appendNumber(line, step.qAfter);
         });
         line += step.has(StepRecord::kEscaped) ? '1' : '0';
-        for (double v : cursor.table()) {
+        for (double v : cursor.table().values()) {
             line += ',';
             appendNumber(line, v);
         }

@@ -1,8 +1,17 @@
 #include "core/learning/QTable.h"
 
 #include <algorithm>
+#include <stdexcept>
+#include <string>
+#include <utility>
 
 namespace qnav {
+
+QTable::QTable(std::vector<double> values) : values_(std::move(values)) {
+    if (values_.size() % kLearnedActionCount != 0)
+        throw std::invalid_argument("a Q-table has three values a state, not " +
+                                    std::to_string(values_.size()) + " values");
+}
 
 double rowMaximum(QRow q) {
     return std::max({q[0], q[1], q[2]});

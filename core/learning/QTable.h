@@ -6,6 +6,12 @@
 
 namespace qnav {
 
+/// Where Q(s, a) lies in a whole table's values: row-major, row s holding Q(s, L), Q(s, R),
+/// Q(s, F). The one statement of the layout, for the table and for whatever is kept per entry.
+constexpr std::size_t qTableIndex(int state, int action) {
+    return static_cast<std::size_t>(state) * kLearnedActionCount + static_cast<std::size_t>(action);
+}
+
 /// A row of Q-values, Q(s, L), Q(s, R), Q(s, F): the greedy rule, in one place for the learner's
 /// policies, the analysis and every view that marks the greedy action.
 using QRow = std::span<const double, kLearnedActionCount>;
@@ -22,6 +28,8 @@ class QTable {
   public:
     explicit QTable(int stateCount = 6)
         : values_(static_cast<std::size_t>(stateCount) * kLearnedActionCount, 0.0) {}
+    /// A table of these values (row-major, a whole number of rows; std::invalid_argument if not).
+    explicit QTable(std::vector<double> values);
 
     int stateCount() const { return static_cast<int>(values_.size() / kLearnedActionCount); }
     double value(int state, Action a) const { return values_[offset(state, a)]; }
@@ -32,15 +40,11 @@ class QTable {
     double rowMax(int state) const;
     /// All values, row-major, for writers and the GUI.
     const std::vector<double>& values() const { return values_; }
-    std::vector<double>& mutableValues() { return values_; }
     void clear();
     bool operator==(const QTable&) const = default;
 
   private:
-    std::size_t offset(int state, Action a) const {
-        return static_cast<std::size_t>(state) * kLearnedActionCount +
-               static_cast<std::size_t>(actionIndex(a));
-    }
+    std::size_t offset(int state, Action a) const { return qTableIndex(state, actionIndex(a)); }
     std::vector<double> values_;
 };
 

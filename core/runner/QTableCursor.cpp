@@ -5,7 +5,7 @@ namespace qnav {
 QTableCursor::QTableCursor(const History& history)
     : history_(&history), generation_(history.generation()) {
     if (!history.episodes().empty())
-        table_ = history.startTableAtOrBefore(0).values;
+        table_ = QTable(history.startTableAtOrBefore(0).values);
 }
 
 bool QTableCursor::advance() {
@@ -19,7 +19,7 @@ bool QTableCursor::advance() {
     // same last table), also one passed over.
     auto takeKeptTable = [this] {
         if (const std::vector<double>* kept = history_->startTableOf(episode_))
-            table_ = *kept;
+            table_ = QTable(*kept);
     };
     if (walked_ == episodes[episode_].firstStep)
         takeKeptTable();
@@ -31,11 +31,9 @@ bool QTableCursor::advance() {
     const StepRecord& next = steps[walked_];
     qBefore_ = next.qAfter;
     if (next.action != Action::Backward) {
-        double& q = table_[static_cast<std::size_t>(next.state) * kLearnedActionCount +
-                           static_cast<std::size_t>(actionIndex(next.action))];
-        qBefore_ = q;
+        qBefore_ = table_.value(next.state, next.action);
         if (next.has(StepRecord::kLearned))
-            q = next.qAfter;
+            table_.setValue(next.state, next.action, next.qAfter);
     }
     ++walked_;
     return true;
@@ -53,14 +51,14 @@ void QTableCursor::seek(std::size_t index) {
     if (walked_ > index + 1 || (startStep > walked_ && start.episodeIndex > episode_)) {
         walked_ = startStep;
         episode_ = start.episodeIndex;
-        table_ = start.values;
+        table_ = QTable(start.values);
         qBefore_ = 0.0;
     }
     while (walked_ < index + 1 && advance()) {
     }
 }
 
-std::vector<double> QTableCursor::tableAfter(const History& history, std::size_t index) {
+QTable QTableCursor::tableAfter(const History& history, std::size_t index) {
     QTableCursor cursor(history);
     cursor.seek(index);
     return cursor.table();

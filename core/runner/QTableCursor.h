@@ -11,6 +11,7 @@
 // The cursor only reads: the history must outlive it and may grow between advances (the GUI's
 // charts follow a running simulation that way).
 
+#include "core/learning/QTable.h"
 #include "core/runner/History.h"
 
 #include <cstddef>
@@ -46,11 +47,11 @@ class QTableCursor {
     /// Q(s, a) of the last step walked before its update (its q_after on protection steps, which
     /// have no Q column).
     double qBefore() const { return qBefore_; }
-    /// The Q-table after the last step walked (row-major).
-    const std::vector<double>& table() const { return table_; }
+    /// The Q-table after the last step walked.
+    const QTable& table() const { return table_; }
 
     /// The Q-table after step `index` of `history`.
-    static std::vector<double> tableAfter(const History& history, std::size_t index);
+    static QTable tableAfter(const History& history, std::size_t index);
 
   private:
     const History* history_;
@@ -58,7 +59,7 @@ class QTableCursor {
     std::size_t walked_ = 0;
     std::size_t episode_ = 0;
     double qBefore_ = 0.0;
-    std::vector<double> table_;
+    QTable table_{0};
 };
 
 }  // namespace qnav

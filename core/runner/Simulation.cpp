@@ -233,11 +233,9 @@ std::unique_ptr<Simulation> Simulation::restore(Maze maze, const RunJournal& jou
         throw std::invalid_argument("the checkpoint does not fit its run");
     std::unique_ptr<Simulation> sim(new Simulation(std::move(maze), journal.learningRun, {}));
     sim->applyParams(at.params);
-    QTable table(sim->agent_.encoder().stateCount());
-    if (at.qTable.size() != table.values().size())
+    if (at.qTable.size() != sim->agent_.qTable().values().size())
         throw std::invalid_argument("the checkpoint's Q-table does not fit the encoding");
-    table.mutableValues() = at.qTable;
-    sim->agent_.setQTable(table);
+    sim->agent_.setQTable(QTable(at.qTable));
     sim->agent_.setTau(at.tau);
     if (!sim->rng_.setState(at.rng))
         throw std::invalid_argument("the checkpoint's generator state is not one");
@@ -272,11 +270,9 @@ bool Simulation::replayInputs(const RunJournal& source, std::size_t untilStep,
                     restartEpisode();
                     break;
                 case RunInput::Kind::QTable: {
-                    QTable table(agent_.encoder().stateCount());
-                    if (input.qTable.size() != table.values().size())
+                    if (input.qTable.size() != agent_.qTable().values().size())
                         return false;
-                    table.mutableValues() = input.qTable;
-                    setQTable(table);
+                    setQTable(QTable(input.qTable));
                     break;
                 }
                 case RunInput::Kind::Tau:

@@ -140,6 +140,8 @@ class Simulation {
     void evictOldHistory() { history_.evictOldRecords(); }
     /// The current observation's sonar scan (all eight units), for drawing.
     const SonarScan& currentScan() const { return env_.observation().scan; }
+    /// The state the learner is in now: its encoding of the current observation.
+    int currentState() const { return encoder().encode(env_.observation().distances); }
     Pose2 robotPose() const { return env_.robotPose(); }
     double episodeTimeS() const { return env_.episodeTimeS(); }
     /// Box2D work done so far (world steps, ray casts), for benchmarks.

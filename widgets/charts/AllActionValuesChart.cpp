@@ -92,7 +92,7 @@ void AllActionValuesChart::update(const HistorySeries& series, const StateEncode
 }
 
 QLineSeries* AllActionValuesChart::series(int state, int action) const {
-    const auto i = static_cast<std::size_t>(state * 3 + action);
+    const std::size_t i = qTableIndex(state, action);
     return i < lines_.size() ? lines_[i] : nullptr;
 }
 

@@ -98,7 +98,7 @@ void HistorySeries::consume(const History& history, int stateCount) {
     bool changed = false;
     while (!(windowed_ && processed_ >= windowLast_) && cursor_->advance()) {
         const StepRecord& step = cursor_->step();
-        const std::vector<double>& table = cursor_->table();
+        const std::vector<double>& table = cursor_->table().values();
         if (!windowed_ || (processed_ >= windowFirst_ && processed_ < windowLast_)) {
             for (std::size_t i = 0; i < q_.size() && i < table.size(); ++i)
                 q_[i].append(table[i]);

@@ -40,7 +40,7 @@ class HistorySeries {
     std::size_t stepCount() const { return processed_; }
     int stateCount() const { return stateCount_; }
     const MinMaxDownsampler& q(int state, int action) const {
-        return q_[static_cast<std::size_t>(state * 3 + action)];
+        return q_[qTableIndex(state, action)];
     }
     const MinMaxDownsampler& actions() const { return actions_; }
     const MinMaxDownsampler& tau() const { return tau_; }

@@ -5,6 +5,7 @@
 #include "widgets/figures/FigureExport.h"
 
 #include <QCoreApplication>
+#include <QDir>
 #include <QFontMetricsF>
 #include <QPainter>
 
@@ -288,6 +289,29 @@ bool saveSweepHeatMap(const SweepHeatMapData& data, SweepMeasure measure, const 
 
 QString sweepHeatMapName(SweepMeasure measure) {
     return measure == SweepMeasure::EscapeRate ? "heatmap_escape_rate" : "heatmap_median_steps";
+}
+
+namespace {
+constexpr std::array kHeatMapMeasures{SweepMeasure::EscapeRate, SweepMeasure::MedianSteps};
+constexpr std::array kHeatMapSuffixes{".png", ".svg"};
+}  // namespace
+
+bool saveSweepHeatMaps(const SweepSpec& spec, const std::vector<SweepCellSummary>& cells,
+                       const QString& dir, QString* error) {
+    const SweepHeatMapData data = heatMapData(spec, cells);
+    for (SweepMeasure measure : kHeatMapMeasures)
+        for (const char* suffix : kHeatMapSuffixes)
+            if (!saveSweepHeatMap(data, measure,
+                                  QDir(dir).filePath(sweepHeatMapName(measure) + suffix), error))
+                return false;
+    return true;
+}
+
+QString sweepHeatMapFilesText() {
+    QStringList names;
+    for (SweepMeasure measure : kHeatMapMeasures)
+        names << sweepHeatMapName(measure) + kHeatMapSuffixes[0] + "/" + kHeatMapSuffixes[1];
+    return names.join(", ");
 }
 
 }  // namespace qnav

@@ -45,5 +45,11 @@ bool saveSweepHeatMap(const SweepHeatMapData& data, SweepMeasure measure, const 
                       QString* error);
 /// File base names: "heatmap_escape_rate", "heatmap_median_steps".
 QString sweepHeatMapName(SweepMeasure measure);
+/// Every heat map of a finished sweep's folder (escape rate and median steps, PNG and SVG) into
+/// `dir`, for `qnav-cli sweep`/`merge` and the GUI's export alike. False and `error` on failure.
+bool saveSweepHeatMaps(const SweepSpec& spec, const std::vector<SweepCellSummary>& cells,
+                       const QString& dir, QString* error);
+/// Their names for a message: "heatmap_escape_rate.png/.svg, heatmap_median_steps.png/.svg".
+QString sweepHeatMapFilesText();
 
 }  // namespace qnav

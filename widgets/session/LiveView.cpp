@@ -208,8 +208,8 @@ void LiveView::showLiveDecision() {
             tr("<i>Episode %1: no decision yet. The robot senses at its start (state %2). "
                "Press Run (Space) or Step (N).</i>")
                 .arg(std::max(1, sim.episodeNumber()))
-                .arg(QString::fromStdString(stateVectorText(
-                    sim.encoder().label(sim.encoder().encode(sim.currentScan().grouped()))))));
+                .arg(QString::fromStdString(
+                    stateVectorText(sim.encoder().label(sim.currentState())))));
         return;
     }
     const auto& episode = sim.history().episodes().back();
@@ -315,14 +315,12 @@ void LiveView::updateTables() {
     const auto& sim = c->simulation();
     ActionValueSnapshot snapshot;
     if (scrubbing()) {
-        const auto values =
+        const QTable q =
             QTableCursor::tableAfter(sim.history(), static_cast<std::size_t>(scrubIndex_));
-        QTable q(sim.encoder().stateCount());
-        q.mutableValues() = values;
         const auto& step = sim.history().steps()[static_cast<std::size_t>(scrubIndex_)];
         snapshot = makeActionValueSnapshot(q, sim.encoder(), c->params(), step.tau, step.state);
     } else {
-        const int current = sim.encoder().encode(sim.currentScan().grouped());
+        const int current = sim.currentState();
         snapshot =
             makeActionValueSnapshot(sim.qTable(), sim.encoder(), c->params(), sim.tau(), current);
     }
@@ -368,9 +366,9 @@ void LiveView::updateStatus() {
                        .arg(std::max(1, sim.episodeNumber()))
                        .arg(sim.stepInEpisode())
                        .arg(sim.tau(), 0, 'f', 3);
-    text += tr(" \u00B7 state %1")
-                .arg(QString::fromStdString(stateVectorText(
-                    sim.encoder().label(sim.encoder().encode(sim.currentScan().grouped())))));
+    text +=
+        tr(" \u00B7 state %1")
+            .arg(QString::fromStdString(stateVectorText(sim.encoder().label(sim.currentState()))));
     if (c->hasDecision()) {
         const auto& r = c->lastDecision().record;
         text += tr(" \u00B7 last %1 \u00B7 reward %L2")

@@ -324,25 +324,14 @@ bool ParameterSweepDialog::exportTo(const QString& dir, QString* error) const {
         std::filesystem::create_directories(root);
         // As `qnav-cli merge` writes a finished sweep: a later --resume of it runs nothing.
         AtomicFileSet files;
-        files.stage(root / "sweep.json", sweepFileJson(spec_, SweepShard{}).dump(2) + "\n");
-        std::string journal;
-        for (const auto& result : ordered)
-            journal += sweepJournalLine(result);
-        files.stage(root / "journal.csv", journal);
-        for (const auto& [name, bytes] : sweepResultFiles(spec_, ordered, cells))
+        for (const auto& [name, bytes] : finishedSweepFolderFiles(spec_, ordered, cells))
             files.stage(root / name, bytes);
         files.commit();
     } catch (const std::exception& failure) {
         *error = QString::fromStdString(failure.what());
         return false;
     }
-    const SweepHeatMapData heatMap = heatMapData(spec_, cells);
-    for (SweepMeasure measure : {SweepMeasure::EscapeRate, SweepMeasure::MedianSteps})
-        for (const char* suffix : {".png", ".svg"})
-            if (!saveSweepHeatMap(heatMap, measure,
-                                  QDir(dir).filePath(sweepHeatMapName(measure) + suffix), error))
-                return false;
-    return true;
+    return saveSweepHeatMaps(spec_, cells, dir, error);
 }
 
 void ParameterSweepDialog::exportClicked() {

@@ -92,7 +92,7 @@ TEST(Batch, ProgressIsReportedOncePerRun) {
 TEST(Batch, DefaultsEscapeTheSpiralReliably) {
     // Measured: 38 of seeds 1..40 escape in the first episode (1000-step limit). Require 36.
     const BatchResult result = runBatch(spiral(), SimulationParams{}, 1, 40, 2);
-    const EpisodeStatistics stats = episodeStatistics(result, 0);
+    const OutcomeSummary first = episodeSummary(result, 0);
     int escaped = 0;
     for (const auto& run : result.runs) {
         escaped += run.episodes[0].escaped ? 1 : 0;
@@ -101,8 +101,32 @@ TEST(Batch, DefaultsEscapeTheSpiralReliably) {
         }
     }
     EXPECT_GE(escaped, 36);
-    EXPECT_DOUBLE_EQ(stats.escapeRate, escaped / 40.0);
-    EXPECT_LT(stats.medianSteps, 600.0);
+    EXPECT_DOUBLE_EQ(first.escape.estimate, escaped / 40.0);
+    EXPECT_LT(first.steps.median, 600.0);
+    EXPECT_EQ(first.escape.trials, 40u);
+}
+
+TEST(Batch, OneSummaryOfOutcomesCountsEveryRunOnce) {
+    // Seeds 7..11: three get out (120, 300, 200 steps), two stop at their limit of 500.
+    const std::vector<EpisodeOutcome> outcomes{{true, 120, 2, 5},
+                                               {false, 500, 9, 30},
+                                               {true, 300, 1, 2},
+                                               {false, 500, 0, 0},
+                                               {true, 200, 3, 3}};
+    const OutcomeSummary s = summariseOutcomes(outcomes, {7, 8, 9, 10, 11});
+    EXPECT_EQ(s.escape.successes, 3u);
+    EXPECT_EQ(s.escape.trials, 5u);
+    EXPECT_DOUBLE_EQ(s.steps.median, 300.0);         // 120 200 300 500 500
+    EXPECT_DOUBLE_EQ(s.escapedSteps.median, 200.0);  // 120 200 300
+    EXPECT_EQ(s.escapedSteps.count, 3u);
+    EXPECT_DOUBLE_EQ(s.collisions.mean, 3.0);
+    EXPECT_DOUBLE_EQ(s.backwardMoves.mean, 8.0);
+    EXPECT_EQ(s.typicalSeed, 9u);  // exactly the median
+    // Two seeds equally close to the median (200 and 400 around 300): the smaller one.
+    const OutcomeSummary tie = summariseOutcomes({{true, 400}, {true, 200}}, {5, 6});
+    EXPECT_EQ(tie.typicalSeed, 5u);
+    EXPECT_EQ(summariseOutcomes({{true, 200}, {true, 400}}, {6, 5}).typicalSeed, 5u);
+    EXPECT_EQ(summariseOutcomes({}).typicalSeed, 0u);
 }
 
 TEST(Batch, RunsCsvAndSummary) {
@@ -116,12 +140,13 @@ TEST(Batch, RunsCsvAndSummary) {
               "3,1,120,120,2,5,2,120;80\n"
               "4,0,,500,9,30,1,500;300\n"
               "5,1,200,200,0,0,1,200;500\n");
-    const auto first = episodeStatistics(result, 0);
-    EXPECT_DOUBLE_EQ(first.escapeRate, 2.0 / 3.0);
-    EXPECT_EQ(first.medianSteps, 200.0);  // 120, 200 and the step limit 500
-    EXPECT_DOUBLE_EQ(first.meanCollisions, 11.0 / 3.0);
-    const auto second = episodeStatistics(result, 1);
-    EXPECT_EQ(second.medianSteps, 300.0);
+    const OutcomeSummary first = episodeSummary(result, 0);
+    EXPECT_DOUBLE_EQ(first.escape.estimate, 2.0 / 3.0);
+    EXPECT_EQ(first.steps.median, 200.0);  // 120, 200 and the step limit 500
+    EXPECT_DOUBLE_EQ(first.collisions.mean, 11.0 / 3.0);
+    EXPECT_EQ(first.typicalSeed, 5u);  // its 200 steps are the median
+    const OutcomeSummary second = episodeSummary(result, 1);
+    EXPECT_EQ(second.steps.median, 300.0);
 
     SimulationParams params;
     params.episodes = 2;

@@ -102,7 +102,7 @@ TEST(RunAnalysis, HistoryFormsEqualTheTableFormsOnARealRun) {
     std::vector<std::vector<double>> tables{history.startTables().front().values};
     std::vector<int> codes;
     for (QTableCursor cursor(history); cursor.advance();) {
-        tables.push_back(cursor.table());
+        tables.push_back(cursor.table().values());
         codes.push_back(actionIndex(cursor.step().action));
     }
     const std::vector<std::vector<double>> afterSteps(tables.begin() + 1, tables.end());

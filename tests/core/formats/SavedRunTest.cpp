@@ -39,7 +39,7 @@ void feedLessonInputs(Simulation& sim) {
         sim.restartEpisode();
     if (step == 2600) {
         QTable q = sim.qTable();
-        q.mutableValues()[4] -= 2.0;
+        q.setValue(1, Action::Right, q.value(1, Action::Right) - 2.0);
         sim.setQTable(q);
     }
     if (step == 3100)

@@ -49,11 +49,11 @@ TEST(QTableCursor, WalksTheTablesTheSimulationHeld) {
     Simulation simulation(spiral(), shortEpisodes(3, 60));
     const auto tables = runKeepingTables(simulation, 200);
     QTableCursor cursor(simulation.history());
-    EXPECT_EQ(cursor.table(), QTable(6).values());
+    EXPECT_EQ(cursor.table().values(), QTable(6).values());
     std::size_t walked = 0;
     while (cursor.advance()) {
         ASSERT_LT(walked, tables.size());
-        EXPECT_EQ(cursor.table(), tables[walked]) << "after step " << walked;
+        EXPECT_EQ(cursor.table().values(), tables[walked]) << "after step " << walked;
         const StepRecord& step = cursor.step();
         if (step.action != Action::Backward && walked > 0) {
             const std::size_t cell = static_cast<std::size_t>(step.state) * 3 +
@@ -73,8 +73,8 @@ TEST(QTableCursor, SeeksForwardAndBack) {
     for (std::size_t index : {120u, 10u, 10u, 89u, 91u, 149u, 0u}) {
         cursor.seek(index);
         EXPECT_EQ(cursor.stepsWalked(), index + 1);
-        EXPECT_EQ(cursor.table(), tables[index]) << index;
-        EXPECT_EQ(QTableCursor::tableAfter(simulation.history(), index), tables[index]);
+        EXPECT_EQ(cursor.table().values(), tables[index]) << index;
+        EXPECT_EQ(QTableCursor::tableAfter(simulation.history(), index).values(), tables[index]);
     }
     cursor.seek(100000);  // clamped to the recorded steps
     EXPECT_EQ(cursor.stepsWalked(), simulation.history().size());
@@ -116,9 +116,10 @@ TEST(QTableCursor, FollowsEveryTablePutIn) {
     ASSERT_TRUE(betweenEpisodes);
     QTableCursor cursor(simulation.history());
     for (std::size_t walked = 0; cursor.advance(); ++walked)
-        ASSERT_EQ(cursor.table(), tables[walked]) << "after step " << walked;
+        ASSERT_EQ(cursor.table().values(), tables[walked]) << "after step " << walked;
     for (std::size_t index : {399u, 0u, 29u, 30u, 31u, 69u, 70u, 150u, 250u, 201u, 71u})
-        EXPECT_EQ(QTableCursor::tableAfter(simulation.history(), index), tables[index]) << index;
+        EXPECT_EQ(QTableCursor::tableAfter(simulation.history(), index).values(), tables[index])
+            << index;
     // The first episode's table and the four put in are kept; the others are not needed.
     const auto& kept = simulation.history().startTables();
     EXPECT_EQ(std::count_if(kept.begin(), kept.end(), [](const StartTable& t) { return t.fed; }),
@@ -158,7 +159,7 @@ TEST(QTableCursor, AHistoryOfAnyLengthKeepsFewTablesAndSeeksExactly) {
             history.append(step);
             tables.push_back(table);
             ASSERT_TRUE(following.advance());
-            ASSERT_EQ(following.table(), tables.back())
+            ASSERT_EQ(following.table().values(), tables.back())
                 << "following, after step " << tables.size();
         }
         history.currentEpisode().finished = true;
@@ -175,12 +176,12 @@ TEST(QTableCursor, AHistoryOfAnyLengthKeepsFewTablesAndSeeksExactly) {
     EXPECT_EQ(keptFed, fedTables);  // every table put in is kept
     QTableCursor cursor(history);
     for (std::size_t walked = 0; cursor.advance(); ++walked)
-        ASSERT_EQ(cursor.table(), tables[walked]) << "after step " << walked;
+        ASSERT_EQ(cursor.table().values(), tables[walked]) << "after step " << walked;
     for (int i = 0; i < 300; ++i) {
         const std::size_t index = random() % history.size();
         cursor.seek(index);
         ASSERT_EQ(cursor.stepsWalked(), index + 1);
-        ASSERT_EQ(cursor.table(), tables[index]) << "seeking step " << index;
+        ASSERT_EQ(cursor.table().values(), tables[index]) << "seeking step " << index;
         ASSERT_EQ(&cursor.step(), &history.steps()[index]);
     }
 }

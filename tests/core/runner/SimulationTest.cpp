@@ -434,7 +434,7 @@ TEST(Simulation, EpisodesKeepTheQTableAndRestartAtTheStart) {
     }
     EXPECT_EQ(simulation.history().startTables().front().values, QTable(6).values());
     EXPECT_EQ(QTableCursor::tableAfter(simulation.history(), simulation.history().size() - 1),
-              simulation.qTable().values());
+              simulation.qTable());
 }
 
 TEST(Simulation, UpdateParamsKeepsTheLearningRunsSettingsUntilAReset) {
@@ -489,7 +489,7 @@ TEST(Simulation, StepRecordFitsTheMemoryBudget) {
                     break;
                 }
             const bool possible = (s % 3) == a;
-            EXPECT_EQ(q[static_cast<std::size_t>(s * 3 + a)], possible ? double(last) : 0.0);
+            EXPECT_EQ(q.row(s)[static_cast<std::size_t>(a)], possible ? double(last) : 0.0);
         }
 }
 

@@ -46,7 +46,7 @@ void runWithInputs(Simulation& sim, std::vector<Made>& made, int steps) {
             sim.restartEpisode();
         if (i == 900) {
             QTable q = sim.qTable();
-            q.mutableValues()[0] += 1.0;
+            q.setValue(0, Action::Left, q.value(0, Action::Left) + 1.0);
             sim.setQTable(q);
         }
         if (i == 1100)

@@ -85,8 +85,8 @@ class HistorySeriesTest : public QObject {
             for (const QPointF& p : points) {
                 QVERIFY(p.x() >= 1001 && p.x() <= 1200);
                 const auto index = static_cast<std::size_t>(p.x()) - 1;
-                QCOMPARE(p.y(),
-                         QTableCursor::tableAfter(history, index)[static_cast<std::size_t>(cell)]);
+                QCOMPARE(p.y(), QTableCursor::tableAfter(history, index)
+                                    .values()[static_cast<std::size_t>(cell)]);
             }
         }
         series.clearStepWindow();
@@ -132,8 +132,8 @@ class HistorySeriesTest : public QObject {
                     const auto index = static_cast<std::size_t>(p.x()) - 1;
                     if (index < first || index >= last)
                         return false;
-                    if (p.y() != QTableCursor::tableAfter(straight.history(),
-                                                          index)[static_cast<std::size_t>(cell)])
+                    if (p.y() != QTableCursor::tableAfter(straight.history(), index)
+                                     .values()[static_cast<std::size_t>(cell)])
                         return false;
                 }
             return true;

@@ -209,8 +209,7 @@ class ClassroomWindowTest : public QObject {
         // Q-table does.
         window.liveView()->showStep(62);
         const auto& history = window.controller()->simulation().history();
-        QTable after63(twin.encoder().stateCount());
-        after63.mutableValues() = QTableCursor::tableAfter(history, 62);
+        const QTable after63 = QTableCursor::tableAfter(history, 62);
         QCOMPARE(scene->qRowCard()->lines(), expectedLines(stateBefore[62], after63));
         QCOMPARE(window.actionValueModel()->snapshot().currentState, stateBefore[62]);
         window.liveView()->goLive();
@@ -266,7 +265,7 @@ class ClassroomWindowTest : public QObject {
             twin.step({});
         const StepRecord& recorded = twin.history().steps()[99];
         window.liveView()->showStep(99);
-        testing::compareShownStep(window, recorded, twin.qTable().values());
+        testing::compareShownStep(window, recorded, twin.qTable());
         if (QTest::currentTestFailed())
             return;
         QVERIFY2(textOf(window, "statusText").startsWith("Replaying step 100 of 40000"),

@@ -48,10 +48,11 @@ class MainWindowTest : public QObject {
         const Simulation& sim = window.controller()->simulation();
         QTable huge = sim.qTable();
         double sign = 1.0;
-        for (double& q : huge.mutableValues()) {
-            q = sign * 1.7e308;
-            sign = -sign;
-        }
+        for (int s = 0; s < huge.stateCount(); ++s)
+            for (Action a : kLearnedActions) {
+                huge.setValue(s, a, sign * 1.7e308);
+                sign = -sign;
+            }
         const QString file = dir.filePath("huge.csv");
         {
             QFile out(file);

@@ -16,12 +16,12 @@ namespace qnav::testing {
 /// Fails the current test (QTest::currentTestFailed()) where the window does not show
 /// `recorded` with the Q-table `tableAfter`.
 inline void compareShownStep(MainWindow& window, const StepRecord& recorded,
-                             const std::vector<double>& tableAfter) {
+                             const QTable& tableAfter) {
     const Pose2 drawn = window.mazeScene()->robot()->snapshot().pose;
     QCOMPARE(drawn.positionM.x(), static_cast<double>(recorded.xM));
     QCOMPARE(drawn.positionM.y(), static_cast<double>(recorded.yM));
     QCOMPARE(window.actionValueModel()->snapshot().currentState, static_cast<int>(recorded.state));
-    QCOMPARE(window.actionValueModel()->snapshot().q.values(), tableAfter);
+    QCOMPARE(window.actionValueModel()->snapshot().q.values(), tableAfter.values());
 }
 
 }  // namespace qnav::testing

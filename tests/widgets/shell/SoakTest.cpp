@@ -104,8 +104,7 @@ class SoakTest : public QObject {
             qInfo("scrubbed to step %zu (%s) in %.2f s", index + 1,
                   index < history.firstStoredStep() ? "let go, made again" : "still stored",
                   static_cast<double>(scrub.elapsed()) / 1000.0);
-            testing::compareShownStep(window, twin.history().steps().back(),
-                                      twin.qTable().values());
+            testing::compareShownStep(window, twin.history().steps().back(), twin.qTable());
             if (QTest::currentTestFailed())
                 return;
             QVERIFY2(status->text().contains(QString("step %L1 of").arg(index + 1)) ||
