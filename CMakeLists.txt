@@ -17,6 +17,8 @@ option(QNAV_BUILD_BENCHMARKS "Build the Google Benchmark programs" ON)
 # The heavy headers parsed once per kind of target (cmake/QNavPrecompiledHeaders.cmake); with
 # -Winvalid-pch, a header a target cannot use is a warning rather than a silent full parse.
 option(QNAV_PRECOMPILED_HEADERS "Precompile the heavy headers once per kind of target" ON)
+# The libraries' sources compiled a few at a time in one unit (cmake/QNavPrecompiledHeaders.cmake).
+option(QNAV_UNITY_BUILD "Compile the libraries as unity builds" ON)
 # Sanitizers for every target, as -fsanitize takes them: "address,undefined" or "thread"
 # (scripts/build.sh --sanitize LIST builds with them in a folder of its own).
 set(QNAV_SANITIZE "" CACHE STRING "Sanitizers for every target, e.g. address,undefined or thread")

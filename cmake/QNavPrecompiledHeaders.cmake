@@ -111,11 +111,25 @@ function(qnav_qt_reach target out)
   set(${out} ${result} PARENT_SCOPE)
 endfunction()
 
+# With QNAV_UNITY_BUILD, a library's files are compiled six at a time in one unit: each unit
+# loads the precompiled header and instantiates the shared templates (nlohmann-json, Eigen) once.
+# The tests stay one file a unit: their helpers share names from file to file.
+function(qnav_unity_library target)
+  get_target_property(type ${target} TYPE)
+  if(QNAV_UNITY_BUILD AND type MATCHES "LIBRARY$")
+    set_target_properties(${target} PROPERTIES UNITY_BUILD ON UNITY_BUILD_BATCH_SIZE 6)
+  endif()
+endfunction()
+
 # Every C++ target of the project takes the carrier of its kind: core code (no Qt), GoogleTest
 # programs, Qt code (the widget tests included: their Qt Test stays out of the header, as its
 # definitions differ from folder to folder), GoogleTest programs that link Qt.
 function(qnav_use_precompiled_headers)
   if(NOT QNAV_PRECOMPILED_HEADERS)
+    qnav_targets_under(${PROJECT_SOURCE_DIR} targets)
+    foreach(target IN LISTS targets)
+      qnav_unity_library(${target})
+    endforeach()
     return()
   endif()
   set(core LINKS nlohmann_json::nlohmann_json Eigen3::Eigen)
@@ -149,6 +163,16 @@ function(qnav_use_precompiled_headers)
       set(carrier qnav_pch_core)
     endif()
     qnav_reuse_pch(${carrier} ${target})
+    qnav_unity_library(${target})
+    get_target_property(type ${target} TYPE)
+    if(qt STREQUAL "usage" AND type STREQUAL "EXECUTABLE")
+      # A test's moc output is included by its own file, so the file automoc makes for the
+      # program is all but empty: loading the Qt header (1.6 s) would be its whole cost.
+      get_target_property(binary_dir ${target} BINARY_DIR)
+      set_source_files_properties(${binary_dir}/${target}_autogen/mocs_compilation.cpp
+                                  TARGET_DIRECTORY ${target}
+                                  PROPERTIES SKIP_PRECOMPILE_HEADERS ON)
+    endif()
     if(NOT qt STREQUAL "usage")
       # CMAKE_AUTOMOC is on for the whole GUI build; code that cannot include Qt has nothing for
       # moc, and its automoc step only costs build time.

@@ -43,4 +43,8 @@ std::string formatFixed(double value, int decimals) {
     return std::string(buffer.data(), result.ptr);
 }
 
+std::string formatPercent(double fraction, int decimals) {
+    return formatFixed(100.0 * fraction, decimals) + "%";
+}
+
 }  // namespace qnav

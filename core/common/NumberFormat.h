@@ -12,6 +12,8 @@ std::string formatNumber(double value);
 std::string formatNumber(float value);
 /// Fixed notation with `decimals` digits after the point.
 std::string formatFixed(double value, int decimals);
+/// A fraction as a percentage with `decimals` after the point: 0.2281 -> "22.8%".
+std::string formatPercent(double fraction, int decimals = 1);
 
 /// Appends formatNumber(value) to `out` without a temporary string.
 void appendNumber(std::string& out, double value);

@@ -8,10 +8,6 @@ namespace qnav {
 
 namespace {
 
-std::string percent(double fraction) {
-    return formatFixed(100.0 * fraction, 1) + "%";
-}
-
 /// "242 [199, 338]": the median and the quartiles.
 std::string medianAndQuartiles(const Quartiles& q) {
     return formatNumber(q.median) + " [" + formatNumber(q.lower) + ", " + formatNumber(q.upper) +
@@ -149,8 +145,8 @@ std::string comparisonMarkdown(const Comparison& c) {
           "moves: mean, median [Q1, Q3] |\n|---|---|---|---|---|---|---|\n";
     for (const auto& row : c.rows)
         md << "| " << row.name << " | " << row.escape.successes << "/" << row.escape.trials << " | "
-           << percent(row.escape.estimate) << " (" << percent(row.escape.low) << " to "
-           << percent(row.escape.high) << ") | " << medianAndQuartiles(row.steps) << " | "
+           << formatPercent(row.escape.estimate) << " (" << formatPercent(row.escape.low) << " to "
+           << formatPercent(row.escape.high) << ") | " << medianAndQuartiles(row.steps) << " | "
            << (row.escapedSteps.count ? medianAndQuartiles(row.escapedSteps) : std::string("none"))
            << " | " << formatFixed(row.collisions.mean, 1) << ", "
            << medianAndQuartiles(row.collisions) << " | " << formatFixed(row.backwardMoves.mean, 1)
@@ -192,7 +188,7 @@ std::string comparisonMarkdown(const Comparison& c) {
                 md << ' '
                    << (index < row.stepsPerEpisode.size()
                            ? medianAndQuartiles(row.stepsPerEpisode[index]) + " (" +
-                                 percent(row.escapePerEpisode[index].estimate) + " out)"
+                                 formatPercent(row.escapePerEpisode[index].estimate) + " out)"
                            : std::string("-"))
                    << " |";
             }

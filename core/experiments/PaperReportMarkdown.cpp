@@ -23,10 +23,6 @@ std::string backwardAfter(std::size_t splitStep) {
 
 namespace {
 
-std::string percent(double fraction) {
-    return formatFixed(100.0 * fraction, 1) + "%";
-}
-
 double largestReward(const RewardTable& table) {
     double largest = -INFINITY;
     for (const auto& row : table)
@@ -119,8 +115,8 @@ std::string paperReportMarkdown(const Simulation& simulation, const PaperFinding
        << verdict.qSettle.text << " |\n"
        << "| early on the robot moves back and forth, later its trajectory is smoother | Fig. 8 "
           "| L-R alternations in "
-       << percent(f.alternationBefore) << " of step pairs up to step " << split << ", "
-       << percent(f.alternationAfter) << " after | " << verdict.smoother.text << " |\n\n";
+       << formatPercent(f.alternationBefore) << " of step pairs up to step " << split << ", "
+       << formatPercent(f.alternationAfter) << " after | " << verdict.smoother.text << " |\n\n";
 
     md << "### Key numbers\n\n| quantity | value |\n|---|---|\n"
        << "| " << keys::kSteps << " | " << f.steps << " |\n"
@@ -176,8 +172,8 @@ std::string paperReportMarkdown(const Simulation& simulation, const PaperFinding
            << "Same maze and parameters, episode 1 of each seed (a run that did not get out "
               "counts as its step limit):\n\n"
            << "- got out: " << c.escape.successes << " of " << c.escape.trials << " ("
-           << percent(c.escape.estimate) << ", Wilson 95% interval " << percent(c.escape.low)
-           << " to " << percent(c.escape.high) << ")\n"
+           << formatPercent(c.escape.estimate) << ", Wilson 95% interval "
+           << formatPercent(c.escape.low) << " to " << formatPercent(c.escape.high) << ")\n"
            << "- steps: median " << formatNumber(c.steps.median) << ", quartiles "
            << formatNumber(c.steps.lower) << " to " << formatNumber(c.steps.upper) << "; "
            << c.seedsFaster << " of " << c.escape.trials

@@ -100,9 +100,9 @@ Span polygonSpan(const std::array<Vec2, 4>& polygon, double y) {
 /// the rows it may block and its span on a row.
 struct InflatedObstacle {
     enum class Kind { Wall, Box, Cone } kind = Kind::Wall;
-    Vec2 a, b;                      ///< a wall's ends; a cone's centre in a
-    std::array<Vec2, 4> corners{};  ///< a box's corners
-    double radiusM = 0.0;           ///< a cone's radius
+    Vec2 a = Vec2::Zero(), b = Vec2::Zero();  ///< a wall's ends; a cone's centre in a
+    std::array<Vec2, 4> corners{};            ///< a box's corners
+    double radiusM = 0.0;                     ///< a cone's radius
     double clearanceM = 0.0;
     int firstRow = 0, lastRow = -1;  ///< rows to look at (a row more on each side)
 

@@ -1,23 +1,12 @@
 #include "widgets/editor/EditorOverlayItem.h"
 
 #include "widgets/editor/MazeDocument.h"
+#include "widgets/scene/SceneDrawing.h"
 
 #include <QGraphicsScene>
 #include <QPainter>
 
 namespace qnav {
-
-namespace {
-QPointF toQt(const Vec2& v) {
-    return {v.x(), v.y()};
-}
-QPen cosmeticPen(const QColor& color, double width, Qt::PenStyle style = Qt::SolidLine) {
-    QPen pen(color, width, style);
-    pen.setCosmetic(true);
-    pen.setCapStyle(Qt::RoundCap);
-    return pen;
-}
-}  // namespace
 
 EditorOverlayItem::EditorOverlayItem(const MazeDocument* document) : document_(document) {
     setZValue(50);  // above the maze and the robot

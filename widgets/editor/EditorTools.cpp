@@ -4,6 +4,7 @@
 #include "widgets/editor/MazeCommands.h"
 #include "widgets/editor/MazeDocument.h"
 #include "widgets/scene/MazeView.h"
+#include "widgets/scene/SceneDrawing.h"
 
 #include <QGraphicsScene>
 #include <QKeyEvent>
@@ -28,9 +29,6 @@ double distanceToSegment(const Vec2& p, const Vec2& a, const Vec2& b) {
     const double t =
         lengthSquared > 0 ? std::clamp((p - a).dot(ab) / lengthSquared, 0.0, 1.0) : 0.0;
     return (p - (a + ab * t)).norm();
-}
-QPointF toQt(const Vec2& v) {
-    return {v.x(), v.y()};
 }
 }  // namespace
 

@@ -7,6 +7,7 @@ add_library(qnav_scene STATIC
   TrailItem.h TrailItem.cpp
   MazeScene.h MazeScene.cpp
   MazeView.h MazeView.cpp
+  SceneDrawing.h
 )
 target_link_libraries(qnav_scene PUBLIC qnav_maze qnav_robot qnav_learning qnav_text Qt6::Widgets
                       PRIVATE qnav_warnings)

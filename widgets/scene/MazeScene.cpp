@@ -1,6 +1,7 @@
 #include "widgets/scene/MazeScene.h"
 
 #include "core/robot/AmigoBot.h"
+#include "widgets/scene/SceneDrawing.h"
 
 #include <QGraphicsEllipseItem>
 #include <QGraphicsLineItem>
@@ -9,18 +10,6 @@
 #include <QPen>
 
 namespace qnav {
-
-namespace {
-QPen cosmeticPen(const QColor& color, double width) {
-    QPen pen(color, width);
-    pen.setCosmetic(true);
-    pen.setCapStyle(Qt::RoundCap);
-    return pen;
-}
-QPointF toQt(const Vec2& v) {
-    return {v.x(), v.y()};
-}
-}  // namespace
 
 MazeScene::MazeScene(QObject* parent) : QGraphicsScene(parent) {
     trail_ = new TrailItem;
