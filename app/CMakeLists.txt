@@ -4,7 +4,7 @@ add_library(qnav_cli_commands STATIC
   cli/CliCommands.h cli/CliCommands.cpp
   cli/CliSupport.h cli/CliSupport.cpp
   cli/ProgressBar.h cli/ProgressBar.cpp
-  cli/SweepCommands.h cli/SweepCommand.cpp
+  cli/SweepCommands.h cli/SweepCommands.cpp
 )
 target_link_libraries(qnav_cli_commands PUBLIC qnav_experiments CLI11::CLI11 PRIVATE qnav_warnings)
 target_compile_definitions(qnav_cli_commands PRIVATE QNAV_VERSION="${PROJECT_VERSION}")

@@ -1,5 +1,5 @@
 #pragma once
-// The sweep sub-commands of qnav-cli (app/cli/SweepCommand.cpp):
+// The sweep sub-commands of qnav-cli (app/cli/SweepCommands.cpp):
 //   sweep  a grid of parameter values times seeds, journaled so that it resumes where it stopped,
 //          optionally one shard of it (--shard K/N) for several machines
 //   merge  the shards of one sweep into the same files as the sweep run whole
