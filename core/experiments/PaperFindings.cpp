@@ -3,7 +3,6 @@
 #include "core/runner/QTableCursor.h"
 
 #include <algorithm>
-#include <cmath>
 
 namespace qnav {
 

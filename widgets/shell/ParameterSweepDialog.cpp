@@ -5,14 +5,12 @@
 #include "core/common/AtomicFileSet.h"
 #include "core/common/ProgressEstimate.h"
 #include "core/config/ParamRegistry.h"
-#include "core/experiments/SweepJournal.h"
 #include "core/experiments/SweepResults.h"
 #include "widgets/figures/SweepHeatMapView.h"
 #include "widgets/session/SessionFiles.h"
 
 #include <QComboBox>
 #include <QDialogButtonBox>
-#include <QDir>
 #include <QFileDialog>
 #include <QFormLayout>
 #include <QGridLayout>
