@@ -36,7 +36,7 @@ void BM_FrameAtFastestSpeed(benchmark::State& state) {
     MainWindow window;
     const int width = static_cast<int>(state.range(1));
     window.resize(width, width * 5 / 8);
-    window.files()->openMaze(QString(QNAV_MAZE_DIR) + "/spiral.json", nullptr, true);
+    window.files()->openMaze(QString(QNAV_MAZE_DIR) + "/spiral.json", nullptr, OnFailure::Quiet);
     window.show();
     QCoreApplication::processEvents();
     auto* controller = window.controller();

@@ -15,6 +15,7 @@ add_library(qnav_common STATIC
   JsonText.h JsonText.cpp
   ProgressEstimate.h ProgressEstimate.cpp
   FileBytes.h FileBytes.cpp
+  ParallelWork.h ParallelWork.cpp
 )
 target_include_directories(qnav_common PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(qnav_common PUBLIC Eigen3::Eigen nlohmann_json::nlohmann_json PRIVATE qnav_warnings)
+target_link_libraries(qnav_common PUBLIC Eigen3::Eigen nlohmann_json::nlohmann_json PRIVATE Threads::Threads qnav_warnings)

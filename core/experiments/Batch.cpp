@@ -1,8 +1,8 @@
 #include "core/experiments/Batch.h"
 
 #include "core/common/NumberFormat.h"
+#include "core/common/ParallelWork.h"
 #include "core/config/ParamRegistry.h"
-#include "core/experiments/ParallelRuns.h"
 #include "core/experiments/Statistics.h"
 #include "core/runner/Simulation.h"
 

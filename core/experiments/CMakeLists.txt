@@ -1,7 +1,6 @@
 # Many runs and what they show: batches over seeds, comparisons of parameter sets, statistics,
 # the analysis of one run against the paper's claims and the paper report.
 add_library(qnav_experiments STATIC
-  ParallelRuns.h ParallelRuns.cpp
   Batch.h Batch.cpp
   SweepGrid.h SweepGrid.cpp
   Sweep.h Sweep.cpp

@@ -2,9 +2,9 @@
 
 #include "core/common/Fingerprint.h"
 #include "core/common/JsonText.h"
+#include "core/common/ParallelWork.h"
 #include "core/config/ParamRegistry.h"
 #include "core/config/ParamSources.h"
-#include "core/experiments/ParallelRuns.h"
 #include "core/maze/MazeJson.h"
 #include "core/runner/Simulation.h"
 

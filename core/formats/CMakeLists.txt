@@ -7,4 +7,4 @@ add_library(qnav_formats STATIC
   SavedRun.h SavedRun.cpp
   RunSummary.h RunSummary.cpp
 )
-target_link_libraries(qnav_formats PUBLIC qnav_runner qnav_config PRIVATE Threads::Threads qnav_warnings)
+target_link_libraries(qnav_formats PUBLIC qnav_runner qnav_config PRIVATE qnav_warnings)

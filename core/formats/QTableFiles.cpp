@@ -1,8 +1,11 @@
 #include "core/formats/QTableFiles.h"
 
+#include "core/common/FileBytes.h"
 #include "core/common/JsonText.h"
 #include "core/common/NumberFormat.h"
 
+#include <algorithm>
+#include <cctype>
 #include <charconv>
 #include <cmath>
 #include <sstream>
@@ -147,6 +150,20 @@ Result<QTable> qTableFromJsonText(std::string_view text, const StateEncoder& enc
     if (!parsed.ok())
         return Result<QTable>::nestedIn("", parsed);
     return qTableFromJson(*parsed, encoder);
+}
+
+Result<QTable> loadQTableFile(const std::filesystem::path& path, const StateEncoder& encoder) {
+    const auto text = readFileBytes(path, kMaxQTableFileBytes);
+    if (!text.ok())
+        return *text.firstError();
+    if (text->size() > kMaxQTableFileBytes)
+        return errorAt("", "the file is larger than " + std::to_string(kMaxQTableFileBytes >> 20) +
+                               " MiB; no Q-table is that large");
+    std::string extension = path.extension().string();
+    std::transform(extension.begin(), extension.end(), extension.begin(),
+                   [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+    return extension == ".json" ? qTableFromJsonText(*text, encoder)
+                                : qTableFromCsv(*text, encoder);
 }
 
 }  // namespace qnav

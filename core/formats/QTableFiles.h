@@ -12,6 +12,8 @@
 
 #include <nlohmann/json.hpp>
 
+#include <cstddef>
+#include <filesystem>
 #include <string>
 #include <string_view>
 
@@ -32,5 +34,11 @@ Result<QTable> qTableFromJson(const nlohmann::json& value, const StateEncoder& e
 Result<QTable> qTableFromJsonText(std::string_view text, const StateEncoder& encoder);
 /// Reads qtable.csv text: header state,L,R,F and one row per state of the encoding, any order.
 Result<QTable> qTableFromCsv(const std::string& text, const StateEncoder& encoder);
+
+/// The largest Q-table file read: a table of 27 states is under 4 KB, so 1 MiB is no table.
+inline constexpr std::size_t kMaxQTableFileBytes = std::size_t{1} << 20;
+/// Reads a Q-table file: a qnav-qtable JSON file when the name ends in .json (any case), else
+/// qtable.csv; only a regular file of at most kMaxQTableFileBytes.
+Result<QTable> loadQTableFile(const std::filesystem::path& path, const StateEncoder& encoder);
 
 }  // namespace qnav

@@ -1,20 +1,18 @@
 #include "core/formats/SavedRun.h"
 
 #include "core/common/NameTable.h"
+#include "core/common/ParallelWork.h"
 #include "core/config/ParamRegistry.h"
 #include "core/config/ParamSources.h"
 #include "core/runner/Simulation.h"
 
 #include <algorithm>
-#include <condition_variable>
 #include <cstdint>
 #include <limits>
-#include <mutex>
 #include <optional>
 #include <span>
 #include <stdexcept>
 #include <string>
-#include <thread>
 
 namespace qnav {
 
@@ -318,112 +316,6 @@ Result<SavedRun> savedRunFromJson(const json& value) {
     return run;
 }
 
-namespace {
-
-/// The stretches of a journal replayed on every core and handed back in step order: a stretch
-/// (checkpoint k to k + 1) is begun only while fewer than kAheadPerThread stretches per thread
-/// are ahead of the one to hand back next, so that their histories are never all held at once.
-class StretchReplays {
-  public:
-    StretchReplays(const Maze& maze, const RunJournal& journal, unsigned threads)
-        : maze_(maze),
-          journal_(journal),
-          stretches_(journal.checkpoints.size() - 1),
-          pieces_(stretches_),
-          ready_(stretches_, false),
-          window_(kAheadPerThread * threads) {}
-
-    /// Replays stretches until none is left or stop() (a helper thread's loop).
-    void work() {
-        for (;;) {
-            std::size_t k = 0;
-            {
-                std::unique_lock lock(mutex_);
-                changed_.wait(lock, [&] { return stopped_ || next_ >= stretches_ || mayBegin(); });
-                if (stopped_ || next_ >= stretches_)
-                    return;
-                k = next_++;
-            }
-            replay(k);
-        }
-    }
-
-    /// The next stretch's simulation in step order, replaying stretches itself while it waits;
-    /// nullptr when a stretch failed (failure() says why) or after stop().
-    std::unique_ptr<Simulation> takeNext() {
-        std::unique_lock lock(mutex_);
-        for (;;) {
-            if (stopped_)
-                return nullptr;
-            if (ready_[handed_])
-                break;
-            if (mayBegin()) {
-                const std::size_t mine = next_++;
-                lock.unlock();
-                replay(mine);
-                lock.lock();
-            } else {
-                changed_.wait(lock);
-            }
-        }
-        auto piece = std::move(pieces_[handed_++]);
-        changed_.notify_all();
-        return piece;
-    }
-    /// Why a stretch did not replay (empty when none failed).
-    std::string failure() const {
-        std::lock_guard lock(mutex_);
-        return failure_;
-    }
-    void stop() {
-        std::lock_guard lock(mutex_);
-        stopped_ = true;
-        changed_.notify_all();
-    }
-
-  private:
-    static constexpr std::size_t kAheadPerThread = 2;
-
-    bool mayBegin() const { return next_ < stretches_ && next_ < handed_ + window_; }
-
-    void replay(std::size_t k) {
-        std::unique_ptr<Simulation> piece;
-        std::string failure;
-        try {
-            piece = Simulation::restore(maze_, journal_, k);
-            const std::size_t until = journal_.checkpoints[k + 1].step;
-            if (!piece->replayInputs(journal_, until) || piece->stepIndex() != until)
-                failure = "its inputs are out of step with its steps";
-        } catch (const std::exception& e) {
-            failure = e.what();
-        }
-        std::lock_guard lock(mutex_);
-        if (failure.empty()) {
-            pieces_[k] = std::move(piece);
-            ready_[k] = true;
-        } else if (failure_.empty()) {
-            failure_ = failure;
-            stopped_ = true;
-        }
-        changed_.notify_all();
-    }
-
-    const Maze& maze_;
-    const RunJournal& journal_;
-    const std::size_t stretches_;
-    std::vector<std::unique_ptr<Simulation>> pieces_;
-    std::vector<bool> ready_;
-    const std::size_t window_;
-    mutable std::mutex mutex_;
-    std::condition_variable changed_;
-    std::size_t next_ = 0;    ///< the next stretch to begin
-    std::size_t handed_ = 0;  ///< stretches handed back by takeNext()
-    std::string failure_;
-    bool stopped_ = false;
-};
-
-}  // namespace
-
 Result<std::unique_ptr<Simulation>> recreateRun(const Maze& maze, const SavedRun& saved,
                                                 const RecreateOptions& options) {
     const auto doesNotReplay = [&](const std::string& why) {
@@ -447,36 +339,42 @@ Result<std::unique_ptr<Simulation>> recreateRun(const Maze& maze, const SavedRun
     before.setStepRefill([](std::size_t, std::span<StepRecord>) {
         throw std::logic_error("a step let go was read before its run was re-created");
     });
-    {
-        const unsigned helpers =
-            std::min<unsigned>(std::max(1u, std::thread::hardware_concurrency()) - 1,
-                               static_cast<unsigned>(stretches));
-        StretchReplays replays(maze, journal, helpers + 1);
-        std::vector<std::jthread> threads;
-        for (unsigned i = 0; i < helpers; ++i)
-            threads.emplace_back([&replays] { replays.work(); });
-        // Whatever way this block is left, the helpers stop before they are joined.
-        struct StopOnExit {
-            StretchReplays& replays;
-            ~StopOnExit() { replays.stop(); }
-        } stopOnExit{replays};
-        for (std::size_t k = 0; k < stretches; ++k) {
-            if (cancelled()) {
-                replays.stop();
-                return errorAt("/run", kRecreateCancelled);
-            }
-            auto piece = replays.takeNext();
-            if (!piece) {
-                const std::string failure = replays.failure();
-                replays.stop();
-                return doesNotReplay(failure.empty() ? "a stretch failed" : failure);
-            }
-            before.appendEpisodesOf(piece->history());
-            piece.reset();
-            if (options.progress)
-                options.progress(journal.checkpoints[k + 1].step, saved.steps);
+    // A stretch is begun only while fewer than two per thread are ahead of the one put
+    // together next, so that their histories are never all held at once.
+    constexpr std::size_t kStretchesAheadPerThread = 2;
+    std::vector<std::unique_ptr<Simulation>> pieces(stretches);
+    std::vector<std::string> failures(stretches);
+    const auto replayStretch = [&](std::size_t k) {
+        try {
+            auto piece = Simulation::restore(maze, journal, k);
+            const std::size_t until = journal.checkpoints[k + 1].step;
+            if (!piece->replayInputs(journal, until) || piece->stepIndex() != until)
+                failures[k] = "its inputs are out of step with its steps";
+            else
+                pieces[k] = std::move(piece);
+        } catch (const std::exception& e) {
+            failures[k] = e.what();
         }
-    }
+    };
+    std::optional<Issue> stopped;
+    const auto putTogether = [&](std::size_t k) {
+        if (cancelled()) {
+            stopped = errorAt("/run", kRecreateCancelled);
+            return false;
+        }
+        if (!pieces[k]) {
+            stopped = doesNotReplay(failures[k]);
+            return false;
+        }
+        before.appendEpisodesOf(pieces[k]->history());
+        pieces[k].reset();
+        if (options.progress)
+            options.progress(journal.checkpoints[k + 1].step, saved.steps);
+        return true;
+    };
+    forEachInParallelInOrder(stretches, 0, kStretchesAheadPerThread, replayStretch, putTogether);
+    if (stopped)
+        return *stopped;
 
     std::unique_ptr<Simulation> sim;
     try {

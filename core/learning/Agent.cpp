@@ -46,11 +46,18 @@ void Agent::setQTable(const QTable& table) {
     q_ = table;
 }
 
-bool Agent::shouldProtect(const GroupedDistances& d) const {
+ObservationZones Agent::zonesOf(const GroupedDistances& d) const {
+    ObservationZones zones;
+    zones.subHealth = d.minimumMm() < settings_.subHealthMm;
+    zones.protectionZone = settings_.protection && d.minimumMm() < settings_.protectMm;
+    return zones;
+}
+
+bool Agent::shouldProtect(const ObservationZones& zones) const {
     // The guard: never two protection moves in a row. Backing up does not clear an obstacle
     // beside the robot, so without the guard a robot touching a side wall would back up
     // forever; after one protective move the learner chooses again.
-    return settings_.protection && d.minimumMm() < settings_.protectMm && !lastWasProtection_;
+    return zones.protectionZone && !lastWasProtection_;
 }
 
 ActionProbabilities Agent::probabilities(int state, const GroupedDistances& d, double tau) const {
@@ -63,8 +70,9 @@ AgentDecision Agent::decide(Rng& rng) {
     decision.state = state_;
     decision.rankState = rankStateIndex(observation_);
     decision.tau = tau_;
-    decision.protection = shouldProtect(observation_);  // step 4
-    if (!decision.protection) {                         // step 5
+    decision.zones = zonesOf(observation_);
+    decision.protection = shouldProtect(decision.zones);  // step 4
+    if (!decision.protection) {                           // step 5
         decision.probabilities = probabilities(state_, observation_, tau_);
         decision.action =
             hasPendingAction_ ? pendingAction_ : drawAction(decision.probabilities, rng);
@@ -79,8 +87,8 @@ AgentLearning Agent::learn(const AgentDecision& decision, const GroupedDistances
     observation_ = next;
     state_ = encoder_.encode(next);
     learning.nextState = state_;
-    learning.subHealth = next.minimumMm() < settings_.subHealthMm;  // step 7
-    if (decision.protection) {  // no reward, no update, no decay
+    learning.subHealth = zonesOf(next).subHealth;  // step 7
+    if (decision.protection) {                     // no reward, no update, no decay
         lastWasProtection_ = true;
         return learning;
     }

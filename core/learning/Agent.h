@@ -39,12 +39,22 @@ inline const AgentSettings& defaultAgentSettings() {
     return settings;
 }
 
+/// Where an observation lies by the agent's two distance rules, as the agent sees it: what the
+/// GUI lights its rings and words by, never re-derived from readings.
+struct ObservationZones {
+    bool subHealth = false;  ///< a distance below subHealthMm: rewards from the sub-health table
+    bool protectionZone = false;  ///< protection on and a distance below protectMm
+};
+
 /// Steps 2-5 for one observation: what the agent saw and what it does.
 struct AgentDecision {
-    GroupedDistances distances;           ///< the observation decided on
-    int state = 0;                        ///< its state under the encoding
-    int rankState = 0;                    ///< its rank state, which indexes the reward tables
-    bool protection = false;              ///< the protective backward move, not a choice
+    GroupedDistances distances;  ///< the observation decided on
+    int state = 0;               ///< its state under the encoding
+    int rankState = 0;           ///< its rank state, which indexes the reward tables
+    ObservationZones zones;      ///< of `distances`
+    /// The protective backward move, not a choice. In the protection zone without it, the guard
+    /// (the last move was protective) let the learner choose.
+    bool protection = false;
     ActionProbabilities probabilities{};  ///< P(a | s) (zeros on protection)
     Action action = Action::Backward;
     double tau = 0.0;  ///< the temperature of the choice
@@ -89,10 +99,12 @@ class Agent {
     double tau() const { return tau_; }
     void setTau(double tau) { tau_ = tau; }
     int state() const { return state_; }  ///< the state of the current observation
+    /// Steps 4 and 7's distance rules applied to `d`.
+    ObservationZones zonesOf(const GroupedDistances& d) const;
 
   private:
     /// Step 4: back up instead of choosing? Never twice in a row (see decide()).
-    bool shouldProtect(const GroupedDistances& d) const;
+    bool shouldProtect(const ObservationZones& zones) const;
     ActionProbabilities probabilities(int state, const GroupedDistances& d, double tau) const;
     /// Step 9 for a learned policy; draws SARSA's next action.
     void update(const AgentDecision& decision, const GroupedDistances& next, bool terminated,

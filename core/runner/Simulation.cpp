@@ -305,6 +305,10 @@ StepRecord Simulation::recordBefore(const AgentDecision& decision) const {
     record.readingsMm = readingsOf(decision.distances);
     record.state = static_cast<std::uint8_t>(decision.state);
     record.tau = decision.tau;
+    if (decision.zones.subHealth)
+        record.flags |= StepRecord::kSubHealthBefore;
+    if (decision.zones.protectionZone)
+        record.flags |= StepRecord::kProtectionZone;
     return record;
 }
 

@@ -142,6 +142,8 @@ class Simulation {
     const SonarScan& currentScan() const { return env_.observation().scan; }
     /// The state the learner is in now: its encoding of the current observation.
     int currentState() const { return encoder().encode(env_.observation().distances); }
+    /// The agent's distance rules for the current observation (the next decision's).
+    ObservationZones currentZones() const { return agent_.zonesOf(env_.observation().distances); }
     Pose2 robotPose() const { return env_.robotPose(); }
     double episodeTimeS() const { return env_.episodeTimeS(); }
     /// Box2D work done so far (world steps, ray casts), for benchmarks.

@@ -18,6 +18,11 @@ struct StepRecord {
         kProtection = 1 << 3,  ///< a protective backward move, not a choice
         kTruncated = 1 << 4,   ///< the episode's step limit ended it here
         kLearned = 1 << 5,     ///< the Q-table was updated on this step
+        /// The observation decided on (`readingsMm`) was sub-health; kSubHealth is the one after.
+        kSubHealthBefore = 1 << 6,
+        /// Protection on and a distance decided on below the protection distance: a protective
+        /// move (kProtection) unless the guard let the learner choose.
+        kProtectionZone = 1 << 7,
     };
     double tau = 0.0;      ///< temperature used for this step's choice
     double reward = 0.0;   ///< 0 on protection rows
@@ -33,6 +38,8 @@ struct StepRecord {
     std::uint8_t flags = 0;
 
     bool has(Flag f) const { return (flags & f) != 0; }
+    /// In the protection zone, yet the learner chose: the last move was already protective.
+    bool guarded() const { return has(kProtectionZone) && !has(kProtection); }
 };
 
 static_assert(sizeof(StepRecord) <= 64, "the history's memory budget is 64 bytes per step");

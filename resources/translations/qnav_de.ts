@@ -1,4 +1,5 @@
-<?xml version='1.0' encoding='utf-8'?>
+<?xml version="1.0" encoding="utf-8"?>
+<!DOCTYPE TS>
 <TS version="2.1" language="de_DE">
 <context>
     <name>MazeEdits</name>
@@ -114,7 +115,7 @@
         <translation>das Labyrinth ist zu groß, um zu prüfen, ob der Ausgang erreichbar ist</translation>
     </message>
     <message>
-        <source>the exit cannot be reached from the start by the robot's 279 mm wide body</source>
+        <source>the exit cannot be reached from the start by the robot&apos;s 279 mm wide body</source>
         <translation>der Ausgang ist vom Start aus mit dem 279 mm breiten Körper des Roboters nicht erreichbar</translation>
     </message>
     <message>
@@ -157,8 +158,8 @@
         <translation>Lernrate η</translation>
     </message>
     <message>
-        <source>Learning rate eta in Q &lt;- (1-eta) Q + eta (r + beta max Q'). The paper requires 0 &lt; eta &lt;= 1 and gives no value.</source>
-        <translation>Lernrate eta in Q &lt;- (1-eta) Q + eta (r + beta max Q'). Das Paper verlangt 0 &lt; eta &lt;= 1 und nennt keinen Wert.</translation>
+        <source>Learning rate eta in Q &lt;- (1-eta) Q + eta (r + beta max Q&apos;). The paper requires 0 &lt; eta &lt;= 1 and gives no value.</source>
+        <translation>Lernrate eta in Q &lt;- (1-eta) Q + eta (r + beta max Q&apos;). Das Paper verlangt 0 &lt; eta &lt;= 1 und nennt keinen Wert.</translation>
     </message>
     <message>
         <source>Discount β</source>
@@ -197,7 +198,7 @@
         <translation>Exploration</translation>
     </message>
     <message>
-        <source>How the learned policy explores: boltzmann (the paper's softmax over Q/tau) or epsilon_greedy.</source>
+        <source>How the learned policy explores: boltzmann (the paper&apos;s softmax over Q/tau) or epsilon_greedy.</source>
         <translation>Wie die gelernte Strategie exploriert: boltzmann (die Softmax-Auswahl über Q/tau aus dem Paper) oder epsilon_greedy.</translation>
     </message>
     <message>
@@ -229,7 +230,7 @@
         <translation>Zustandskodierung</translation>
     </message>
     <message>
-        <source>State: rank (the paper's [left right front] ranks, 6 states), rank_health (12: rank and health), binned (27: three absolute levels per direction).</source>
+        <source>State: rank (the paper&apos;s [left right front] ranks, 6 states), rank_health (12: rank and health), binned (27: three absolute levels per direction).</source>
         <translation>Zustand: rank (die Ränge [links rechts vorne] aus dem Paper, 6 Zustände), rank_health (12: Rang und Gesundheit), binned (27: drei absolute Stufen je Richtung).</translation>
     </message>
     <message>
@@ -237,7 +238,7 @@
         <translation>Fernabstand (binned)</translation>
     </message>
     <message>
-        <source>binned encoding: distances from this up are 'far' (below it and from subhealth_mm up, 'mid').</source>
+        <source>binned encoding: distances from this up are &apos;far&apos; (below it and from subhealth_mm up, &apos;mid&apos;).</source>
         <translation>Kodierung binned: Abstände ab diesem Wert sind „fern“ (darunter und ab subhealth_mm „mittel“).</translation>
     </message>
     <message>
@@ -245,7 +246,7 @@
         <translation>Schutzabstand</translation>
     </message>
     <message>
-        <source>Below this distance the robot backs up instead of choosing (paper: 170 mm, the robot's rear length).</source>
+        <source>Below this distance the robot backs up instead of choosing (paper: 170 mm, the robot&apos;s rear length).</source>
         <translation>Unterhalb dieses Abstands setzt der Roboter zurück, statt zu wählen (Paper: 170 mm, die hintere Länge des Roboters).</translation>
     </message>
     <message>
@@ -261,7 +262,7 @@
         <translation>Schützende Rückwärtsbewegung</translation>
     </message>
     <message>
-        <source>1: the paper's protective backward move; 0: none (the robot may hit walls).</source>
+        <source>1: the paper&apos;s protective backward move; 0: none (the robot may hit walls).</source>
         <translation>1: die schützende Rückwärtsbewegung aus dem Paper; 0: keine (der Roboter kann gegen Wände stoßen).</translation>
     </message>
     <message>
@@ -293,7 +294,7 @@
         <translation>Sonarrauschen σ</translation>
     </message>
     <message>
-        <source>Standard deviation of Gaussian noise on each front sonar reading (the paper's real sonar is noisy; 0 is ideal).</source>
+        <source>Standard deviation of Gaussian noise on each front sonar reading (the paper&apos;s real sonar is noisy; 0 is ideal).</source>
         <translation>Standardabweichung des gaußschen Rauschens auf jedem vorderen Sonarmesswert (das reale Sonar im Paper ist verrauscht; 0 ist ideal).</translation>
     </message>
     <message>
@@ -309,7 +310,7 @@
         <translation>Fahrgeschwindigkeit</translation>
     </message>
     <message>
-        <source>Speed of forward and backward moves (MobileSim's AmigoBot: 500; max 1000).</source>
+        <source>Speed of forward and backward moves (MobileSim&apos;s AmigoBot: 500; max 1000).</source>
         <translation>Geschwindigkeit der Vorwärts- und Rückwärtsbewegungen (AmigoBot in MobileSim: 500; max. 1000).</translation>
     </message>
     <message>
@@ -349,7 +350,7 @@
         <translation>Zufallsstartwert</translation>
     </message>
     <message>
-        <source>Seed of the run's one random generator: same seed, same bytes.</source>
+        <source>Seed of the run&apos;s one random generator: same seed, same bytes.</source>
         <translation>Startwert des einzigen Zufallsgenerators des Laufs: gleicher Startwert, gleiche Bytes.</translation>
     </message>
     <message>
@@ -376,15 +377,15 @@
         <translation>QNav-Standardwerte</translation>
     </message>
     <message>
-        <source>The paper's method with QNav's defaults for what the paper leaves open (eta, beta, a temperature floor, sonar noise).</source>
+        <source>The paper&apos;s method with QNav&apos;s defaults for what the paper leaves open (eta, beta, a temperature floor, sonar noise).</source>
         <translation>Die Methode des Papers mit den Standardwerten von QNav für das, was das Paper offenlässt (eta, beta, eine Temperaturuntergrenze, Sonarrauschen).</translation>
     </message>
     <message>
-        <source>The paper's numbers</source>
+        <source>The paper&apos;s numbers</source>
         <translation>Die Zahlen des Papers</translation>
     </message>
     <message>
-        <source>Q-learning with the paper's numbers (tau0 0.9 decaying by 0.9 a step, 170 mm protection, 300 mm sub-health, 100 mm and 15 deg actions); QNav's defaults elsewhere.</source>
+        <source>Q-learning with the paper&apos;s numbers (tau0 0.9 decaying by 0.9 a step, 170 mm protection, 300 mm sub-health, 100 mm and 15 deg actions); QNav&apos;s defaults elsewhere.</source>
         <translation>Q-Learning mit den Zahlen des Papers (tau0 0,9, pro Schritt um den Faktor 0,9 abnehmend, 170 mm Schutz, 300 mm subgesund, Aktionen mit 100 mm und 15°); sonst die Standardwerte von QNav.</translation>
     </message>
     <message>
@@ -424,7 +425,7 @@
         <translation>Richtung größter Abstand</translation>
     </message>
     <message>
-        <source>No learning: F when the front distance is largest, else turn toward the larger side. The behaviour-based approach the paper's introduction contrasts.</source>
+        <source>No learning: F when the front distance is largest, else turn toward the larger side. The behaviour-based approach the paper&apos;s introduction contrasts.</source>
         <translation>Kein Lernen: F, wenn der vordere Abstand am größten ist, sonst Drehung zur größeren Seite. Der verhaltensbasierte Ansatz, dem die Einleitung des Papers sich gegenüberstellt.</translation>
     </message>
     <message>
@@ -647,7 +648,7 @@
         <translation>Startpose</translation>
     </message>
     <message>
-        <source>robot's path</source>
+        <source>robot&apos;s path</source>
         <translation>Weg des Roboters</translation>
     </message>
     <message>
@@ -739,12 +740,12 @@
         <translation>&lt;b&gt;Aktion&lt;/b&gt;: %1%2&lt;br&gt;</translation>
     </message>
     <message>
-        <source> &amp;mdash; &lt;span style='color:#c00'&gt;collision&lt;/span&gt;</source>
-        <translation> &amp;mdash; &lt;span style='color:#c00'&gt;Kollision&lt;/span&gt;</translation>
+        <source> &amp;mdash; &lt;span style=&apos;color:#c00&apos;&gt;collision&lt;/span&gt;</source>
+        <translation> &amp;mdash; &lt;span style=&apos;color:#c00&apos;&gt;Kollision&lt;/span&gt;</translation>
     </message>
     <message>
-        <source>&lt;b&gt;After&lt;/b&gt;: left %1, right %2, front %3 → s' = %4; closest %5 mm %6 %7 mm: &lt;b&gt;%8&lt;/b&gt;&lt;br&gt;</source>
-        <translation>&lt;b&gt;Danach&lt;/b&gt;: links %1, rechts %2, vorne %3 → s' = %4; nächster Abstand %5 mm %6 %7 mm: &lt;b&gt;%8&lt;/b&gt;&lt;br&gt;</translation>
+        <source>&lt;b&gt;After&lt;/b&gt;: left %1, right %2, front %3 → s&apos; = %4; closest %5 mm %6 %7 mm: &lt;b&gt;%8&lt;/b&gt;&lt;br&gt;</source>
+        <translation>&lt;b&gt;Danach&lt;/b&gt;: links %1, rechts %2, vorne %3 → s&apos; = %4; nächster Abstand %5 mm %6 %7 mm: &lt;b&gt;%8&lt;/b&gt;&lt;br&gt;</translation>
     </message>
     <message>
         <source>sub-health</source>
@@ -763,20 +764,12 @@
         <translation>&lt;b&gt;Aktualisierung&lt;/b&gt;: %1</translation>
     </message>
     <message>
-        <source>&lt;br&gt;&lt;span style='color:#080'&gt;&lt;b&gt;Reached the exit&lt;/b&gt; (no bootstrap)&lt;/span&gt;</source>
-        <translation>&lt;br&gt;&lt;span style='color:#080'&gt;&lt;b&gt;Ausgang erreicht&lt;/b&gt; (kein Bootstrap)&lt;/span&gt;</translation>
+        <source>&lt;br&gt;&lt;span style=&apos;color:#080&apos;&gt;&lt;b&gt;Reached the exit&lt;/b&gt; (no bootstrap)&lt;/span&gt;</source>
+        <translation>&lt;br&gt;&lt;span style=&apos;color:#080&apos;&gt;&lt;b&gt;Ausgang erreicht&lt;/b&gt; (kein Bootstrap)&lt;/span&gt;</translation>
     </message>
     <message>
-        <source>&lt;br&gt;&lt;span style='color:#a60'&gt;&lt;b&gt;Step limit reached&lt;/b&gt;&lt;/span&gt;</source>
-        <translation>&lt;br&gt;&lt;span style='color:#a60'&gt;&lt;b&gt;Schrittlimit erreicht&lt;/b&gt;&lt;/span&gt;</translation>
-    </message>
-    <message>
-        <source>%1: cannot open: %2</source>
-        <translation>%1: kann nicht geöffnet werden: %2</translation>
-    </message>
-    <message>
-        <source>%1: the file is too large</source>
-        <translation>%1: Die Datei ist zu groß</translation>
+        <source>&lt;br&gt;&lt;span style=&apos;color:#a60&apos;&gt;&lt;b&gt;Step limit reached&lt;/b&gt;&lt;/span&gt;</source>
+        <translation>&lt;br&gt;&lt;span style=&apos;color:#a60&apos;&gt;&lt;b&gt;Schrittlimit erreicht&lt;/b&gt;&lt;/span&gt;</translation>
     </message>
     <message>
         <source>&amp;Scenarios</source>
@@ -799,7 +792,7 @@
         <translation>Szenario: %1</translation>
     </message>
     <message>
-        <source>Export the paper's figures into</source>
+        <source>Export the paper&apos;s figures into</source>
         <translation>Abbildungen des Papers exportieren nach</translation>
     </message>
     <message>
@@ -818,6 +811,10 @@
         <source>Nothing has run yet: run some steps first (Space or N).</source>
         <translation>Es wurde noch nichts ausgeführt: Führen Sie zuerst einige Schritte aus (Leertaste oder N).</translation>
     </message>
+    <message>
+        <source>&lt;b&gt;Protection&lt;/b&gt;: off (closest %1 mm), the learner chooses&lt;br&gt;</source>
+        <translation>&lt;b&gt;Schutz&lt;/b&gt;: aus (nächster Abstand %1 mm), die Lernregel wählt&lt;br&gt;</translation>
+    </message>
 </context>
 <context>
     <name>QRowCard</name>
@@ -829,11 +826,11 @@
 <context>
     <name>Scenarios</name>
     <message>
-        <source>The paper's run</source>
+        <source>The paper&apos;s run</source>
         <translation>Der Lauf des Papers</translation>
     </message>
     <message>
-        <source>The spiral of Fig. 1 with the paper's numbers (tau0 0.9 decaying by 0.9 a step, 170 mm protection, 300 mm sub-health, 100 mm and 15 degree actions) and QNav's defaults for what the paper leaves open. Nearly every run gets out, the median run in about 240 steps (the paper's maze allowed about 300). Watch the action history (Fig. 9): in most runs the robot backs up (code 3) less often after step 150 than before it, and in most it never backs up after step 150 at all, as the paper reports.</source>
+        <source>The spiral of Fig. 1 with the paper&apos;s numbers (tau0 0.9 decaying by 0.9 a step, 170 mm protection, 300 mm sub-health, 100 mm and 15 degree actions) and QNav&apos;s defaults for what the paper leaves open. Nearly every run gets out, the median run in about 240 steps (the paper&apos;s maze allowed about 300). Watch the action history (Fig. 9): in most runs the robot backs up (code 3) less often after step 150 than before it, and in most it never backs up after step 150 at all, as the paper reports.</source>
         <translation>Die Spirale aus Abb. 1 mit den Werten des Papers (tau0 0,9, pro Schritt um den Faktor 0,9 abklingend, 170 mm Schutz, 300 mm subgesund, Aktionen von 100 mm und 15°) und den Standardwerten von QNav für das, was das Paper offenlässt. Fast jeder Lauf findet hinaus, der mittlere Lauf in etwa 240 Schritten (das Labyrinth des Papers erlaubte etwa 300). Beobachten Sie den Aktionsverlauf (Abb. 9): In den meisten Läufen setzt der Roboter nach Schritt 150 seltener zurück (Code 3) als davor, und in den meisten setzt er nach Schritt 150 überhaupt nicht mehr zurück, wie das Paper berichtet.</translation>
     </message>
     <message>
@@ -849,7 +846,7 @@
         <translation>Rauschfreies Sonar: Der Roboter pendelt</translation>
     </message>
     <message>
-        <source>Ideal sonar, everything else as the defaults. Between walls the rank state flips on a few millimetres of difference, and where both flips pay (R in 132 and L in 312 both earn 5 in Fig. 5) the robot swings L, R, L, R in place. Compared with the defaults' 50 mm of noise, L-R alternations are about three times as frequent and only about half the runs get out within 1000 steps: a little noise breaks the ties.</source>
+        <source>Ideal sonar, everything else as the defaults. Between walls the rank state flips on a few millimetres of difference, and where both flips pay (R in 132 and L in 312 both earn 5 in Fig. 5) the robot swings L, R, L, R in place. Compared with the defaults&apos; 50 mm of noise, L-R alternations are about three times as frequent and only about half the runs get out within 1000 steps: a little noise breaks the ties.</source>
         <translation>Ideales Sonar, alles andere wie bei den Standardwerten. Zwischen Wänden kippt der Rangzustand bei wenigen Millimetern Unterschied, und wo sich beide Wechsel lohnen (R in 132 und L in 312 bringen in Abb. 5 beide 5 ein), pendelt der Roboter auf der Stelle L, R, L, R. Verglichen mit den 50 mm Rauschen der Standardwerte sind L-R-Wechsel etwa dreimal so häufig, und nur etwa die Hälfte der Läufe findet innerhalb von 1000 Schritten hinaus: Ein wenig Rauschen löst die Gleichstände auf.</translation>
     </message>
     <message>
@@ -873,7 +870,7 @@
         <translation>Der Feldtest: ein Labyrinth aus Kegeln und Kisten</translation>
     </message>
     <message>
-        <source>The maze of the paper's field test (Fig. 7): the inner wall of the spiral is a line of plastic cones, the outer loop a row of boxes, and sonar rays can slip between the cones. With the paper's numbers nearly every run gets out, the median run in about 220 steps, with only a few backward moves.</source>
+        <source>The maze of the paper&apos;s field test (Fig. 7): the inner wall of the spiral is a line of plastic cones, the outer loop a row of boxes, and sonar rays can slip between the cones. With the paper&apos;s numbers nearly every run gets out, the median run in about 220 steps, with only a few backward moves.</source>
         <translation>Das Labyrinth aus dem Feldtest des Papers (Abb. 7): Die innere Wand der Spirale ist eine Reihe von Kunststoffkegeln, die äußere Schleife eine Reihe von Kisten, und Sonarstrahlen können zwischen den Kegeln hindurchschlüpfen. Mit den Werten des Papers findet fast jeder Lauf hinaus, der mittlere Lauf in etwa 220 Schritten, mit nur wenigen Rückwärtsbewegungen.</translation>
     </message>
     <message>
@@ -881,7 +878,7 @@
         <translation>Eine falsche Gewohnheit beibringen: F in der Subgesund-Tabelle belohnt</translation>
     </message>
     <message>
-        <source>The sub-health table (Fig. 6) is edited so that F earns +5 in every state instead of a punishment. The robot learns to drive at the walls: F into sub-health, the protection move backs it off, F again. Watch the backward moves (code 3 in Fig. 9) pile up into the hundreds and the collisions multiply; only about one run in three gets out within 1000 steps. "Restore the paper's values" in the Reward tables dock undoes it.</source>
+        <source>The sub-health table (Fig. 6) is edited so that F earns +5 in every state instead of a punishment. The robot learns to drive at the walls: F into sub-health, the protection move backs it off, F again. Watch the backward moves (code 3 in Fig. 9) pile up into the hundreds and the collisions multiply; only about one run in three gets out within 1000 steps. &quot;Restore the paper&apos;s values&quot; in the Reward tables dock undoes it.</source>
         <translation>Die Subgesund-Tabelle (Abb. 6) wird so bearbeitet, dass F in jedem Zustand +5 statt einer Bestrafung einbringt. Der Roboter lernt, auf die Wände zuzufahren: F in den subgesunden Bereich, die Schutzbewegung setzt ihn zurück, wieder F. Beobachten Sie, wie sich die Rückwärtsbewegungen (Code 3 in Abb. 9) zu Hunderten anhäufen und sich die Kollisionen vervielfachen; nur etwa jeder dritte Lauf findet innerhalb von 1000 Schritten hinaus. „Werte des Papers wiederherstellen“ im Dock Belohnungstabellen macht es rückgängig.</translation>
     </message>
 </context>
@@ -969,7 +966,7 @@
 <context>
     <name>qnav::ActionValueToggleGrid</name>
     <message>
-        <source>%1 states: use the chart's\nlegend-free view</source>
+        <source>%1 states: use the chart&apos;s\nlegend-free view</source>
         <translation>%1 Zustände: Verwenden Sie die\nlegendenfreie Ansicht des Diagramms</translation>
     </message>
     <message>
@@ -977,7 +974,7 @@
         <translation>Nur die %1-Linien anzeigen</translation>
     </message>
     <message>
-        <source>Show only this state's lines (click again on another to switch)</source>
+        <source>Show only this state&apos;s lines (click again on another to switch)</source>
         <translation>Nur die Linien dieses Zustands anzeigen (zum Wechseln erneut auf einen anderen klicken)</translation>
     </message>
     <message>
@@ -1034,10 +1031,6 @@ The copy stays in %2: QNav offers it again at the next start, and the folder can
 Die Kopie bleibt in %2: QNav bietet sie beim nächsten Start wieder an, und der Ordner kann mit einer Beschreibung des Problems verschickt werden.</translation>
     </message>
     <message>
-        <source>%1: cannot open the file</source>
-        <translation>%1: Die Datei lässt sich nicht öffnen</translation>
-    </message>
-    <message>
         <source>%1: not a QNav autosave</source>
         <translation>%1: keine automatische Sicherung von QNav</translation>
     </message>
@@ -1071,6 +1064,10 @@ Die Kopie bleibt in %2: QNav bietet sie beim nächsten Start wieder an, und der 
     <message>
         <source>, unsaved maze edits</source>
         <translation>, ungespeicherte Änderungen am Labyrinth</translation>
+    </message>
+    <message>
+        <source>%1: %2</source>
+        <translation>%1: %2</translation>
     </message>
 </context>
 <context>
@@ -1230,7 +1227,7 @@ Die Kopie bleibt in %2: QNav bietet sie beim nächsten Start wieder an, und der 
         <translation>Zellgröße:</translation>
     </message>
     <message>
-        <source>Multiplies the map's millimetres (1: the map's own size).</source>
+        <source>Multiplies the map&apos;s millimetres (1: the map&apos;s own size).</source>
         <translation>Multipliziert die Millimeter der Karte (1: die Originalgröße der Karte).</translation>
     </message>
     <message>
@@ -1332,8 +1329,8 @@ Die Kopie bleibt in %2: QNav bietet sie beim nächsten Start wieder an, und der 
         <translation>&lt;i&gt;Schritt %1 kann hier nicht wiederhergestellt werden (der Lauf wurde ohne die vorherigen Schritte wiederhergestellt).&lt;/i&gt;</translation>
     </message>
     <message>
-        <source>&lt;p style="background:#ffe0b0"&gt;&lt;b&gt;Replaying&lt;/b&gt; step %1 of the run&lt;/p&gt;</source>
-        <translation>&lt;p style="background:#ffe0b0"&gt;&lt;b&gt;Wiedergabe&lt;/b&gt; von Schritt %1 des Laufs&lt;/p&gt;</translation>
+        <source>&lt;p style=&quot;background:#ffe0b0&quot;&gt;&lt;b&gt;Replaying&lt;/b&gt; step %1 of the run&lt;/p&gt;</source>
+        <translation>&lt;p style=&quot;background:#ffe0b0&quot;&gt;&lt;b&gt;Wiedergabe&lt;/b&gt; von Schritt %1 des Laufs&lt;/p&gt;</translation>
     </message>
 </context>
 <context>
@@ -1571,7 +1568,7 @@ Die Kopie bleibt in %2: QNav bietet sie beim nächsten Start wieder an, und der 
         <translation>Über QNav</translation>
     </message>
     <message>
-        <source>&lt;h3&gt;QNav %1&lt;/h3&gt;&lt;p&gt;A teaching lab for reinforcement learning in robot navigation. It reimplements &lt;i&gt;A Reinforcement Learning Based Robotic Navigation System&lt;/i&gt;: an AmigoBot with sonar learns by Q-learning, with no map, to drive out of a spiral maze.&lt;/p&gt;&lt;p&gt;Reimplemented paper: &lt;i&gt;A Reinforcement Learning Based Robotic Navigation System&lt;/i&gt; (cite it, not QNav, for the method).&lt;/p&gt;&lt;p&gt;States are the ranks of the left, right and front sonar distances; rewards come from the paper's health and sub-health tables (Figs. 5 and 6); actions are L, R (15°) and F (100 mm), with a protective backward move below 170 mm.&lt;/p&gt;&lt;p&gt;Physics: Box2D. Charts: Qt Charts.&lt;/p&gt;</source>
+        <source>&lt;h3&gt;QNav %1&lt;/h3&gt;&lt;p&gt;A teaching lab for reinforcement learning in robot navigation. It reimplements &lt;i&gt;A Reinforcement Learning Based Robotic Navigation System&lt;/i&gt;: an AmigoBot with sonar learns by Q-learning, with no map, to drive out of a spiral maze.&lt;/p&gt;&lt;p&gt;Reimplemented paper: &lt;i&gt;A Reinforcement Learning Based Robotic Navigation System&lt;/i&gt; (cite it, not QNav, for the method).&lt;/p&gt;&lt;p&gt;States are the ranks of the left, right and front sonar distances; rewards come from the paper&apos;s health and sub-health tables (Figs. 5 and 6); actions are L, R (15°) and F (100 mm), with a protective backward move below 170 mm.&lt;/p&gt;&lt;p&gt;Physics: Box2D. Charts: Qt Charts.&lt;/p&gt;</source>
         <translation>&lt;h3&gt;QNav %1&lt;/h3&gt;&lt;p&gt;Ein Lehrlabor für Reinforcement Learning in der Roboternavigation. Es implementiert &lt;i&gt;A Reinforcement Learning Based Robotic Navigation System&lt;/i&gt; neu: Ein AmigoBot mit Sonar lernt per Q-Learning ohne Karte, aus einem spiralförmigen Labyrinth herauszufahren.&lt;/p&gt;&lt;p&gt;Neu implementiertes Paper: &lt;i&gt;A Reinforcement Learning Based Robotic Navigation System&lt;/i&gt; (zitieren Sie für die Methode dieses, nicht QNav).&lt;/p&gt;&lt;p&gt;Zustände sind die Ränge der linken, rechten und vorderen Sonarabstände; Belohnungen stammen aus der Gesund- und der Subgesund-Tabelle des Papers (Abb. 5 und 6); Aktionen sind L, R (15°) und F (100 mm), mit einer schützenden Rückwärtsbewegung unter 170 mm.&lt;/p&gt;&lt;p&gt;Physik: Box2D. Diagramme: Qt Charts.&lt;/p&gt;</translation>
     </message>
     <message>
@@ -1800,7 +1797,7 @@ Die Kopie bleibt in %2: QNav bietet sie beim nächsten Start wieder an, und der 
         <translation>Name des Labyrinths</translation>
     </message>
     <message>
-        <source>The maze's name, shown in the title and on exported figures</source>
+        <source>The maze&apos;s name, shown in the title and on exported figures</source>
         <translation>Der Name des Labyrinths, im Fenstertitel und auf exportierten Abbildungen</translation>
     </message>
     <message>
@@ -1819,7 +1816,7 @@ Die Kopie bleibt in %2: QNav bietet sie beim nächsten Start wieder an, und der 
 <context>
     <name>qnav::MazeScene</name>
     <message>
-        <source>Exit region: the episode ends when the robot's centre enters it</source>
+        <source>Exit region: the episode ends when the robot&apos;s centre enters it</source>
         <translation>Ausgangsbereich: Die Episode endet, wenn der Mittelpunkt des Roboters ihn erreicht</translation>
     </message>
     <message>
@@ -1950,7 +1947,7 @@ Die Kopie bleibt in %2: QNav bietet sie beim nächsten Start wieder an, und der 
         <translation>%1 (%2)</translation>
     </message>
     <message numerus="yes">
-        <source>Every cell runs every seed with the window's other parameters (%n episode(s) of at most %1 steps); the heat maps use episode 1.</source>
+        <source>Every cell runs every seed with the window&apos;s other parameters (%n episode(s) of at most %1 steps); the heat maps use episode 1.</source>
         <translation>
             <numerusform>Jede Zelle läuft mit jedem Startwert und den übrigen Parametern des Fensters (%n Episode mit höchstens %1 Schritten); die Heatmaps verwenden Episode 1.</numerusform>
             <numerusform>Jede Zelle läuft mit jedem Startwert und den übrigen Parametern des Fensters (%n Episoden mit höchstens %1 Schritten); die Heatmaps verwenden Episode 1.</numerusform>
@@ -2004,7 +2001,7 @@ Die Kopie bleibt in %2: QNav bietet sie beim nächsten Start wieder an, und der 
         <translation>benutzerdefiniert</translation>
     </message>
     <message>
-        <source>Replace every parameter by a named set (defaults plus the preset's settings); "custom" when the parameters match no preset</source>
+        <source>Replace every parameter by a named set (defaults plus the preset&apos;s settings); &quot;custom&quot; when the parameters match no preset</source>
         <translation>Ersetzt alle Parameter durch einen benannten Satz (Standardwerte plus die Einstellungen der Voreinstellung); „benutzerdefiniert“, wenn die Parameter keiner Voreinstellung entsprechen</translation>
     </message>
     <message>
@@ -2118,7 +2115,7 @@ Die Kopie bleibt in %2: QNav bietet sie beim nächsten Start wieder an, und der 
 <context>
     <name>qnav::RewardTableModel</name>
     <message>
-        <source>The paper's value</source>
+        <source>The paper&apos;s value</source>
         <translation>Wert aus dem Paper</translation>
     </message>
     <message>
@@ -2137,7 +2134,7 @@ Die Kopie bleibt in %2: QNav bietet sie beim nächsten Start wieder an, und der 
         <translation>Subgesund (Abb. 6)</translation>
     </message>
     <message>
-        <source>Restore the paper's values</source>
+        <source>Restore the paper&apos;s values</source>
         <translation>Werte aus dem Paper wiederherstellen</translation>
     </message>
 </context>
@@ -2363,11 +2360,11 @@ Die Kopie bleibt in %2: QNav bietet sie beim nächsten Start wieder an, und der 
         </translation>
     </message>
     <message>
-        <source>The run's history stays in memory: %1</source>
+        <source>The run&apos;s history stays in memory: %1</source>
         <translation>Der Verlauf des Laufs bleibt im Arbeitsspeicher: %1</translation>
     </message>
     <message>
-        <source>the run's history is full (%L1 steps): save the experiment, or Reset learning to start afresh</source>
+        <source>the run&apos;s history is full (%L1 steps): save the experiment, or Reset learning to start afresh</source>
         <translation>der Verlauf des Laufs ist voll (%L1 Schritte): Experiment speichern oder mit Lernen zurücksetzen neu beginnen</translation>
     </message>
     <message>

@@ -1,7 +1,8 @@
 qnav_core_test(test_core_common common/RngTest.cpp common/NumberFormatTest.cpp common/AtomicFileSetTest.cpp
                common/ChunkedLogTest.cpp common/TextPlaceTest.cpp common/JsonDomBuilderTest.cpp
                common/JsonTextTest.cpp common/ProgressEstimateTest.cpp
-               common/FingerprintTest.cpp common/FileBytesTest.cpp)
+               common/FingerprintTest.cpp common/FileBytesTest.cpp
+               common/ParallelWorkTest.cpp)
 qnav_core_test(test_core_robot robot/SonarModelTest.cpp)
 qnav_core_test(test_core_maze maze/LoadResultChecks.h maze/GridEdges.h maze/ImportSamples.h
                maze/MazeJsonTest.cpp

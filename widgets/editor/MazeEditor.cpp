@@ -12,6 +12,7 @@
 #include "widgets/editor/ValidationPanel.h"
 #include "widgets/scene/MazeScene.h"
 #include "widgets/scene/MazeView.h"
+#include "widgets/session/FailureReport.h"
 #include "widgets/session/SessionFiles.h"
 #include "widgets/session/SimulationController.h"
 
@@ -300,8 +301,7 @@ void MazeEditor::applyToSimulation() {
                    "changed)"),
                 8000);
         } catch (const std::exception& e) {
-            QMessageBox::warning(hooks_.window, tr("Cannot use the maze"),
-                                 QString::fromUtf8(e.what()));
+            showFailure(hooks_.window, tr("Cannot use the maze"), QString::fromUtf8(e.what()));
         }
     }
 }
@@ -378,8 +378,7 @@ void MazeEditor::newFromTemplate() {
         setEditMode(true);
         hooks_.view->fitToMaze();
     } catch (const std::exception& e) {
-        QMessageBox::warning(hooks_.window, tr("Cannot make the maze"),
-                             QString::fromUtf8(e.what()));
+        showFailure(hooks_.window, tr("Cannot make the maze"), QString::fromUtf8(e.what()));
     }
 }
 
@@ -430,7 +429,7 @@ void MazeEditor::askAndImportMaze(const QString& path) {
         return;
     QString error;
     if (!importMaze(path, *options, &error))
-        QMessageBox::warning(hooks_.window, tr("Cannot import the maze"), error);
+        showFailure(hooks_.window, tr("Cannot import the maze"), error);
 }
 
 void MazeEditor::setImportOptionsPrompt(ImportOptionsPrompt prompt) {
@@ -463,7 +462,7 @@ void MazeEditor::saveMaze() {
     }
     QString error;
     if (!saveMazeAs(document_->path(), &error))
-        QMessageBox::warning(hooks_.window, tr("Cannot save the maze"), error);
+        showFailure(hooks_.window, tr("Cannot save the maze"), error);
 }
 
 QString MazeEditor::proposedSavePath() const {
@@ -486,7 +485,7 @@ void MazeEditor::chooseAndSaveMazeAs() {
         return;
     QString error;
     if (!saveMazeAs(path, &error))
-        QMessageBox::warning(hooks_.window, tr("Cannot save the maze"), error);
+        showFailure(hooks_.window, tr("Cannot save the maze"), error);
 }
 
 bool MazeEditor::eventFilter(QObject* watched, QEvent* event) {

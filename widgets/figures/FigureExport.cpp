@@ -1,13 +1,15 @@
 #include "widgets/figures/FigureExport.h"
 
+#include "core/common/AtomicFileSet.h"
+
 #include <QBuffer>
 #include <QChart>
 #include <QChartView>
+#include <QFile>
 #include <QFileInfo>
 #include <QGraphicsScene>
 #include <QImage>
 #include <QPainter>
-#include <QSaveFile>
 #include <QSvgGenerator>
 #include <QWidget>
 
@@ -15,17 +17,14 @@ namespace qnav {
 
 namespace {
 
+/// Through the core's atomic writer, as every file QNav writes: whole or not at all, flushed to
+/// the disk, a replaced file's mode and links kept.
 bool writeBytes(const QString& path, const QByteArray& bytes, QString* error) {
-    QSaveFile file(path);
-    if (!file.open(QIODevice::WriteOnly)) {
+    try {
+        writeFileAtomically(QFile::encodeName(path).toStdString(), bytes.toStdString());
+    } catch (const std::exception& e) {
         if (error)
-            *error = QObject::tr("%1: cannot write: %2").arg(path, file.errorString());
-        return false;
-    }
-    file.write(bytes);
-    if (!file.commit()) {
-        if (error)
-            *error = QObject::tr("%1: cannot write: %2").arg(path, file.errorString());
+            *error = QString::fromUtf8(e.what());
         return false;
     }
     return true;

@@ -1,6 +1,7 @@
 #pragma once
 // Saving what a widget shows as PNG (pixels) or SVG (vectors), chosen by the file's suffix. The
-// write goes through a temporary file (QSaveFile), so a failed export never leaves half a file.
+// write goes through the core's atomic writer (core/common/AtomicFileSet.h), so a failed export
+// never leaves half a file.
 
 #include <QSize>
 #include <QString>

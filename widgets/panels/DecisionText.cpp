@@ -45,7 +45,7 @@ QString label(const StateEncoder& encoder, int state) {
 QString updateFormula(const DecisionDetail& d, const StateEncoder& encoder,
                       const SimulationParams& p) {
     const auto& r = d.record;
-    if (r.action == Action::Backward)
+    if (r.has(StepRecord::kProtection))
         return QObject::tr("No update on a protection move.");
     if (!r.has(StepRecord::kLearned))
         return QObject::tr("No update: the %1 policy does not learn.").arg(policyText(p.policy));
@@ -83,7 +83,7 @@ QString decisionHtml(const DecisionDetail& d, const SonarScan& scan, const State
     html += QObject::tr("<b>State</b> s = %1 &nbsp;(ranks of left, right, front; 1 = smallest)<br>")
                 .arg(label(encoder, r.state));
     const int minimum = std::min({r.readingsMm[0], r.readingsMm[1], r.readingsMm[2]});
-    if (r.action == Action::Backward) {
+    if (r.has(StepRecord::kProtection)) {
         html += QObject::tr(
                     "<b>Protection</b>: %1 mm &lt; %2 mm, so the robot backs up %3 mm (no choice, "
                     "no update)<br>")
@@ -91,12 +91,15 @@ QString decisionHtml(const DecisionDetail& d, const SonarScan& scan, const State
                     .arg(p.protectMm)
                     .arg(p.backwardMm);
     } else {
-        if (p.protection && minimum < p.protectMm)
+        if (r.guarded())
             html += QObject::tr(
                         "<b>Protection</b>: %1 mm &lt; %2 mm, but the last move was already "
                         "protective: the learner chooses (guard)<br>")
                         .arg(minimum)
                         .arg(p.protectMm);
+        else if (minimum < p.protectMm)  // out of the zone though this close: protection was off
+            html += QObject::tr("<b>Protection</b>: off (closest %1 mm), the learner chooses<br>")
+                        .arg(minimum);
         else
             html += QObject::tr(
                         "<b>Protection</b>: closest %1 mm \u2265 %2 mm, the learner chooses<br>")
@@ -133,10 +136,10 @@ QString decisionHtml(const DecisionDetail& d, const SonarScan& scan, const State
             .arg(r.nextReadingsMm[2])
             .arg(label(encoder, r.nextState))
             .arg(nextMinimum)
-            .arg(nextMinimum < p.subHealthMm ? "&lt;" : "\u2265")
+            .arg(r.has(StepRecord::kSubHealth) ? "&lt;" : "\u2265")
             .arg(p.subHealthMm)
             .arg(r.has(StepRecord::kSubHealth) ? QObject::tr("sub-health") : QObject::tr("health"));
-    if (r.action != Action::Backward)
+    if (!r.has(StepRecord::kProtection))
         html += QObject::tr("<b>Reward</b>: R<sub>%1</sub>(%2, %3) = %4<br>")
                     .arg(r.has(StepRecord::kSubHealth) ? QObject::tr("sub-health")
                                                        : QObject::tr("health"),

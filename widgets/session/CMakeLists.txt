@@ -6,6 +6,7 @@ add_library(qnav_session STATIC
   LiveView.h LiveView.cpp
   ParameterEditing.h ParameterEditing.cpp
   SessionFiles.h SessionFiles.cpp
+  FailureReport.h FailureReport.cpp
   AppIdentity.h
 )
 target_link_libraries(qnav_session PUBLIC qnav_panels qnav_scene qnav_formats

@@ -259,17 +259,20 @@ void LiveView::updateRobot() {
         const auto replayed = replayedStep();
         snapshot.scan =
             replayed ? replayed->scanBefore : c->simulation().idealScanAt(snapshot.pose);
-        // The logged readings decide the rings, not the noise-free redraw.
-        const double minimum =
-            std::min({step.readingsMm[0], step.readingsMm[1], step.readingsMm[2]});
-        snapshot.subHealth = minimum < p.subHealthMm;
-        snapshot.protection = minimum < p.protectMm;
+        // The rings show what the agent found when it decided, not the noise-free redraw.
+        snapshot.subHealth = step.has(StepRecord::kSubHealthBefore);
+        snapshot.protection = step.has(StepRecord::kProtectionZone);
     } else {
         snapshot.pose = c->displayPose();
         snapshot.scan = c->displayScan();
-        const double minimum = snapshot.scan.grouped().minimumMm();
-        snapshot.subHealth = minimum < p.subHealthMm;
-        snapshot.protection = minimum < p.protectMm;
+        // While a move is drawn, the zones it was decided in; then the next decision's.
+        const ObservationZones zones =
+            c->animatingMove() && c->hasDecision()
+                ? ObservationZones{c->lastDecision().record.has(StepRecord::kSubHealthBefore),
+                                   c->lastDecision().record.has(StepRecord::kProtectionZone)}
+                : c->simulation().currentZones();
+        snapshot.subHealth = zones.subHealth;
+        snapshot.protection = zones.protectionZone;
     }
     parts_.scene->robot()->setSnapshot(snapshot);
     parts_.scene->robotMoved();

@@ -1,11 +1,11 @@
 #include "widgets/session/SessionFiles.h"
 
 #include "core/common/AtomicFileSet.h"
-#include "core/common/FileBytes.h"
 #include "core/formats/ExperimentFile.h"
 #include "core/formats/QTableFiles.h"
 #include "core/formats/StepsCsv.h"
 #include "core/maze/MazeJson.h"
+#include "widgets/session/FailureReport.h"
 #include "widgets/session/SettingsKeys.h"
 #include "widgets/session/SimulationController.h"
 
@@ -49,30 +49,19 @@ bool writeStreamed(const QString& path, const std::function<void(std::ostream&)>
 }
 
 bool writeText(const QString& path, const std::string& text, QString* error) {
-    return writeStreamed(
-        path,
-        [&text](std::ostream& out) {
-            out.write(text.data(), static_cast<std::streamsize>(text.size()));
-        },
-        error);
+    try {
+        writeFileAtomically(path.toStdString(), text);
+    } catch (const std::exception& e) {
+        *error = QString::fromUtf8(e.what());
+        return false;
+    }
+    return true;
 }
 
-/// Reads `path` through the core's reader (core/common/FileBytes.h): only a regular file, at
-/// most `limit` bytes.
-bool readText(const QString& path, std::string& text, QString* error, std::size_t limit) {
-    auto bytes = readFileBytes(path.toStdString(), limit);
-    if (!bytes.ok()) {
-        *error = path + ": " + QString::fromStdString(bytes.errorText());
-        return false;
-    }
-    if (bytes->size() > limit) {
-        *error = QObject::tr("%1: the file is larger than %2 MiB; no such file is that large")
-                     .arg(path)
-                     .arg(limit >> 20);
-        return false;
-    }
-    text = std::move(*bytes);
-    return true;
+/// "FILE: PLACE: what" for the first error of a core reader's result.
+template <typename T>
+QString locatedError(const QString& path, const Result<T>& result) {
+    return path + ": " + QString::fromStdString(result.errorText());
 }
 }  // namespace
 
@@ -86,12 +75,9 @@ SessionFiles::SessionFiles(SimulationController* controller, QWidget* dialogPare
             [this] { runChangedSinceSave_ = false; });
 }
 
-bool SessionFiles::fail(const QString& title, const QString& message, QString* error, bool quiet) {
-    if (error)
-        *error = message;
-    if (!quiet)
-        QMessageBox::warning(dialogParent_, title, message);
-    return false;
+bool SessionFiles::fail(const QString& title, const QString& message, QString* error,
+                        OnFailure onFailure) {
+    return reportFailure(dialogParent_, title, message, error, onFailure);
 }
 
 QStringList SessionFiles::recentMazes() const {
@@ -151,18 +137,18 @@ void SessionFiles::rememberMaze(const QString& path) {
     emit recentMazesChanged();
 }
 
-bool SessionFiles::openMaze(const QString& path, QString* error, bool quiet) {
+bool SessionFiles::openMaze(const QString& path, QString* error, OnFailure onFailure) {
     const auto result = loadMazeFile(path.toStdString());
     if (!result.ok())
         return fail(
             tr("Cannot open the maze"),
             QString::fromStdString(formatIssues(path.toStdString(), result.issues)).trimmed(),
-            error, quiet);
+            error, onFailure);
     try {
         controller_->setMaze(*result.value, path);
     } catch (const std::exception& e) {
         return fail(tr("Cannot open the maze"), path + ": " + QString::fromUtf8(e.what()), error,
-                    quiet);
+                    onFailure);
     }
     rememberMaze(path);
     runChangedSinceSave_ = false;  // a new run, nothing learned yet
@@ -170,16 +156,11 @@ bool SessionFiles::openMaze(const QString& path, QString* error, bool quiet) {
     return true;
 }
 
-bool SessionFiles::openExperiment(const QString& path, QString* error, bool quiet,
+bool SessionFiles::openExperiment(const QString& path, QString* error, OnFailure onFailure,
                                   const QString& mazePath) {
-    std::string text;
-    QString problem;
-    if (!readText(path, text, &problem, kMaxExperimentFileBytes))
-        return fail(tr("Cannot open the experiment"), problem, error, quiet);
-    const auto loaded = experimentFromJson(text);
+    const auto loaded = loadExperimentFile(path.toStdString());
     if (!loaded.ok())
-        return fail(tr("Cannot open the experiment"),
-                    path + ": " + QString::fromStdString(loaded.errorText()), error, quiet);
+        return fail(tr("Cannot open the experiment"), locatedError(path, loaded), error, onFailure);
     const Experiment& experiment = *loaded;
     if (experiment.run) {
         // The whole run, made again step for step; nothing changes until it has been.
@@ -192,8 +173,8 @@ bool SessionFiles::openExperiment(const QString& path, QString* error, bool quie
             return false;
         }
         if (!recreated.ok())
-            return fail(tr("Cannot open the experiment"),
-                        path + ": " + QString::fromStdString(recreated.errorText()), error, quiet);
+            return fail(tr("Cannot open the experiment"), locatedError(path, recreated), error,
+                        onFailure);
         controller_->adoptSavedRun(experiment.maze, mazePath, experiment.params,
                                    std::move(*recreated));
         emit statusMessage(tr("Opened experiment %1 at step %2")
@@ -215,7 +196,7 @@ bool SessionFiles::openExperiment(const QString& path, QString* error, bool quie
             controller_->simulation().setQTable(*experiment.qTable);
     } catch (const std::exception& e) {
         return fail(tr("Cannot open the experiment"), path + ": " + QString::fromUtf8(e.what()),
-                    error, quiet);
+                    error, onFailure);
     }
     controller_->resetEpisode();
     emit statusMessage(tr("Opened experiment %1").arg(QFileInfo(path).fileName()));
@@ -285,52 +266,45 @@ Result<std::unique_ptr<Simulation>> SessionFiles::recreateWithProgress(const Exp
     return result;
 }
 
-bool SessionFiles::saveExperiment(const QString& path, QString* error) {
+bool SessionFiles::saveExperiment(const QString& path, QString* error, OnFailure onFailure) {
     QString problem;
     if (!writeText(path, experimentToJson(experiment()), &problem))
-        return fail(tr("Cannot save"), problem, error, error != nullptr);
+        return fail(tr("Cannot save"), problem, error, onFailure);
     runChangedSinceSave_ = false;
     emit statusMessage(tr("Saved experiment %1").arg(QFileInfo(path).fileName()));
     return true;
 }
 
-bool SessionFiles::exportStepsCsv(const QString& path, QString* error) {
+bool SessionFiles::exportStepsCsv(const QString& path, QString* error, OnFailure onFailure) {
     const auto& sim = controller_->simulation();
     QString problem;
     const auto write = [&sim](std::ostream& out) {
         writeStepsCsv(out, sim.history(), sim.encoder());
     };
     if (!writeStreamed(path, write, &problem))
-        return fail(tr("Cannot export"), problem, error, error != nullptr);
+        return fail(tr("Cannot export"), problem, error, onFailure);
     emit statusMessage(
         tr("Wrote %1 steps to %2").arg(sim.history().size()).arg(QFileInfo(path).fileName()));
     return true;
 }
 
-bool SessionFiles::exportQTable(const QString& path, QString* error) {
+bool SessionFiles::exportQTable(const QString& path, QString* error, OnFailure onFailure) {
     const auto& sim = controller_->simulation();
     const bool json = QFileInfo(path).suffix().toLower() == "json";
     const std::string text = json ? qTableToJson(sim.qTable(), sim.encoder()).dump(2) + "\n"
                                   : qTableCsv(sim.qTable(), sim.encoder());
     QString problem;
     if (!writeText(path, text, &problem))
-        return fail(tr("Cannot export"), problem, error, error != nullptr);
+        return fail(tr("Cannot export"), problem, error, onFailure);
     emit statusMessage(tr("Wrote the Q-table to %1").arg(QFileInfo(path).fileName()));
     return true;
 }
 
-bool SessionFiles::importQTable(const QString& path, QString* error, bool quiet) {
-    std::string text;
-    QString problem;
-    if (!readText(path, text, &problem, 1 << 20))
-        return fail(tr("Cannot import the Q-table"), problem, error, quiet);
+bool SessionFiles::importQTable(const QString& path, QString* error, OnFailure onFailure) {
     auto& sim = controller_->simulation();
-    const auto table = QFileInfo(path).suffix().toLower() == "json"
-                           ? qTableFromJsonText(text, sim.encoder())
-                           : qTableFromCsv(text, sim.encoder());
+    const auto table = loadQTableFile(path.toStdString(), sim.encoder());
     if (!table.ok())
-        return fail(tr("Cannot import the Q-table"),
-                    path + ": " + QString::fromStdString(table.errorText()), error, quiet);
+        return fail(tr("Cannot import the Q-table"), locatedError(path, table), error, onFailure);
     sim.setQTable(*table);
     controller_->resetEpisode();
     emit statusMessage(tr("Imported the Q-table from %1; learning continues from it")

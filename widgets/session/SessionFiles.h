@@ -1,10 +1,12 @@
 #pragma once
 // The File menu's work: open a maze (dialog, recent files, drag and drop), save and open a whole
 // experiment, export steps.csv (the same bytes as qnav-cli for the same maze, parameters and
-// seed), export and import the Q-table. Every failure shows a dialog that names the file and the
-// place, and leaves the current state as it was.
+// seed), export and import the Q-table. Every failure shows the failure dialog (FailureReport.h)
+// that names the file and the place, unless asked to be quiet, and leaves the current state as
+// it was. The files are read and written by the core, as qnav-cli reads and writes them.
 
 #include "core/formats/ExperimentFile.h"
+#include "widgets/session/FailureReport.h"
 
 #include <QObject>
 #include <QStringList>
@@ -23,21 +25,26 @@ class SessionFiles : public QObject {
   public:
     SessionFiles(SimulationController* controller, QWidget* dialogParent);
 
-    /// Loads a maze file; on failure shows a dialog (unless `quiet`) and returns false, changing
-    /// nothing.
-    bool openMaze(const QString& path, QString* error = nullptr, bool quiet = false);
+    /// Loads a maze file; on failure shows the dialog (unless Quiet), puts the message into
+    /// `error` when given, and returns false, changing nothing. So do the others.
+    bool openMaze(const QString& path, QString* error = nullptr,
+                  OnFailure onFailure = OnFailure::ShowDialog);
     /// Opens an experiment file: the whole run of a version 2 file, re-created. `mazePath`, the
     /// maze file the run's maze came from, if known (the experiment is no maze file: Save maze
     /// asks where).
-    bool openExperiment(const QString& path, QString* error = nullptr, bool quiet = false,
-                        const QString& mazePath = {});
-    bool saveExperiment(const QString& path, QString* error = nullptr);
+    bool openExperiment(const QString& path, QString* error = nullptr,
+                        OnFailure onFailure = OnFailure::ShowDialog, const QString& mazePath = {});
+    bool saveExperiment(const QString& path, QString* error = nullptr,
+                        OnFailure onFailure = OnFailure::ShowDialog);
     /// The session as an experiment file holds it: maze, parameters, Q-table and the run.
     Experiment experiment() const;
-    bool exportStepsCsv(const QString& path, QString* error = nullptr);
+    bool exportStepsCsv(const QString& path, QString* error = nullptr,
+                        OnFailure onFailure = OnFailure::ShowDialog);
     /// .csv or .json by suffix.
-    bool exportQTable(const QString& path, QString* error = nullptr);
-    bool importQTable(const QString& path, QString* error = nullptr, bool quiet = false);
+    bool exportQTable(const QString& path, QString* error = nullptr,
+                      OnFailure onFailure = OnFailure::ShowDialog);
+    bool importQTable(const QString& path, QString* error = nullptr,
+                      OnFailure onFailure = OnFailure::ShowDialog);
 
     QStringList recentMazes() const;
 
@@ -92,7 +99,7 @@ class SessionFiles : public QObject {
     Result<std::unique_ptr<Simulation>> recreateWithProgress(const Experiment& experiment,
                                                              const QString& path);
     void rememberMaze(const QString& path);
-    bool fail(const QString& title, const QString& message, QString* error, bool quiet);
+    bool fail(const QString& title, const QString& message, QString* error, OnFailure onFailure);
     SimulationController* controller_;
     QWidget* dialogParent_;
     std::function<bool()> replaceMazeGuard_;

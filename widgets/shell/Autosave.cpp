@@ -8,6 +8,7 @@
 #include "widgets/editor/MazeCommands.h"
 #include "widgets/editor/MazeDocument.h"
 #include "widgets/editor/MazeEditor.h"
+#include "widgets/session/FailureReport.h"
 #include "widgets/session/SessionFiles.h"
 #include "widgets/session/SimulationController.h"
 
@@ -157,7 +158,7 @@ bool Autosave::restore(const QString& sessionFolder, QString* error) {
     }
     QString problem;
     if (!hooks_.files->openExperiment(QDir(sessionFolder).filePath(kExperimentFile), &problem,
-                                      /*quiet=*/true, mazePath))
+                                      OnFailure::Quiet, mazePath))
         return fail(problem);
     MazeEditor& mazeEditor = *hooks_.editor;
     if (edited) {
@@ -212,11 +213,11 @@ bool offerAutosaveRestore(Autosave& autosave, QWidget* parent) {
         return false;
     QString error;
     if (!autosave.restore(newest.filePath(), &error)) {
-        QMessageBox::warning(parent, Autosave::tr("Cannot restore the session"),
-                             Autosave::tr("%1\n\nThe copy stays in %2: QNav offers it again at "
-                                          "the next start, and the folder can be sent with a "
-                                          "report of the problem.")
-                                 .arg(error, where));
+        showFailure(parent, Autosave::tr("Cannot restore the session"),
+                    Autosave::tr("%1\n\nThe copy stays in %2: QNav offers it again at "
+                                 "the next start, and the folder can be sent with a "
+                                 "report of the problem.")
+                        .arg(error, where));
         return false;
     }
     // The old copy goes once the restored session is saved as this process's own.

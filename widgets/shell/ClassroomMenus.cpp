@@ -5,6 +5,7 @@
 #include "widgets/figures/ReproduceFigures.h"
 #include "widgets/panels/CoreText.h"
 #include "widgets/panels/ScenarioPanel.h"
+#include "widgets/session/FailureReport.h"
 #include "widgets/session/ParameterEditing.h"
 #include "widgets/session/SessionFiles.h"
 #include "widgets/session/SettingsKeys.h"
@@ -18,7 +19,6 @@
 #include <QMainWindow>
 #include <QMenu>
 #include <QMenuBar>
-#include <QMessageBox>
 #include <QSettings>
 #include <QStatusBar>
 
@@ -55,7 +55,7 @@ void ClassroomMenus::chooseScenario(const Scenario& scenario) {
         return;
     QString error;
     if (!loadScenario(scenario, &error)) {
-        QMessageBox::warning(hooks_.window, QObject::tr("Cannot load the scenario"), error);
+        showFailure(hooks_.window, QObject::tr("Cannot load the scenario"), error);
         return;
     }
     hooks_.window->statusBar()->showMessage(
@@ -89,7 +89,7 @@ void ClassroomMenus::chooseDirectoryAndExport() {
     settings.setValue(settings_keys::kExportFiguresDir, dir);
     QString error;
     if (!exportPaperFigures(dir, &error)) {
-        QMessageBox::warning(hooks_.window, QObject::tr("Cannot export the figures"), error);
+        showFailure(hooks_.window, QObject::tr("Cannot export the figures"), error);
         return;
     }
     hooks_.window->statusBar()->showMessage(
@@ -115,7 +115,7 @@ bool ClassroomMenus::loadScenario(const Scenario& scenario, QString* error) {
     SimulationController* controller = hooks_.controller;
     const SimulationParams previous = controller->params();
     controller->setParams(params);
-    if (!hooks_.files->openMaze(maze, error, true)) {
+    if (!hooks_.files->openMaze(maze, error, OnFailure::Quiet)) {
         controller->setParams(previous);
         return false;
     }

@@ -2,13 +2,13 @@
 
 #include "widgets/figures/FigureExport.h"
 #include "widgets/panels/ChartsPanel.h"
+#include "widgets/session/FailureReport.h"
 #include "widgets/session/SessionFiles.h"
 
 #include <QChartView>
 #include <QDir>
 #include <QFileDialog>
 #include <QMainWindow>
-#include <QMessageBox>
 #include <QStatusBar>
 
 namespace qnav {
@@ -34,7 +34,7 @@ void FigureExportMenu::exportFigure(QWidget* source, const QString& baseName) {
         return;
     QString error;
     if (!saveWidgetFigure(source, path, &error))
-        QMessageBox::warning(window_, tr("Cannot export"), error);
+        showFailure(window_, tr("Cannot export"), error);
     else
         window_->statusBar()->showMessage(tr("Wrote %1").arg(path), 5000);
 }

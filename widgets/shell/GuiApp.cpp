@@ -239,7 +239,7 @@ int runGui(int argc, char** argv) {
     window.parameterEditing()->showParams(params);
     if (!mazePath.isEmpty()) {
         QString error;
-        if (!window.files()->openMaze(mazePath, &error, /*quiet=*/true)) {
+        if (!window.files()->openMaze(mazePath, &error, OnFailure::Quiet)) {
             std::cerr << "qnav: error: " << error.toStdString() << '\n';
             return 2;
         }

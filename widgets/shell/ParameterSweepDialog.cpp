@@ -7,6 +7,7 @@
 #include "core/config/ParamRegistry.h"
 #include "core/experiments/SweepResults.h"
 #include "widgets/figures/SweepHeatMapView.h"
+#include "widgets/session/FailureReport.h"
 #include "widgets/session/SessionFiles.h"
 
 #include <QComboBox>
@@ -17,7 +18,6 @@
 #include <QHBoxLayout>
 #include <QLabel>
 #include <QLineEdit>
-#include <QMessageBox>
 #include <QProgressBar>
 #include <QPushButton>
 #include <QVBoxLayout>
@@ -235,7 +235,7 @@ bool ParameterSweepDialog::start(QString* error) {
 void ParameterSweepDialog::startClicked() {
     QString error;
     if (!start(&error))
-        QMessageBox::warning(this, tr("Cannot start the sweep"), error);
+        showFailure(this, tr("Cannot start the sweep"), error);
 }
 
 void ParameterSweepDialog::cancel() {
@@ -340,7 +340,7 @@ void ParameterSweepDialog::exportClicked() {
         return;
     QString error;
     if (!exportTo(dir, &error))
-        QMessageBox::warning(this, tr("Cannot export the sweep"), error);
+        showFailure(this, tr("Cannot export the sweep"), error);
     else
         status_->setText(
             tr("Wrote sweep.csv, cells.csv, summary.json and the heat maps into %1").arg(dir));

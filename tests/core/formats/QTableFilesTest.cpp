@@ -2,9 +2,15 @@
 // every bad file an error with its place, never an exception.
 #include "core/formats/QTableFiles.h"
 
+#include "tests/support/Files.h"
+
 #include <gtest/gtest.h>
 
+#include <filesystem>
+
 #include <string>
+
+#include <unistd.h>
 
 namespace qnav {
 namespace {
@@ -79,6 +85,34 @@ TEST(QTableFiles, BadCsvIsPlacedByLineAndColumn) {
     EXPECT_EQ(qTableFromCsv("state,L,R,F\n123,1,2,3\n", kRank).errorText(), "state 132 is missing");
     EXPECT_EQ(qTableFromCsv("state,L,R,F\n123,1,2,3\n132,0,0,0\n\n123,4,5,6\n", kRank).errorText(),
               "line 5: state 123 again (it was on line 2); a table has one row a state");
+}
+
+TEST(QTableFiles, AFileIsReadByItsSuffixUpToItsLimit) {
+    const auto dir = std::filesystem::temp_directory_path() /
+                     ("qnav-qtable-files-" + std::to_string(::getpid()));
+    std::filesystem::create_directories(dir);
+    const QTable table = sampleTable();
+    testing::writeFile(dir / "q.csv", qTableCsv(table, kRank));
+    testing::writeFile(dir / "q.JSON", qTableToJson(table, kRank).dump(2));
+    for (const char* name : {"q.csv", "q.JSON"}) {
+        const auto read = loadQTableFile(dir / name, kRank);
+        ASSERT_TRUE(read.ok()) << name << ": " << read.errorText();
+        EXPECT_EQ(*read, table) << name;
+    }
+    // CSV text in a .json file is read as JSON, and says so at its place.
+    testing::writeFile(dir / "csv.json", qTableCsv(table, kRank));
+    const auto misnamed = loadQTableFile(dir / "csv.json", kRank);
+    ASSERT_FALSE(misnamed.ok());
+    EXPECT_EQ(misnamed.firstError()->place, "line 1, column 1");
+    // One byte past the limit is no Q-table, and is not read further.
+    testing::writeFile(dir / "big.csv", std::string(kMaxQTableFileBytes + 1, 'x'));
+    const auto big = loadQTableFile(dir / "big.csv", kRank);
+    ASSERT_FALSE(big.ok());
+    EXPECT_NE(big.errorText().find("larger than 1 MiB"), std::string::npos) << big.errorText();
+    const auto missing = loadQTableFile(dir / "none.csv", kRank);
+    ASSERT_FALSE(missing.ok());
+    EXPECT_EQ(missing.errorText(), "no such file");
+    std::filesystem::remove_all(dir);
 }
 
 }  // namespace

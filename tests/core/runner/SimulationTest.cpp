@@ -100,6 +100,9 @@ TEST(Simulation, NeverTwoProtectionMovesInARow) {
         const bool close = minimumOf(all[i].readingsMm) < 170;
         const bool previous = i > 0 && all[i - 1].has(StepRecord::kProtection);
         EXPECT_EQ(all[i].has(StepRecord::kProtection), close && !previous) << "step " << i;
+        // What the display shows is recorded: the zone, and the guard that let the learner on.
+        EXPECT_EQ(all[i].has(StepRecord::kProtectionZone), close) << "step " << i;
+        EXPECT_EQ(all[i].guarded(), close && previous) << "step " << i;
         EXPECT_EQ(all[i].action == Action::Backward, all[i].has(StepRecord::kProtection));
         protections += all[i].has(StepRecord::kProtection) ? 1 : 0;
     }
@@ -120,8 +123,10 @@ TEST(Simulation, ProtectionThresholdIsAParameter) {
     params = noiseless();
     params.protection = false;
     Simulation off(corridorWithLeftWall(0.2), params);
-    for (const auto& r : run(off, 50))
+    for (const auto& r : run(off, 50)) {
         EXPECT_FALSE(r.has(StepRecord::kProtection));
+        EXPECT_FALSE(r.has(StepRecord::kProtectionZone));  // no zone when protection is off
+    }
     params = noiseless();
     params.protectMm = 0.0;
     Simulation zero(corridorWithLeftWall(0.2), params);
@@ -161,6 +166,7 @@ TEST(Simulation, RewardAndSubHealthFollowTheRulesOnEveryStep) {
     const RewardTables paper = RewardTables::paper();
     for (const auto& r : run(simulation, 400)) {
         EXPECT_EQ(r.has(StepRecord::kSubHealth), minimumOf(r.nextReadingsMm) < 300);
+        EXPECT_EQ(r.has(StepRecord::kSubHealthBefore), minimumOf(r.readingsMm) < 300);
         if (r.has(StepRecord::kProtection)) {
             EXPECT_EQ(r.reward, 0.0);
         } else {

@@ -363,7 +363,7 @@ class MazeEditorTest : public QObject {
     void bundledMazesAreTemplatesAndCtrlSSavesTheMazeInEditMode() {
         const QString bundled = QString(QNAV_MAZE_DIR) + "/spiral.json";
         const QByteArray original = testing::readFile(bundled);
-        QVERIFY(window_->files()->openMaze(bundled, nullptr, true));
+        QVERIFY(window_->files()->openMaze(bundled, nullptr, OnFailure::Quiet));
         editor_->setEditMode(true);
         QCOMPARE(doc_->path(), bundled);
         // Save as starts in the user's documents (home when there are none), named after the
@@ -458,7 +458,7 @@ class MazeEditorTest : public QObject {
         {
             MainWindow other;
             QString error;
-            QVERIFY2(other.files()->openMaze(path, &error, true), qPrintable(error));
+            QVERIFY2(other.files()->openMaze(path, &error, OnFailure::Quiet), qPrintable(error));
             QCOMPARE(other.controller()->simulation().maze(), doc_->maze());
             const Vec2 startM = other.controller()->simulation().robotPose().positionM;
             other.controller()->runSteps(40);
@@ -682,7 +682,7 @@ class MazeEditorTest : public QObject {
             return answer;
         });
         // A clean document opens without a question; the file joins Open recent.
-        QVERIFY(window_->files()->openMaze(otherPath, nullptr, true));
+        QVERIFY(window_->files()->openMaze(otherPath, nullptr, OnFailure::Quiet));
         QCOMPARE(asked, 0);
         QCOMPARE(doc_->maze(), other);
         QAction* recent = recentEntry(otherPath);
@@ -712,7 +712,8 @@ class MazeEditorTest : public QObject {
         // Discard with a file that cannot be opened: still nothing lost, and a message says why.
         answer = QMessageBox::Discard;
         QString error;
-        QVERIFY(!window_->files()->openMaze(dir.filePath("missing.json"), &error, true));
+        QVERIFY(
+            !window_->files()->openMaze(dir.filePath("missing.json"), &error, OnFailure::Quiet));
         QVERIFY(error.contains("missing.json"));
         expectNothingLost();
 

@@ -6,9 +6,13 @@
 #include "widgets/figures/FigureExport.h"
 #include "widgets/session/SimulationController.h"
 
+#include <QFile>
+#include <QFileInfo>
 #include <QImage>
 #include <QTemporaryDir>
 #include <QtTest>
+
+#include <sys/stat.h>
 
 using namespace qnav;
 
@@ -50,6 +54,41 @@ class FigureExportTest : public QObject {
         QVERIFY(!saveChartFigure(charts.chart(HistoryCharts::Figure::Actions), QSize(100, 100),
                                  dir.filePath("x.bmpx"), &error));
         QVERIFY(error.contains("unknown figure format"));
+    }
+
+    // A figure is saved as every other file: a replaced file keeps its mode, a read-only one is
+    // refused and left as it was, a link is written through.
+    void aFigureIsSavedAsEveryFileIs() {
+        QWidget widget;
+        widget.resize(120, 80);
+        QTemporaryDir dir;
+        const QString shared = dir.filePath("shared.png");
+        QVERIFY(QFile(shared).open(QIODevice::WriteOnly));
+        QVERIFY(::chmod(QFile::encodeName(shared).constData(), 0640) == 0);
+        QString error;
+        QVERIFY2(saveWidgetFigure(&widget, shared, &error), qPrintable(error));
+        QVERIFY(!QImage(shared).isNull());
+        struct stat info {};
+        QCOMPARE(::stat(QFile::encodeName(shared).constData(), &info), 0);
+        QCOMPARE(info.st_mode & 0777, 0640u);
+
+        const QString link = dir.filePath("link.png");
+        QVERIFY(QFile::link(shared, link));
+        widget.resize(60, 40);
+        QVERIFY2(saveWidgetFigure(&widget, link, &error), qPrintable(error));
+        QVERIFY(QFileInfo(link).isSymLink());
+        QCOMPARE(QImage(shared).size(), QSize(120, 80));  // 2x of 60 x 40, through the link
+
+        const QString kept = dir.filePath("kept.png");
+        {
+            QFile file(kept);
+            QVERIFY(file.open(QIODevice::WriteOnly));
+            file.write("the teacher's slide");
+        }
+        QVERIFY(::chmod(QFile::encodeName(kept).constData(), 0444) == 0);
+        QVERIFY(!saveWidgetFigure(&widget, kept, &error));
+        QVERIFY2(error.contains("read-only") && error.contains("kept.png"), qPrintable(error));
+        QCOMPARE(testing::readFile(kept), QByteArray("the teacher's slide"));
     }
 };
 

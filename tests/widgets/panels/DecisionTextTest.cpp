@@ -25,7 +25,43 @@ class DecisionTextTest : public QObject {
         QCOMPARE(text, QString::fromUtf8("Q([1 3 2], R) \u2190 (1 \u2212 0.5) \u00D7 1.20 + 0.5 "
                                          "\u00D7 (5.00 + 0.8 \u00D7 2.10) = 3.94"));
         d.record.action = Action::Backward;
+        d.record.flags = StepRecord::kProtection | StepRecord::kProtectionZone;
         QVERIFY(updateFormula(d, encoder, p).contains("protection"));
+    }
+
+    // The words follow what the step record says the agent decided, not a rule applied again
+    // to the readings with the parameters of now.
+    void protectionWordsFollowTheRecordedDecision() {
+        const StateEncoder encoder(StateEncoding::Rank, 300, 1000);
+        SimulationParams p;
+        p.protectMm = 170;
+        DecisionDetail d;
+        d.record.readingsMm = {150, 900, 800};
+        d.record.nextReadingsMm = {160, 900, 800};
+        d.record.action = Action::Backward;
+        d.record.flags = StepRecord::kProtection | StepRecord::kProtectionZone |
+                         StepRecord::kSubHealthBefore | StepRecord::kSubHealth;
+        const SonarScan scan;
+        QString html = decisionHtml(d, scan, encoder, p, 1, 1);
+        QVERIFY2(html.contains("backs up"), qPrintable(html));
+        QVERIFY(!html.contains("guard"));
+        QVERIFY(html.contains("<b>sub-health</b>"));
+
+        // The same readings after a protective move: the guard let the learner choose.
+        d.record.action = Action::Forward;
+        d.record.flags =
+            StepRecord::kProtectionZone | StepRecord::kSubHealth | StepRecord::kLearned;
+        html = decisionHtml(d, scan, encoder, p, 1, 2);
+        QVERIFY2(html.contains("(guard)"), qPrintable(html));
+        QVERIFY(!html.contains("backs up"));
+
+        // Recorded out of the zone (protection was off then): the learner chose, whatever the
+        // readings and today's distance say.
+        d.record.flags = StepRecord::kLearned;
+        html = decisionHtml(d, scan, encoder, p, 1, 3);
+        QVERIFY(!html.contains("(guard)"));
+        QVERIFY(!html.contains("backs up"));
+        QVERIFY(html.contains("<b>health</b>"));
     }
 };
 

@@ -9,6 +9,7 @@
 #include <QFileDialog>
 #include <QJsonDocument>
 #include <QJsonObject>
+#include <QMessageBox>
 #include <QProcess>
 #include <QProgressDialog>
 #include <QStandardPaths>
@@ -68,10 +69,11 @@ class SessionFilesTest : public QObject {
         SimulationController c;
         c.setParams(p);
         SessionFiles files(&c, nullptr);
-        QVERIFY(files.openMaze(maze, nullptr, true));
+        QVERIFY(files.openMaze(maze, nullptr, OnFailure::Quiet));
         c.runSteps(300);  // stops early if the episode ends, as the CLI's single episode does
         QString error;
-        QVERIFY2(files.exportStepsCsv(dir.filePath("gui.csv"), &error), qPrintable(error));
+        QVERIFY2(files.exportStepsCsv(dir.filePath("gui.csv"), &error, OnFailure::Quiet),
+                 qPrintable(error));
         const QByteArray gui = testing::readFile(dir.filePath("gui.csv"));
         const QByteArray fromCli = testing::readFile(dir.filePath("cli/steps.csv"));
         QVERIFY(fromCli.size() > 10000);
@@ -87,10 +89,12 @@ class SessionFilesTest : public QObject {
         QTemporaryDir dir;
         for (const char* name : {"q.csv", "q.json"}) {
             QString error;
-            QVERIFY2(files.exportQTable(dir.filePath(name), &error), qPrintable(error));
+            QVERIFY2(files.exportQTable(dir.filePath(name), &error, OnFailure::Quiet),
+                     qPrintable(error));
             c.resetLearning();
             QCOMPARE(c.simulation().qTable(), QTable(6));
-            QVERIFY2(files.importQTable(dir.filePath(name), &error, true), qPrintable(error));
+            QVERIFY2(files.importQTable(dir.filePath(name), &error, OnFailure::Quiet),
+                     qPrintable(error));
             QCOMPARE(c.simulation().qTable(), learned);
         }
         // A broken table is refused and the current one kept.
@@ -99,7 +103,7 @@ class SessionFilesTest : public QObject {
         bad.write("state,L,R,F\n123,1,2,x\n");
         bad.close();
         QString error;
-        QVERIFY(!files.importQTable(dir.filePath("bad.csv"), &error, true));
+        QVERIFY(!files.importQTable(dir.filePath("bad.csv"), &error, OnFailure::Quiet));
         QVERIFY(error.contains("line 2"));
         QCOMPARE(c.simulation().qTable(), learned);
         // A table of another version, and a state's row twice, are refused too.
@@ -112,13 +116,13 @@ class SessionFilesTest : public QObject {
         future.replace("\"version\": 1", "\"version\": 99");
         QVERIFY(future.contains("\"version\": 99"));
         writeTable("future.json", future);
-        QVERIFY(!files.importQTable(dir.filePath("future.json"), &error, true));
+        QVERIFY(!files.importQTable(dir.filePath("future.json"), &error, OnFailure::Quiet));
         QVERIFY2(error.contains("/version: expected 1"), qPrintable(error));
         QByteArray twice = testing::readFile(dir.filePath("q.csv"));
         twice += twice.mid(twice.indexOf('\n') + 1,
                            twice.indexOf('\n', twice.indexOf('\n') + 1) - twice.indexOf('\n'));
         writeTable("twice.csv", twice);
-        QVERIFY(!files.importQTable(dir.filePath("twice.csv"), &error, true));
+        QVERIFY(!files.importQTable(dir.filePath("twice.csv"), &error, OnFailure::Quiet));
         QVERIFY2(error.contains("again (it was on line 2)"), qPrintable(error));
         QCOMPARE(c.simulation().qTable(), learned);
     }
@@ -135,10 +139,11 @@ class SessionFilesTest : public QObject {
         const QTable learned = c.simulation().qTable();
         QTemporaryDir dir;
         QString error;
-        QVERIFY2(files.saveExperiment(dir.filePath("e.json"), &error), qPrintable(error));
+        QVERIFY2(files.saveExperiment(dir.filePath("e.json"), &error, OnFailure::Quiet),
+                 qPrintable(error));
         SimulationController other;
         SessionFiles otherFiles(&other, nullptr);
-        QVERIFY2(otherFiles.openExperiment(dir.filePath("e.json"), &error, true),
+        QVERIFY2(otherFiles.openExperiment(dir.filePath("e.json"), &error, OnFailure::Quiet),
                  qPrintable(error));
         QCOMPARE(other.params().beta, 0.35);
         QCOMPARE(other.params().rewards.health[2][1], 4.0);
@@ -149,7 +154,7 @@ class SessionFilesTest : public QObject {
     void aBadMazeLeavesTheSessionAsItWas() {
         SimulationController c;
         SessionFiles files(&c, nullptr);
-        QVERIFY(files.openMaze(QString(QNAV_MAZE_DIR) + "/spiral.json", nullptr, true));
+        QVERIFY(files.openMaze(QString(QNAV_MAZE_DIR) + "/spiral.json", nullptr, OnFailure::Quiet));
         c.runSteps(30);
         QTemporaryDir dir;
         QFile bad(dir.filePath("bad.json"));
@@ -160,7 +165,7 @@ class SessionFilesTest : public QObject {
             " \"start\": {\"position\": [5, 5]}, \"exit\": {\"min\": [0, 0], \"max\": [1, 1]}}");
         bad.close();
         QString error;
-        QVERIFY(!files.openMaze(dir.filePath("bad.json"), &error, true));
+        QVERIFY(!files.openMaze(dir.filePath("bad.json"), &error, OnFailure::Quiet));
         QVERIFY(error.contains("bad.json"));
         QVERIFY(error.contains("/walls/0"));
         QCOMPARE(c.simulation().history().size(), std::size_t(30));
@@ -187,7 +192,7 @@ class SessionFilesTest : public QObject {
         c.setHistoryMemoryBudget(kBudgetBytes, dir.path(), std::size_t{1} << 30);
         SessionFiles files(&c, nullptr);
         QString error;
-        QVERIFY2(files.openExperiment(file, &error, true), qPrintable(error));
+        QVERIFY2(files.openExperiment(file, &error, OnFailure::Quiet), qPrintable(error));
         const auto& history = c.simulation().history();
         QVERIFY(history.size() > 400'000);
         QVERIFY(history.usesStore());
@@ -195,7 +200,8 @@ class SessionFilesTest : public QObject {
         QVERIFY2(history.memoryBytes() < kBudgetBytes + (2 << 20),
                  qPrintable(QString::number(history.memoryBytes())));
         // And they read back exactly: the run saves again to the same bytes.
-        QVERIFY2(files.saveExperiment(dir.filePath("again.json"), &error), qPrintable(error));
+        QVERIFY2(files.saveExperiment(dir.filePath("again.json"), &error, OnFailure::Quiet),
+                 qPrintable(error));
         QJsonDocument original = QJsonDocument::fromJson(testing::readFile(file));
         QJsonObject withoutName = original.object();
         withoutName.remove(
@@ -209,7 +215,7 @@ class SessionFilesTest : public QObject {
         const QString file = longExperiment(dir, 6000);  // over a million steps: seconds to open
         SimulationController c;
         SessionFiles files(&c, nullptr);
-        QVERIFY(files.openMaze(QString(QNAV_MAZE_DIR) + "/spiral.json", nullptr, true));
+        QVERIFY(files.openMaze(QString(QNAV_MAZE_DIR) + "/spiral.json", nullptr, OnFailure::Quiet));
         c.runSteps(40);
         const QTable learned = c.simulation().qTable();
         // The progress dialog appears while it re-creates the run; Cancel it as a user would.
@@ -227,7 +233,7 @@ class SessionFilesTest : public QObject {
         QElapsedTimer clock;
         clock.start();
         QString error;
-        QVERIFY(!files.openExperiment(file, &error, true));
+        QVERIFY(!files.openExperiment(file, &error, OnFailure::Quiet));
         cancelWhenShown.stop();
         QVERIFY(sawProgress);
         QVERIFY2(error.contains("cancelled"), qPrintable(error));
@@ -238,18 +244,19 @@ class SessionFilesTest : public QObject {
     void devicesPipesAndReadOnlyFilesAreRefused() {
         SimulationController c;
         SessionFiles files(&c, nullptr);
-        QVERIFY(files.openMaze(QString(QNAV_MAZE_DIR) + "/spiral.json", nullptr, true));
+        QVERIFY(files.openMaze(QString(QNAV_MAZE_DIR) + "/spiral.json", nullptr, OnFailure::Quiet));
         c.runSteps(25);
         QTemporaryDir dir;
         const QString fifo = dir.filePath("pipe.json");
         QCOMPARE(::mkfifo(fifo.toLocal8Bit().constData(), 0600), 0);
         for (const QString& device : {QStringLiteral("/dev/zero"), fifo}) {
             QString error;
-            QVERIFY(!files.openMaze(device, &error, true));  // at once: no endless read, no wait
+            QVERIFY(!files.openMaze(device, &error,
+                                    OnFailure::Quiet));  // at once: no endless read, no wait
             QVERIFY2(error.contains(device) && error.contains("not a file"), qPrintable(error));
-            QVERIFY(!files.openExperiment(device, &error, true));
+            QVERIFY(!files.openExperiment(device, &error, OnFailure::Quiet));
             QVERIFY2(error.contains(device) && error.contains("not a file"), qPrintable(error));
-            QVERIFY(!files.importQTable(device, &error, true));
+            QVERIFY(!files.importQTable(device, &error, OnFailure::Quiet));
             QVERIFY2(error.contains("not a file"), qPrintable(error));
         }
         QCOMPARE(c.simulation().history().size(), std::size_t(25));
@@ -262,11 +269,40 @@ class SessionFilesTest : public QObject {
         QVERIFY(
             protectedFile.setPermissions(QFile::ReadOwner | QFile::ReadGroup | QFile::ReadOther));
         QString error;
-        QVERIFY(!files.saveExperiment(kept, &error));
+        QVERIFY(!files.saveExperiment(kept, &error, OnFailure::Quiet));
         QVERIFY2(error.contains("read-only"), qPrintable(error));
-        QVERIFY(!files.exportStepsCsv(kept, &error));
-        QVERIFY(!files.exportQTable(kept, &error));
+        QVERIFY(!files.exportStepsCsv(kept, &error, OnFailure::Quiet));
+        QVERIFY(!files.exportQTable(kept, &error, OnFailure::Quiet));
         QCOMPARE(testing::readFile(kept), QByteArray("the teacher's file"));
+    }
+
+    // Asking for the message does not silence the dialog: only OnFailure::Quiet does. The one
+    // dialog names what could not be done and gives the located message whole.
+    void aFailureShowsTheDialogUnlessAskedToBeQuiet() {
+        SimulationController c;
+        SessionFiles files(&c, nullptr);
+        QTemporaryDir dir;
+        const QString bad = dir.filePath("bad.csv");
+        {
+            QFile file(bad);
+            QVERIFY(file.open(QIODevice::WriteOnly));
+            file.write("state,L,R,F\n123,1,2\n");
+        }
+        QString shownTitle, shownText;
+        QTimer::singleShot(0, [&] {
+            const auto* box = qobject_cast<QMessageBox*>(QApplication::activeModalWidget());
+            if (!box)
+                return;
+            shownTitle = box->windowTitle();
+            shownText = box->text();
+            QTimer::singleShot(0, box, &QMessageBox::accept);
+        });
+        QString error;
+        QVERIFY(!files.importQTable(bad, &error));
+        QCOMPARE(shownTitle, QStringLiteral("Cannot import the Q-table"));
+        QVERIFY2(shownText.startsWith(bad + ": "), qPrintable(shownText));
+        QCOMPARE(shownText, error);
+        QVERIFY(c.simulation().qTable() == QTable(c.simulation().encoder().stateCount()));
     }
 };
 

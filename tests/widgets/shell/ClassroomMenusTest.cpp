@@ -121,7 +121,8 @@ class ClassroomMenusTest : public QObject {
             QVERIFY(window.findChildren<QMessageBox*>().isEmpty());  // nothing over the maze
         }
         // Opening another maze by hand: the scenario no longer applies.
-        QVERIFY(window.files()->openMaze(QString(QNAV_MAZE_DIR) + "/spiral.json", nullptr, true));
+        QVERIFY(window.files()->openMaze(QString(QNAV_MAZE_DIR) + "/spiral.json", nullptr,
+                                         OnFailure::Quiet));
         QVERIFY(!window.scenarioPanel()->hasScenario());
         QString error;
         QVERIFY(window.classroomMenus()->loadScenario(scenarios().back(), &error));
@@ -132,8 +133,8 @@ class ClassroomMenusTest : public QObject {
     void exportFiguresWritesTheCurrentRun() {
         MainWindow window;
         QVERIFY(window.findChild<QAction*>("exportPaperFigures"));
-        QVERIFY(
-            window.files()->openMaze(QString(QNAV_MAZE_DIR) + "/field-test.json", nullptr, true));
+        QVERIFY(window.files()->openMaze(QString(QNAV_MAZE_DIR) + "/field-test.json", nullptr,
+                                         OnFailure::Quiet));
         QTemporaryDir dir;
         QString error;
         QVERIFY(!window.classroomMenus()->exportPaperFigures(dir.path(), &error));

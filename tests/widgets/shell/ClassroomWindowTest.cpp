@@ -94,7 +94,8 @@ class ClassroomWindowTest : public QObject {
 
     void everyResetShowsTheSensingAtTheStart() {
         MainWindow window;
-        QVERIFY(window.files()->openMaze(QString(QNAV_MAZE_DIR) + "/spiral.json", nullptr, true));
+        QVERIFY(window.files()->openMaze(QString(QNAV_MAZE_DIR) + "/spiral.json", nullptr,
+                                         OnFailure::Quiet));
         window.show();
         expectOneMomentAtTheStart(window, "opening a maze");
         window.controller()->runSteps(169);
@@ -112,7 +113,8 @@ class ClassroomWindowTest : public QObject {
 
     void replayingAStepShowsItEverywhere() {
         MainWindow window;
-        QVERIFY(window.files()->openMaze(QString(QNAV_MAZE_DIR) + "/spiral.json", nullptr, true));
+        QVERIFY(window.files()->openMaze(QString(QNAV_MAZE_DIR) + "/spiral.json", nullptr,
+                                         OnFailure::Quiet));
         window.show();
         // The same run made by hand, to know what step 63 was.
         Simulation twin(window.controller()->maze(), window.controller()->params());
@@ -172,7 +174,8 @@ class ClassroomWindowTest : public QObject {
 
     void theGreedyActionAndQRowRideOnTheRobot() {
         MainWindow window;
-        QVERIFY(window.files()->openMaze(QString(QNAV_MAZE_DIR) + "/spiral.json", nullptr, true));
+        QVERIFY(window.files()->openMaze(QString(QNAV_MAZE_DIR) + "/spiral.json", nullptr,
+                                         OnFailure::Quiet));
         window.show();
         QVERIFY(QTest::qWaitForWindowExposed(&window));
         MazeScene* scene = window.mazeScene();
@@ -243,7 +246,8 @@ class ClassroomWindowTest : public QObject {
 
     void scrubbingAnEarlyStepPastTheMemoryBudgetShowsItExactly() {
         MainWindow window;
-        QVERIFY(window.files()->openMaze(QString(QNAV_MAZE_DIR) + "/spiral.json", nullptr, true));
+        QVERIFY(window.files()->openMaze(QString(QNAV_MAZE_DIR) + "/spiral.json", nullptr,
+                                         OnFailure::Quiet));
         window.show();
         QTemporaryDir store;
         // One chunk of steps in memory: an early step of a long run lives only in the file.
@@ -282,7 +286,8 @@ class ClassroomWindowTest : public QObject {
         constexpr std::size_t kChunkBytes = ChunkedLog<StepRecord>::kChunkSize * sizeof(StepRecord);
         // Before the maze: its run is made with this store.
         window.controller()->setHistoryMemoryBudget(kChunkBytes, store.path(), 3 * kChunkBytes);
-        QVERIFY(window.files()->openMaze(QString(QNAV_MAZE_DIR) + "/spiral.json", nullptr, true));
+        QVERIFY(window.files()->openMaze(QString(QNAV_MAZE_DIR) + "/spiral.json", nullptr,
+                                         OnFailure::Quiet));
         window.show();
         SimulationParams params = window.controller()->params();
         params.episodes = 5000;
@@ -319,7 +324,8 @@ class ClassroomWindowTest : public QObject {
 
     void theRunKeysNeverMakeAHiddenStepDuringAReplay() {
         MainWindow window;
-        QVERIFY(window.files()->openMaze(QString(QNAV_MAZE_DIR) + "/spiral.json", nullptr, true));
+        QVERIFY(window.files()->openMaze(QString(QNAV_MAZE_DIR) + "/spiral.json", nullptr,
+                                         OnFailure::Quiet));
         window.show();
         QVERIFY(QTest::qWaitForWindowActive(&window));
         window.controller()->runSteps(50);
@@ -347,7 +353,8 @@ class ClassroomWindowTest : public QObject {
 
     void aRefusedRunSaysWhyAndLeavesTheButtonUp() {
         MainWindow window;
-        QVERIFY(window.files()->openMaze(QString(QNAV_MAZE_DIR) + "/spiral.json", nullptr, true));
+        QVERIFY(window.files()->openMaze(QString(QNAV_MAZE_DIR) + "/spiral.json", nullptr,
+                                         OnFailure::Quiet));
         window.show();
         QVERIFY(QTest::qWaitForWindowActive(&window));
         window.controller()->setRunBlocker("wall 3 is zero-length");
@@ -361,7 +368,8 @@ class ClassroomWindowTest : public QObject {
 
     void theEndOfAnEpisodeIsAnnounced() {
         MainWindow window;
-        QVERIFY(window.files()->openMaze(QString(QNAV_MAZE_DIR) + "/spiral.json", nullptr, true));
+        QVERIFY(window.files()->openMaze(QString(QNAV_MAZE_DIR) + "/spiral.json", nullptr,
+                                         OnFailure::Quiet));
         SimulationParams p = window.controller()->params();
         p.maxSteps = 30;
         window.controller()->setParams(p);
@@ -375,7 +383,8 @@ class ClassroomWindowTest : public QObject {
 
     void theRunKeysWorkAfterEditingAField() {
         MainWindow window;
-        QVERIFY(window.files()->openMaze(QString(QNAV_MAZE_DIR) + "/spiral.json", nullptr, true));
+        QVERIFY(window.files()->openMaze(QString(QNAV_MAZE_DIR) + "/spiral.json", nullptr,
+                                         OnFailure::Quiet));
         window.show();
         QVERIFY(QTest::qWaitForWindowActive(&window));
         auto* eta = window.findChild<QDoubleSpinBox*>("param_eta");

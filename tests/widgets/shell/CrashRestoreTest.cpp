@@ -46,7 +46,7 @@ Maze editedSpiral(const Maze& spiral) {
 int runChild(const QString& role) {
     MainWindow window;
     window.resize(1200, 800);
-    if (!window.files()->openMaze(spiralPath(), nullptr, true))
+    if (!window.files()->openMaze(spiralPath(), nullptr, OnFailure::Quiet))
         return 3;
     window.show();
     Autosave autosave({window.controller(), window.files(), window.mazeEditor()});
@@ -159,7 +159,7 @@ class CrashRestoreTest : public QObject {
         QVERIFY(saved.ok() && saved->run);
 
         MainWindow window;
-        QVERIFY(window.files()->openMaze(spiralPath(), nullptr, true));
+        QVERIFY(window.files()->openMaze(spiralPath(), nullptr, OnFailure::Quiet));
         window.show();
         Autosave autosave({window.controller(), window.files(), window.mazeEditor()});
         QCOMPARE(Autosave::orphanedSessions(), QStringList{folder});
@@ -187,7 +187,7 @@ class CrashRestoreTest : public QObject {
         QVERIFY(child.waitForFinished(10'000));
 
         MainWindow window;
-        QVERIFY(window.files()->openMaze(spiralPath(), nullptr, true));
+        QVERIFY(window.files()->openMaze(spiralPath(), nullptr, OnFailure::Quiet));
         window.show();
         const Maze expected = editedSpiral(window.controller()->maze());
         Autosave autosave({window.controller(), window.files(), window.mazeEditor()});
@@ -217,7 +217,7 @@ class CrashRestoreTest : public QObject {
         child.kill();
         QVERIFY(child.waitForFinished(10'000));
         MainWindow window;
-        QVERIFY(window.files()->openMaze(spiralPath(), nullptr, true));
+        QVERIFY(window.files()->openMaze(spiralPath(), nullptr, OnFailure::Quiet));
         Autosave autosave({window.controller(), window.files(), window.mazeEditor()});
         QString question;
         answerNextQuestion(QMessageBox::No, &question);
@@ -239,7 +239,7 @@ class CrashRestoreTest : public QObject {
         QVERIFY(QDir().mkpath(broken));
         writeFile(QDir(broken).filePath("editor.json"), "{\"format\": \"something else\"}");
         MainWindow window;
-        QVERIFY(window.files()->openMaze(spiralPath(), nullptr, true));
+        QVERIFY(window.files()->openMaze(spiralPath(), nullptr, OnFailure::Quiet));
         window.controller()->runSteps(25);
         Autosave autosave({window.controller(), window.files(), window.mazeEditor()});
         QString warning;

@@ -34,7 +34,8 @@ SimulationParams lessonParams() {
 
 void openLesson(MainWindow& window) {
     window.controller()->setParams(lessonParams());
-    QVERIFY(window.files()->openMaze(QString(QNAV_MAZE_DIR) + "/spiral.json", nullptr, true));
+    QVERIFY(window.files()->openMaze(QString(QNAV_MAZE_DIR) + "/spiral.json", nullptr,
+                                     OnFailure::Quiet));
     window.resize(1366, 768);
     window.show();
     QVERIFY(QTest::qWaitForWindowExposed(&window));
@@ -93,14 +94,15 @@ class ExperimentSessionTest : public QObject {
         straight.controller()->setParams(edited);
         straight.controller()->runSteps(300);
         QCOMPARE(straight.controller()->simulation().history().size(), std::size_t(500));
-        QVERIFY2(straight.files()->saveExperiment(file, &error), qPrintable(error));
+        QVERIFY2(straight.files()->saveExperiment(file, &error, OnFailure::Quiet),
+                 qPrintable(error));
         const QStringList atSave = shown(straight);
         QVERIFY(atSave.size() > 5);  // charts with lines, the timeline, This step
 
         MainWindow opened;
         openLesson(opened);
         opened.controller()->runSteps(37);  // a session of its own, replaced by the file
-        QVERIFY2(opened.files()->openExperiment(file, &error, true), qPrintable(error));
+        QVERIFY2(opened.files()->openExperiment(file, &error, OnFailure::Quiet), qPrintable(error));
         const Simulation& sim = opened.controller()->simulation();
         QCOMPARE(sim.history().size(), std::size_t(500));
         QCOMPARE(sim.tau(), straight.controller()->simulation().tau());
@@ -112,8 +114,10 @@ class ExperimentSessionTest : public QObject {
 
         straight.controller()->runSteps(500);
         opened.controller()->runSteps(500);
-        QVERIFY(straight.files()->exportStepsCsv(dir.filePath("straight.csv"), &error));
-        QVERIFY(opened.files()->exportStepsCsv(dir.filePath("opened.csv"), &error));
+        QVERIFY(straight.files()->exportStepsCsv(dir.filePath("straight.csv"), &error,
+                                                 OnFailure::Quiet));
+        QVERIFY(
+            opened.files()->exportStepsCsv(dir.filePath("opened.csv"), &error, OnFailure::Quiet));
         const QByteArray a = testing::readFile(dir.filePath("straight.csv"));
         QVERIFY(a.count('\n') > 1000);
         QVERIFY2(a == testing::readFile(dir.filePath("opened.csv")),
@@ -132,11 +136,11 @@ class ExperimentSessionTest : public QObject {
         const QString statusAtSave = saved.findChild<QLabel*>("statusText")->text();
         QVERIFY2(statusAtSave.contains(QString("escapes %1").arg(saved.controller()->escapes())),
                  qPrintable(statusAtSave));
-        QVERIFY2(saved.files()->saveExperiment(file, &error), qPrintable(error));
+        QVERIFY2(saved.files()->saveExperiment(file, &error, OnFailure::Quiet), qPrintable(error));
 
         MainWindow opened;
         openLesson(opened);
-        QVERIFY2(opened.files()->openExperiment(file, &error, true), qPrintable(error));
+        QVERIFY2(opened.files()->openExperiment(file, &error, OnFailure::Quiet), qPrintable(error));
         opened.liveView()->refreshAll();
         QCOMPARE(opened.controller()->escapes(), saved.controller()->escapes());
         QCOMPARE(opened.findChild<QLabel*>("statusText")->text(), statusAtSave);
@@ -158,7 +162,7 @@ class ExperimentSessionTest : public QObject {
         MainWindow window;
         openLesson(window);
         window.controller()->runSteps(120);
-        QVERIFY(window.files()->saveExperiment(file, &error));
+        QVERIFY(window.files()->saveExperiment(file, &error, OnFailure::Quiet));
         // A checkpoint's tau no longer matches the run (a hand edit, another QNav).
         QByteArray text = testing::readFile(file);
         const qsizetype at = text.indexOf("\"tau\":", text.indexOf("\"run\""));
@@ -170,7 +174,7 @@ class ExperimentSessionTest : public QObject {
         out.close();
         window.controller()->runSteps(10);
         const QStringList before = shown(window);
-        QVERIFY(!window.files()->openExperiment(file, &error, true));
+        QVERIFY(!window.files()->openExperiment(file, &error, OnFailure::Quiet));
         QVERIFY2(error.contains("lesson.json") && error.contains("/run") &&
                      error.contains("does not replay"),
                  qPrintable(error));

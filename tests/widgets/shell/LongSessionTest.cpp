@@ -59,7 +59,8 @@ class LongSessionTest : public QObject {
         QElapsedTimer clock;
         clock.start();
         QString error;
-        QVERIFY2(window.files()->openExperiment(file_, &error, true), qPrintable(error));
+        QVERIFY2(window.files()->openExperiment(file_, &error, OnFailure::Quiet),
+                 qPrintable(error));
         const double seconds = static_cast<double>(clock.elapsed()) / 1000.0;
         const auto& history = window.controller()->simulation().history();
         QCOMPARE(history.size(), steps_);
@@ -70,8 +71,9 @@ class LongSessionTest : public QObject {
             static_cast<double>(history.memoryBytes()) / 1048576.0);
         QVERIFY(history.usesStore());
         QVERIFY(history.memoryBytes() < (MainWindow::kDefaultHistoryMemoryMB + 16) << 20);
-        QVERIFY2(window.files()->saveExperiment(dir_.filePath("again.json"), &error),
-                 qPrintable(error));
+        QVERIFY2(
+            window.files()->saveExperiment(dir_.filePath("again.json"), &error, OnFailure::Quiet),
+            qPrintable(error));
         QVERIFY(withoutMazeFile(testing::readFile(dir_.filePath("again.json"))) ==
                 withoutMazeFile(testing::readFile(file_)));
     }
@@ -91,7 +93,8 @@ class LongSessionTest : public QObject {
         QString error;
         QVERIFY2(autosave.restore(folder, &error), qPrintable(error));
         QCOMPARE(window.controller()->simulation().history().size(), steps_);
-        QVERIFY2(window.files()->saveExperiment(dir_.filePath("restored.json"), &error),
+        QVERIFY2(window.files()->saveExperiment(dir_.filePath("restored.json"), &error,
+                                                OnFailure::Quiet),
                  qPrintable(error));
         QVERIFY(withoutMazeFile(testing::readFile(dir_.filePath("restored.json"))) ==
                 withoutMazeFile(testing::readFile(file_)));

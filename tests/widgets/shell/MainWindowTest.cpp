@@ -34,7 +34,8 @@ class MainWindowTest : public QObject {
     void aHugeFiniteQValueLeavesTheWindowItsWidth() {
         QTemporaryDir dir;
         MainWindow window;
-        QVERIFY(window.files()->openMaze(QString(QNAV_MAZE_DIR) + "/spiral.json", nullptr, true));
+        QVERIFY(window.files()->openMaze(QString(QNAV_MAZE_DIR) + "/spiral.json", nullptr,
+                                         OnFailure::Quiet));
         window.resize(1200, 800);
         window.show();
         QVERIFY(QTest::qWaitForWindowExposed(&window));
@@ -60,7 +61,7 @@ class MainWindowTest : public QObject {
             out.write(QByteArray::fromStdString(qTableCsv(huge, sim.encoder())));
         }
         QString error;
-        if (!window.files()->importQTable(file, &error, true))
+        if (!window.files()->importQTable(file, &error, OnFailure::Quiet))
             // Refused at import: a run with extreme parameters can still reach such values.
             window.controller()->simulation().setQTable(huge);
         window.controller()->runSteps(5);  // This step, the card and the charts see them
@@ -87,7 +88,8 @@ class MainWindowTest : public QObject {
 
     void runLiveForPausesAfterItsTimeAndSaysSo() {
         MainWindow window;
-        QVERIFY(window.files()->openMaze(QString(QNAV_MAZE_DIR) + "/spiral.json", nullptr, true));
+        QVERIFY(window.files()->openMaze(QString(QNAV_MAZE_DIR) + "/spiral.json", nullptr,
+                                         OnFailure::Quiet));
         window.show();
         QSignalSpy ended(&window, &MainWindow::liveRunEnded);
         window.runLiveFor(0.4);
@@ -107,7 +109,8 @@ class MainWindowTest : public QObject {
     void theWindowShowsEverything() {
         MainWindow window;
         window.resize(1500, 950);
-        QVERIFY(window.files()->openMaze(QString(QNAV_MAZE_DIR) + "/spiral.json", nullptr, true));
+        QVERIFY(window.files()->openMaze(QString(QNAV_MAZE_DIR) + "/spiral.json", nullptr,
+                                         OnFailure::Quiet));
         window.show();
         window.controller()->runSteps(120);
         window.prepareForScreenshot();
@@ -160,7 +163,8 @@ class MainWindowTest : public QObject {
     void draggingAcrossAChartZoomsIntoThoseSteps() {
         MainWindow window;
         window.resize(1500, 950);
-        QVERIFY(window.files()->openMaze(QString(QNAV_MAZE_DIR) + "/spiral.json", nullptr, true));
+        QVERIFY(window.files()->openMaze(QString(QNAV_MAZE_DIR) + "/spiral.json", nullptr,
+                                         OnFailure::Quiet));
         window.show();
         QVERIFY(QTest::qWaitForWindowExposed(&window));
         window.controller()->setPauseAtEpisodeEnd(false);

@@ -60,7 +60,8 @@ class PresentationModeTest : public QObject {
   private slots:
     void onIsFullScreenWithLargerFontsAndThickerLines() {
         MainWindow window;
-        QVERIFY(window.files()->openMaze(QString(QNAV_MAZE_DIR) + "/spiral.json", nullptr, true));
+        QVERIFY(window.files()->openMaze(QString(QNAV_MAZE_DIR) + "/spiral.json", nullptr,
+                                         OnFailure::Quiet));
         window.show();
         QVERIFY(QTest::qWaitForWindowExposed(&window));
         window.controller()->runSteps(50);
@@ -91,8 +92,8 @@ class PresentationModeTest : public QObject {
         QApplication::setFont(own);
         {
             MainWindow window;
-            QVERIFY(
-                window.files()->openMaze(QString(QNAV_MAZE_DIR) + "/spiral.json", nullptr, true));
+            QVERIFY(window.files()->openMaze(QString(QNAV_MAZE_DIR) + "/spiral.json", nullptr,
+                                             OnFailure::Quiet));
             window.showMaximized();
             QVERIFY(QTest::qWaitForWindowExposed(&window));
             window.controller()->runSteps(50);

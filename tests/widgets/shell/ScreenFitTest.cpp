@@ -112,7 +112,8 @@ class ScreenFitTest : public QObject {
     void theWindowAndEveryModeFitTheScreen() {
         const QRect available = QGuiApplication::primaryScreen()->availableGeometry();
         MainWindow window;
-        QVERIFY(window.files()->openMaze(QString(QNAV_MAZE_DIR) + "/spiral.json", nullptr, true));
+        QVERIFY(window.files()->openMaze(QString(QNAV_MAZE_DIR) + "/spiral.json", nullptr,
+                                         OnFailure::Quiet));
         window.show();
         QVERIFY(QTest::qWaitForWindowExposed(&window));
         window.controller()->runSteps(150);
@@ -153,7 +154,8 @@ class ScreenFitTest : public QObject {
             QSettings().setValue(settings_keys::kWindowState, big.saveState());
         }
         MainWindow window;
-        QVERIFY(window.files()->openMaze(QString(QNAV_MAZE_DIR) + "/spiral.json", nullptr, true));
+        QVERIFY(window.files()->openMaze(QString(QNAV_MAZE_DIR) + "/spiral.json", nullptr,
+                                         OnFailure::Quiet));
         window.show();
         QVERIFY(QTest::qWaitForWindowExposed(&window));
         QCoreApplication::processEvents();

@@ -46,7 +46,8 @@ class SoakTest : public QObject {
             window.controller()->setHistoryMemoryBudget(
                 std::size_t{MainWindow::kDefaultHistoryMemoryMB} << 20, store.path(),
                 static_cast<std::size_t>(storeMb) << 20);
-        QVERIFY(window.files()->openMaze(QString(QNAV_MAZE_DIR) + "/spiral.json", nullptr, true));
+        QVERIFY(window.files()->openMaze(QString(QNAV_MAZE_DIR) + "/spiral.json", nullptr,
+                                         OnFailure::Quiet));
         SimulationParams params = window.controller()->params();
         params.episodes = 1'000'000;  // never ends within the hour
         window.controller()->setParams(params);

@@ -267,7 +267,8 @@ class TranslationTest : public QObject {
 
     void theWindowInGermanShowsNoEnglish() {
         MainWindow window;
-        QVERIFY(window.files()->openMaze(QString(QNAV_MAZE_DIR) + "/spiral.json", nullptr, true));
+        QVERIFY(window.files()->openMaze(QString(QNAV_MAZE_DIR) + "/spiral.json", nullptr,
+                                         OnFailure::Quiet));
         window.controller()->resetLearning();
         window.resize(1366, 768);
         window.show();

@@ -78,7 +78,7 @@ class DialogAnswers : public QObject {
 
 /// A window on the spiral with a run of `steps` decisions.
 void learn(MainWindow& window, int steps) {
-    QVERIFY(window.files()->openMaze(spiralPath(), nullptr, true));
+    QVERIFY(window.files()->openMaze(spiralPath(), nullptr, OnFailure::Quiet));
     window.resize(1200, 800);
     window.show();
     QVERIFY(QTest::qWaitForWindowExposed(&window));
@@ -148,13 +148,13 @@ class UnsavedRunTest : public QObject {
         MainWindow window;
         learn(window, 30);
         QString error;
-        QVERIFY2(window.files()->saveExperiment(dir.filePath("run.json"), &error),
+        QVERIFY2(window.files()->saveExperiment(dir.filePath("run.json"), &error, OnFailure::Quiet),
                  qPrintable(error));
         QVERIFY(!window.files()->runUnsaved());
         // The programmatic open replaces the run without a word; after it the run is the file's.
         window.controller()->runSteps(5);
         QVERIFY(window.files()->runUnsaved());
-        QVERIFY(window.files()->openExperiment(dir.filePath("run.json"), &error, true));
+        QVERIFY(window.files()->openExperiment(dir.filePath("run.json"), &error, OnFailure::Quiet));
         QCOMPARE(stepsOf(window), std::size_t(30));
         QVERIFY(!window.files()->runUnsaved());
         // An edited parameter after the save is a change to keep.
@@ -162,7 +162,7 @@ class UnsavedRunTest : public QObject {
         params.eta = 0.25;
         window.controller()->setParams(params);
         QVERIFY(window.files()->runUnsaved());
-        QVERIFY(window.files()->saveExperiment(dir.filePath("run.json"), &error));
+        QVERIFY(window.files()->saveExperiment(dir.filePath("run.json"), &error, OnFailure::Quiet));
         QVERIFY(window.close());
     }
 
@@ -173,7 +173,7 @@ class UnsavedRunTest : public QObject {
             MainWindow other;
             learn(other, 12);
             QString error;
-            QVERIFY(other.files()->saveExperiment(experiment, &error));
+            QVERIFY(other.files()->saveExperiment(experiment, &error, OnFailure::Quiet));
         }
         MainWindow window;
         learn(window, 80);
@@ -264,10 +264,10 @@ class UnsavedRunTest : public QObject {
         MainWindow window;
         learn(window, 20);
         QString error;
-        QVERIFY(window.files()->exportQTable(dir.filePath("q.csv"), &error));
-        QVERIFY(window.files()->openMaze(spiralPath(), &error, true));
+        QVERIFY(window.files()->exportQTable(dir.filePath("q.csv"), &error, OnFailure::Quiet));
+        QVERIFY(window.files()->openMaze(spiralPath(), &error, OnFailure::Quiet));
         QVERIFY(!window.files()->runUnsaved());
-        QVERIFY(window.files()->importQTable(dir.filePath("q.csv"), &error, true));
+        QVERIFY(window.files()->importQTable(dir.filePath("q.csv"), &error, OnFailure::Quiet));
         QVERIFY(window.files()->runUnsaved());  // learned values, in no experiment file
         // A scripted window (--screenshot) asks nothing, whatever is unsaved.
         window.files()->setAsksBeforeDiscardingRun(false);
