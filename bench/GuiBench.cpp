@@ -12,7 +12,7 @@
 #include "widgets/scene/MazeScene.h"
 #include "widgets/scene/MazeView.h"
 #include "widgets/scene/TrailItem.h"
-#include "widgets/session/LiveView.h"
+#include "widgets/session/RunPresenter.h"
 #include "widgets/session/SessionFiles.h"
 #include "widgets/session/SimulationController.h"
 #include "widgets/shell/MainWindow.h"
@@ -138,7 +138,7 @@ void copyPrefix(const History& source, std::size_t count, History& target) {
 }
 
 /// One chart refresh with ~10^6 steps recorded: fold in the steps a run at the fastest speed adds
-/// between two refreshes (LiveView::kChartRefreshMs = 250 ms of ~250 decisions per 16 ms frame,
+/// between two refreshes (RunPresenter::kChartRefreshMs = 250 ms of ~250 decisions per 16 ms frame,
 /// about 4000), replace the visible chart's series, repaint the chart view as the GUI does
 /// (antialiased). Reports the mean and the slowest refresh.
 /// Refreshes per benchmark: each adds new steps, and the source histories hold 1.4 10^6.

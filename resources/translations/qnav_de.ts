@@ -480,10 +480,6 @@
 <context>
     <name>QObject</name>
     <message>
-        <source>%1: the file is larger than %2 MiB; no such file is that large</source>
-        <translation>%1: Die Datei ist größer als %2 MiB; keine solche Datei ist so groß</translation>
-    </message>
-    <message>
         <source>parameter set</source>
         <translation>Parametersatz</translation>
     </message>
@@ -550,10 +546,6 @@
     <message>
         <source>%1: %2 parameter sets over seeds %3 to %4</source>
         <translation>%1: %2 Parametersätze über die Startwerte %3 bis %4</translation>
-    </message>
-    <message>
-        <source>%1: cannot write: %2</source>
-        <translation>%1: Schreiben nicht möglich: %2</translation>
     </message>
     <message>
         <source>Made by QNav</source>
@@ -1264,73 +1256,6 @@ Die Kopie bleibt in %2: QNav bietet sie beim nächsten Start wieder an, und der 
     <message>
         <source>Learning curve: steps per episode</source>
         <translation>Lernkurve: Schritte pro Episode</translation>
-    </message>
-</context>
-<context>
-    <name>qnav::LiveView</name>
-    <message>
-        <source>◀◀ Replaying step %1</source>
-        <translation>◀◀ Wiedergabe von Schritt %1</translation>
-    </message>
-    <message>
-        <source>▶ Running, %1</source>
-        <translation>▶ Läuft, %1</translation>
-    </message>
-    <message>
-        <source>‖ Paused</source>
-        <translation>‖ Pausiert</translation>
-    </message>
-    <message>
-        <source>Left the replay of step %1: back to live, running</source>
-        <translation>Wiedergabe von Schritt %1 verlassen: zurück zu Live, läuft</translation>
-    </message>
-    <message>
-        <source>That was the last recorded step: back to live; N makes the next decision</source>
-        <translation>Das war der letzte aufgezeichnete Schritt: zurück zu Live; N trifft die nächste Entscheidung</translation>
-    </message>
-    <message>
-        <source>&lt;i&gt;Episode %1: no decision yet. The robot senses at its start (state %2). Press Run (Space) or Step (N).&lt;/i&gt;</source>
-        <translation>&lt;i&gt;Episode %1: noch keine Entscheidung. Der Roboter misst an seinem Start (Zustand %2). Drücken Sie Start (Leertaste) oder Schritt (N).&lt;/i&gt;</translation>
-    </message>
-    <message>
-        <source>Replaying step %1 of %2 (episode %3 · step %4) · τ %L5 · state %6 · action %7 · reward %L8 — Left/Right step, Live returns</source>
-        <translation>Wiedergabe von Schritt %1 von %2 (Episode %3 · Schritt %4) · τ %L5 · Zustand %6 · Aktion %7 · Belohnung %L8 — Links/Rechts: Schritt, Live kehrt zurück</translation>
-    </message>
-    <message>
-        <source>Episode %1 · step %2 · τ %L3</source>
-        <translation>Episode %1 · Schritt %2 · τ %L3</translation>
-    </message>
-    <message>
-        <source> · state %1</source>
-        <translation> · Zustand %1</translation>
-    </message>
-    <message>
-        <source> · last %1 · reward %L2</source>
-        <translation> · zuletzt %1 · Belohnung %L2</translation>
-    </message>
-    <message>
-        <source> · escapes %1</source>
-        <translation> · Fluchten %1</translation>
-    </message>
-    <message>
-        <source> · %1 decisions/s</source>
-        <translation> · %1 Entscheidungen/s</translation>
-    </message>
-    <message>
-        <source>step %1 / %2</source>
-        <translation>Schritt %1 / %2</translation>
-    </message>
-    <message>
-        <source>live · %1 steps</source>
-        <translation>live · %1 Schritte</translation>
-    </message>
-    <message>
-        <source>&lt;i&gt;Step %1 cannot be re-created here (the run was restored without the steps before it).&lt;/i&gt;</source>
-        <translation>&lt;i&gt;Schritt %1 kann hier nicht wiederhergestellt werden (der Lauf wurde ohne die vorherigen Schritte wiederhergestellt).&lt;/i&gt;</translation>
-    </message>
-    <message>
-        <source>&lt;p style=&quot;background:#ffe0b0&quot;&gt;&lt;b&gt;Replaying&lt;/b&gt; step %1 of the run&lt;/p&gt;</source>
-        <translation>&lt;p style=&quot;background:#ffe0b0&quot;&gt;&lt;b&gt;Wiedergabe&lt;/b&gt; von Schritt %1 des Laufs&lt;/p&gt;</translation>
     </message>
 </context>
 <context>
@@ -2136,6 +2061,76 @@ Die Kopie bleibt in %2: QNav bietet sie beim nächsten Start wieder an, und der 
     <message>
         <source>Restore the paper&apos;s values</source>
         <translation>Werte aus dem Paper wiederherstellen</translation>
+    </message>
+</context>
+<context>
+    <name>qnav::RunPresenter</name>
+    <message>
+        <source>◀◀ Replaying step %1</source>
+        <translation>◀◀ Wiedergabe von Schritt %1</translation>
+    </message>
+    <message>
+        <source>▶ Running, %1</source>
+        <translation>▶ Läuft, %1</translation>
+    </message>
+    <message>
+        <source>‖ Paused</source>
+        <translation>‖ Pausiert</translation>
+    </message>
+    <message>
+        <source>&lt;i&gt;Episode %1: no decision yet. The robot senses at its start (state %2). Press Run (Space) or Step (N).&lt;/i&gt;</source>
+        <translation>&lt;i&gt;Episode %1: noch keine Entscheidung. Der Roboter misst an seinem Start (Zustand %2). Drücken Sie Start (Leertaste) oder Schritt (N).&lt;/i&gt;</translation>
+    </message>
+    <message>
+        <source>Replaying step %1 of %2 (episode %3 · step %4) · τ %L5 · state %6 · action %7 · reward %L8 — Left/Right step, Live returns</source>
+        <translation>Wiedergabe von Schritt %1 von %2 (Episode %3 · Schritt %4) · τ %L5 · Zustand %6 · Aktion %7 · Belohnung %L8 — Links/Rechts: Schritt, Live kehrt zurück</translation>
+    </message>
+    <message>
+        <source>Episode %1 · step %2 · τ %L3</source>
+        <translation>Episode %1 · Schritt %2 · τ %L3</translation>
+    </message>
+    <message>
+        <source> · state %1</source>
+        <translation> · Zustand %1</translation>
+    </message>
+    <message>
+        <source> · last %1 · reward %L2</source>
+        <translation> · zuletzt %1 · Belohnung %L2</translation>
+    </message>
+    <message>
+        <source> · escapes %1</source>
+        <translation> · Fluchten %1</translation>
+    </message>
+    <message>
+        <source> · %1 decisions/s</source>
+        <translation> · %1 Entscheidungen/s</translation>
+    </message>
+    <message>
+        <source>&lt;i&gt;Step %1 cannot be re-created here (the run was restored without the steps before it).&lt;/i&gt;</source>
+        <translation>&lt;i&gt;Schritt %1 kann hier nicht wiederhergestellt werden (der Lauf wurde ohne die vorherigen Schritte wiederhergestellt).&lt;/i&gt;</translation>
+    </message>
+    <message>
+        <source>&lt;p style=&quot;background:#ffe0b0&quot;&gt;&lt;b&gt;Replaying&lt;/b&gt; step %1 of the run&lt;/p&gt;</source>
+        <translation>&lt;p style=&quot;background:#ffe0b0&quot;&gt;&lt;b&gt;Wiedergabe&lt;/b&gt; von Schritt %1 des Laufs&lt;/p&gt;</translation>
+    </message>
+</context>
+<context>
+    <name>qnav::RunTimeline</name>
+    <message>
+        <source>step %1 / %2</source>
+        <translation>Schritt %1 / %2</translation>
+    </message>
+    <message>
+        <source>live · %1 steps</source>
+        <translation>live · %1 Schritte</translation>
+    </message>
+    <message>
+        <source>Left the replay of step %1: back to live, running</source>
+        <translation>Wiedergabe von Schritt %1 verlassen: zurück zu Live, läuft</translation>
+    </message>
+    <message>
+        <source>That was the last recorded step: back to live; N makes the next decision</source>
+        <translation>Das war der letzte aufgezeichnete Schritt: zurück zu Live; N trifft die nächste Entscheidung</translation>
     </message>
 </context>
 <context>

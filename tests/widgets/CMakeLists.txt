@@ -31,6 +31,8 @@ qnav_widget_test(test_widgets_panels_scenario SOURCES panels/ScenarioPanelTest.c
                  LINKS qnav_panels)
 qnav_widget_test(test_widgets_session_controller SOURCES session/SimulationControllerTest.cpp
                  LINKS qnav_session)
+qnav_widget_test(test_widgets_session_timeline SOURCES session/RunTimelineTest.cpp
+                 LINKS qnav_session)
 qnav_widget_test(test_widgets_session_files SOURCES session/SessionFilesTest.cpp
                  LINKS qnav_session)
 add_dependencies(test_widgets_session_files qnav-cli)

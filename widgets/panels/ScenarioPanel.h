@@ -5,7 +5,7 @@
 // claims are about, measured on the run as it goes (as core/experiments/RunAnalysis.h counts them,
 // but step by step as the run grows): episodes escaped, collisions, backward moves up to step 150
 // and after, L-R alternations, turns. The figures refresh with the charts
-// (LiveView::chartsRefreshed), at the same moment.
+// (RunPresenter::chartsRefreshed), at the same moment.
 
 #include "core/config/Scenarios.h"
 #include "widgets/charts/HistoryCharts.h"

@@ -1,11 +1,14 @@
 # The session behind the window: the controller that runs the simulation on a frame clock, the
-# LiveView that keeps the maze view, panels and charts in step with it, the ParameterEditing that
-# carries the panels' edits to it, and its files.
+# RunTimeline (live, or a recorded step replayed) and the RunPresenter that shows that moment in
+# the maze view, panels and charts, the ParameterEditing that carries the panels' edits to it,
+# and its files.
 add_library(qnav_session STATIC
   SimulationController.h SimulationController.cpp
-  LiveView.h LiveView.cpp
+  RunTimeline.h RunTimeline.cpp
+  RunPresenter.h RunPresenter.cpp
   ParameterEditing.h ParameterEditing.cpp
   SessionFiles.h SessionFiles.cpp
+  HistoryBudget.h HistoryBudget.cpp
   FailureReport.h FailureReport.cpp
   AppIdentity.h
 )

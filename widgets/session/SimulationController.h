@@ -33,7 +33,7 @@ class SimulationController : public QObject {
     static constexpr int kFrameIntervalMs = 16;
     /// The simulation's share of a frame. The rest is left for the views to update and the maze
     /// view to repaint (about 1 and 5 ms measured), so that no event holds the GUI thread for a
-    /// whole frame; chart refreshes run as events of their own (LiveView).
+    /// whole frame; chart refreshes run as events of their own (RunPresenter).
     static constexpr int kFrameBudgetMs = 6;
     /// What a whole frame (simulating, the views' update, the repaint) should stay under. When
     /// the views cost more (a full-screen window, presentation mode, zoomed-in cones), the

@@ -10,8 +10,10 @@
 #include "widgets/panels/TableViews.h"
 #include "widgets/scene/MazeScene.h"
 #include "widgets/scene/MazeView.h"
-#include "widgets/session/LiveView.h"
+#include "widgets/session/HistoryBudget.h"
 #include "widgets/session/ParameterEditing.h"
+#include "widgets/session/RunPresenter.h"
+#include "widgets/session/RunTimeline.h"
 #include "widgets/session/SessionFiles.h"
 #include "widgets/session/SettingsKeys.h"
 #include "widgets/session/SimulationController.h"
@@ -23,7 +25,6 @@
 #include <QAction>
 #include <QApplication>
 #include <QCloseEvent>
-#include <QDir>
 #include <QDockWidget>
 #include <QFileInfo>
 #include <QGuiApplication>
@@ -37,7 +38,6 @@
 #include <QScrollArea>
 #include <QSettings>
 #include <QSlider>
-#include <QStandardPaths>
 #include <QStatusBar>
 #include <QTableView>
 #include <QTextBrowser>
@@ -73,37 +73,42 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
     statusLabel_ = new QLabel;
     statusLabel_->setObjectName("statusText");
     statusBar()->addPermanentWidget(statusLabel_, 1);
-    LiveView::Parts parts;
+    RunTimeline::Parts timelineParts;
+    timelineParts.controller = controller_;
+    timelineParts.slider = timelineSlider_;
+    timelineParts.liveButton = liveButton_;
+    timelineParts.label = timelineLabel_;
+    timeline_ = new RunTimeline(timelineParts, this);
+    RunPresenter::Parts parts;
     parts.controller = controller_;
+    parts.timeline = timeline_;
     parts.scene = scene_;
     parts.actionValueModel = actionValueModel_;
     parts.decisionText = decisionText_;
     parts.charts = chartsPanel_->charts();
-    parts.timeline = timeline_;
-    parts.liveButton = liveButton_;
-    parts.timelineLabel = timelineLabel_;
     parts.status = statusLabel_;
     parts.runIndicator = runIndicator_;
     parts.message = messageLabel_;
     parts.visibleFigures = [this] { return chartsPanel_->visibleFigures(); };
-    liveView_ = new LiveView(parts, this);
-    connect(chartsPanel_, &QTabWidget::currentChanged, liveView_, &LiveView::refreshChartsNow);
-    connect(liveView_, &LiveView::chartsRefreshed, scenarioPanel_, &ScenarioPanel::refreshIfShown);
-    connect(chartsPanel_, &ChartsPanel::chosenStatesChanged, liveView_,
-            &LiveView::refreshChartsNow);
-    connect(chartsPanel_, &ChartsPanel::stepRangeChosen, liveView_, &LiveView::showStepRange);
-    connect(chartsPanel_, &ChartsPanel::wholeRunRequested, liveView_, &LiveView::showWholeRun);
-    connect(liveView_, &LiveView::stepWindowChanged, chartsPanel_, &ChartsPanel::showZoom);
-    presentation_ = new PresentationMode(this, scene_, chartsPanel_->charts(), liveView_);
+    presenter_ = new RunPresenter(parts, this);
+    connect(chartsPanel_, &QTabWidget::currentChanged, presenter_, &RunPresenter::refreshChartsNow);
+    connect(presenter_, &RunPresenter::chartsRefreshed, scenarioPanel_,
+            &ScenarioPanel::refreshIfShown);
+    connect(chartsPanel_, &ChartsPanel::chosenStatesChanged, presenter_,
+            &RunPresenter::refreshChartsNow);
+    connect(chartsPanel_, &ChartsPanel::stepRangeChosen, presenter_, &RunPresenter::showStepRange);
+    connect(chartsPanel_, &ChartsPanel::wholeRunRequested, presenter_, &RunPresenter::showWholeRun);
+    connect(presenter_, &RunPresenter::stepWindowChanged, chartsPanel_, &ChartsPanel::showZoom);
+    presentation_ = new PresentationMode(this, scene_, chartsPanel_->charts(), presenter_);
 
     buildActions();
-    connect(files_, &SessionFiles::statusMessage, liveView_, &LiveView::showMessage);
+    connect(files_, &SessionFiles::statusMessage, presenter_, &RunPresenter::showMessage);
     // One place for what an action says: a part that calls statusBar()->showMessage (the editor,
     // the menus) is shown in the message label too, which the numbers never squeeze out.
     connect(statusBar(), &QStatusBar::messageChanged, this, [this](const QString& text) {
         if (text.isEmpty())
             return;
-        liveView_->showMessage(text);
+        presenter_->showMessage(text);
         statusBar()->clearMessage();
     });
     connect(controller_, &SimulationController::mazeChanged, this, [this] {
@@ -167,9 +172,9 @@ void MainWindow::buildCentral() {
     auto* timelineRow = new QHBoxLayout;
     timelineRow->setContentsMargins(6, 0, 6, 2);
     auto* timelineTitle = new QLabel(tr("Timeline"));
-    timeline_ = new QSlider(Qt::Horizontal);
-    timeline_->setObjectName("timeline");
-    timeline_->setToolTip(
+    timelineSlider_ = new QSlider(Qt::Horizontal);
+    timelineSlider_->setObjectName("timeline");
+    timelineSlider_->setToolTip(
         tr("Drag to replay the recorded steps: robot, cones and Q-table as they were"));
     timelineLabel_ = new QLabel;
     timelineLabel_->setObjectName("timelineLabel");
@@ -179,7 +184,7 @@ void MainWindow::buildCentral() {
     liveButton_->setToolTip(tr("Back to the running simulation"));
     liveButton_->setFocusPolicy(Qt::NoFocus);  // Space stays the run key after a click
     timelineRow->addWidget(timelineTitle);
-    timelineRow->addWidget(timeline_, 1);
+    timelineRow->addWidget(timelineSlider_, 1);
     timelineRow->addWidget(timelineLabel_);
     timelineRow->addWidget(liveButton_);
     layout->addLayout(timelineRow);
@@ -296,21 +301,21 @@ void MainWindow::buildActions() {
     file->addAction(tr("&Quit"), QKeySequence::Quit, this, &QWidget::close);
 
     QMenu* runMenu = menuBar()->addMenu(tr("&Run"));
-    // Space and N go through the live view, which knows whether a replay is shown.
-    runAction_ = runMenu->addAction(tr("&Run / Pause"), QKeySequence(Qt::Key_Space), liveView_,
-                                    &LiveView::runKey);
+    // Space and N go through the timeline, which knows whether a replay is shown.
+    runAction_ = runMenu->addAction(tr("&Run / Pause"), QKeySequence(Qt::Key_Space), timeline_,
+                                    &RunTimeline::runKey);
     runAction_->setCheckable(true);
     connect(controller_, &SimulationController::runningChanged, runAction_, &QAction::setChecked);
     // A refused run leaves the button up (the toggle checked it).
     connect(controller_, &SimulationController::runRefused, this,
             [this] { runAction_->setChecked(controller_->isRunning()); });
-    QAction* step = runMenu->addAction(tr("&Step one decision"), QKeySequence(Qt::Key_N), liveView_,
-                                       &LiveView::stepKey);
+    QAction* step = runMenu->addAction(tr("&Step one decision"), QKeySequence(Qt::Key_N), timeline_,
+                                       &RunTimeline::stepKey);
     QAction* previous =
-        runMenu->addAction(tr("Replay the &previous step"), QKeySequence(Qt::Key_Left), liveView_,
-                           &LiveView::previousStep);
+        runMenu->addAction(tr("Replay the &previous step"), QKeySequence(Qt::Key_Left), timeline_,
+                           &RunTimeline::previousStep);
     QAction* next = runMenu->addAction(tr("Replay the ne&xt step"), QKeySequence(Qt::Key_Right),
-                                       liveView_, &LiveView::nextStep);
+                                       timeline_, &RunTimeline::nextStep);
     historyKeys_ = {previous, next};
     QAction* resetEpisode = runMenu->addAction(tr("Reset &episode"), QKeySequence(tr("Ctrl+R")),
                                                controller_, &SimulationController::resetEpisode);
@@ -341,7 +346,8 @@ void MainWindow::buildActions() {
         QObject::connect(a, &QAction::toggled, apply);
         return a;
     };
-    toggle(tr("&Trail (coloured by time)"), true, [this](bool on) { liveView_->setShowTrail(on); });
+    toggle(tr("&Trail (coloured by time)"), true,
+           [this](bool on) { presenter_->setShowTrail(on); });
     toggle(tr("Sonar &cones"), true, [this](bool on) { scene_->robot()->setShowCones(on); });
     toggle(tr("Sonar r&ays and hits"), true, [this](bool on) { scene_->robot()->setShowRays(on); });
     toggle(tr("Sub-health and protection &rings"), true,
@@ -424,19 +430,7 @@ void MainWindow::restoreSettings() {
     const int fastest = static_cast<int>(SimulationController::speeds().size()) - 1;
     controller_->setSpeedIndex(std::min(
         settings.value(settings_keys::kSpeed, controller_->speedIndex()).toInt(), fastest - 1));
-    // The run's history keeps at most this much in memory (the rest in a file of the cache
-    // folder, read back when asked for): an hour at full speed stays within the window's budget.
-    const qlonglong historyMb = std::clamp<qlonglong>(
-        settings.value(settings_keys::kHistoryMemoryMb, kDefaultHistoryMemoryMB).toLongLong(), 0,
-        1 << 20);
-    QString cache = QStandardPaths::writableLocation(QStandardPaths::CacheLocation);
-    if (cache.isEmpty() || !QDir().mkpath(cache))
-        cache = QDir::tempPath();
-    const qlonglong storeMb = std::clamp<qlonglong>(
-        settings.value(settings_keys::kHistoryStoreMb, kDefaultHistoryStoreMB).toLongLong(), 1,
-        1 << 26);
-    controller_->setHistoryMemoryBudget(static_cast<std::size_t>(historyMb) << 20, cache,
-                                        static_cast<std::size_t>(storeMb) << 20);
+    applySavedHistoryBudget(*controller_);
 }
 
 void MainWindow::fitToScreen() {
@@ -481,7 +475,7 @@ void MainWindow::runLiveFor(double seconds) {
     // A timer, not a loop of its own: closing the window meanwhile ends the program as usual.
     QTimer::singleShot(static_cast<int>(seconds * 1000.0), this, [this, seconds] {
         controller_->pause();
-        liveView_->showMessage(
+        presenter_->showMessage(
             tr("Ran %L1 s live (--run-seconds); paused. Space runs on.").arg(seconds));
         emit liveRunEnded();
     });
@@ -518,8 +512,8 @@ void MainWindow::prepareForScreenshot() {
     for (QDockWidget* d : runDocks_)
         if (d != scenarioDock_ || scenarioPanel_->hasScenario())
             d->show();
-    liveView_->refreshAll();
-    chartsPanel_->charts()->update(liveView_->series(),
+    presenter_->refreshAll();
+    chartsPanel_->charts()->update(presenter_->series(),
                                    controller_->simulation().encoder());  // every tab
     view_->fitToMaze();
 }

@@ -5,9 +5,9 @@
 // (ScenarioPanel), the menus and the tool bar, the
 // maze editor (MazeEditor), the classroom menus (ClassroomMenus) and the Experiments menu
 // (ExperimentsMenu), each given what it needs.
-// The behaviour lives in those classes and in SimulationController (running), LiveView (keeping
-// the views current), ParameterEditing (edits to the run), SessionFiles (files) and
-// PresentationMode.
+// The behaviour lives in those classes and in SimulationController (running), RunTimeline (live
+// or a replayed step), RunPresenter (the views at that moment), ParameterEditing (edits to the
+// run), SessionFiles (files) and PresentationMode.
 
 #include <QMainWindow>
 
@@ -28,7 +28,8 @@ class ActionValueTableModel;
 class ChartsPanel;
 class ClassroomMenus;
 class ExperimentsMenu;
-class LiveView;
+class RunPresenter;
+class RunTimeline;
 class MazeEditor;
 class MazeScene;
 class MazeView;
@@ -41,23 +42,14 @@ class SimulationController;
 class MainWindow : public QMainWindow {
     Q_OBJECT
   public:
-    /// The setting historyMemoryMB when unset: the run's step records kept in memory (about 3
-    /// million steps); with the window's own ~65 MB, QNav stays within 256 MB however long it
-    /// runs (scripts/soak.sh).
-    static constexpr int kDefaultHistoryMemoryMB = 160;
-    /// The setting historyStoreMB when unset: the file the older steps go to holds at most this
-    /// (about 150 million steps, some 35 minutes at the fastest speed); then its oldest steps
-    /// are let go, and made again from the run's checkpoints when the timeline, a chart or an
-    /// export reads them.
-    static constexpr int kDefaultHistoryStoreMB = 8192;
-
     explicit MainWindow(QWidget* parent = nullptr);
     ~MainWindow() override;
 
     // The parts, all owned by the window (Qt parent).
     SimulationController* controller() const { return controller_; }
     SessionFiles* files() const { return files_; }
-    LiveView* liveView() const { return liveView_; }
+    RunPresenter* presenter() const { return presenter_; }
+    RunTimeline* timeline() const { return timeline_; }
     ParameterEditing* parameterEditing() const { return parameterEditing_; }
     ChartsPanel* chartsPanel() const { return chartsPanel_; }
     MazeView* mazeView() const { return view_; }
@@ -111,7 +103,7 @@ class MainWindow : public QMainWindow {
     SessionFiles* files_ = nullptr;
     MazeScene* scene_ = nullptr;
     MazeView* view_ = nullptr;
-    QSlider* timeline_ = nullptr;
+    QSlider* timelineSlider_ = nullptr;
     QLabel* timelineLabel_ = nullptr;
     QPushButton* liveButton_ = nullptr;
     ActionValueTableModel* actionValueModel_ = nullptr;
@@ -127,7 +119,8 @@ class MainWindow : public QMainWindow {
     QDockWidget* chartsDock_ = nullptr;
     ScenarioPanel* scenarioPanel_ = nullptr;
     QDockWidget* scenarioDock_ = nullptr;  ///< hidden until a scenario loads
-    LiveView* liveView_ = nullptr;
+    RunTimeline* timeline_ = nullptr;
+    RunPresenter* presenter_ = nullptr;
     PresentationMode* presentation_ = nullptr;
     QMenu* fileMenu_ = nullptr;
     QMenu* recentMenu_ = nullptr;

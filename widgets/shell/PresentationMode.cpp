@@ -2,7 +2,7 @@
 
 #include "widgets/charts/HistoryCharts.h"
 #include "widgets/scene/MazeScene.h"
-#include "widgets/session/LiveView.h"
+#include "widgets/session/RunPresenter.h"
 
 #include <QApplication>
 #include <QChartView>
@@ -16,8 +16,8 @@
 namespace qnav {
 
 PresentationMode::PresentationMode(QMainWindow* window, MazeScene* scene, HistoryCharts* charts,
-                                   LiveView* liveView)
-    : QObject(window), window_(window), scene_(scene), charts_(charts), liveView_(liveView) {}
+                                   RunPresenter* presenter)
+    : QObject(window), window_(window), scene_(scene), charts_(charts), presenter_(presenter) {}
 
 void PresentationMode::setOn(bool on) {
     if (on == on_)
@@ -47,7 +47,7 @@ void PresentationMode::setOn(bool on) {
         for (QChartView* view : window_->findChildren<QChartView*>())
             view->setMinimumSize(0, 0);
     }
-    liveView_->refreshAll();
+    presenter_->refreshAll();
     if (on) {
         window_->showFullScreen();
         arrangeDocks();

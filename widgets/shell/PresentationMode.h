@@ -19,7 +19,7 @@ class QMainWindow;
 namespace qnav {
 
 class HistoryCharts;
-class LiveView;
+class RunPresenter;
 class MazeScene;
 
 class PresentationMode : public QObject {
@@ -28,7 +28,7 @@ class PresentationMode : public QObject {
     /// Acts on `window` (which owns this object), its maze scene, its charts and the live view
     /// that redraws them; all must outlive this object.
     PresentationMode(QMainWindow* window, MazeScene* scene, HistoryCharts* charts,
-                     LiveView* liveView);
+                     RunPresenter* presenter);
 
     /// Whether the mode is on.
     bool isOn() const { return on_; }
@@ -41,7 +41,7 @@ class PresentationMode : public QObject {
     QMainWindow* window_;
     MazeScene* scene_;
     HistoryCharts* charts_;
-    LiveView* liveView_;
+    RunPresenter* presenter_;
     bool on_ = false;
     // What turning the mode on found, to be put back.
     QFont savedFont_;

@@ -15,7 +15,8 @@
 #include "widgets/panels/DecisionText.h"
 #include "widgets/scene/MazeScene.h"
 #include "widgets/scene/RobotItem.h"
-#include "widgets/session/LiveView.h"
+#include "widgets/session/RunPresenter.h"
+#include "widgets/session/RunTimeline.h"
 #include "widgets/session/SessionFiles.h"
 #include "widgets/session/SimulationController.h"
 #include "widgets/shell/ClassroomMenus.h"
@@ -126,8 +127,8 @@ class ClassroomWindowTest : public QObject {
             twin.step({}, &detail63);
         }
         window.controller()->runSteps(169);
-        window.liveView()->showStep(62);
-        QVERIFY(window.liveView()->scrubbing());
+        window.timeline()->showStep(62);
+        QVERIFY(window.timeline()->replaying());
         const QString explained = window.findChild<QTextBrowser*>("decisionText")->toPlainText();
         const QString expected =
             plainText(decisionHtml(detail63, scan63, twin.encoder(), twin.params(), 1, 63));
@@ -140,7 +141,7 @@ class ClassroomWindowTest : public QObject {
         // A cursor line on the step charts at step 63, and on the learning curve at episode 1.
         window.prepareForScreenshot();  // every chart tab drawn, as when each comes into view
         QCoreApplication::processEvents();
-        QVERIFY(window.liveView()->scrubbing());
+        QVERIFY(window.timeline()->replaying());
         HistoryCharts* charts = window.chartsPanel()->charts();
         for (auto figure : {HistoryCharts::Figure::AllQValues, HistoryCharts::Figure::Actions,
                             HistoryCharts::Figure::TauReward}) {
@@ -163,12 +164,12 @@ class ClassroomWindowTest : public QObject {
         const RobotSnapshot& drawn = window.mazeScene()->robot()->snapshot();
         QCOMPARE(drawn.scan.units[2].rangeMm, scan63.units[2].rangeMm);
         // Left / Right step through the history; Live takes the cursor away.
-        window.liveView()->previousStep();
-        QCOMPARE(window.liveView()->scrubIndex(), 61);
-        window.liveView()->nextStep();
-        window.liveView()->nextStep();
-        QCOMPARE(window.liveView()->scrubIndex(), 63);
-        window.liveView()->goLive();
+        window.timeline()->previousStep();
+        QCOMPARE(window.timeline()->shownStep(), 61);
+        window.timeline()->nextStep();
+        window.timeline()->nextStep();
+        QCOMPARE(window.timeline()->shownStep(), 63);
+        window.timeline()->goLive();
         QVERIFY(!charts->figure(HistoryCharts::Figure::AllQValues)->cursorLine().has_value());
     }
 
@@ -210,12 +211,12 @@ class ClassroomWindowTest : public QObject {
                     .manhattanLength() < 0.5);  // beside the robot
         // Replaying step 63 shows the state it was decided in, with the table after it, as the
         // Q-table does.
-        window.liveView()->showStep(62);
+        window.timeline()->showStep(62);
         const auto& history = window.controller()->simulation().history();
         const QTable after63 = QTableCursor::tableAfter(history, 62);
         QCOMPARE(scene->qRowCard()->lines(), expectedLines(stateBefore[62], after63));
         QCOMPARE(window.actionValueModel()->snapshot().currentState, stateBefore[62]);
-        window.liveView()->goLive();
+        window.timeline()->goLive();
         QCOMPARE(scene->qRowCard()->lines(), expectedLines(now, twin.qTable()));
         QTest::keyClick(&window, Qt::Key_G);
         QVERIFY(!scene->showsPolicy());
@@ -268,13 +269,13 @@ class ClassroomWindowTest : public QObject {
         for (int i = 0; i < 100; ++i)
             twin.step({});
         const StepRecord& recorded = twin.history().steps()[99];
-        window.liveView()->showStep(99);
+        window.timeline()->showStep(99);
         testing::compareShownStep(window, recorded, twin.qTable());
         if (QTest::currentTestFailed())
             return;
         QVERIFY2(textOf(window, "statusText").startsWith("Replaying step 100 of 40000"),
                  qPrintable(textOf(window, "statusText")));
-        window.liveView()->goLive();
+        window.timeline()->goLive();
     }
 
     // A run longer than its store (a run of hours, in small): the window goes on without
@@ -305,7 +306,7 @@ class ClassroomWindowTest : public QObject {
             twin.step({});
         for (const int index : {99, 29999}) {
             const StepRecord& recorded = twin.history().steps()[static_cast<std::size_t>(index)];
-            window.liveView()->showStep(index);
+            window.timeline()->showStep(index);
             testing::compareShownStep(
                 window, recorded,
                 QTableCursor::tableAfter(twin.history(), static_cast<std::size_t>(index)));
@@ -315,7 +316,7 @@ class ClassroomWindowTest : public QObject {
             QVERIFY2(textOf(window, "statusText").startsWith(expected),
                      qPrintable(textOf(window, "statusText")));
         }
-        window.liveView()->goLive();
+        window.timeline()->goLive();
         // And the run goes on where it was.
         window.controller()->runSteps(10);
         QCOMPARE(history.size(), std::size_t(60010));
@@ -329,21 +330,21 @@ class ClassroomWindowTest : public QObject {
         window.show();
         QVERIFY(QTest::qWaitForWindowActive(&window));
         window.controller()->runSteps(50);
-        window.liveView()->showStep(10);
+        window.timeline()->showStep(10);
         QTest::keyClick(&window, Qt::Key_N);
         QCOMPARE(window.controller()->simulation().history().size(), std::size_t(50));
-        QCOMPARE(window.liveView()->scrubIndex(), 11);  // N acts on the replay
-        window.liveView()->showStep(49);
+        QCOMPARE(window.timeline()->shownStep(), 11);  // N acts on the replay
+        window.timeline()->showStep(49);
         QTest::keyClick(&window, Qt::Key_N);  // after the last: back to live, said so
         QCOMPARE(window.controller()->simulation().history().size(), std::size_t(50));
-        QVERIFY(!window.liveView()->scrubbing());
-        QVERIFY(window.liveView()->messageText().contains("back to live"));
+        QVERIFY(!window.timeline()->replaying());
+        QVERIFY(window.presenter()->messageText().contains("back to live"));
         QTest::keyClick(&window, Qt::Key_Left);
-        QCOMPARE(window.liveView()->scrubIndex(), 49);
+        QCOMPARE(window.timeline()->shownStep(), 49);
         QTest::keyClick(&window, Qt::Key_Space);  // leaves the replay and runs, said so
-        QVERIFY(!window.liveView()->scrubbing());
+        QVERIFY(!window.timeline()->replaying());
         QVERIFY(window.controller()->isRunning());
-        QVERIFY(window.liveView()->messageText().contains("back to live"));
+        QVERIFY(window.presenter()->messageText().contains("back to live"));
         QVERIFY(textOf(window, "runIndicator").contains("Running"));
         QTest::keyClick(&window, Qt::Key_Space);
         QVERIFY(!window.controller()->isRunning());
@@ -360,9 +361,9 @@ class ClassroomWindowTest : public QObject {
         window.controller()->setRunBlocker("wall 3 is zero-length");
         QTest::keyClick(&window, Qt::Key_Space);
         QVERIFY(!window.controller()->isRunning());
-        QVERIFY(window.liveView()->messageText().contains("Cannot run: wall 3 is zero-length"));
+        QVERIFY(window.presenter()->messageText().contains("Cannot run: wall 3 is zero-length"));
         QVERIFY(!actionWithShortcut(window, QKeySequence(Qt::Key_Space))->isChecked());
-        QVERIFY(textOf(window, "statusMessage") == window.liveView()->messageText());
+        QVERIFY(textOf(window, "statusMessage") == window.presenter()->messageText());
         QVERIFY(window.findChild<QLabel*>("statusMessage")->isVisible());
     }
 
@@ -375,10 +376,10 @@ class ClassroomWindowTest : public QObject {
         window.controller()->setParams(p);
         window.controller()->resetLearning();
         window.controller()->runSteps(100);
-        QVERIFY2(window.liveView()->messageText().contains(
+        QVERIFY2(window.presenter()->messageText().contains(
                      "Episode 1: step limit reached (30 steps). 1 episode done; paused. "
                      "Space runs episode 2."),
-                 qPrintable(window.liveView()->messageText()));
+                 qPrintable(window.presenter()->messageText()));
     }
 
     void theRunKeysWorkAfterEditingAField() {

@@ -8,7 +8,7 @@
 #include "widgets/charts/PlotLineLayer.h"
 #include "widgets/scene/MazeScene.h"
 #include "widgets/scene/RobotItem.h"
-#include "widgets/session/LiveView.h"
+#include "widgets/session/RunPresenter.h"
 #include "widgets/session/SessionFiles.h"
 #include "widgets/session/SimulationController.h"
 #include "widgets/shell/MainWindow.h"
@@ -132,7 +132,7 @@ class ExperimentSessionTest : public QObject {
         openLesson(saved);
         saved.controller()->runSteps(3000);
         QVERIFY2(saved.controller()->escapes() > 0, "no escape in 3000 steps: pick another run");
-        saved.liveView()->refreshAll();
+        saved.presenter()->refreshAll();
         const QString statusAtSave = saved.findChild<QLabel*>("statusText")->text();
         QVERIFY2(statusAtSave.contains(QString("escapes %1").arg(saved.controller()->escapes())),
                  qPrintable(statusAtSave));
@@ -141,7 +141,7 @@ class ExperimentSessionTest : public QObject {
         MainWindow opened;
         openLesson(opened);
         QVERIFY2(opened.files()->openExperiment(file, &error, OnFailure::Quiet), qPrintable(error));
-        opened.liveView()->refreshAll();
+        opened.presenter()->refreshAll();
         QCOMPARE(opened.controller()->escapes(), saved.controller()->escapes());
         QCOMPARE(opened.findChild<QLabel*>("statusText")->text(), statusAtSave);
         // The rear units drawn as before saving (the window scans them; the replay does not).

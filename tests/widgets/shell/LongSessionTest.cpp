@@ -5,6 +5,7 @@
 // "slow"): `ctest -L slow`; QNAV_LONG_SESSION_EPISODES sets the size (default 40,000 episodes,
 // about 10^7 steps).
 #include "tests/widgets/TestSupport.h"
+#include "widgets/session/HistoryBudget.h"
 #include "widgets/session/SessionFiles.h"
 #include "widgets/session/SimulationController.h"
 #include "widgets/shell/Autosave.h"
@@ -70,7 +71,7 @@ class LongSessionTest : public QObject {
             steps_, seconds, testing::statusMb("VmRSS"), testing::statusMb("VmHWM"),
             static_cast<double>(history.memoryBytes()) / 1048576.0);
         QVERIFY(history.usesStore());
-        QVERIFY(history.memoryBytes() < (MainWindow::kDefaultHistoryMemoryMB + 16) << 20);
+        QVERIFY(history.memoryBytes() < (kDefaultHistoryMemoryMB + 16) << 20);
         QVERIFY2(
             window.files()->saveExperiment(dir_.filePath("again.json"), &error, OnFailure::Quiet),
             qPrintable(error));

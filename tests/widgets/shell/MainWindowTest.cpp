@@ -10,7 +10,8 @@
 #include "widgets/panels/ChartsPanel.h"
 #include "widgets/scene/MazeScene.h"
 #include "widgets/scene/PolicyOverlay.h"
-#include "widgets/session/LiveView.h"
+#include "widgets/session/RunPresenter.h"
+#include "widgets/session/RunTimeline.h"
 #include "widgets/session/SessionFiles.h"
 #include "widgets/session/SimulationController.h"
 #include "widgets/shell/MainWindow.h"
@@ -119,7 +120,7 @@ class MainWindowTest : public QObject {
         QCOMPARE(shot.size(), window.size());
         QVERIFY(window.findChild<QWidget*>("qTableView")->isVisible());
         QVERIFY(window.findChild<QWidget*>("chartTabs")->isVisible());
-        QCOMPARE(window.liveView()->series().stepCount(), std::size_t(120));
+        QCOMPARE(window.presenter()->series().stepCount(), std::size_t(120));
         // Fig. 11 follows the states picked above it ([2 3 1] and [2 1 3] by default).
         const auto boxes = window.findChildren<QComboBox*>("chosenStateBox");
         QCOMPARE(boxes.size(), 2);
@@ -129,10 +130,10 @@ class MainWindowTest : public QObject {
         QCOMPARE(window.chartsPanel()->charts()->chosenStatesChart()->chosenStates(),
                  (std::vector<int>{3, 0}));
         // Scrubbing back shows an earlier step; Live returns.
-        window.liveView()->showStep(10);
-        QVERIFY(window.liveView()->scrubbing());
-        window.liveView()->goLive();
-        QVERIFY(!window.liveView()->scrubbing());
+        window.timeline()->showStep(10);
+        QVERIFY(window.timeline()->replaying());
+        window.timeline()->goLive();
+        QVERIFY(!window.timeline()->replaying());
     }
 
     void helpListsTheKeysAndAboutTheVersionAndThePaper() {
@@ -169,7 +170,7 @@ class MainWindowTest : public QObject {
         QVERIFY(QTest::qWaitForWindowExposed(&window));
         window.controller()->setPauseAtEpisodeEnd(false);
         window.controller()->runSteps(4000);
-        window.liveView()->refreshChartsNow();
+        window.presenter()->refreshChartsNow();
         QCoreApplication::processEvents();
         StepRangeChartView* view = nullptr;
         for (auto* v : window.findChildren<StepRangeChartView*>())
@@ -182,7 +183,7 @@ class MainWindowTest : public QObject {
         QVERIFY2(axis->max() >= 4000,
                  qPrintable(QString("axis max %1, steps %2")
                                 .arg(axis->max())
-                                .arg(window.liveView()->series().stepCount())));
+                                .arg(window.presenter()->series().stepCount())));
         const QRect plot =
             view->mapFromScene(chart->mapRectToScene(chart->plotArea())).boundingRect();
         const double stepsPerPx = (axis->max() - axis->min()) / plot.width();
@@ -195,7 +196,7 @@ class MainWindowTest : public QObject {
         QTest::mouseMove(view->viewport(), to);
         QTest::mouseRelease(view->viewport(), Qt::LeftButton, {}, to);
         QCoreApplication::processEvents();
-        QVERIFY(window.liveView()->series().hasStepWindow());
+        QVERIFY(window.presenter()->series().hasStepWindow());
         QVERIFY2(std::abs(axis->min() - expectedFirst) < stepsPerPx + 2 &&
                      std::abs(axis->max() - expectedLast) < stepsPerPx + 2,
                  qPrintable(QString("%1..%2, expected %3..%4")
@@ -216,7 +217,7 @@ class MainWindowTest : public QObject {
         // A right-click shows the whole run again.
         QTest::mouseClick(view->viewport(), Qt::RightButton, {}, plot.center());
         QCoreApplication::processEvents();
-        QVERIFY(!window.liveView()->series().hasStepWindow());
+        QVERIFY(!window.presenter()->series().hasStepWindow());
         QVERIFY(axis->min() <= 0 && axis->max() >= 4000);
         QVERIFY(!zoom->isVisible());
         // And the button does too.
@@ -225,7 +226,7 @@ class MainWindowTest : public QObject {
         QTest::mouseRelease(view->viewport(), Qt::LeftButton, {}, to);
         QVERIFY(zoom->isVisible());
         zoom->click();
-        QVERIFY(!window.liveView()->series().hasStepWindow());
+        QVERIFY(!window.presenter()->series().hasStepWindow());
         QVERIFY(!zoom->isVisible());
     }
 };

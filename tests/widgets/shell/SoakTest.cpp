@@ -9,7 +9,9 @@
 #include "core/runner/QTableCursor.h"
 #include "tests/widgets/TestSupport.h"
 #include "tests/widgets/shell/ShownStep.h"
-#include "widgets/session/LiveView.h"
+#include "widgets/session/HistoryBudget.h"
+#include "widgets/session/RunPresenter.h"
+#include "widgets/session/RunTimeline.h"
 #include "widgets/session/SessionFiles.h"
 #include "widgets/session/SimulationController.h"
 #include "widgets/shell/MainWindow.h"
@@ -43,9 +45,9 @@ class SoakTest : public QObject {
         MainWindow window;
         QTemporaryDir store;
         if (storeMb > 0)  // before the maze: its run is made with this store
-            window.controller()->setHistoryMemoryBudget(
-                std::size_t{MainWindow::kDefaultHistoryMemoryMB} << 20, store.path(),
-                static_cast<std::size_t>(storeMb) << 20);
+            window.controller()->setHistoryMemoryBudget(std::size_t{kDefaultHistoryMemoryMB} << 20,
+                                                        store.path(),
+                                                        static_cast<std::size_t>(storeMb) << 20);
         QVERIFY(window.files()->openMaze(QString(QNAV_MAZE_DIR) + "/spiral.json", nullptr,
                                          OnFailure::Quiet));
         SimulationParams params = window.controller()->params();
@@ -101,7 +103,7 @@ class SoakTest : public QObject {
                 twin.step({});
             QElapsedTimer scrub;
             scrub.start();
-            window.liveView()->showStep(static_cast<int>(index));
+            window.timeline()->showStep(static_cast<int>(index));
             qInfo("scrubbed to step %zu (%s) in %.2f s", index + 1,
                   index < history.firstStoredStep() ? "let go, made again" : "still stored",
                   static_cast<double>(scrub.elapsed()) / 1000.0);
@@ -112,7 +114,7 @@ class SoakTest : public QObject {
                          status->text().contains(QString("step %1 of").arg(index + 1)),
                      qPrintable(status->text()));
         }
-        window.liveView()->goLive();
+        window.timeline()->goLive();
     }
 };
 

@@ -7,7 +7,7 @@
 #include "core/config/ParamRegistry.h"
 #include "tests/widgets/TestSupport.h"
 #include "widgets/editor/MazeEditor.h"
-#include "widgets/session/LiveView.h"
+#include "widgets/session/RunPresenter.h"
 #include "widgets/session/SessionFiles.h"
 #include "widgets/session/SimulationController.h"
 #include "widgets/shell/MainWindow.h"
@@ -277,7 +277,7 @@ class TranslationTest : public QObject {
         QStringList found = englishIn(textsOf(&window), "at start", mazeName);
 
         window.controller()->runSteps(40);
-        window.liveView()->refreshAll();
+        window.presenter()->refreshAll();
         QCoreApplication::processEvents();
         found << englishIn(textsOf(&window), "after 40 steps", mazeName);
         // A number in the window follows the locale: "0,90", not "0.90".

@@ -1,15 +1,13 @@
-#include "widgets/session/LiveView.h"
+#include "widgets/session/RunPresenter.h"
 
 #include "core/runner/QTableCursor.h"
-#include "core/runner/StepReplay.h"
 #include "widgets/panels/ActionValueTableModel.h"
 #include "widgets/panels/DecisionText.h"
 #include "widgets/scene/MazeScene.h"
+#include "widgets/session/RunTimeline.h"
 #include "widgets/session/SimulationController.h"
 
 #include <QLabel>
-#include <QPushButton>
-#include <QSlider>
 #include <QTextBrowser>
 
 #include <algorithm>
@@ -17,25 +15,27 @@
 
 namespace qnav {
 
-LiveView::LiveView(const Parts& parts, QObject* parent) : QObject(parent), parts_(parts) {
+RunPresenter::RunPresenter(const Parts& parts, QObject* parent) : QObject(parent), parts_(parts) {
     SimulationController* c = parts_.controller;
-    connect(c, &SimulationController::frameAdvanced, this, &LiveView::onFrame);
-    connect(c, &SimulationController::stepped, this, &LiveView::onStepped);
-    connect(c, &SimulationController::learningReset, this, &LiveView::onReset);
-    connect(c, &SimulationController::mazeChanged, this, [this] {
-        parts_.scene->setMaze(parts_.controller->maze());
+    connect(c, &SimulationController::frameAdvanced, this, &RunPresenter::onFrame);
+    connect(c, &SimulationController::stepped, this, &RunPresenter::onStepped);
+    RunTimeline* timeline = parts_.timeline;
+    connect(timeline, &RunTimeline::runReset, this, [this](bool newMaze) {
+        if (newMaze)
+            parts_.scene->setMaze(parts_.controller->maze());
         onReset();
     });
+    connect(timeline, &RunTimeline::shownMomentChanged, this, &RunPresenter::showMoment);
+    connect(timeline, &RunTimeline::message, this, &RunPresenter::showMessage);
     connect(c, &SimulationController::paramsChanged, this, [this] { updateTables(); });
-    connect(c, &SimulationController::runningChanged, this, [this](bool running) {
-        if (running)
-            goLive();
+    // The timeline goes live first when the run starts (it was made first).
+    connect(c, &SimulationController::runningChanged, this, [this] {
         refreshCharts(true);
         updateStatus();  // no decisions per second when paused
         updateRunIndicator();
     });
     connect(c, &SimulationController::speedChanged, this, [this] { updateRunIndicator(); });
-    connect(c, &SimulationController::message, this, &LiveView::showMessage);
+    connect(c, &SimulationController::message, this, &RunPresenter::showMessage);
     messageTimer_ = new QTimer(this);
     messageTimer_->setSingleShot(true);
     messageTimer_->setInterval(kMessageMs);
@@ -49,21 +49,6 @@ LiveView::LiveView(const Parts& parts, QObject* parent) : QObject(parent), parts
         parts_.message->hide();
     connect(c, &SimulationController::episodeFinished, this,
             [this] { trailEpisode_ = static_cast<std::size_t>(-1); });
-    if (parts_.timeline) {
-        connect(parts_.timeline, &QSlider::sliderMoved, this, &LiveView::showStep);
-        connect(parts_.timeline, &QSlider::actionTriggered, this, [this](int) {
-            // Keyboard and page clicks on the slider scrub too.
-            QMetaObject::invokeMethod(
-                this,
-                [this] {
-                    if (!parts_.timeline->isSliderDown())
-                        showStep(parts_.timeline->value());
-                },
-                Qt::QueuedConnection);
-        });
-    }
-    if (parts_.liveButton)
-        connect(parts_.liveButton, &QPushButton::clicked, this, &LiveView::goLive);
     chartClock_.start();
     // Charts refresh at a bounded rate on their own timer, not inside a simulation frame, so a
     // refresh and a frame never add up in one event.
@@ -78,13 +63,21 @@ LiveView::LiveView(const Parts& parts, QObject* parent) : QObject(parent), parts
     onReset();
 }
 
-LiveView::~LiveView() = default;
+RunPresenter::~RunPresenter() = default;
 
-QString LiveView::messageText() const {
+bool RunPresenter::replaying() const {
+    return parts_.timeline->replaying();
+}
+
+int RunPresenter::shownStep() const {
+    return parts_.timeline->shownStep();
+}
+
+QString RunPresenter::messageText() const {
     return parts_.message && !parts_.message->isHidden() ? parts_.message->text() : QString();
 }
 
-void LiveView::showMessage(const QString& text) {
+void RunPresenter::showMessage(const QString& text) {
     if (!parts_.message)
         return;
     parts_.message->setText(text);
@@ -92,13 +85,13 @@ void LiveView::showMessage(const QString& text) {
     messageTimer_->start();
 }
 
-void LiveView::updateRunIndicator() {
+void RunPresenter::updateRunIndicator() {
     if (!parts_.runIndicator)
         return;
     const auto* c = parts_.controller;
     QString text, style;
-    if (scrubbing()) {
-        text = tr("\u25C0\u25C0 Replaying step %1").arg(scrubIndex_ + 1);
+    if (replaying()) {
+        text = tr("\u25C0\u25C0 Replaying step %1").arg(shownStep() + 1);
         style = "background: #ffe0b0; color: #5a3000;";
     } else if (c->isRunning()) {
         text = tr("\u25B6 Running, %1").arg(SimulationController::speedLabel(c->speedIndex()));
@@ -112,61 +105,21 @@ void LiveView::updateRunIndicator() {
         "QLabel { " + style + " padding: 1px 8px; border-radius: 3px; font-weight: bold; }");
 }
 
-void LiveView::runKey() {
-    if (scrubbing()) {
-        const int shown = scrubIndex_ + 1;
-        goLive();
-        showMessage(tr("Left the replay of step %1: back to live, running").arg(shown));
-    }
-    parts_.controller->toggleRun();
-}
-
-void LiveView::stepKey() {
-    if (!scrubbing()) {
-        parts_.controller->stepOnce();
-        return;
-    }
-    const int size = static_cast<int>(parts_.controller->simulation().history().size());
-    if (scrubIndex_ + 1 < size) {
-        showStep(scrubIndex_ + 1);
-        return;
-    }
-    goLive();
-    showMessage(tr("That was the last recorded step: back to live; N makes the next decision"));
-}
-
-void LiveView::previousStep() {
-    const int size = static_cast<int>(parts_.controller->simulation().history().size());
-    if (size == 0)
-        return;
-    showStep(scrubbing() ? std::max(0, scrubIndex_ - 1) : size - 1);
-}
-
-void LiveView::nextStep() {
-    if (!scrubbing())
-        return;
-    const int size = static_cast<int>(parts_.controller->simulation().history().size());
-    if (scrubIndex_ + 1 < size)
-        showStep(scrubIndex_ + 1);
-    else
-        goLive();
-}
-
-void LiveView::setShowTrail(bool on) {
+void RunPresenter::setShowTrail(bool on) {
     showTrail_ = on;
     parts_.scene->trail()->setVisible(on);
 }
 
-void LiveView::refreshAll() {
+void RunPresenter::refreshAll() {
     updateRobot();
     updateTrail();
     updateTables();
     updateStatus();
-    updateTimeline();
+    parts_.timeline->updateSlider();
     refreshCharts(true);
 }
 
-void LiveView::showStepRange(double firstStep, double lastStep) {
+void RunPresenter::showStepRange(double firstStep, double lastStep) {
     if (!(lastStep > firstStep) || firstStep < 0.0)
         return;
     // Steps are 1-based on the axis; the window holds 0-based indices [first, last).
@@ -177,16 +130,13 @@ void LiveView::showStepRange(double firstStep, double lastStep) {
     emit stepWindowChanged(true, first + 1, std::max(first + 2, last));
 }
 
-void LiveView::showWholeRun() {
+void RunPresenter::showWholeRun() {
     series_.clearStepWindow();
     refreshCharts(true);
     emit stepWindowChanged(false, 0, 0);
 }
 
-void LiveView::onReset() {
-    scrubIndex_ = -1;
-    replay_.reset();
-    replaySource_ = nullptr;
+void RunPresenter::onReset() {
     if (parts_.charts)
         parts_.charts->setCursor(std::nullopt);
     series_.clearStepWindow();
@@ -197,7 +147,7 @@ void LiveView::onReset() {
     refreshAll();
 }
 
-void LiveView::showLiveDecision() {
+void RunPresenter::showLiveDecision() {
     if (!parts_.decisionText)
         return;
     const auto* c = parts_.controller;
@@ -218,15 +168,15 @@ void LiveView::showLiveDecision() {
                                               static_cast<int>(episode.stepCount)));
 }
 
-void LiveView::onFrame() {
-    if (scrubbing())
+void RunPresenter::onFrame() {
+    if (replaying())
         return;
     updateRobot();
     updateTrail();
 }
 
-void LiveView::onStepped() {
-    if (scrubbing())
+void RunPresenter::onStepped() {
+    if (replaying())
         return;
     const auto* c = parts_.controller;
     if (c->hasDecision()) {
@@ -239,24 +189,23 @@ void LiveView::onStepped() {
     showLiveDecision();
     updateTables();
     updateStatus();
-    updateTimeline();
     // Single steps by hand refresh at once; running leaves it to the chart timer.
     if (!parts_.controller->isRunning())
         refreshCharts(true);
 }
 
-void LiveView::updateRobot() {
+void RunPresenter::updateRobot() {
     const auto* c = parts_.controller;
     RobotSnapshot snapshot;
     const SimulationParams& p = c->params();
     snapshot.subHealthMm = p.subHealthMm;
     snapshot.protectMm = p.protectMm;
     snapshot.sonarRays = p.sonarRays;
-    if (scrubbing()) {
-        const auto& step = c->simulation().history().steps()[static_cast<std::size_t>(scrubIndex_)];
+    if (replaying()) {
+        const auto& step = c->simulation().history().steps()[static_cast<std::size_t>(shownStep())];
         snapshot.pose = {{step.xM, step.yM}, degToRad(step.headingDeg)};
         // The scan the decision was taken from, noise and all, when the run can re-create it.
-        const auto replayed = replayedStep();
+        const auto replayed = parts_.timeline->replayedStep();
         snapshot.scan =
             replayed ? replayed->scanBefore : c->simulation().idealScanAt(snapshot.pose);
         // The rings show what the agent found when it decided, not the noise-free redraw.
@@ -278,7 +227,7 @@ void LiveView::updateRobot() {
     parts_.scene->robotMoved();
 }
 
-void LiveView::updateTrail() {
+void RunPresenter::updateTrail() {
     if (!showTrail_)
         return;
     const auto& history = parts_.controller->simulation().history();
@@ -288,13 +237,13 @@ void LiveView::updateTrail() {
     }
     // The episode to show: the scrubbed step's, or the latest.
     const std::size_t episodeIndex =
-        scrubbing() ? history.episodeOfStep(static_cast<std::size_t>(scrubIndex_))
+        replaying() ? history.episodeOfStep(static_cast<std::size_t>(shownStep()))
                     : history.episodes().size() - 1;
     const auto& episode = history.episodes()[episodeIndex];
-    const std::size_t shown = scrubbing()
-                                  ? static_cast<std::size_t>(scrubIndex_) - episode.firstStep + 1
+    const std::size_t shown = replaying()
+                                  ? static_cast<std::size_t>(shownStep()) - episode.firstStep + 1
                                   : episode.stepCount;
-    if (episodeIndex != trailEpisode_ || shown < trailSteps_ || scrubbing()) {
+    if (episodeIndex != trailEpisode_ || shown < trailSteps_ || replaying()) {
         std::vector<QPointF> points;
         points.reserve(shown + 1);
         for (std::size_t i = 0; i < shown; ++i) {
@@ -313,14 +262,14 @@ void LiveView::updateTrail() {
     }
 }
 
-void LiveView::updateTables() {
+void RunPresenter::updateTables() {
     const auto* c = parts_.controller;
     const auto& sim = c->simulation();
     ActionValueSnapshot snapshot;
-    if (scrubbing()) {
+    if (replaying()) {
         const QTable q =
-            QTableCursor::tableAfter(sim.history(), static_cast<std::size_t>(scrubIndex_));
-        const auto& step = sim.history().steps()[static_cast<std::size_t>(scrubIndex_)];
+            QTableCursor::tableAfter(sim.history(), static_cast<std::size_t>(shownStep()));
+        const auto& step = sim.history().steps()[static_cast<std::size_t>(shownStep())];
         snapshot = makeActionValueSnapshot(q, sim.encoder(), c->params(), step.tau, step.state);
     } else {
         const int current = sim.currentState();
@@ -339,15 +288,15 @@ void LiveView::updateTables() {
     parts_.actionValueModel->setSnapshot(std::move(snapshot));
 }
 
-void LiveView::updateStatus() {
+void RunPresenter::updateStatus() {
     if (!parts_.status)
         return;
     const auto* c = parts_.controller;
     const auto& sim = c->simulation();
     updateRunIndicator();
-    if (scrubbing()) {
+    if (replaying()) {
         // Everything about the replayed step, nothing of the live one.
-        const auto index = static_cast<std::size_t>(scrubIndex_);
+        const auto index = static_cast<std::size_t>(shownStep());
         const auto& history = sim.history();
         const auto& step = history.steps()[index];
         const auto& episode = history.episodes()[history.episodeOfStep(index)];
@@ -384,24 +333,7 @@ void LiveView::updateStatus() {
     parts_.status->setText(text);
 }
 
-void LiveView::updateTimeline() {
-    if (!parts_.timeline)
-        return;
-    const int size = static_cast<int>(parts_.controller->simulation().history().size());
-    const QSignalBlocker block(parts_.timeline);
-    parts_.timeline->setRange(0, std::max(0, size - 1));
-    parts_.timeline->setEnabled(size > 0);
-    if (!scrubbing())
-        parts_.timeline->setValue(std::max(0, size - 1));
-    if (parts_.liveButton)
-        parts_.liveButton->setEnabled(scrubbing());
-    if (parts_.timelineLabel)
-        parts_.timelineLabel->setText(scrubbing()
-                                          ? tr("step %1 / %2").arg(scrubIndex_ + 1).arg(size)
-                                          : tr("live \u00B7 %1 steps").arg(size));
-}
-
-void LiveView::refreshCharts(bool force) {
+void RunPresenter::refreshCharts(bool force) {
     if (!parts_.charts)
         return;
     if (!force && chartClock_.elapsed() < kChartRefreshMs)
@@ -418,64 +350,46 @@ void LiveView::refreshCharts(bool force) {
     parts_.controller->evictOldHistory();
 }
 
-void LiveView::showStep(int index) {
-    const auto& history = parts_.controller->simulation().history();
-    if (index < 0 || static_cast<std::size_t>(index) >= history.size())
+void RunPresenter::showMoment() {
+    if (!replaying()) {
+        trailEpisode_ = static_cast<std::size_t>(-1);
+        if (parts_.charts)
+            parts_.charts->setCursor(std::nullopt);
+        showLiveDecision();
+        refreshAll();
         return;
-    parts_.controller->pause();
-    scrubIndex_ = index;
+    }
     updateRobot();
     updateTrail();
     updateTables();
     updateStatus();
-    updateTimeline();
     showReplayedDecision();
     if (parts_.charts) {
-        const std::size_t episode = history.episodeOfStep(static_cast<std::size_t>(index));
+        const auto& history = parts_.controller->simulation().history();
+        const auto index = static_cast<std::size_t>(shownStep());
+        const std::size_t episode = history.episodeOfStep(index);
         parts_.charts->setCursor(
             std::make_pair(static_cast<double>(index + 1), history.episodes()[episode].episode));
     }
 }
 
-std::optional<ReplayedStep> LiveView::replayedStep() {
-    if (!scrubbing())
-        return std::nullopt;
-    const Simulation& sim = parts_.controller->simulation();
-    if (!replay_ || replaySource_ != &sim) {
-        replay_ = std::make_unique<StepReplay>(sim);
-        replaySource_ = &sim;
-    }
-    return replay_->at(static_cast<std::size_t>(scrubIndex_));
-}
-
-void LiveView::showReplayedDecision() {
+void RunPresenter::showReplayedDecision() {
     if (!parts_.decisionText)
         return;
-    const auto replayed = replayedStep();
+    const auto replayed = parts_.timeline->replayedStep();
     if (!replayed) {
         parts_.decisionText->setHtml(
             tr("<i>Step %1 cannot be re-created here (the run was restored without the steps "
                "before it).</i>")
-                .arg(scrubIndex_ + 1));
+                .arg(shownStep() + 1));
         return;
     }
     parts_.decisionText->setHtml(
         tr("<p style=\"background:#ffe0b0\"><b>Replaying</b> step %1 of the run</p>")
-            .arg(scrubIndex_ + 1) +
+            .arg(shownStep() + 1) +
         decisionHtml(replayed->detail, replayed->scanBefore,
                      parts_.controller->simulation().encoder(), replayed->params, replayed->episode,
                      static_cast<int>(replayed->stepInEpisode)));
-}
-
-void LiveView::goLive() {
-    if (!scrubbing())
-        return;
-    scrubIndex_ = -1;
-    trailEpisode_ = static_cast<std::size_t>(-1);
-    if (parts_.charts)
-        parts_.charts->setCursor(std::nullopt);
-    showLiveDecision();
-    refreshAll();
 }
 
 }  // namespace qnav

@@ -1,10 +1,9 @@
 #pragma once
-// Keeps every view in step with the SimulationController: the robot, cones and trail in the maze
-// view, the Q-table model, the "This step" text, the charts (refreshed at a bounded rate) and the
-// status line; and the timeline, which scrubs back through the recorded steps and shows the robot,
-// cones and Q-table as they were, until "Live" returns to the running simulation.
+// Shows the run in the window's views, all at the moment the RunTimeline says (live, or a
+// replayed step): the robot, cones and trail in the maze view, the Q-table model, the "This
+// step" text, the charts (refreshed at a bounded rate, with a cursor at a replayed step), the
+// status line, the run indicator and the status bar's messages.
 
-#include "core/runner/StepReplay.h"
 #include "widgets/charts/HistoryCharts.h"
 #include "widgets/charts/HistorySeries.h"
 
@@ -14,12 +13,8 @@
 #include <QPointer>
 #include <QTimer>
 #include <functional>
-#include <memory>
-#include <optional>
 
 class QLabel;
-class QPushButton;
-class QSlider;
 class QTextBrowser;
 
 namespace qnav {
@@ -27,20 +22,20 @@ namespace qnav {
 class MazeScene;
 class Simulation;
 class ActionValueTableModel;
+class RunTimeline;
 class SimulationController;
 
-class LiveView : public QObject {
+class RunPresenter : public QObject {
     Q_OBJECT
   public:
     struct Parts {
         SimulationController* controller = nullptr;
+        /// The moment to show; made before the presenter, so that it hears of a reset first.
+        RunTimeline* timeline = nullptr;
         MazeScene* scene = nullptr;
         ActionValueTableModel* actionValueModel = nullptr;
         QTextBrowser* decisionText = nullptr;
         HistoryCharts* charts = nullptr;
-        QSlider* timeline = nullptr;
-        QPushButton* liveButton = nullptr;
-        QLabel* timelineLabel = nullptr;
         QLabel* status = nullptr;
         /// "Running" / "Paused" / "Replaying", always in view (the status bar's left end).
         QLabel* runIndicator = nullptr;
@@ -52,12 +47,9 @@ class LiveView : public QObject {
     static constexpr int kChartRefreshMs = 250;
     static constexpr int kMessageMs = 10000;
 
-    LiveView(const Parts& parts, QObject* parent = nullptr);
-    ~LiveView() override;
+    RunPresenter(const Parts& parts, QObject* parent = nullptr);
+    ~RunPresenter() override;
 
-    bool scrubbing() const { return scrubIndex_ >= 0; }
-    /// The replayed step (0-based), -1 when live.
-    int scrubIndex() const { return scrubIndex_; }
     /// The message shown now, empty when none.
     QString messageText() const;
     const HistorySeries& series() const { return series_; }
@@ -73,21 +65,8 @@ class LiveView : public QObject {
     void showWholeRun();
 
   public slots:
-    /// Shows recorded step `index` (0-based) instead of the live robot.
-    void showStep(int index);
-    void goLive();
     /// Shows `text` where the user looks (the status bar's message), for kMessageMs.
     void showMessage(const QString& text);
-
-    // The run keys, which act on the replay while one is shown and never make a hidden step.
-    /// Space: run / pause; during a replay, back to live and run (and says so).
-    void runKey();
-    /// N: one decision; during a replay, the next recorded step, or back to live after the last.
-    void stepKey();
-    /// Left / Right: the previous / next recorded step (Left from live replays the last one;
-    /// Right after the last returns to live).
-    void previousStep();
-    void nextStep();
 
   signals:
     /// The step charts now show steps [firstStep, lastStep] (1-based), or the whole run.
@@ -100,30 +79,27 @@ class LiveView : public QObject {
     void onFrame();
     void onStepped();
     void onReset();
+    /// Draws the moment the timeline shows now.
+    void showMoment();
 
   private:
+    bool replaying() const;
+    int shownStep() const;
     void updateRobot();
     void updateTrail();
     void updateTables();
     void updateStatus();
-    void updateTimeline();
     void refreshCharts(bool force);
     void updateRunIndicator();
     /// "This step" for the replayed step, re-created whole from the run's journal.
     void showReplayedDecision();
     /// "This step" for the live run: its last decision, or "no decision yet" after a reset.
     void showLiveDecision();
-    /// The replayed step re-created, or none (live, or the run cannot re-create it).
-    std::optional<ReplayedStep> replayedStep();
 
     Parts parts_;
     HistorySeries series_;
     QElapsedTimer chartClock_;
     QTimer* chartTimer_ = nullptr;  ///< refreshes the charts as an event of its own
-    int scrubIndex_ = -1;
-    /// Re-creates replayed steps; made for the controller's current simulation.
-    std::unique_ptr<StepReplay> replay_;
-    const Simulation* replaySource_ = nullptr;
     QTimer* messageTimer_ = nullptr;
     std::size_t trailEpisode_ = static_cast<std::size_t>(-1);
     std::size_t trailSteps_ = 0;
