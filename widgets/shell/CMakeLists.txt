@@ -10,6 +10,7 @@ add_library(qnav_shell STATIC
   FigureExportMenu.h FigureExportMenu.cpp
   PresentationMode.h PresentationMode.cpp
   MainWindow.h MainWindow.cpp
+  GuiOptions.h GuiOptions.cpp
   GuiApp.h GuiApp.cpp
   Translations.h Translations.cpp
   Autosave.h Autosave.cpp

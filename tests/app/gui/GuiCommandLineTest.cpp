@@ -186,6 +186,7 @@ class GuiCommandLineTest : public QObject {
         QVERIFY(process.waitForFinished(10'000));
     }
 
+    void aScreenshotIntoAReadOnlyFileLeavesItWhole();
     void badInputExitsTwoAndWritesNothing_data() {
         QTest::addColumn<QStringList>("arguments");
         QTest::addColumn<QString>("message");
@@ -201,6 +202,9 @@ class GuiCommandLineTest : public QObject {
             << QStringList{"--config", "/nonexistent/params.json"} << "/nonexistent/params.json";
         QTest::newRow("bad speed") << QStringList{"--speed", "3"} << "--speed: expected";
         QTest::newRow("bad run time") << QStringList{"--run-seconds", "-1"} << "--run-seconds";
+        QTest::newRow("both names of decisions")
+            << QStringList{"--steps", "5", "--decisions", "5"} << "give one of them";
+        QTest::newRow("bad size") << QStringList{"--size", "300x200"} << "--size: expected";
         QTest::newRow("unknown language")
             << QStringList{"--lang", "xx"} << "--lang: \"xx\" names no language (try en, de)";
     }
@@ -215,6 +219,29 @@ class GuiCommandLineTest : public QObject {
         QVERIFY(!QFileInfo::exists(shot));
     }
 };
+
+// Placed here rather than in the table: the screenshot's own file is what is wrong.
+void GuiCommandLineTest::aScreenshotIntoAReadOnlyFileLeavesItWhole() {
+    QTemporaryDir dir;
+    const QString shot = dir.filePath("slide.png");
+    {
+        QFile file(shot);
+        QVERIFY(file.open(QIODevice::WriteOnly));
+        file.write("the teacher's slide");
+    }
+    QVERIFY(QFile::setPermissions(shot, QFile::ReadOwner | QFile::ReadGroup));
+    const Result r = runQnav({"--screenshot", shot});
+    QCOMPARE(r.exitCode, 1);
+    QVERIFY2(
+        r.errors.contains(shot + ": cannot write the screenshot") && r.errors.contains("read-only"),
+        qPrintable(r.errors));
+    QFile file(shot);
+    QVERIFY(file.open(QIODevice::ReadOnly));
+    QCOMPARE(file.readAll(), QByteArray("the teacher's slide"));
+    const Result empty = runQnav({"--screenshot="});
+    QCOMPARE(empty.exitCode, 2);
+    QVERIFY2(empty.errors.contains("--screenshot: expected the name"), qPrintable(empty.errors));
+}
 
 QTEST_MAIN(GuiCommandLineTest)
 #include "GuiCommandLineTest.moc"
