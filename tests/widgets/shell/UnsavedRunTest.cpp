@@ -4,6 +4,7 @@
 // run); Cancel keeps everything; nothing asks when the run is saved or nothing was learned, nor on
 // the programmatic paths.
 #include "core/formats/ExperimentFile.h"
+#include "tests/widgets/DialogAnswers.h"
 #include "tests/widgets/TestSupport.h"
 #include "tests/widgets/shell/SweepForm.h"
 #include "widgets/figures/SweepHeatMapView.h"
@@ -13,68 +14,18 @@
 #include "widgets/shell/MainWindow.h"
 #include "widgets/shell/ParameterSweepDialog.h"
 
-#include <QAbstractButton>
-#include <QFileDialog>
-#include <QLineEdit>
 #include <QMessageBox>
 #include <QTemporaryDir>
-#include <QTimer>
 #include <QtTest>
 
-#include <deque>
-#include <variant>
-
 using namespace qnav;
+using testing::DialogAnswers;
 
 namespace {
 
 QString spiralPath() {
     return QString(QNAV_MAZE_DIR) + "/spiral.json";
 }
-
-/// Answers the modal dialogs that come, in order: a message box with a button, a file dialog
-/// with a file (or rejected, for an empty one). Keeps each message box's text.
-class DialogAnswers : public QObject {
-  public:
-    using Answer = std::variant<QMessageBox::StandardButton, QString>;
-    explicit DialogAnswers(std::initializer_list<Answer> answers) : answers_(answers) {
-        connect(&poll_, &QTimer::timeout, this, [this] { answerOne(); });
-        poll_.start(30);
-    }
-    QStringList questions;  ///< the message boxes' texts, in order
-    bool allAnswered() const { return answers_.empty(); }
-
-  private:
-    void answerOne() {
-        QWidget* modal = QApplication::activeModalWidget();
-        if (!modal || answers_.empty())
-            return;
-        const Answer answer = answers_.front();
-        if (auto* box = qobject_cast<QMessageBox*>(modal)) {
-            QVERIFY2(std::holds_alternative<QMessageBox::StandardButton>(answer),
-                     qPrintable("a question where a file dialog was expected: " + box->text()));
-            answers_.pop_front();
-            questions << box->text();
-            box->button(std::get<QMessageBox::StandardButton>(answer))->click();
-        } else if (auto* files = qobject_cast<QFileDialog*>(modal)) {
-            QVERIFY2(std::holds_alternative<QString>(answer),
-                     "a file dialog where a question was expected");
-            answers_.pop_front();
-            const QString path = std::get<QString>(answer);
-            if (path.isEmpty()) {
-                files->reject();
-                return;
-            }
-            // Typed, as a user does: selectFile waits for the folder's listing, which comes later.
-            auto* name = files->findChild<QLineEdit*>("fileNameEdit");
-            QVERIFY(name);
-            name->setText(path);
-            static_cast<QDialog*>(files)->accept();  // public there
-        }
-    }
-    std::deque<Answer> answers_;
-    QTimer poll_;
-};
 
 /// A window on the spiral with a run of `steps` decisions.
 void learn(MainWindow& window, int steps) {
