@@ -99,3 +99,4 @@ qnav_widget_test(test_widgets_shell_unsaved_run SOURCES shell/UnsavedRunTest.cpp
 qnav_widget_test(test_widgets_shell_figure_export_menu SOURCES shell/FigureExportMenuTest.cpp
                  LINKS qnav_shell)
 qnav_widget_test(test_widgets_shell_shortcuts SOURCES shell/ShortcutsTest.cpp LINKS qnav_shell)
+qnav_widget_test(test_widgets_shell_live_run SOURCES shell/LiveRunTest.cpp LINKS qnav_shell)
