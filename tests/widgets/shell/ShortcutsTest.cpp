@@ -1,11 +1,16 @@
 // The window's keyboard shortcuts beyond Space, N, the arrows and G (ClassroomWindowTest), each
 // pressed on the window as a user does and checked by what it did: Ctrl+R and Ctrl+Shift+R reset
 // the episode and the learning, + and - step the speed, the zoom keys scale the maze view and F
-// fits the maze again, F11 toggles presentation mode, F1 lists the keys, and Ctrl+O, Ctrl+Shift+O,
-// Ctrl+S and Ctrl+E open their file dialogs, which cancelled change nothing.
+// fits the maze again, F11 toggles presentation mode, F1 lists the keys, Ctrl+O, Ctrl+Shift+O,
+// Ctrl+S, Ctrl+E, Ctrl+I and Ctrl+Alt+S open their file dialogs, which cancelled change nothing;
+// Ctrl+Shift+E enters and leaves edit mode, Ctrl+N starts a blank maze, and the undo and redo
+// keys act on the edited maze.
 #include "tests/widgets/DialogAnswers.h"
 #include "tests/widgets/TestSupport.h"
 #include "tests/widgets/shell/ShownWindow.h"
+#include "widgets/editor/MazeCommands.h"
+#include "widgets/editor/MazeDocument.h"
+#include "widgets/editor/MazeEditor.h"
 #include "widgets/scene/MazeScene.h"
 #include "widgets/scene/MazeView.h"
 #include "widgets/session/SessionFiles.h"
@@ -14,7 +19,9 @@
 #include "widgets/shell/PresentationMode.h"
 
 #include <QDir>
+#include <QDockWidget>
 #include <QScrollBar>
+#include <QToolBar>
 #include <QtTest>
 
 #include <memory>
@@ -149,6 +156,9 @@ class ShortcutsTest : public QObject {
         QTest::newRow("Ctrl+Shift+O") << QKeySequence("Ctrl+Shift+O") << "Open experiment";
         QTest::newRow("Ctrl+S") << QKeySequence(QKeySequence::Save) << "Save experiment";
         QTest::newRow("Ctrl+E") << QKeySequence("Ctrl+E") << "Export steps.csv";
+        QTest::newRow("Ctrl+I") << QKeySequence("Ctrl+I") << "Import maze";
+        // The spiral is a bundled template: Save maze asks where.
+        QTest::newRow("Ctrl+Alt+S") << QKeySequence("Ctrl+Alt+S") << "Save maze";
     }
 
     void theFileKeysOpenTheirDialogsAndCancelChangesNothing() {
@@ -167,6 +177,48 @@ class ShortcutsTest : public QObject {
         QCOMPARE(controller()->mazePath(), mazePath);
         QVERIFY(window_->files()->runUnsaved());
         QCOMPARE(QDir::home().entryList(QDir::Files), home);  // nothing written where it offers
+    }
+
+    void ctrlShiftEEntersEditModeAndLeavesIt() {
+        auto* qTableDock = window_->findChild<QDockWidget*>("qTableDock");
+        QVERIFY(qTableDock && qTableDock->isVisible());
+        QTest::keySequence(window_.get(), QKeySequence("Ctrl+Shift+E"));
+        QVERIFY(window_->mazeEditor()->isEditing());
+        QVERIFY(!window_->mazeScene()->robot()->isVisible());
+        QVERIFY(!qTableDock->isVisible());  // the maze gets the run's docks' room
+        QVERIFY(window_->mazeEditor()->toolBar()->isVisible());
+        QTest::keySequence(window_.get(), QKeySequence("Ctrl+Shift+E"));
+        QVERIFY(!window_->mazeEditor()->isEditing());
+        QVERIFY(window_->mazeScene()->robot()->isVisible());
+        QVERIFY(qTableDock->isVisible());
+    }
+
+    void ctrlNStartsABlankMazeInEditMode() {
+        QVERIFY(!window_->mazeEditor()->document()->maze().walls.empty());  // the spiral's
+        QTest::keySequence(window_.get(), QKeySequence::New);
+        QVERIFY(window_->mazeEditor()->isEditing());
+        const Maze& edited = window_->mazeEditor()->document()->maze();
+        QCOMPARE(QString::fromStdString(edited.name), QString("New maze"));
+        QVERIFY(edited.walls.empty());
+    }
+
+    void theUndoAndRedoKeysActInEditMode() {
+        MazeDocument* document = window_->mazeEditor()->document();
+        QTest::keySequence(window_.get(), QKeySequence("Ctrl+Shift+E"));
+        QVERIFY(window_->mazeEditor()->isEditing());
+        const std::size_t walls = document->maze().walls.size();
+        Maze wall;  // one wall drawn (the drawing itself: MazeEditorTest)
+        wall.walls = {{{0.0, 0.0}, {0.5, 0.0}}};
+        document->undoStack()->push(new AddItemsCommand(document, wall, "add"));
+        QCOMPARE(document->maze().walls.size(), walls + 1);
+        QTest::keySequence(window_.get(), QKeySequence::Undo);
+        QCOMPARE(document->maze().walls.size(), walls);
+        QTest::keySequence(window_.get(), QKeySequence("Ctrl+Y"));
+        QCOMPARE(document->maze().walls.size(), walls + 1);
+        QTest::keySequence(window_.get(), QKeySequence::Undo);
+        QCOMPARE(document->maze().walls.size(), walls);
+        QTest::keySequence(window_.get(), QKeySequence("Ctrl+Shift+Z"));  // Linux desktops' redo
+        QCOMPARE(document->maze().walls.size(), walls + 1);
     }
 
   private:
