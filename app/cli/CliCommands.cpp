@@ -219,6 +219,14 @@ struct GenerateOptions {
 };
 
 int commandGenerate(const GenerateOptions& g) {
+    // The spiral's corridor widths bound the corridor's too: outside them the corridor comes out
+    // inside out (a negative width closes it in front of the start) or with its start in the
+    // exit (a kilometre), or is refused without naming the option (zero).
+    const auto checkWidth = [&g] {
+        if (!(g.widthMm >= kSpiralNarrowestCorridorMm && g.widthMm <= kSpiralWidestCorridorMm))
+            throw BadInput("--width-mm: expected " + formatNumber(kSpiralNarrowestCorridorMm) +
+                           ".." + formatNumber(kSpiralWidestCorridorMm));
+    };
     Maze maze;
     if (g.kind == "spiral") {
         SpiralSpec spec;
@@ -235,14 +243,13 @@ int commandGenerate(const GenerateOptions& g) {
         if (g.segments < kSpiralFewestSegments || g.segments > kSpiralMostSegments)
             throw BadInput("--segments: expected " + std::to_string(kSpiralFewestSegments) + ".." +
                            std::to_string(kSpiralMostSegments));
-        if (!(g.widthMm >= kSpiralNarrowestCorridorMm && g.widthMm <= kSpiralWidestCorridorMm))
-            throw BadInput("--width-mm: expected " + formatNumber(kSpiralNarrowestCorridorMm) +
-                           ".." + formatNumber(kSpiralWidestCorridorMm));
+        checkWidth();
         maze = makeSpiral(spec);
     } else if (g.kind == "room") {
         maze = makeOpenRoom({6.0, 5.0}, 1.0, g.seed);
     } else if (g.kind == "corridor") {
         // A corridor with four right-angle turns, alternating left and right.
+        checkWidth();
         maze = makeCorridor({{0, 0}, {3.5, 0}, {3.5, 3}, {7, 3}, {7, 6}, {3.5, 6}},
                             g.widthMm / 1000.0, "Corridor with turns");
     } else {
@@ -395,7 +402,8 @@ int runCli(int argc, char** argv) {
     generate->add_option("out", generateOptions.out, "Output maze file")->required();
     generate->add_option("--segments", generateOptions.segments,
                          "Spiral wall segments (8 = two turns)");
-    generate->add_option("--width-mm", generateOptions.widthMm, "Spiral corridor width, mm");
+    generate->add_option("--width-mm", generateOptions.widthMm,
+                         "Corridor width (spiral and corridor), mm");
     generate->add_flag("--clockwise", generateOptions.clockwise, "Mirror the spiral");
     generate->add_option("--rotate-deg", generateOptions.rotateDeg,
                          "Rotate the spiral about the start");

@@ -54,7 +54,8 @@ std::vector<Generated> everyKind() {
         {"spiral", "--segments 10 --width-mm 1200 --clockwise --rotate-deg 30", ""},
         {"spiral", "--style cones", ""},
         {"corridor", "", "Corridor with turns"},
-        {"corridor", "--width-mm 1500", "Corridor with turns"},
+        {"corridor", "--width-mm 450", "Corridor with turns"},  // the spiral's bounds
+        {"corridor", "--width-mm 5000", "Corridor with turns"},
         {"room", "--seed 3", "Open room with obstacles"},
     };
 }
@@ -168,7 +169,7 @@ TEST_F(GenerateCliTest, TheSameArgumentsGiveTheSameBytes) {
     EXPECT_NE(readFile(seed3), readFile(seed4));
 }
 
-TEST_F(GenerateCliTest, SizesOutsideTheSpiralsRangeExitTwoAndWriteNothing) {
+TEST_F(GenerateCliTest, SizesOutsideTheGeneratorsRangeExitTwoAndWriteNothing) {
     const std::string segments = "--segments: expected " + std::to_string(kSpiralFewestSegments) +
                                  ".." + std::to_string(kSpiralMostSegments);
     // The width limits are whole millimetres, so they print without a decimal point.
@@ -189,6 +190,14 @@ TEST_F(GenerateCliTest, SizesOutsideTheSpiralsRangeExitTwoAndWriteNothing) {
         {"spiral", "--width-mm -1100", width},
         {"spiral", "--width-mm nan", width},
         {"spiral", "--style bricks", "--style: expected walls or cones, got \"bricks\""},
+        // The corridor's width has the same bounds: a negative one turned it inside out, a
+        // kilometre put the start in the exit, both written as if valid.
+        {"corridor", "--width-mm " + std::to_string(kSpiralNarrowestCorridorMm - 0.5), width},
+        {"corridor", "--width-mm " + std::to_string(kSpiralWidestCorridorMm + 0.5), width},
+        {"corridor", "--width-mm 0", width},
+        {"corridor", "--width-mm -1100", width},
+        {"corridor", "--width-mm 1e6", width},
+        {"corridor", "--width-mm nan", width},
     };
     for (const auto& c : cases) {
         SCOPED_TRACE(c.kind + " " + c.options);
