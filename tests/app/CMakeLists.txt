@@ -1,7 +1,7 @@
 # The programs as a user runs them: qnav-cli's commands, exit codes and files; qnav's command line.
 qnav_core_test(test_app_cli cli/CliTest.cpp cli/ClassroomCliTest.cpp cli/SweepCliTest.cpp
                cli/SessionCliTest.cpp cli/GenerateCliTest.cpp
-               cli/ListingsCliTest.cpp)
+               cli/ListingsCliTest.cpp cli/ConfigCliTest.cpp)
 add_dependencies(test_app_cli qnav-cli)
 # The session files' long sizes (runs of about 6.5 x 10^6 and 1.3 x 10^7 decisions saved and
 # replayed): opt-in, `ctest -L slow`, some minutes each; skipped in the default suite.
