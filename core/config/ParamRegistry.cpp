@@ -409,7 +409,7 @@ Result<SimulationParams> setParameter(SimulationParams params, const std::string
                                       const std::string& text) {
     const ParamSpec* spec = findParameter(key);
     if (!spec)
-        return errorAt("", "unknown parameter \"" + key + "\" (see --help for the list)");
+        return errorAt("", "unknown parameter \"" + key + "\" (see qnav-cli params for the list)");
     return spec->set(std::move(params), text);
 }
 

@@ -181,5 +181,24 @@ TEST_F(ConfigCliTest, ABadConfigExitsTwoNamingTheFileAndThePlaceAndWritesNothing
     }
 }
 
+TEST_F(ConfigCliTest, AnUnknownKeyPointsAtTheListOfKeys) {
+    const fs::path config = configFile(R"({"etta": 0.5})");
+    for (const std::string& source :
+         {"--config " + shellQuoted(config.string()), std::string("--set etta=1")}) {
+        SCOPED_TRACE(source);
+        const auto r =
+            cli("run --maze spiral " + source + " --out " + shellQuoted(fresh("out").string()));
+        EXPECT_EQ(r.status, 2);
+        EXPECT_NE(r.err.find("unknown parameter \"etta\" (see qnav-cli params for the list)"),
+                  std::string::npos)
+            << r.err;
+    }
+    // That is where the keys are: every command's --help only points there.
+    const auto help = cli("run --help");
+    EXPECT_EQ(help.status, 0);
+    EXPECT_NE(help.out.find("see qnav-cli params"), std::string::npos) << help.out;
+    EXPECT_EQ(help.out.find("tau_decay"), std::string::npos) << help.out;
+}
+
 }  // namespace
 }  // namespace qnav
