@@ -209,6 +209,82 @@ TEST_F(ClassroomCli, CompareRefusesBadInput) {
     EXPECT_FALSE(fs::exists(dir / "comparison.csv"));
 }
 
+TEST_F(ClassroomCli, ReproduceTakesConfigAndEpisodes) {
+    SKIP_WITHOUT_FIGURES();
+    const fs::path config = fresh("reproduce-config").replace_extension(".json");
+    testing::writeFile(config, R"({"eta": 0.3, "episodes": 2})");
+    const std::string args =
+        "reproduce --seed 3 --steps 60 --context-seeds none --config '" + config.string() + "'";
+    const fs::path configured = fresh("configured");
+    const Result r = cli(args + " --out '" + configured.string() + "'");
+    ASSERT_EQ(r.status, 0) << r.err;
+    const std::string report = readFile(configured / "report.md");
+    EXPECT_NE(report.find("- Parameters: eta 0.3, "), std::string::npos) << report;
+    EXPECT_NE(report.find(", at most 60 steps an episode, 2 episode(s)\n"), std::string::npos)
+        << report;
+    // The command the report gives to make it again keeps the file.
+    EXPECT_NE(report.find(" --config " + config.string()), std::string::npos) << report;
+
+    // --episodes lies over the config's episodes; the config's eta stays.
+    const fs::path episodes = fresh("episodes");
+    const Result more = cli(args + " --episodes 3 --out '" + episodes.string() + "'");
+    ASSERT_EQ(more.status, 0) << more.err;
+    const std::string moreReport = readFile(episodes / "report.md");
+    EXPECT_NE(moreReport.find("- Parameters: eta 0.3, "), std::string::npos);
+    EXPECT_NE(moreReport.find(", at most 60 steps an episode, 3 episode(s)\n"), std::string::npos)
+        << moreReport;
+    EXPECT_NE(moreReport.find(" --episodes 3"), std::string::npos) << moreReport;
+}
+
+TEST_F(ClassroomCli, CompareTakesConfigAndEpisodesForEverySet) {
+    SKIP_WITHOUT_FIGURES();
+    const fs::path config = fresh("compare-config").replace_extension(".json");
+    testing::writeFile(config, R"({"max_steps": 70, "episodes": 2})");
+    const std::string args = "compare --maze '" + kSpiral +
+                             "' --presets default,random --seeds 1..3 --config '" +
+                             config.string() + "'";
+    const fs::path configured = fresh("configured");
+    const Result r = cli(args + " --out '" + configured.string() + "'");
+    ASSERT_EQ(r.status, 0) << r.err;
+    const auto rows = testing::readCsv(readFile(configured / "comparison.csv"));
+    ASSERT_EQ(rows.size(), 3u);
+    ASSERT_EQ(rows[0].back(), "max_steps");
+    EXPECT_EQ(rows[1].back(), "70");
+    EXPECT_EQ(rows[2].back(), "70");
+    EXPECT_NE(readFile(configured / "comparison.md").find(", 2 episode(s) per run"),
+              std::string::npos);
+    EXPECT_EQ(testing::readCsv(readFile(configured / "learning_curve.csv")).size(), 3u);
+
+    const fs::path episodes = fresh("episodes");
+    const Result more = cli(args + " --episodes 3 --out '" + episodes.string() + "'");
+    ASSERT_EQ(more.status, 0) << more.err;
+    EXPECT_NE(readFile(episodes / "comparison.md").find(", 3 episode(s) per run"),
+              std::string::npos);
+    EXPECT_EQ(testing::readCsv(readFile(episodes / "learning_curve.csv")).size(), 4u);
+    EXPECT_EQ(testing::readCsv(readFile(episodes / "comparison.csv"))[1].back(), "70");
+}
+
+TEST_F(ClassroomCli, ReproduceAndCompareRefuseABadConfigBeforeAnyOutput) {
+    SKIP_WITHOUT_FIGURES();
+    const fs::path config = fresh("bad-config").replace_extension(".json");
+    testing::writeFile(config, R"({"eta": 0.3, "etta": 0.4})");
+    const fs::path out = fresh("out");
+    for (const std::string& args :
+         {std::string("reproduce --seed 3 --steps 60 --context-seeds none"),
+          "compare --maze '" + kSpiral + "' --presets default,random --seeds 1..3"}) {
+        SCOPED_TRACE(args);
+        const Result r =
+            cli(args + " --config '" + config.string() + "' --out '" + out.string() + "'");
+        EXPECT_EQ(r.status, 2);
+        EXPECT_EQ(
+            r.err.rfind(
+                "qnav-cli: error: " + config.string() + ": /etta: unknown parameter \"etta\"", 0),
+            0u)
+            << r.err;
+        EXPECT_FALSE(fs::exists(out));
+    }
+}
+
 TEST_F(ClassroomCli, ScenariosAreListedAndAcceptedByPreset) {
     const Result list = cli("scenarios");
     ASSERT_EQ(list.status, 0);
