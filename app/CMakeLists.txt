@@ -26,7 +26,7 @@ endif()
 # without it they say so.
 target_sources(qnav_cli_commands PRIVATE
   cli/ClassroomCommands.h cli/ClassroomCommands.cpp
-  cli/FigureCommands.h
+  cli/FigureCommands.h cli/FigureCommands.cpp
 )
 if(QNAV_BUILD_GUI)
   target_sources(qnav_cli_commands PRIVATE
@@ -36,6 +36,7 @@ if(QNAV_BUILD_GUI)
     cli/SweepFigures.cpp
   )
   target_link_libraries(qnav_cli_commands PRIVATE qnav_figures)
+  target_compile_definitions(qnav_cli_commands PRIVATE QNAV_CLI_HAS_FIGURES)
 else()
   target_sources(qnav_cli_commands PRIVATE cli/FigureCommandsUnavailable.cpp)
 endif()

@@ -1,7 +1,9 @@
 #pragma once
 // The sub-commands that draw figures (they link the widgets library and run Qt offscreen):
 // `reproduce` (the paper's Figs. 8 to 11 and report.md for one run) and `compare` (parameter sets
-// over the same seeds). Both throw BadInput for bad input.
+// over the same seeds), and the sweep's heat maps. Both commands throw BadInput for bad input.
+// In a build with Qt they are ReproduceCommand.cpp, CompareCommand.cpp and SweepFigures.cpp;
+// without it, FigureCommandsUnavailable.cpp says so for each; FigureCommands.cpp says which.
 
 #include "core/config/ParamSources.h"
 #include "core/experiments/SweepResults.h"

@@ -4,10 +4,6 @@
 
 namespace qnav::cli {
 
-bool figureCommandsAvailable() {
-    return false;
-}
-
 int runReproduceCommand(const ReproduceOptions&) {
     throw std::runtime_error("reproduce: this qnav-cli was built without Qt (QNAV_BUILD_GUI=OFF)");
 }

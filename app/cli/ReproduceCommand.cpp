@@ -38,10 +38,6 @@ std::string rerunCommand(const ReproduceOptions& o, std::uint64_t seed) {
 
 }  // namespace
 
-bool figureCommandsAvailable() {
-    return true;
-}
-
 int runReproduceCommand(const ReproduceOptions& o) {
     // No --maze: the scenario's maze when --preset names a scenario, else the paper's spiral.
     const Scenario* scenario = findScenario(o.layers.preset);

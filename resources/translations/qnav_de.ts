@@ -809,7 +809,7 @@
     </message>
 </context>
 <context>
-    <name>QRowCard</name>
+    <name>ActionValueCard</name>
     <message>
         <source>State %1</source>
         <translation>Zustand %1</translation>
@@ -1145,16 +1145,16 @@ Die Kopie bleibt in %2: QNav bietet sie beim nächsten Start wieder an, und der 
 <context>
     <name>qnav::FigureExportMenu</name>
     <message>
-        <source>Export &amp;figure</source>
-        <translation>&amp;Abbildung exportieren</translation>
+        <source>Save &amp;view as image</source>
+        <translation>&amp;Ansicht als Bild speichern</translation>
     </message>
     <message>
         <source>Maze view…</source>
         <translation>Labyrinthansicht…</translation>
     </message>
     <message>
-        <source>Export figure</source>
-        <translation>Abbildung exportieren</translation>
+        <source>Save view as image</source>
+        <translation>Ansicht als Bild speichern</translation>
     </message>
     <message>
         <source>PNG image (*.png);;SVG drawing (*.svg)</source>

@@ -96,7 +96,7 @@ target_compile_definitions(test_widgets_support_watchdog PRIVATE
   QNAV_PROVOKED_PATH="$<TARGET_FILE:test_widgets_support_watchdog_provoked>")
 add_dependencies(test_widgets_support_watchdog test_widgets_support_watchdog_provoked)
 qnav_widget_test(test_widgets_shell_unsaved_run SOURCES shell/UnsavedRunTest.cpp LINKS qnav_shell)
-# The window at the entry points a user presses: File > Export figure, the keyboard shortcuts,
+# The window at the entry points a user presses: File > Save view as image, the keyboard shortcuts,
 # and the live run's drawing and reward-table edits.
 qnav_widget_test(test_widgets_shell_figure_export_menu SOURCES shell/FigureExportMenuTest.cpp
                  LINKS qnav_shell)

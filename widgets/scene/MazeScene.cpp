@@ -17,28 +17,28 @@ MazeScene::MazeScene(QObject* parent) : QGraphicsScene(parent) {
     robot_ = new RobotItem;
     addItem(robot_);
     greedyArrows_ = new GreedyActionArrows(robot_);  // owned by the robot, turns with it
-    qRowCard_ = new QRowCard;
-    addItem(qRowCard_);
+    actionValueCard_ = new ActionValueCard;
+    addItem(actionValueCard_);
     setItemIndexMethod(QGraphicsScene::NoIndex);  // the robot moves every frame
 }
 
 void MazeScene::setShowPolicy(bool on) {
     greedyArrows_->setVisible(on);
-    qRowCard_->setVisible(on);
+    actionValueCard_->setVisible(on);
 }
 
 bool MazeScene::showsPolicy() const {
-    return qRowCard_->isVisible();
+    return actionValueCard_->isVisible();
 }
 
 void MazeScene::setPolicy(const PolicyOverlayValues& values) {
     greedyArrows_->setValues(values);
-    qRowCard_->setValues(values);
+    actionValueCard_->setValues(values);
     robotMoved();
 }
 
 void MazeScene::robotMoved() {
-    qRowCard_->followRobot(robot_->snapshot().pose);
+    actionValueCard_->followRobot(robot_->snapshot().pose);
 }
 
 void MazeScene::clearMazeItems() {

@@ -32,9 +32,9 @@ class MazeScene : public QGraphicsScene {
     void setPolicy(const PolicyOverlayValues& values);
     /// Keeps the card beside the robot (call after each robot()->setSnapshot()).
     void robotMoved();
-    const QRowCard* qRowCard() const { return qRowCard_; }
-    /// Puts the card where it fits in `view` (QRowCard::fitIn).
-    void fitQRowCardIn(const QGraphicsView& view) { qRowCard_->fitIn(view); }
+    const ActionValueCard* actionValueCard() const { return actionValueCard_; }
+    /// Puts the card where it fits in `view` (ActionValueCard::fitIn).
+    void fitActionValueCardIn(const QGraphicsView& view) { actionValueCard_->fitIn(view); }
 
   private:
     void clearMazeItems();
@@ -42,7 +42,7 @@ class MazeScene : public QGraphicsScene {
     RobotItem* robot_ = nullptr;
     TrailItem* trail_ = nullptr;
     GreedyActionArrows* greedyArrows_ = nullptr;
-    QRowCard* qRowCard_ = nullptr;
+    ActionValueCard* actionValueCard_ = nullptr;
     QRectF mazeRect_;
     double lineScale_ = 1.0;
     Maze maze_;

@@ -104,7 +104,7 @@ void MazeView::paintEvent(QPaintEvent* event) {
     // The Q-row card on the side of the robot where it fits in this view (zoom, pan, resize and
     // the robot's moves all come through here).
     if (auto* maze = qobject_cast<MazeScene*>(scene()))
-        maze->fitQRowCardIn(*this);
+        maze->fitActionValueCardIn(*this);
     QGraphicsView::paintEvent(event);
     emit repainted(static_cast<double>(timer.nsecsElapsed()) / 1e6);
 }

@@ -103,13 +103,13 @@ void GreedyActionArrows::paint(QPainter* painter, const QStyleOptionGraphicsItem
     }
 }
 
-QRowCard::QRowCard() {
+ActionValueCard::ActionValueCard() {
     setFlag(ItemIgnoresTransformations);
     setZValue(20);  // above the robot and its cones
     setVisible(false);
 }
 
-QStringList QRowCard::lines() const {
+QStringList ActionValueCard::lines() const {
     if (!values_.known)
         return {};
     QStringList out{tr("State %1").arg(values_.stateLabel)};
@@ -123,7 +123,7 @@ QStringList QRowCard::lines() const {
     return out;
 }
 
-QSizeF QRowCard::textSize() const {
+QSizeF ActionValueCard::textSize() const {
     QFont bold = QApplication::font();
     bold.setBold(true);
     const QFontMetricsF metrics(bold);
@@ -134,7 +134,7 @@ QSizeF QRowCard::textSize() const {
     return {width, metrics.lineSpacing() * static_cast<double>(text.size())};
 }
 
-QRectF QRowCard::boundingRect() const {
+QRectF ActionValueCard::boundingRect() const {
     const QSizeF text = textSize();
     const double width = text.width() + 2 * kCardPaddingPx;
     const double height = text.height() + 2 * kCardPaddingPx;
@@ -142,23 +142,23 @@ QRectF QRowCard::boundingRect() const {
     return {toLeft_ ? -width : 0.0, below_ ? 0.0 : -height, width, height};
 }
 
-void QRowCard::setValues(const PolicyOverlayValues& values) {
+void ActionValueCard::setValues(const PolicyOverlayValues& values) {
     prepareGeometryChange();
     values_ = values;
     update();
 }
 
-void QRowCard::followRobot(const Pose2& pose) {
+void ActionValueCard::followRobot(const Pose2& pose) {
     robotM_ = {pose.positionM.x(), pose.positionM.y()};
     place();
 }
 
-void QRowCard::place() {
+void ActionValueCard::place() {
     setPos(robotM_.x() + (toLeft_ ? -kCardOffsetM : kCardOffsetM),
            robotM_.y() + (below_ ? -kCardOffsetM : kCardOffsetM));
 }
 
-void QRowCard::fitIn(const QGraphicsView& view) {
+void ActionValueCard::fitIn(const QGraphicsView& view) {
     if (!isVisible() || !values_.known)
         return;
     // Where the card would be up and to the right, in the viewport's pixels.
@@ -175,7 +175,7 @@ void QRowCard::fitIn(const QGraphicsView& view) {
     place();
 }
 
-void QRowCard::paint(QPainter* painter, const QStyleOptionGraphicsItem*, QWidget*) {
+void ActionValueCard::paint(QPainter* painter, const QStyleOptionGraphicsItem*, QWidget*) {
     if (!values_.known)
         return;
     painter->setRenderHint(QPainter::Antialiasing);

@@ -50,10 +50,10 @@ class GreedyActionArrows : public QGraphicsItem {
 };
 
 /// The card: the state and its Q-row, the greedy values in bold with a star.
-class QRowCard : public QGraphicsItem {
-    Q_DECLARE_TR_FUNCTIONS(QRowCard)
+class ActionValueCard : public QGraphicsItem {
+    Q_DECLARE_TR_FUNCTIONS(ActionValueCard)
   public:
-    QRowCard();
+    ActionValueCard();
     QRectF boundingRect() const override;
     void paint(QPainter* painter, const QStyleOptionGraphicsItem* option, QWidget* widget) override;
     void setValues(const PolicyOverlayValues& values);

@@ -3,7 +3,6 @@
 # (app/gui/main.cpp calls it). The icon lives here.
 add_library(qnav_shell STATIC
   ${PROJECT_SOURCE_DIR}/resources/qnav.qrc
-  BundledMazes.h BundledMazes.cpp
   ClassroomMenus.h ClassroomMenus.cpp
   ExperimentsMenu.h ExperimentsMenu.cpp
   ParameterSweepDialog.h ParameterSweepDialog.cpp

@@ -1,5 +1,6 @@
 #include "widgets/shell/ClassroomMenus.h"
 
+#include "core/config/BundledMazes.h"
 #include "core/config/Scenarios.h"
 #include "widgets/charts/ChosenStatesChart.h"
 #include "widgets/figures/ReproduceFigures.h"
@@ -10,7 +11,6 @@
 #include "widgets/session/SessionFiles.h"
 #include "widgets/session/SettingsKeys.h"
 #include "widgets/session/SimulationController.h"
-#include "widgets/shell/BundledMazes.h"
 
 #include <QAction>
 #include <QDockWidget>
@@ -97,7 +97,8 @@ void ClassroomMenus::chooseDirectoryAndExport() {
 }
 
 bool ClassroomMenus::loadScenario(const Scenario& scenario, QString* error) {
-    const QString maze = bundledMazePath(QString::fromStdString(scenario.mazeFile));
+    const QString maze =
+        QString::fromStdString(findBundledMaze(scenario.mazeFile).value_or("").string());
     if (maze.isEmpty()) {
         if (error)
             *error = QObject::tr("The bundled maze %1 is not installed.")

@@ -15,7 +15,7 @@ namespace qnav {
 
 FigureExportMenu::FigureExportMenu(QWidget* mazeView, ChartsPanel* charts, QMainWindow* window,
                                    QWidget* parent)
-    : QMenu(tr("Export &figure"), parent), window_(window) {
+    : QMenu(tr("Save &view as image"), parent), window_(window) {
     addAction(tr("Maze view\u2026"), window_, [this, mazeView] { exportFigure(mazeView, "maze"); });
     for (int f = 0; f < HistoryCharts::kFigureCount; ++f) {
         const auto figure = static_cast<HistoryCharts::Figure>(f);
@@ -27,9 +27,10 @@ FigureExportMenu::FigureExportMenu(QWidget* mazeView, ChartsPanel* charts, QMain
 }
 
 void FigureExportMenu::exportFigure(QWidget* source, const QString& baseName) {
-    const QString path = QFileDialog::getSaveFileName(
-        window_, tr("Export figure"), QDir(SessionFiles::saveFolder()).filePath(baseName + ".png"),
-        tr("PNG image (*.png);;SVG drawing (*.svg)"));
+    const QString path =
+        QFileDialog::getSaveFileName(window_, tr("Save view as image"),
+                                     QDir(SessionFiles::saveFolder()).filePath(baseName + ".png"),
+                                     tr("PNG image (*.png);;SVG drawing (*.svg)"));
     if (path.isEmpty())
         return;
     QString error;

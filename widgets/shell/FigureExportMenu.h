@@ -1,5 +1,5 @@
 #pragma once
-// File > Export figure: the maze view or one of the charts as PNG or SVG, chosen in a file
+// File > Save view as image: the maze view or one of the charts as PNG or SVG, chosen in a file
 // dialog; a failure says why in a message box, a success on the status bar.
 
 #include <QMenu>

@@ -1,13 +1,13 @@
 #include "widgets/shell/GuiApp.h"
 
 #include "core/common/AtomicFileSet.h"
+#include "core/config/BundledMazes.h"
 #include "widgets/session/AppIdentity.h"
 #include "widgets/session/ParameterEditing.h"
 #include "widgets/session/SessionFiles.h"
 #include "widgets/session/SettingsKeys.h"
 #include "widgets/session/SimulationController.h"
 #include "widgets/shell/Autosave.h"
-#include "widgets/shell/BundledMazes.h"
 #include "widgets/shell/GuiOptions.h"
 #include "widgets/shell/MainWindow.h"
 #include "widgets/shell/Translations.h"
@@ -63,7 +63,9 @@ QString startMazePath(const GuiOptions& options) {
         if (!last.isEmpty() && QFileInfo::exists(last))
             return last;
     }
-    return bundledMazePath("spiral.json");  // the paper's maze, wherever QNav is
+    return QString::fromStdString(findBundledMaze("spiral.json")
+                                      .value_or("")
+                                      .string());  // the paper's maze, wherever QNav is
 }
 
 /// A screenshot shows the default layout, not the user's, and must leave the user's settings

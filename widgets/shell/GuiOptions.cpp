@@ -4,7 +4,6 @@
 #include "core/config/ParamSources.h"
 #include "core/config/Scenarios.h"
 #include "widgets/session/SimulationController.h"
-#include "widgets/shell/BundledMazes.h"
 #include "widgets/shell/Translations.h"
 
 #include <QCommandLineParser>
@@ -150,7 +149,8 @@ std::optional<GuiExit> readMaze(const QCommandLineParser& parser, const OptionLi
     if (!options.mazePath.isEmpty() || !parser.isSet(o.preset))
         return std::nullopt;
     if (const Scenario* scenario = findScenario(parser.value(o.preset).toStdString())) {
-        options.mazePath = bundledMazePath(QString::fromStdString(scenario->mazeFile));
+        options.mazePath =
+            QString::fromStdString(findBundledMaze(scenario->mazeFile).value_or("").string());
         if (options.mazePath.isEmpty()) {
             std::cerr << "qnav: error: --preset " << scenario->name
                       << ": cannot find its bundled maze " << scenario->mazeFile << '\n';

@@ -5,11 +5,10 @@
 
 #include "core/maze/MazeImporters.h"
 #include "tests/core/maze/GridEdges.h"
+#include "tests/support/Files.h"
 
 #include <algorithm>
 #include <filesystem>
-#include <fstream>
-#include <iterator>
 #include <set>
 #include <string>
 #include <vector>
@@ -21,11 +20,7 @@ inline const std::filesystem::path kTestDataDir = QNAV_TEST_DATA_DIR;
 /// The micromouse text fixtures.
 inline const std::filesystem::path kMicromouseDir = kTestDataDir / "micromouse";
 
-/// The bytes of the file at `path`.
-inline std::string readFile(const std::filesystem::path& path) {
-    std::ifstream in(path, std::ios::binary);
-    return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
-}
+using testing::readFile;
 
 /// The micromouse text files of `dir` (the fixtures unless told), by name.
 inline std::vector<std::filesystem::path> micromouseSamples(

@@ -2,7 +2,7 @@
 // count; Fig. 11 drops chosen states the encoding does not have; presentation mode widens the
 // Q-value lines and enlarges the fonts.
 #include "core/runner/Simulation.h"
-#include "tests/widgets/TestSupport.h"
+#include "tests/widgets/support/TestSupport.h"
 #include "widgets/charts/AllActionValuesChart.h"
 #include "widgets/charts/ChosenStatesChart.h"
 #include "widgets/charts/HistoryCharts.h"

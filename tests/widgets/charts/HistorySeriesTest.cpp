@@ -1,7 +1,7 @@
 // The plotted histories of a run: a step window holds those steps at full resolution, each point
 // the Q-value after its step.
 #include "core/runner/QTableCursor.h"
-#include "tests/widgets/TestSupport.h"
+#include "tests/widgets/support/TestSupport.h"
 #include "widgets/charts/HistorySeries.h"
 #include "widgets/session/SimulationController.h"
 

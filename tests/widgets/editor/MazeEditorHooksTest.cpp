@@ -2,7 +2,7 @@
 // bar and docks go, which docks make room in edit mode, and which session it edits. Links the
 // editor's target only, not the shell.
 #include "core/maze/MazeValidator.h"
-#include "tests/widgets/TestSupport.h"
+#include "tests/widgets/support/TestSupport.h"
 #include "widgets/editor/MazeCommands.h"
 #include "widgets/editor/MazeDocument.h"
 #include "widgets/editor/MazeEditor.h"

@@ -4,7 +4,7 @@
 #include "core/maze/MazeImporters.h"
 #include "core/maze/MazeJson.h"
 #include "core/maze/MazeValidator.h"
-#include "tests/widgets/TestSupport.h"
+#include "tests/widgets/support/TestSupport.h"
 #include "widgets/editor/EditorTools.h"
 #include "widgets/editor/ImportDialog.h"
 #include "widgets/editor/MazeCommands.h"
@@ -362,7 +362,7 @@ class MazeEditorTest : public QObject {
 
     void bundledMazesAreTemplatesAndCtrlSSavesTheMazeInEditMode() {
         const QString bundled = QString(QNAV_MAZE_DIR) + "/spiral.json";
-        const QByteArray original = testing::readFile(bundled);
+        const QByteArray original = testing::fileBytes(bundled);
         QVERIFY(window_->files()->openMaze(bundled, nullptr, OnFailure::Quiet));
         editor_->setEditMode(true);
         QCOMPARE(doc_->path(), bundled);
@@ -377,7 +377,7 @@ class MazeEditorTest : public QObject {
         QString error;
         QVERIFY(!editor_->saveMazeAs(bundled, &error));
         QVERIFY2(error.contains("template"), qPrintable(error));
-        QCOMPARE(testing::readFile(bundled), original);
+        QCOMPARE(testing::fileBytes(bundled), original);
 
         // Ctrl+S in edit mode is Save maze (which for a template asks where: the dialog is
         // answered with a path of the test's); in run mode it is Save experiment.
@@ -404,7 +404,7 @@ class MazeEditorTest : public QObject {
                  qPrintable("Ctrl+S in edit mode did not save the maze: " + doc_->path()));
         QCOMPARE(doc_->path(), copy);
         QVERIFY(!doc_->isDirty());
-        QCOMPARE(testing::readFile(bundled), original);
+        QCOMPARE(testing::fileBytes(bundled), original);
     }
 
     void theMazeHasANameThatFollowsImportsAndRenames() {

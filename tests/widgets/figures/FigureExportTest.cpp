@@ -1,6 +1,6 @@
 // Figures as files: every chart of the window as PNG (at 2x, not blank) and SVG (vectors), and an
 // unknown suffix refused.
-#include "tests/widgets/TestSupport.h"
+#include "tests/widgets/support/TestSupport.h"
 #include "widgets/charts/HistoryCharts.h"
 #include "widgets/charts/HistorySeries.h"
 #include "widgets/figures/FigureExport.h"
@@ -46,7 +46,7 @@ class FigureExportTest : public QObject {
                 for (int x = 0; x < image.width(); x += 4)
                     dark += qGray(image.pixel(x, y)) < 128 ? 1 : 0;
             QVERIFY(dark > 50);
-            const QByteArray svgText = testing::readFile(svg);
+            const QByteArray svgText = testing::fileBytes(svg);
             QVERIFY(svgText.contains("<svg"));
             QVERIFY(svgText.contains("<path") || svgText.contains("<polyline"));
         }
@@ -88,7 +88,7 @@ class FigureExportTest : public QObject {
         QVERIFY(::chmod(QFile::encodeName(kept).constData(), 0444) == 0);
         QVERIFY(!saveWidgetFigure(&widget, kept, &error));
         QVERIFY2(error.contains("read-only") && error.contains("kept.png"), qPrintable(error));
-        QCOMPARE(testing::readFile(kept), QByteArray("the teacher's slide"));
+        QCOMPARE(testing::fileBytes(kept), QByteArray("the teacher's slide"));
     }
 };
 

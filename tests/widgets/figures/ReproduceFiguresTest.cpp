@@ -6,7 +6,7 @@
 #include "widgets/figures/ComparisonFigure.h"
 #include "widgets/figures/ReproduceFigures.h"
 
-#include "tests/widgets/TestSupport.h"
+#include "tests/widgets/support/TestSupport.h"
 
 #include <QImage>
 #include <QTemporaryDir>

@@ -3,7 +3,7 @@
 // the steps themselves.
 #include "core/config/Scenarios.h"
 #include "core/runner/Simulation.h"
-#include "tests/widgets/TestSupport.h"
+#include "tests/widgets/support/TestSupport.h"
 #include "widgets/panels/ScenarioPanel.h"
 
 #include <QLabel>

@@ -63,7 +63,7 @@ GreenCentroid greenAround(MazeScene& scene) {
 /// Only the card and the arrows: the body, cones, rays and rings are off.
 void bareRobotAt(MazeScene& scene, double headingDeg) {
     RobotSnapshot s;
-    s.pose = {{0.0, 0.0}, headingDeg * M_PI / 180.0};
+    s.pose = {{0.0, 0.0}, headingDeg * std::numbers::pi / 180.0};
     scene.robot()->setSnapshot(s);
     scene.robot()->setShowCones(false);
     scene.robot()->setShowRays(false);
@@ -81,13 +81,14 @@ class PolicyOverlayTest : public QObject {
     void theCardStarsEveryGreedyValue() {
         MazeScene scene;
         scene.setPolicy(valuesOf(0.5, -1.25, 2.0));
-        QCOMPARE(scene.qRowCard()->lines(),
+        QCOMPARE(scene.actionValueCard()->lines(),
                  QStringList({"State [3 1 2]", "L  0.50", "R  -1.25", "F  2.00 \u2605"}));
         scene.setPolicy(valuesOf(0.0, 0.0, 0.0));  // a fresh table: all three tie
-        QCOMPARE(scene.qRowCard()->lines(), QStringList({"State [3 1 2]", "L  0.00 \u2605",
-                                                         "R  0.00 \u2605", "F  0.00 \u2605"}));
+        QCOMPARE(
+            scene.actionValueCard()->lines(),
+            QStringList({"State [3 1 2]", "L  0.00 \u2605", "R  0.00 \u2605", "F  0.00 \u2605"}));
         scene.setPolicy(PolicyOverlayValues{});
-        QVERIFY(scene.qRowCard()->lines().isEmpty());
+        QVERIFY(scene.actionValueCard()->lines().isEmpty());
     }
 
     void offByDefaultAndToggled() {
@@ -108,7 +109,7 @@ class PolicyOverlayTest : public QObject {
             MazeScene scene;
             scene.setShowPolicy(true);
             bareRobotAt(scene, headingDeg);
-            const double h = headingDeg * M_PI / 180.0;
+            const double h = headingDeg * std::numbers::pi / 180.0;
             const QPointF ahead(std::cos(h), std::sin(h)), left(-std::sin(h), std::cos(h));
             auto along = [](QPointF a, QPointF b) { return a.x() * b.x() + a.y() * b.y(); };
             scene.setPolicy(valuesOf(0.0, 0.0, 1.0));  // F
@@ -133,10 +134,11 @@ class PolicyOverlayTest : public QObject {
         s.pose = {{1.5, -0.75}, 0.3};
         scene.robot()->setSnapshot(s);
         scene.robotMoved();
-        const QPointF corner = scene.qRowCard()->pos();
+        const QPointF corner = scene.actionValueCard()->pos();
         QVERIFY(std::abs(corner.x() - 1.7) < 1e-9 && std::abs(corner.y() - (-0.55)) < 1e-9);
         // The card keeps its size in pixels: it ignores the view's scale.
-        QVERIFY(scene.qRowCard()->flags().testFlag(QGraphicsItem::ItemIgnoresTransformations));
+        QVERIFY(
+            scene.actionValueCard()->flags().testFlag(QGraphicsItem::ItemIgnoresTransformations));
     }
 
     void theCardStaysInTheView() {
@@ -149,8 +151,8 @@ class PolicyOverlayTest : public QObject {
         view.setSceneRect(-2, -2, 4, 4);
         view.centerOn(0, 0);
         auto cardInView = [&] {
-            const QRectF card = scene.qRowCard()->boundingRect().translated(
-                QPointF(view.mapFromScene(scene.qRowCard()->pos())));
+            const QRectF card = scene.actionValueCard()->boundingRect().translated(
+                QPointF(view.mapFromScene(scene.actionValueCard()->pos())));
             return QRectF(view.viewport()->rect()).contains(card);
         };
         for (const QPointF robot : {QPointF(0, 0), QPointF(1.7, 0), QPointF(0, 1.7),
@@ -159,11 +161,12 @@ class PolicyOverlayTest : public QObject {
             s.pose = {{robot.x(), robot.y()}, 0.0};
             scene.robot()->setSnapshot(s);
             scene.robotMoved();
-            scene.fitQRowCardIn(view);
+            scene.fitActionValueCardIn(view);
             QVERIFY2(cardInView(),
                      qPrintable(QString("robot at %1, %2").arg(robot.x()).arg(robot.y())));
             // Still beside the robot, not over its body.
-            QVERIFY(std::abs((scene.qRowCard()->pos() - robot).manhattanLength() - 0.4) < 1e-9);
+            QVERIFY(std::abs((scene.actionValueCard()->pos() - robot).manhattanLength() - 0.4) <
+                    1e-9);
         }
     }
 };

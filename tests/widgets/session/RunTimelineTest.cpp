@@ -3,7 +3,7 @@
 // reset takes the timeline live before any view hears of it.
 #include "widgets/session/RunTimeline.h"
 
-#include "tests/widgets/TestSupport.h"
+#include "tests/widgets/support/TestSupport.h"
 #include "widgets/session/SimulationController.h"
 
 #include <QLabel>

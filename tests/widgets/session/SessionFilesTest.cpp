@@ -1,6 +1,6 @@
 // The session's files: steps.csv equal to the CLI's bytes, Q-table and experiment round trips,
 // a bad file leaving the state as it was, and save dialogs that open in a folder that exists.
-#include "tests/widgets/TestSupport.h"
+#include "tests/widgets/support/TestSupport.h"
 #include "widgets/session/SessionFiles.h"
 #include "widgets/session/SimulationController.h"
 
@@ -74,8 +74,8 @@ class SessionFilesTest : public QObject {
         QString error;
         QVERIFY2(files.exportStepsCsv(dir.filePath("gui.csv"), &error, OnFailure::Quiet),
                  qPrintable(error));
-        const QByteArray gui = testing::readFile(dir.filePath("gui.csv"));
-        const QByteArray fromCli = testing::readFile(dir.filePath("cli/steps.csv"));
+        const QByteArray gui = testing::fileBytes(dir.filePath("gui.csv"));
+        const QByteArray fromCli = testing::fileBytes(dir.filePath("cli/steps.csv"));
         QVERIFY(fromCli.size() > 10000);
         QCOMPARE(gui, fromCli);
     }
@@ -112,13 +112,13 @@ class SessionFilesTest : public QObject {
             QVERIFY(file.open(QIODevice::WriteOnly));
             file.write(text);
         };
-        QByteArray future = testing::readFile(dir.filePath("q.json"));
+        QByteArray future = testing::fileBytes(dir.filePath("q.json"));
         future.replace("\"version\": 1", "\"version\": 99");
         QVERIFY(future.contains("\"version\": 99"));
         writeTable("future.json", future);
         QVERIFY(!files.importQTable(dir.filePath("future.json"), &error, OnFailure::Quiet));
         QVERIFY2(error.contains("/version: expected 1"), qPrintable(error));
-        QByteArray twice = testing::readFile(dir.filePath("q.csv"));
+        QByteArray twice = testing::fileBytes(dir.filePath("q.csv"));
         twice += twice.mid(twice.indexOf('\n') + 1,
                            twice.indexOf('\n', twice.indexOf('\n') + 1) - twice.indexOf('\n'));
         writeTable("twice.csv", twice);
@@ -202,11 +202,11 @@ class SessionFilesTest : public QObject {
         // And they read back exactly: the run saves again to the same bytes.
         QVERIFY2(files.saveExperiment(dir.filePath("again.json"), &error, OnFailure::Quiet),
                  qPrintable(error));
-        QJsonDocument original = QJsonDocument::fromJson(testing::readFile(file));
+        QJsonDocument original = QJsonDocument::fromJson(testing::fileBytes(file));
         QJsonObject withoutName = original.object();
         withoutName.remove(
             "maze_file");  // the CLI names the maze file; the window does not know it
-        QCOMPARE(QJsonDocument::fromJson(testing::readFile(dir.filePath("again.json"))).object(),
+        QCOMPARE(QJsonDocument::fromJson(testing::fileBytes(dir.filePath("again.json"))).object(),
                  withoutName);
     }
 
@@ -273,7 +273,7 @@ class SessionFilesTest : public QObject {
         QVERIFY2(error.contains("read-only"), qPrintable(error));
         QVERIFY(!files.exportStepsCsv(kept, &error, OnFailure::Quiet));
         QVERIFY(!files.exportQTable(kept, &error, OnFailure::Quiet));
-        QCOMPARE(testing::readFile(kept), QByteArray("the teacher's file"));
+        QCOMPARE(testing::fileBytes(kept), QByteArray("the teacher's file"));
     }
 
     // Asking for the message does not silence the dialog: only OnFailure::Quiet does. The one

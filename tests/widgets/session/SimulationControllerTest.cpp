@@ -1,7 +1,7 @@
 // The GUI's simulation driver: run, pause, step, resets, speeds, frame budget, animation.
 #include "widgets/session/SimulationController.h"
 
-#include "tests/widgets/TestSupport.h"
+#include "tests/widgets/support/TestSupport.h"
 
 #include <QSignalSpy>
 #include <QTemporaryDir>

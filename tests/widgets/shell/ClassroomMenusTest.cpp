@@ -2,7 +2,7 @@
 // rewards, and File > Export figures writes the paper's figures for the current run.
 #include "core/config/Scenarios.h"
 #include "tests/core/experiments/PaperReportParsing.h"
-#include "tests/widgets/TestSupport.h"
+#include "tests/widgets/support/TestSupport.h"
 #include "widgets/charts/ChosenStatesChart.h"
 #include "widgets/panels/ChartsPanel.h"
 #include "widgets/panels/ParametersPanel.h"

@@ -6,8 +6,8 @@
 #include "core/config/Scenarios.h"
 #include "core/robot/AmigoBot.h"
 #include "core/runner/QTableCursor.h"
-#include "tests/widgets/TestSupport.h"
-#include "tests/widgets/shell/ShownStep.h"
+#include "tests/widgets/support/ShownStep.h"
+#include "tests/widgets/support/TestSupport.h"
 #include "widgets/charts/HistoryChart.h"
 #include "widgets/charts/HistoryCharts.h"
 #include "widgets/panels/ActionValueTableModel.h"
@@ -204,20 +204,21 @@ class ClassroomWindowTest : public QObject {
             return lines;
         };
         const int now = twin.encoder().encode(twin.currentScan().grouped());
-        QCOMPARE(scene->qRowCard()->lines(), expectedLines(now, twin.qTable()));
+        QCOMPARE(scene->actionValueCard()->lines(), expectedLines(now, twin.qTable()));
         QCOMPARE(window.actionValueModel()->snapshot().currentState, now);  // the same moment
         const Pose2 drawn = scene->robot()->snapshot().pose;
-        QVERIFY((scene->qRowCard()->pos() - QPointF(drawn.positionM.x(), drawn.positionM.y()))
-                    .manhattanLength() < 0.5);  // beside the robot
+        QVERIFY(
+            (scene->actionValueCard()->pos() - QPointF(drawn.positionM.x(), drawn.positionM.y()))
+                .manhattanLength() < 0.5);  // beside the robot
         // Replaying step 63 shows the state it was decided in, with the table after it, as the
         // Q-table does.
         window.timeline()->showStep(62);
         const auto& history = window.controller()->simulation().history();
         const QTable after63 = QTableCursor::tableAfter(history, 62);
-        QCOMPARE(scene->qRowCard()->lines(), expectedLines(stateBefore[62], after63));
+        QCOMPARE(scene->actionValueCard()->lines(), expectedLines(stateBefore[62], after63));
         QCOMPARE(window.actionValueModel()->snapshot().currentState, stateBefore[62]);
         window.timeline()->goLive();
-        QCOMPARE(scene->qRowCard()->lines(), expectedLines(now, twin.qTable()));
+        QCOMPARE(scene->actionValueCard()->lines(), expectedLines(now, twin.qTable()));
         QTest::keyClick(&window, Qt::Key_G);
         QVERIFY(!scene->showsPolicy());
     }

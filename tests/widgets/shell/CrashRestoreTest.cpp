@@ -5,7 +5,7 @@
 // the unsaved edits as the last autosave had them. After a clean exit nothing is offered.
 #include "core/formats/ExperimentFile.h"
 #include "core/maze/MazeJson.h"
-#include "tests/widgets/TestSupport.h"
+#include "tests/widgets/support/TestSupport.h"
 #include "widgets/editor/MazeCommands.h"
 #include "widgets/editor/MazeDocument.h"
 #include "widgets/editor/MazeEditor.h"

@@ -4,7 +4,7 @@
 // saving; the status bar's numbers (escapes too) and the rear sonar cones are as they were. A
 // file that does not open leaves the session as it was.
 #include "core/robot/AmigoBot.h"
-#include "tests/widgets/TestSupport.h"
+#include "tests/widgets/support/TestSupport.h"
 #include "widgets/charts/PlotLineLayer.h"
 #include "widgets/scene/MazeScene.h"
 #include "widgets/scene/RobotItem.h"
@@ -118,9 +118,9 @@ class ExperimentSessionTest : public QObject {
                                                  OnFailure::Quiet));
         QVERIFY(
             opened.files()->exportStepsCsv(dir.filePath("opened.csv"), &error, OnFailure::Quiet));
-        const QByteArray a = testing::readFile(dir.filePath("straight.csv"));
+        const QByteArray a = testing::fileBytes(dir.filePath("straight.csv"));
         QVERIFY(a.count('\n') > 1000);
-        QVERIFY2(a == testing::readFile(dir.filePath("opened.csv")),
+        QVERIFY2(a == testing::fileBytes(dir.filePath("opened.csv")),
                  "1000 steps with a save and open at 500 differ from 1000 without");
     }
 
@@ -164,7 +164,7 @@ class ExperimentSessionTest : public QObject {
         window.controller()->runSteps(120);
         QVERIFY(window.files()->saveExperiment(file, &error, OnFailure::Quiet));
         // A checkpoint's tau no longer matches the run (a hand edit, another QNav).
-        QByteArray text = testing::readFile(file);
+        QByteArray text = testing::fileBytes(file);
         const qsizetype at = text.indexOf("\"tau\":", text.indexOf("\"run\""));
         QVERIFY(at > 0);
         text.insert(text.indexOf(':', at) + 2, "1");

@@ -1,10 +1,10 @@
-// File > Export figure as the user reaches it: the menu's own actions, the save dialog answered
-// with a file of the test's. The maze view and a chart come out as a PNG at twice the widget's
-// size with something drawn on it and as an SVG of vectors; a read-only file chosen in the dialog
-// gives the failure dialog and is left as it was.
-#include "tests/widgets/DialogAnswers.h"
-#include "tests/widgets/TestSupport.h"
-#include "tests/widgets/shell/ShownWindow.h"
+// File > Save view as image as the user reaches it: the menu's own actions, the save dialog
+// answered with a file of the test's. The maze view and a chart come out as a PNG at twice the
+// widget's size with something drawn on it and as an SVG of vectors; a read-only file chosen in the
+// dialog gives the failure dialog and is left as it was.
+#include "tests/widgets/support/DialogAnswers.h"
+#include "tests/widgets/support/ShownWindow.h"
+#include "tests/widgets/support/TestSupport.h"
 #include "widgets/charts/HistoryCharts.h"
 #include "widgets/panels/ChartsPanel.h"
 #include "widgets/scene/MazeView.h"
@@ -25,10 +25,10 @@ using testing::DialogAnswers;
 
 namespace {
 
-/// The action `text` of the File > Export figure menu of `window`; null if there is none.
+/// The action `text` of the File > Save view as image menu of `window`; null if there is none.
 QAction* exportFigureAction(MainWindow& window, const QString& text) {
     for (QMenu* menu : window.findChildren<QMenu*>())
-        if (menu->title().remove('&') == "Export figure")
+        if (menu->title().remove('&') == "Save view as image")
             for (QAction* action : menu->actions())
                 if (action->text() == text)
                     return action;
@@ -50,7 +50,7 @@ void exportTo(QAction* action, const QString& path) {
     DialogAnswers answers{path};
     action->trigger();
     QVERIFY(answers.allAnswered());
-    QCOMPARE(answers.titles, QStringList{"Export figure"});
+    QCOMPARE(answers.titles, QStringList{"Save view as image"});
 }
 
 /// The PNG is `source` at 2x with dark pixels on it, the SVG its size in vectors.
@@ -60,7 +60,7 @@ void expectFigureOf(const QWidget* source, const QString& png, const QString& sv
     QCOMPARE(image.size(), source->size() * 2);
     QVERIFY2(darkPixels(image) > 50,
              qPrintable(QString("%1: %2 dark pixels").arg(png).arg(darkPixels(image))));
-    const QByteArray text = testing::readFile(svg);
+    const QByteArray text = testing::fileBytes(svg);
     QVERIFY2(text.contains("<svg"), qPrintable(svg + " is not an SVG"));
     QVERIFY2(text.contains("<path") || text.contains("<polyline"),
              qPrintable(svg + " has no vector shapes"));
@@ -122,11 +122,12 @@ class FigureExportMenuTest : public QObject {
         DialogAnswers answers{kept, QMessageBox::Yes, QMessageBox::Ok};
         action->trigger();
         QVERIFY(answers.allAnswered());
-        QCOMPARE(answers.titles, (QStringList{"Export figure", "Export figure", "Cannot export"}));
+        QCOMPARE(answers.titles,
+                 (QStringList{"Save view as image", "Save view as image", "Cannot export"}));
         const QString failure = answers.questions.value(1);
         QVERIFY2(failure.contains("read-only") && failure.contains("slide.png"),
                  qPrintable(failure));
-        QCOMPARE(testing::readFile(kept), QByteArray("the teacher's slide"));
+        QCOMPARE(testing::fileBytes(kept), QByteArray("the teacher's slide"));
     }
 
   private:

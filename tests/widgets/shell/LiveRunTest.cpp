@@ -7,8 +7,8 @@
 #include "core/common/Geometry.h"
 #include "core/learning/StateEncoder.h"
 #include "core/robot/AmigoBot.h"
-#include "tests/widgets/TestSupport.h"
-#include "tests/widgets/shell/ShownWindow.h"
+#include "tests/widgets/support/ShownWindow.h"
+#include "tests/widgets/support/TestSupport.h"
 #include "widgets/panels/RewardTablesPanel.h"
 #include "widgets/scene/MazeScene.h"
 #include "widgets/scene/MazeView.h"
@@ -43,7 +43,7 @@ Maze boxAround(double aheadM, double sideM) {
     return maze;
 }
 
-/// The maze view's viewport as it draws itself now (what File > Export figure saves).
+/// The maze view's viewport as it draws itself now (what File > Save view as image saves).
 QImage drawnView(MazeView& view) {
     QImage image(view.viewport()->size(), QImage::Format_ARGB32);
     image.fill(Qt::white);

@@ -4,7 +4,7 @@
 // reopened in the window within its memory budget, saves again to the same bytes. Opt-in (label
 // "slow"): `ctest -L slow`; QNAV_LONG_SESSION_EPISODES sets the size (default 40,000 episodes,
 // about 10^7 steps).
-#include "tests/widgets/TestSupport.h"
+#include "tests/widgets/support/TestSupport.h"
 #include "widgets/session/HistoryBudget.h"
 #include "widgets/session/SessionFiles.h"
 #include "widgets/session/SimulationController.h"
@@ -47,7 +47,7 @@ class LongSessionTest : public QObject {
                                   "--out", dir_.filePath("out"), "--save-experiment", file_});
         QVERIFY(cli.waitForFinished(-1));
         QVERIFY2(cli.exitCode() == 0, cli.readAllStandardError().constData());
-        const QJsonObject saved = withoutMazeFile(testing::readFile(file_));
+        const QJsonObject saved = withoutMazeFile(testing::fileBytes(file_));
         steps_ = static_cast<std::size_t>(saved["run"].toObject()["steps"].toDouble());
         qInfo("the run: %zu steps, %lld checkpoints, spacing %d", steps_,
               static_cast<long long>(saved["run"].toObject()["checkpoints"].toArray().size()),
@@ -75,8 +75,8 @@ class LongSessionTest : public QObject {
         QVERIFY2(
             window.files()->saveExperiment(dir_.filePath("again.json"), &error, OnFailure::Quiet),
             qPrintable(error));
-        QVERIFY(withoutMazeFile(testing::readFile(dir_.filePath("again.json"))) ==
-                withoutMazeFile(testing::readFile(file_)));
+        QVERIFY(withoutMazeFile(testing::fileBytes(dir_.filePath("again.json"))) ==
+                withoutMazeFile(testing::fileBytes(file_)));
     }
 
     void aCrashCopyRestoresToTheSameBytes() {
@@ -97,8 +97,8 @@ class LongSessionTest : public QObject {
         QVERIFY2(window.files()->saveExperiment(dir_.filePath("restored.json"), &error,
                                                 OnFailure::Quiet),
                  qPrintable(error));
-        QVERIFY(withoutMazeFile(testing::readFile(dir_.filePath("restored.json"))) ==
-                withoutMazeFile(testing::readFile(file_)));
+        QVERIFY(withoutMazeFile(testing::fileBytes(dir_.filePath("restored.json"))) ==
+                withoutMazeFile(testing::fileBytes(file_)));
         QDir(folder).removeRecursively();
     }
 

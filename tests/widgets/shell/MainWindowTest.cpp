@@ -1,7 +1,7 @@
 // The whole window: every panel shows, Fig. 11 follows its state pickers, the timeline scrubs,
 // and dragging across a chart zooms into those steps.
 #include "core/formats/QTableFiles.h"
-#include "tests/widgets/TestSupport.h"
+#include "tests/widgets/support/TestSupport.h"
 #include "widgets/charts/AllActionValuesChart.h"
 #include "widgets/charts/ChosenStatesChart.h"
 #include "widgets/charts/HistoryCharts.h"
@@ -81,7 +81,7 @@ class MainWindowTest : public QObject {
         const QString thisStep = window.findChild<QTextBrowser*>("decisionText")->toPlainText();
         QVERIFY2(!thisStep.contains(longNumber), qPrintable(thisStep));
         for (QGraphicsItem* item : window.mazeScene()->items())
-            if (auto* card = dynamic_cast<QRowCard*>(item))
+            if (auto* card = dynamic_cast<ActionValueCard*>(item))
                 QVERIFY2(card->boundingRect().width() < 200, qPrintable(card->lines().join(" | ")));
         for (QValueAxis* axis : window.findChildren<QValueAxis*>())
             QVERIFY(std::isfinite(axis->min()) && std::isfinite(axis->max()));

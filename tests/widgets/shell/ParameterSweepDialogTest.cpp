@@ -4,8 +4,8 @@
 // typical seed into the window. Start after Cancel goes on from the finished runs, as
 // `qnav-cli sweep --resume` does; the export proposes a folder that exists.
 #include "core/maze/MazeJson.h"
-#include "tests/widgets/TestSupport.h"
-#include "tests/widgets/shell/SweepForm.h"
+#include "tests/widgets/support/SweepForm.h"
+#include "tests/widgets/support/TestSupport.h"
 #include "widgets/figures/SweepHeatMapView.h"
 #include "widgets/session/SessionFiles.h"
 #include "widgets/session/SimulationController.h"
@@ -98,8 +98,8 @@ class ParameterSweepDialogTest : public QObject {
         QCOMPARE(cli.exitCode(), 0);
         for (const char* name : {"sweep.json", "sweep.csv", "cells.csv", "summary.json",
                                  "heatmap_escape_rate.svg", "heatmap_median_steps.png"})
-            QVERIFY2(testing::readFile(exported + "/" + name) ==
-                         testing::readFile(dir.filePath("cli") + "/" + name),
+            QVERIFY2(testing::fileBytes(exported + "/" + name) ==
+                         testing::fileBytes(dir.filePath("cli") + "/" + name),
                      name);
 
         // Clicking the cell eta 0.7, beta 0.6 loads it with its typical seed.
@@ -148,8 +148,8 @@ class ParameterSweepDialogTest : public QObject {
         QVERIFY(testing::sweepToTheEnd(straight));
         QVERIFY(straight.exportTo(dir.filePath("straight"), &error));
         for (const char* name : {"journal.csv", "sweep.csv", "cells.csv"})
-            QVERIFY2(testing::readFile(dir.filePath("resumed/") + name) ==
-                         testing::readFile(dir.filePath("straight/") + name),
+            QVERIFY2(testing::fileBytes(dir.filePath("resumed/") + name) ==
+                         testing::fileBytes(dir.filePath("straight/") + name),
                      name);
 
         // Other inputs start afresh.

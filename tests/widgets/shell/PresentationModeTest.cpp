@@ -1,6 +1,6 @@
 // Presentation mode: full screen, larger fonts and thicker lines; and back to exactly the fonts,
 // lines and window state it found.
-#include "tests/widgets/TestSupport.h"
+#include "tests/widgets/support/TestSupport.h"
 #include "widgets/charts/AllActionValuesChart.h"
 #include "widgets/charts/ChosenStatesChart.h"
 #include "widgets/charts/HistoryCharts.h"

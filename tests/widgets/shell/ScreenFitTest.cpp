@@ -5,7 +5,7 @@
 // shrunk to fit; in normal and in presentation mode every visible dock lies on the screen, the
 // Q-table shows its six rows and no number of the Q-table or the reward tables is cut, wrapped or
 // elided; leaving presentation mode gives back the layout it found.
-#include "tests/widgets/TestSupport.h"
+#include "tests/widgets/support/TestSupport.h"
 #include "widgets/session/SessionFiles.h"
 #include "widgets/session/SettingsKeys.h"
 #include "widgets/session/SimulationController.h"

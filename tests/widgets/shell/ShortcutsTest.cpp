@@ -5,9 +5,9 @@
 // Ctrl+S, Ctrl+E, Ctrl+I and Ctrl+Alt+S open their file dialogs, which cancelled change nothing;
 // Ctrl+Shift+E enters and leaves edit mode, Ctrl+N starts a blank maze, and the undo and redo
 // keys act on the edited maze.
-#include "tests/widgets/DialogAnswers.h"
-#include "tests/widgets/TestSupport.h"
-#include "tests/widgets/shell/ShownWindow.h"
+#include "tests/widgets/support/DialogAnswers.h"
+#include "tests/widgets/support/ShownWindow.h"
+#include "tests/widgets/support/TestSupport.h"
 #include "widgets/editor/MazeCommands.h"
 #include "widgets/editor/MazeDocument.h"
 #include "widgets/editor/MazeEditor.h"

@@ -7,8 +7,8 @@
 // so that a short soak lets steps go too. Opt-in (label "slow"): `ctest -L slow -R soak`; prints a
 // line a minute (the figures for the notes).
 #include "core/runner/QTableCursor.h"
-#include "tests/widgets/TestSupport.h"
-#include "tests/widgets/shell/ShownStep.h"
+#include "tests/widgets/support/ShownStep.h"
+#include "tests/widgets/support/TestSupport.h"
 #include "widgets/session/HistoryBudget.h"
 #include "widgets/session/RunPresenter.h"
 #include "widgets/session/RunTimeline.h"

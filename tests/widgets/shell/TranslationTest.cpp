@@ -5,7 +5,7 @@
 // a word of QNav's English texts that no German translation uses either. A string that skips
 // tr(), or a core text the GUI does not look up, shows up there by its English words.
 #include "core/config/ParamRegistry.h"
-#include "tests/widgets/TestSupport.h"
+#include "tests/widgets/support/TestSupport.h"
 #include "widgets/editor/MazeEditor.h"
 #include "widgets/session/RunPresenter.h"
 #include "widgets/session/SessionFiles.h"

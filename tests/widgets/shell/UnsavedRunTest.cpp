@@ -4,9 +4,9 @@
 // run); Cancel keeps everything; nothing asks when the run is saved or nothing was learned, nor on
 // the programmatic paths.
 #include "core/formats/ExperimentFile.h"
-#include "tests/widgets/DialogAnswers.h"
-#include "tests/widgets/TestSupport.h"
-#include "tests/widgets/shell/SweepForm.h"
+#include "tests/widgets/support/DialogAnswers.h"
+#include "tests/widgets/support/SweepForm.h"
+#include "tests/widgets/support/TestSupport.h"
 #include "widgets/figures/SweepHeatMapView.h"
 #include "widgets/session/SessionFiles.h"
 #include "widgets/session/SimulationController.h"

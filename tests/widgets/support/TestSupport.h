@@ -2,6 +2,7 @@
 // Helpers shared by the widget tests: the bundled mazes (tests/support/TestMazes.h), reading
 // back the files a test wrote, finding a window's action by its text, and the process's
 // resident memory.
+#include "tests/support/Files.h"
 #include "tests/support/TestMazes.h"
 
 #include <QAction>
@@ -11,8 +12,9 @@
 
 namespace qnav::testing {
 
-/// The bytes of the file at `path`, or none when it cannot be read.
-inline QByteArray readFile(const QString& path) {
+/// The bytes of the file at `path` as Qt holds them, or none when it cannot be read (the
+/// std::string form, for any test, is tests/support/Files.h's readFile).
+inline QByteArray fileBytes(const QString& path) {
     QFile file(path);
     if (!file.open(QIODevice::ReadOnly))
         return {};
@@ -21,7 +23,7 @@ inline QByteArray readFile(const QString& path) {
 
 /// The same as text.
 inline std::string readText(const QString& path) {
-    return readFile(path).toStdString();
+    return readFile(std::filesystem::path(QFile::encodeName(path).toStdString()));
 }
 
 /// The action of `window` whose text, without its & accelerator, is `text`; null if none.
