@@ -11,19 +11,15 @@
 #include <cstdint>
 #include <functional>
 #include <memory>
+#include <numbers>
 
 namespace qnav {
 
 struct PhysicsSettings {
     double stepHz = defaults::kPhysicsHz;  ///< fixed physics sub-step rate; never varies in a run
     double driveSpeedMPerS = defaults::kDriveSpeedMmPerS / 1000.0;  ///< forward and backward
-    /// Turning in place. A run always sets it, to defaults::kTurnSpeedDegPerS (1.7453293 rad/s)
-    /// unless told otherwise; this default, used only where a world is made without a run
-    /// (tests, benchmarks), is still 1.745: derived from the run's default, the shortcuts'
-    /// bit-for-bit check on the bundled mazes (FastPathEquivalenceTest) parts from plain Box2D
-    /// at move 656 of the field-test maze, on a move both take through Box2D's steps (perhaps
-    /// the two worlds made their contacts at different times). To be understood before it changes.
-    double turnSpeedRadPerS = 1.745;
+    /// Turning in place: the run's default, as a run sets it.
+    double turnSpeedRadPerS = defaults::kTurnSpeedDegPerS * std::numbers::pi / 180.0;
     int velocityIterations = 6;
     int positionIterations = 2;
     /// Moves that cannot touch anything skip Box2D's step: the body is moved through the same

@@ -2,6 +2,13 @@
 <!DOCTYPE TS>
 <TS version="2.1" language="de_DE">
 <context>
+    <name>ActionValueCard</name>
+    <message>
+        <source>State %1</source>
+        <translation>Zustand %1</translation>
+    </message>
+</context>
+<context>
     <name>MazeEdits</name>
     <message>
         <source>Delete %1</source>
@@ -809,13 +816,6 @@
     </message>
 </context>
 <context>
-    <name>ActionValueCard</name>
-    <message>
-        <source>State %1</source>
-        <translation>Zustand %1</translation>
-    </message>
-</context>
-<context>
     <name>Scenarios</name>
     <message>
         <source>The paper&apos;s run</source>
@@ -1507,6 +1507,10 @@ Die Kopie bleibt in %2: QNav bietet sie beim nächsten Start wieder an, und der 
     <message>
         <source>Scenario</source>
         <translation>Szenario</translation>
+    </message>
+    <message>
+        <source>Ctrl+Q</source>
+        <translation>Ctrl+Q</translation>
     </message>
 </context>
 <context>

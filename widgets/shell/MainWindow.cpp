@@ -298,7 +298,8 @@ void MainWindow::buildActions() {
     file->addAction(tr("&Import Q-table\u2026"), files_, &SessionFiles::chooseAndImportQTable);
     file->addMenu(new FigureExportMenu(view_->viewport(), chartsPanel_, this, file));
     quitSeparator_ = file->addSeparator();
-    file->addAction(tr("&Quit"), QKeySequence::Quit, this, &QWidget::close);
+    // Ctrl+Q on every platform: QKeySequence::Quit has no key on some (Windows, offscreen).
+    file->addAction(tr("&Quit"), QKeySequence(tr("Ctrl+Q")), this, &QWidget::close);
 
     QMenu* runMenu = menuBar()->addMenu(tr("&Run"));
     // Space and N go through the timeline, which knows whether a replay is shown.

@@ -53,6 +53,14 @@ class ShortcutsTest : public QObject {
 
     void cleanup() { testing::letGo(window_); }
 
+    // Ctrl+Q on every platform, the offscreen one included (QKeySequence::Quit has no key there):
+    // with nothing unsaved it closes the window at once.
+    void ctrlQClosesTheWindow() {
+        QVERIFY(window_->isVisible());
+        QTest::keyClick(window_.get(), Qt::Key_Q, Qt::ControlModifier);
+        QTRY_VERIFY(!window_->isVisible());
+    }
+
     void ctrlRStartsANewEpisodeAndKeepsWhatWasLearned() {
         controller()->runSteps(40);
         const std::size_t steps = sim().history().size();
