@@ -46,6 +46,8 @@ qnav_widget_test(test_widgets_session_parameter_editing SOURCES session/Paramete
 qnav_widget_test(test_widgets_editor SOURCES editor/MazeEditorTest.cpp LINKS qnav_shell)
 qnav_widget_test(test_widgets_editor_hooks SOURCES editor/MazeEditorHooksTest.cpp
                  LINKS qnav_editor)
+qnav_widget_test(test_widgets_editor_document_undo SOURCES editor/MazeDocumentUndoTest.cpp
+                 LINKS qnav_editor)
 qnav_widget_test(test_widgets_shell_main_window SOURCES shell/MainWindowTest.cpp LINKS qnav_shell)
 qnav_widget_test(test_widgets_shell_classroom_menus SOURCES shell/ClassroomMenusTest.cpp
                  LINKS qnav_shell)
