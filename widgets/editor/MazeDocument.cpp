@@ -12,17 +12,16 @@ MazeDocument::MazeDocument(QObject* parent) : QObject(parent) {
 }
 
 void MazeDocument::resetTo(const Maze& maze, const QString& path) {
-    const bool wasDirty = isDirty();
-    undoStack_.clear();
-    undoStack_.setClean();
     maze_ = maze;
     path_ = path;
     selection_.clear();
+    // A dirty stack tells that it is clean now (clear() when it has entries, setClean() when not),
+    // and dirtyChanged follows it, with the new maze in place.
+    undoStack_.clear();
+    undoStack_.setClean();
     emit pathChanged(path_);
     emit changed();
     emit selectionChanged();
-    if (wasDirty)
-        emit dirtyChanged(false);
 }
 
 void MazeDocument::setPath(const QString& path) {

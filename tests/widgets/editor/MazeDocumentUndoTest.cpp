@@ -420,6 +420,34 @@ class MazeDocumentUndoTest : public QObject {
         QCOMPARE(seenOnChange.back().cones[2].centerM, Vec2(6.0, 5.0));
         QVERIFY(seenOnSelection.empty());
         QCOMPARE(dirty.count(), 0);
+
+        // Starting afresh on a dirty document: one redraw, one change of the unsaved state, told
+        // when the new maze is in place.
+        seenOnChange.clear();
+        Maze other = sampleMaze();
+        other.name = "Other";
+        std::vector<Maze> seenOnDirty;
+        connect(&doc, &MazeDocument::dirtyChanged, this,
+                [&] { seenOnDirty.push_back(doc.maze()); });
+        doc.resetTo(other, QString());
+        QCOMPARE(seenOnChange, std::vector<Maze>{other});
+        QCOMPARE(seenOnDirty, std::vector<Maze>{other});
+        QCOMPARE(dirty.count(), 1);
+        QCOMPARE(dirty.takeFirst().at(0).toBool(), false);
+        // The same when the history is empty but dirty: saved, undone, then a drag there and back.
+        QTemporaryDir dir;
+        stack->push(new SetStartCommand(&doc, {{0.0, 0.0}, 0.0}));
+        QVERIFY(doc.save(dir.filePath("saved.json"), nullptr));
+        stack->undo();
+        stack->push(new MoveItemsCommand(&doc, {{Kind::Cone, 0}}, {0.5, 0.0}, 5));
+        stack->push(new MoveItemsCommand(&doc, {{Kind::Cone, 0}}, {-0.5, 0.0}, 5));
+        QCOMPARE(stack->count(), 0);
+        QVERIFY(doc.isDirty());
+        dirty.clear();
+        doc.resetTo(sampleMaze(), QString());
+        QCOMPARE(dirty.count(), 1);
+        QCOMPARE(dirty.takeFirst().at(0).toBool(), false);
+        QVERIFY(!doc.isDirty());
     }
 
     void aLongChainOfRandomEditsUndoesAndRedoesByteForByte() {
