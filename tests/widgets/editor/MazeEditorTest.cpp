@@ -1,5 +1,6 @@
-// The maze editor: tools driven by real mouse and key events on the maze view, the undo
-// commands, files, templates, validation and the hand-over to the simulation.
+// The maze editor: tools driven by real mouse and key events on the maze view and the undo
+// entries they make, files, templates, validation and the hand-over to the simulation. The undo
+// commands on the document alone: MazeDocumentUndoTest.
 #include "core/maze/MazeGenerators.h"
 #include "core/maze/MazeImporters.h"
 #include "core/maze/MazeJson.h"
@@ -35,7 +36,6 @@
 #include <QtTest>
 
 #include <fstream>
-#include <functional>
 #include <sstream>
 
 using namespace qnav;
@@ -160,10 +160,6 @@ class MazeEditorTest : public QObject {
         QVERIFY(near(doc_->maze().walls[0].toM, {1, 0}));
         QCOMPARE(doc_->undoStack()->count(), 1);
         QCOMPARE(doc_->undoStack()->text(0), QString("Add wall"));
-        doc_->undoStack()->undo();
-        QVERIFY(doc_->maze().walls.empty());
-        doc_->undoStack()->redo();
-        QCOMPARE(doc_->maze().walls.size(), std::size_t(1));
     }
 
     void clicksMakeAPolylineThatEscEnds() {
@@ -272,70 +268,10 @@ class MazeEditorTest : public QObject {
         QCOMPARE(doc_->undoStack()->text(1), QString("Delete 2 cones"));
         QCOMPARE(doc_->maze().cones.size(), std::size_t(1));
         doc_->undoStack()->undo();
-        // Two kinds of item: "items".
-        doc_->undoStack()->push(new DeleteItemsCommand(
-            doc_, {{MazeItemRef::Kind::Cone, 0}, {MazeItemRef::Kind::Wall, 0}}));
-        QCOMPARE(doc_->undoStack()->text(1), QString("Delete 2 items"));
-        QVERIFY(doc_->maze().walls.empty());
-        doc_->undoStack()->undo();
         Maze moved = maze;
         for (auto& c : moved.cones)
             c.centerM.x() += 0.05;
         QCOMPARE(doc_->maze(), moved);
-    }
-
-    void everyCommandRoundTripsAndNoOpsLeaveNoEntry() {
-        Maze maze = blankMaze();
-        maze.walls.push_back({{0, 0}, {1, 0}});
-        maze.boxes.push_back({{2, 2}, {0.4, 0.3}, 0});
-        startWith(maze, EditorTools::Tool::Select);
-        QUndoStack* stack = doc_->undoStack();
-        Maze additions;
-        additions.cones.push_back({{1, 1}, 0.1});
-        // Each command is made just before its push: it records the maze at that moment.
-        std::vector<std::function<QUndoCommand*()>> commands{
-            [&] { return new AddItemsCommand(doc_, additions, "Add"); },
-            [&] {
-                return new MoveItemsCommand(doc_, {{MazeItemRef::Kind::Wall, 0}}, {0.1, 0}, 1);
-            },
-            [&] {
-                Maze after = doc_->maze();
-                after.boxes[0].angleDeg = 30;
-                return new EditItemCommand(doc_, {MazeItemRef::Kind::Box, 0}, after, "angle");
-            },
-            [&] {
-                return new SetStartCommand(doc_, {{0.5, 0.5}, 0});
-            },
-            [&] {
-                return new SetExitCommand(doc_, {{4, 4}, {5, 5}});
-            },
-            [&] {
-                return new DeleteItemsCommand(doc_, {{MazeItemRef::Kind::Wall, 0}});
-            },
-            [&] {
-                return new ReplaceMazeCommand(doc_, makeSpiral({}), "new from template: Spiral");
-            }};
-        for (const auto& make : commands) {
-            const std::string before = mazeToJson(doc_->maze());
-            QUndoCommand* command = make();
-            const int count = stack->count();
-            stack->push(command);
-            QCOMPARE(stack->count(), count + 1);
-            const std::string after = mazeToJson(doc_->maze());
-            QVERIFY(before != after);
-            stack->undo();
-            QVERIFY2(mazeToJson(doc_->maze()) == before, qPrintable(command->text()));
-            stack->redo();
-            QCOMPARE(mazeToJson(doc_->maze()), after);
-        }
-        QCOMPARE(stack->text(stack->count() - 1), QString("New from template: Spiral"));
-        // No-ops: the same start, the same exit, a zero move, an unchanged edit.
-        const int count = stack->count();
-        stack->push(new SetStartCommand(doc_, doc_->maze().start));
-        stack->push(new SetExitCommand(doc_, doc_->maze().exit));
-        stack->push(new MoveItemsCommand(doc_, {{MazeItemRef::Kind::Wall, 0}}, {0, 0}, 99));
-        stack->push(new EditItemCommand(doc_, {MazeItemRef::Kind::Wall, 0}, doc_->maze(), "x"));
-        QCOMPARE(stack->count(), count);
     }
 
     void saveLoadRoundTripAndDirtyTitle() {
