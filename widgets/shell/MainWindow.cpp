@@ -26,6 +26,7 @@
 #include <QApplication>
 #include <QCloseEvent>
 #include <QDockWidget>
+#include <QElapsedTimer>
 #include <QFileInfo>
 #include <QGuiApplication>
 #include <QHBoxLayout>
@@ -427,6 +428,7 @@ void MainWindow::restoreSettings() {
     if (!fits || !restoreState(settings.value(settings_keys::kWindowState).toByteArray()))
         arrangeDocksFor(available);
     fitToScreen();
+    placingClock_.start();
     // "As fast as possible" is a choice for one run, not a way to start the next session.
     const int fastest = static_cast<int>(SimulationController::speeds().size()) - 1;
     controller_->setSpeedIndex(std::min(
@@ -454,6 +456,14 @@ void MainWindow::fitToScreen() {
                         std::max(available.top(), available.bottom() - placed.height()))});
         move(placed.topLeft());
     }
+}
+
+void MainWindow::moveEvent(QMoveEvent* event) {
+    QMainWindow::moveEvent(event);
+    // A user's later move is theirs to make, off the screen or not.
+    if (placingClock_.isValid() && placingClock_.elapsed() < kPlacingMs && isVisible() &&
+        !isFullScreen() && !isMaximized())
+        fitToScreen();
 }
 
 void MainWindow::closeEvent(QCloseEvent* event) {

@@ -9,6 +9,7 @@
 // or a replayed step), RunPresenter (the views at that moment), ParameterEditing (edits to the
 // run), SessionFiles (files) and PresentationMode.
 
+#include <QElapsedTimer>
 #include <QMainWindow>
 
 #include <vector>
@@ -83,10 +84,15 @@ class MainWindow : public QMainWindow {
 
   protected:
     void closeEvent(QCloseEvent* event) override;
+    /// The window manager frames the window only once it is shown, and a restored position was
+    /// fitted without the frame: the frame's first moves fit it to the screen again.
+    void moveEvent(QMoveEvent* event) override;
     void dragEnterEvent(QDragEnterEvent* event) override;
     void dropEvent(QDropEvent* event) override;
 
   private:
+    /// How long after start-up the frame's moves are still the window manager's placing.
+    static constexpr int kPlacingMs = 2000;
     void buildCentral();
     void buildDocks();
     void buildActions();
@@ -139,6 +145,7 @@ class MainWindow : public QMainWindow {
     ClassroomMenus* classroomMenus_ = nullptr;
     ExperimentsMenu* experimentsMenu_ = nullptr;
     bool closedWithNothingUnsaved_ = false;
+    QElapsedTimer placingClock_;  ///< started when the saved geometry is put back
 };
 
 }  // namespace qnav
