@@ -100,10 +100,6 @@ std::optional<std::size_t> qSettleStep(const std::vector<double>& trailingRange,
     return 0;
 }
 
-std::optional<std::size_t> qSettleStep(const History& history, const SettleCriterion& criterion) {
-    return qSettleStep(trailingQRange(history, criterion.windowSteps), criterion);
-}
-
 double BackwardMoveSplit::ratePer100Before() const {
     return stepsBefore ? 100.0 * before / static_cast<double>(stepsBefore) : 0.0;
 }

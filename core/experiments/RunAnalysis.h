@@ -37,7 +37,6 @@ std::vector<double> trailingQRange(const std::vector<std::vector<double>>& qPerS
 /// last window is still above the threshold (or the run is shorter than one window).
 std::optional<std::size_t> qSettleStep(const std::vector<double>& trailingRange,
                                        const SettleCriterion& criterion);
-std::optional<std::size_t> qSettleStep(const History& history, const SettleCriterion& criterion);
 
 /// Protective backward moves in steps 1..splitStep and after it.
 struct BackwardMoveSplit {

@@ -12,8 +12,6 @@ namespace qnav::amigo {
 inline constexpr double kLengthFrontM = 0.160;  ///< body extends this far ahead of the centre
 inline constexpr double kLengthRearM = 0.170;   ///< ... and this far behind it (330 mm in all)
 inline constexpr double kWidthM = 0.279;
-inline constexpr double kMaxSpeedMmPerS = 1000.0;
-inline constexpr double kMaxTurnRateDegPerS = 300.0;
 inline constexpr double kSonarMaxRangeMm = 4335.0;
 inline constexpr double kSonarFieldOfViewDeg = 30.0;
 

@@ -42,7 +42,6 @@ class EditorTools : public QObject {
     void setSnapToGrid(bool on) { snapToGrid_ = on; }
     double coneRadiusM() const { return coneRadiusM_; }
     void setConeRadiusM(double radiusM) { coneRadiusM_ = radiusM; }
-    EditorOverlayItem* overlay() const { return overlay_; }
 
     /// The item under a world point, the nearest within a few pixels; nothing if none.
     std::optional<MazeItemRef> itemAt(const Vec2& pointM) const;
