@@ -14,8 +14,4 @@ std::string_view actionLetter(Action a) {
     return kActionLetters.name(a);
 }
 
-std::optional<Action> actionFromLetter(char letter) {
-    return kActionLetters.find(std::string_view(&letter, 1));
-}
-
 }  // namespace qnav

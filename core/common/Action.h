@@ -24,6 +24,5 @@ inline constexpr int actionIndex(Action a) {
 }
 /// "L", "R", "F" or "B".
 std::string_view actionLetter(Action a);
-std::optional<Action> actionFromLetter(char letter);
 
 }  // namespace qnav

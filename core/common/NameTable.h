@@ -1,7 +1,7 @@
 #pragma once
 // The one way an enumeration is named in files, on the command line and in the GUI: a fixed table
 // of (value, name) pairs, read both ways. Each enumeration defines its table once, next to its
-// nameOf/fromName functions, so a name cannot be spelt two ways.
+// name function, so a name cannot be spelt two ways.
 
 #include <array>
 #include <cstddef>

@@ -88,16 +88,8 @@ std::string_view policyName(PolicyKind k) {
     return kPolicyNames.name(k);
 }
 
-std::optional<PolicyKind> policyFromName(std::string_view name) {
-    return kPolicyNames.find(name);
-}
-
 std::string_view explorationName(ExplorationKind k) {
     return kExplorationNames.name(k);
-}
-
-std::optional<ExplorationKind> explorationFromName(std::string_view name) {
-    return kExplorationNames.find(name);
 }
 
 }  // namespace qnav

@@ -58,8 +58,6 @@ ActionProbabilities policyProbabilities(const PolicySettings& settings,
                                         double tau, const GroupedDistances* distances);
 
 std::string_view policyName(PolicyKind k);
-std::optional<PolicyKind> policyFromName(std::string_view name);
 std::string_view explorationName(ExplorationKind k);
-std::optional<ExplorationKind> explorationFromName(std::string_view name);
 
 }  // namespace qnav

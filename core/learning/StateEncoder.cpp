@@ -65,10 +65,6 @@ std::string_view encodingName(StateEncoding e) {
     return kEncodingNames.name(e);
 }
 
-std::optional<StateEncoding> encodingFromName(std::string_view name) {
-    return kEncodingNames.find(name);
-}
-
 StateEncoder::StateEncoder(StateEncoding encoding, double subHealthMm, double farMm)
     : encoding_(encoding), subHealthMm_(subHealthMm), farMm_(farMm) {}
 
@@ -114,18 +110,6 @@ std::string StateEncoder::label(int index) const {
         }
     }
     return {};
-}
-
-int StateEncoder::rankPart(int index) const {
-    switch (encoding_) {
-        case StateEncoding::Rank:
-            return index;
-        case StateEncoding::RankHealth:
-            return index % kRankStateCount;
-        case StateEncoding::Binned:
-            return -1;
-    }
-    return -1;
 }
 
 }  // namespace qnav

@@ -39,7 +39,6 @@ enum class StateEncoding { Rank, RankHealth, Binned };
 std::string stateVectorText(std::string_view encoderLabel);
 
 std::string_view encodingName(StateEncoding e);
-std::optional<StateEncoding> encodingFromName(std::string_view name);
 
 class StateEncoder {
   public:
@@ -49,8 +48,6 @@ class StateEncoder {
     int encode(const GroupedDistances& d) const;
     /// The label of state `index`: "132", "132h", "nmf".
     std::string label(int index) const;
-    /// The rank state (0..5) that a state of this encoding refines (binned states: -1).
-    int rankPart(int index) const;
 
   private:
     int level(double distanceMm) const;

@@ -14,10 +14,6 @@ std::string_view learnerName(LearnerKind k) {
     return kLearnerNames.name(k);
 }
 
-std::optional<LearnerKind> learnerFromName(std::string_view name) {
-    return kLearnerNames.find(name);
-}
-
 double bootstrapValue(LearnerKind kind, const QTable& q, int nextState, Action nextAction,
                       const ActionProbabilities& nextProbabilities) {
     switch (kind) {

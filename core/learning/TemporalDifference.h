@@ -15,7 +15,6 @@ namespace qnav {
 
 enum class LearnerKind { QLearning, Sarsa, ExpectedSarsa };
 std::string_view learnerName(LearnerKind k);
-std::optional<LearnerKind> learnerFromName(std::string_view name);
 
 /// The value of the next state that the target bootstraps on.
 /// `nextAction` is used by SARSA, `nextProbabilities` by Expected SARSA.
@@ -31,13 +30,6 @@ inline double temporalDifferenceTarget(double reward, double bootstrap, bool ter
 /// Q moved toward the target by the learning rate: (1 - eta) * q + eta * target.
 inline double movedTowardTarget(double q, double target, double eta) {
     return (1.0 - eta) * q + eta * target;
-}
-
-/// The whole update (1 - eta) * q + eta * (reward + beta * bootstrap), with the bootstrap dropped
-/// when terminated.
-inline double temporalDifferenceUpdate(double q, double reward, double bootstrap, bool terminated,
-                                       double eta, double beta) {
-    return movedTowardTarget(q, temporalDifferenceTarget(reward, bootstrap, terminated, beta), eta);
 }
 
 }  // namespace qnav

@@ -67,6 +67,33 @@ TEST(ParamRegistry, SettingValues) {
     EXPECT_EQ(p.tauMin, 0.0);
 }
 
+// A choice's name, as files and the GUI write it, reads back as the same value; another is refused.
+TEST(ParamRegistry, EveryChoiceIsReadBackByItsName) {
+    SimulationParams p;
+    for (auto k : {LearnerKind::QLearning, LearnerKind::Sarsa, LearnerKind::ExpectedSarsa}) {
+        EXPECT_EQ(testing::apply(p, setParameter(p, "learner", std::string(learnerName(k)))), "");
+        EXPECT_EQ(p.learner, k);
+    }
+    for (auto k : {PolicyKind::Learned, PolicyKind::Random, PolicyKind::LargestDistance}) {
+        EXPECT_EQ(testing::apply(p, setParameter(p, "policy", std::string(policyName(k)))), "");
+        EXPECT_EQ(p.policy, k);
+    }
+    for (auto k : {ExplorationKind::Boltzmann, ExplorationKind::EpsilonGreedy}) {
+        EXPECT_EQ(
+            testing::apply(p, setParameter(p, "exploration", std::string(explorationName(k)))), "");
+        EXPECT_EQ(p.exploration, k);
+    }
+    for (auto e : {StateEncoding::Rank, StateEncoding::RankHealth, StateEncoding::Binned}) {
+        EXPECT_EQ(testing::apply(p, setParameter(p, "encoding", std::string(encodingName(e)))), "");
+        EXPECT_EQ(p.encoding, e);
+    }
+    const SimulationParams before = p;
+    EXPECT_NE(testing::apply(p, setParameter(p, "policy", "greedy")), "");
+    EXPECT_NE(testing::apply(p, setParameter(p, "exploration", "softmax")), "");
+    EXPECT_NE(testing::apply(p, setParameter(p, "encoding", "ranks")), "");
+    EXPECT_EQ(p, before);
+}
+
 TEST(ParamRegistry, BadValuesAreRefusedAndNameTheKey) {
     const struct {
         const char* key;

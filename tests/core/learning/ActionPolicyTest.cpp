@@ -173,17 +173,11 @@ TEST(ActionPolicy, DrawFollowsTheProbabilities) {
     EXPECT_EQ(a.next(), b.next());
 }
 
-TEST(ActionPolicy, NamesRoundTrip) {
-    for (auto k : {PolicyKind::Learned, PolicyKind::Random, PolicyKind::LargestDistance})
-        EXPECT_EQ(policyFromName(policyName(k)), k);
-    for (auto k : {ExplorationKind::Boltzmann, ExplorationKind::EpsilonGreedy})
-        EXPECT_EQ(explorationFromName(explorationName(k)), k);
-    EXPECT_FALSE(policyFromName("greedy").has_value());
-    EXPECT_FALSE(explorationFromName("softmax").has_value());
+TEST(ActionPolicy, Names) {
+    EXPECT_EQ(policyName(PolicyKind::LargestDistance), "largest_distance");
+    EXPECT_EQ(explorationName(ExplorationKind::EpsilonGreedy), "epsilon_greedy");
     EXPECT_EQ(actionLetter(Action::Left), "L");
     EXPECT_EQ(actionLetter(Action::Backward), "B");
-    EXPECT_EQ(actionFromLetter('F'), Action::Forward);
-    EXPECT_FALSE(actionFromLetter('X').has_value());
     EXPECT_EQ(actionIndex(Action::Backward), 3);
 }
 

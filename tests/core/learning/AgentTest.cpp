@@ -54,8 +54,10 @@ TEST(Agent, LearnsWithTheTemporalDifferenceRule) {
     EXPECT_EQ(learning.qBefore, 0.0);
     EXPECT_EQ(learning.bootstrap, 0.0);  // the zero table's row maximum
     EXPECT_EQ(learning.target, learning.reward);
-    EXPECT_EQ(learning.qAfter, temporalDifferenceUpdate(0.0, learning.reward, 0.0, false,
-                                                        settings.eta, settings.beta));
+    EXPECT_EQ(
+        learning.qAfter,
+        movedTowardTarget(0.0, temporalDifferenceTarget(learning.reward, 0.0, false, settings.beta),
+                          settings.eta));
     EXPECT_EQ(agent.qTable().value(decision.state, decision.action), learning.qAfter);
     EXPECT_DOUBLE_EQ(agent.tau(), 0.81);
     EXPECT_EQ(agent.state(), learning.nextState);

@@ -91,10 +91,8 @@ TEST(StateEncoder, LabelsParse) {
 TEST(StateEncoder, RankEncoding) {
     const StateEncoder encoder(StateEncoding::Rank, 300.0, 1000.0);
     EXPECT_EQ(encoder.stateCount(), 6);
-    for (int i = 0; i < 6; ++i) {
+    for (int i = 0; i < 6; ++i)
         EXPECT_EQ(encoder.label(i), kRankStateLabels[static_cast<std::size_t>(i)]);
-        EXPECT_EQ(encoder.rankPart(i), i);
-    }
     // Health does not matter to the rank encoding.
     EXPECT_EQ(encoder.encode({100, 200, 300}), encoder.encode({1000, 2000, 3000}));
 }
@@ -111,7 +109,6 @@ TEST(StateEncoder, RankHealthEncoding) {
     const int sick = encoder.encode({299, 750, 600});
     EXPECT_EQ(sick, 7);
     EXPECT_EQ(encoder.label(sick), "132s");
-    EXPECT_EQ(encoder.rankPart(sick), 1);
     EXPECT_EQ(encoder.label(encoder.encode({900, 800, 250})), "321s");
     std::set<std::string> labels;
     for (int i = 0; i < 12; ++i)
@@ -131,7 +128,6 @@ TEST(StateEncoder, BinnedEncoding) {
     EXPECT_EQ(encoder.encode({100, 100, 100}), 0);
     EXPECT_EQ(encoder.encode({2000, 2000, 2000}), 26);
     EXPECT_EQ(encoder.encode({100, 500, 2000}), 0 * 9 + 1 * 3 + 2);
-    EXPECT_EQ(encoder.rankPart(5), -1);
     std::set<std::string> labels;
     for (int i = 0; i < 27; ++i)
         labels.insert(encoder.label(i));
@@ -142,12 +138,9 @@ TEST(StateEncoder, BinnedEncoding) {
 }
 
 TEST(StateEncoder, EncodingNames) {
-    for (auto e : {StateEncoding::Rank, StateEncoding::RankHealth, StateEncoding::Binned})
-        EXPECT_EQ(encodingFromName(encodingName(e)), e);
     EXPECT_EQ(encodingName(StateEncoding::Rank), "rank");
     EXPECT_EQ(encodingName(StateEncoding::RankHealth), "rank_health");
     EXPECT_EQ(encodingName(StateEncoding::Binned), "binned");
-    EXPECT_FALSE(encodingFromName("ranks").has_value());
 }
 
 TEST(StateEncoder, VectorTextIsHowThePaperWritesStates) {

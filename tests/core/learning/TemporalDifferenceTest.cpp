@@ -6,33 +6,38 @@
 namespace qnav {
 namespace {
 
+/// The update as the agent makes it: the target, then Q moved toward it.
+double updated(double q, double reward, double bootstrap, bool terminated, double eta,
+               double beta) {
+    return movedTowardTarget(q, temporalDifferenceTarget(reward, bootstrap, terminated, beta), eta);
+}
+
 TEST(TemporalDifference, WorkedExample) {
     // Q = 1.2, r = 5, max Q(s') = 2.1, eta = 0.5, beta = 0.8:
     // 0.5 * 1.2 + 0.5 * (5 + 0.8 * 2.1) = 0.6 + 0.5 * 6.68 = 3.94.
-    EXPECT_NEAR(temporalDifferenceUpdate(1.2, 5.0, 2.1, false, 0.5, 0.8), 3.94, 1e-12);
+    EXPECT_NEAR(updated(1.2, 5.0, 2.1, false, 0.5, 0.8), 3.94, 1e-12);
     // Terminated: no bootstrap, 0.6 + 0.5 * 5 = 3.1.
-    EXPECT_NEAR(temporalDifferenceUpdate(1.2, 5.0, 2.1, true, 0.5, 0.8), 3.1, 1e-12);
+    EXPECT_NEAR(updated(1.2, 5.0, 2.1, true, 0.5, 0.8), 3.1, 1e-12);
 }
 
 TEST(TemporalDifference, MoreExamples) {
     // eta = 1 replaces the value by the target.
-    EXPECT_DOUBLE_EQ(temporalDifferenceUpdate(7.0, -3.0, 2.0, false, 1.0, 0.5), -2.0);
+    EXPECT_DOUBLE_EQ(updated(7.0, -3.0, 2.0, false, 1.0, 0.5), -2.0);
     // beta = 0 ignores the future.
-    EXPECT_DOUBLE_EQ(temporalDifferenceUpdate(1.0, 1.0, 100.0, false, 0.5, 0.0), 1.0);
+    EXPECT_DOUBLE_EQ(updated(1.0, 1.0, 100.0, false, 0.5, 0.0), 1.0);
     // From a zero table with the defaults eta 0.5, beta 0.2.
-    EXPECT_DOUBLE_EQ(temporalDifferenceUpdate(0.0, 5.0, 0.0, false, 0.5, 0.2), 2.5);
-    EXPECT_DOUBLE_EQ(temporalDifferenceUpdate(2.5, 5.0, 2.5, false, 0.5, 0.2), 1.25 + 0.5 * 5.5);
+    EXPECT_DOUBLE_EQ(updated(0.0, 5.0, 0.0, false, 0.5, 0.2), 2.5);
+    EXPECT_DOUBLE_EQ(updated(2.5, 5.0, 2.5, false, 0.5, 0.2), 1.25 + 0.5 * 5.5);
     // The same arithmetic, in the same order, as a replay would do.
     const double q = 0.37, r = -1.0, b = 1.9, eta = 0.5, beta = 0.2;
-    EXPECT_EQ(temporalDifferenceUpdate(q, r, b, false, eta, beta),
-              (1.0 - eta) * q + eta * (r + beta * b));
+    EXPECT_EQ(updated(q, r, b, false, eta, beta), (1.0 - eta) * q + eta * (r + beta * b));
 }
 
 TEST(TemporalDifference, RepeatedUpdatesConvergeToTheFixedPoint) {
     // Staying in one state with reward r: Q -> r / (1 - beta).
     double q = 0.0;
     for (int i = 0; i < 200; ++i)
-        q = temporalDifferenceUpdate(q, 5.0, q, false, 0.5, 0.2);
+        q = updated(q, 5.0, q, false, 0.5, 0.2);
     EXPECT_NEAR(q, 5.0 / 0.8, 1e-9);
 }
 
@@ -76,10 +81,7 @@ TEST(TemporalDifference, QTableBasics) {
 }
 
 TEST(TemporalDifference, LearnerNames) {
-    for (auto k : {LearnerKind::QLearning, LearnerKind::Sarsa, LearnerKind::ExpectedSarsa})
-        EXPECT_EQ(learnerFromName(learnerName(k)), k);
     EXPECT_EQ(learnerName(LearnerKind::QLearning), "q_learning");
-    EXPECT_FALSE(learnerFromName("td").has_value());
 }
 
 }  // namespace

@@ -219,7 +219,8 @@ TEST(Simulation, NonTerminalStepBootstraps) {
     EXPECT_FALSE(detail.terminated);
     EXPECT_FALSE(r.has(StepRecord::kEscaped));
     EXPECT_EQ(detail.bootstrap, 10.0);  // max Q(s') before the update
-    EXPECT_EQ(r.qAfter, temporalDifferenceUpdate(10.0, r.reward, 10.0, false, 0.5, 0.2));
+    EXPECT_EQ(r.qAfter,
+              movedTowardTarget(10.0, temporalDifferenceTarget(r.reward, 10.0, false, 0.2), 0.5));
     EXPECT_EQ(r.qAfter, 0.5 * 10.0 + 0.5 * (r.reward + 0.2 * 10.0));
     EXPECT_TRUE(simulation.episodeRunning());
 }
@@ -239,8 +240,9 @@ TEST(Simulation, TruncatedStepStillBootstraps) {
     EXPECT_FALSE(r.has(StepRecord::kEscaped));
     EXPECT_EQ(detail.bootstrap, before.rowMax(r.nextState));
     EXPECT_NE(detail.bootstrap, 0.0);
-    EXPECT_EQ(r.qAfter, temporalDifferenceUpdate(before.value(r.state, r.action), r.reward,
-                                                 detail.bootstrap, false, 0.5, 0.2));
+    EXPECT_EQ(r.qAfter, movedTowardTarget(
+                            before.value(r.state, r.action),
+                            temporalDifferenceTarget(r.reward, detail.bootstrap, false, 0.2), 0.5));
     EXPECT_FALSE(simulation.episodeRunning());
     EXPECT_FALSE(simulation.history().episodes()[0].escaped);
     EXPECT_TRUE(simulation.history().episodes()[0].finished);
