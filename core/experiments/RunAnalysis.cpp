@@ -183,16 +183,6 @@ double turnAlternationFraction(const History& history, std::size_t fromStep, std
     return pairs ? static_cast<double>(alternations) / static_cast<double>(pairs) : 0.0;
 }
 
-double turnFraction(const History& history) {
-    const auto& steps = history.steps();
-    if (steps.empty())
-        return 0.0;
-    const auto turns = std::count_if(steps.begin(), steps.end(), [](const StepRecord& s) {
-        return s.action == Action::Left || s.action == Action::Right;
-    });
-    return static_cast<double>(turns) / static_cast<double>(steps.size());
-}
-
 EscapeSummary escapeSummary(const History& history) {
     EscapeSummary summary;
     summary.episodes = static_cast<int>(history.episodes().size());

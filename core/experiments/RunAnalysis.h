@@ -67,8 +67,6 @@ std::size_t greedyPolicySettleStep(const std::vector<std::vector<double>>& qFrom
 /// one swinging L, R, L, R in place near 1. 0 when there is no such pair.
 double turnAlternationFraction(const History& history, std::size_t fromStep = 1,
                                std::size_t toStep = static_cast<std::size_t>(-1));
-/// Turning in place: the fraction of steps that are L or R.
-double turnFraction(const History& history);
 
 /// When the run's episodes ended.
 struct EscapeSummary {

@@ -55,9 +55,4 @@ Quartiles quartiles(std::vector<double> values) {
     return q;
 }
 
-double quantile(std::vector<double> values, double p) {
-    std::sort(values.begin(), values.end());
-    return sortedQuantile(values, p);
-}
-
 }  // namespace qnav

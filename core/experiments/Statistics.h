@@ -33,7 +33,5 @@ struct Quartiles {
     double mean = 0.0;
 };
 Quartiles quartiles(std::vector<double> values);
-/// The p-quantile (0 <= p <= 1) of the type-7 rule above; 0 for no values.
-double quantile(std::vector<double> values, double p);
 
 }  // namespace qnav

@@ -15,6 +15,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <atomic>
 #include <map>
 #include <mutex>
@@ -52,6 +53,17 @@ struct RunNumbers {
     BackwardMoveSplit split;
     bool twoStepLoop = false;
 };
+
+/// Turning in place: the fraction of the run's steps that are L or R.
+double turnFraction(const History& history) {
+    const auto& steps = history.steps();
+    if (steps.empty())
+        return 0.0;
+    const auto turns = std::count_if(steps.begin(), steps.end(), [](const StepRecord& s) {
+        return s.action == Action::Left || s.action == Action::Right;
+    });
+    return static_cast<double>(turns) / static_cast<double>(steps.size());
+}
 
 RunNumbers runNumbers(const Maze& maze, SimulationParams params, std::uint64_t seed) {
     params.seed = seed;

@@ -86,7 +86,6 @@ TEST(TurnAlternationFraction, CountsLRAndRLPairsWithinEpisodes) {
     EXPECT_DOUBLE_EQ(turnAlternationFraction(historyOf({Left, Right, Left, Forward}, {0, 2})), 0.5);
     // Steps 3..4 only: the pairs ending at steps 3 and 4 (R L and L F).
     EXPECT_DOUBLE_EQ(turnAlternationFraction(historyOf({Left, Right, Left, Forward}), 3, 4), 0.5);
-    EXPECT_DOUBLE_EQ(turnFraction(historyOf({Left, Right, Forward, Backward})), 0.5);
 }
 
 TEST(RunAnalysis, HistoryFormsEqualTheTableFormsOnARealRun) {

@@ -53,7 +53,7 @@ TEST(Quartiles, InterpolateLikeRAndNumPy) {
     EXPECT_DOUBLE_EQ(odd.lower, 2);
     EXPECT_DOUBLE_EQ(odd.median, 3);
     EXPECT_DOUBLE_EQ(odd.upper, 5);
-    EXPECT_DOUBLE_EQ(quantile({7, 1, 3}, 1.0), 7);
+    EXPECT_DOUBLE_EQ(odd.maximum, 7);
 }
 
 TEST(Quartiles, OfNothingAndOfOneValue) {
@@ -66,10 +66,10 @@ TEST(Quartiles, OfNothingAndOfOneValue) {
 }
 
 TEST(Statistics, TheMedianIsTheHalfQuantile) {
-    EXPECT_EQ(quantile({}, 0.5), 0.0);
-    EXPECT_EQ(quantile({3.0}, 0.5), 3.0);
-    EXPECT_EQ(quantile({5.0, 1.0, 3.0}, 0.5), 3.0);
-    EXPECT_EQ(quantile({4.0, 1.0, 3.0, 2.0}, 0.5), 2.5);  // the mean of the middle two
+    EXPECT_EQ(quartiles({}).median, 0.0);
+    EXPECT_EQ(quartiles({3.0}).median, 3.0);
+    EXPECT_EQ(quartiles({5.0, 1.0, 3.0}).median, 3.0);
+    EXPECT_EQ(quartiles({4.0, 1.0, 3.0, 2.0}).median, 2.5);  // the mean of the middle two
 }
 
 }  // namespace
