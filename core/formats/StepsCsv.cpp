@@ -106,10 +106,4 @@ void runReleasingSteps(Simulation& simulation) {
     }
 }
 
-std::string stepsCsv(const History& history, const StateEncoder& encoder) {
-    std::ostringstream out;
-    writeStepsCsv(out, history, encoder);
-    return out.str();
-}
-
 }  // namespace qnav

@@ -17,8 +17,6 @@
 namespace qnav {
 
 std::string stepsCsvHeader(const StateEncoder& encoder);
-/// The whole history as steps.csv text.
-std::string stepsCsv(const History& history, const StateEncoder& encoder);
 /// Streams the history to `out` in chunks (for large histories).
 void writeStepsCsv(std::ostream& out, const History& history, const StateEncoder& encoder);
 

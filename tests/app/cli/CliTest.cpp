@@ -4,10 +4,11 @@
 
 #include "core/common/Rng.h"
 #include "core/formats/QTableFiles.h"
-#include "core/formats/StepsCsv.h"
 #include "core/maze/MazeImporters.h"
 #include "core/maze/MazeJson.h"
 #include "core/runner/Simulation.h"
+
+#include "tests/support/StepsCsvText.h"
 
 #include <gtest/gtest.h>
 
@@ -108,7 +109,7 @@ TEST_F(CliTest, RunWritesStepsQtableAndSummary) {
     params.maxSteps = 300;
     Simulation simulation(*loadMazeFile(kSpiral).value, params);
     simulation.runAll();
-    EXPECT_EQ(steps, stepsCsv(simulation.history(), simulation.encoder()));
+    EXPECT_EQ(steps, testing::stepsCsvOf(simulation));
     EXPECT_EQ(qtable, qTableCsv(simulation.qTable(), simulation.encoder()));
     EXPECT_EQ(summary.at("backward_moves")[0], simulation.history().episodes()[0].backwardMoves);
 }

@@ -8,6 +8,8 @@
 #include "core/maze/MazeJson.h"
 #include "core/runner/Simulation.h"
 
+#include "tests/support/StepsCsvText.h"
+
 #include <gtest/gtest.h>
 
 #include <cstdint>
@@ -50,7 +52,7 @@ TEST(GoldenStepsCsv, TheSpiralWithSeed7Gives300PinnedRows) {
     params.maxSteps = 300;
     Simulation simulation(*loaded.value, params);
     simulation.runAll();
-    const std::string csv = stepsCsv(simulation.history(), simulation.encoder());
+    const std::string csv = testing::stepsCsvOf(simulation);
     EXPECT_EQ(csv.size(), 95705u);
     EXPECT_EQ(hex(fnv1a64(csv)), hex(kSpiralSeed7Steps300))
         << "steps.csv changed: if on purpose, pin the new hash (see the top of this file)";
@@ -66,7 +68,7 @@ TEST(GoldenStepsCsv, WritingWhileRunningGivesTheSameBytesInBoundedMemory) {
     params.episodes = 600;  // about 160,000 steps: several streamed stretches
     Simulation whole(*loaded.value, params);
     whole.runAll();
-    const std::string expected = stepsCsv(whole.history(), whole.encoder());
+    const std::string expected = testing::stepsCsvOf(whole);
     ASSERT_GT(whole.history().size(), 2 * kStreamedStepsAtOnce);
 
     Simulation streamed(*loaded.value, params);

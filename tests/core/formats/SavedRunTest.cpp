@@ -5,9 +5,9 @@
 // malformed, is refused with its place.
 #include "core/formats/ExperimentFile.h"
 #include "core/formats/SavedRun.h"
-#include "core/formats/StepsCsv.h"
 #include "core/runner/Simulation.h"
 
+#include "tests/support/StepsCsvText.h"
 #include "tests/support/TestMazes.h"
 
 #include <gtest/gtest.h>
@@ -57,10 +57,6 @@ void runTo(Simulation& sim, std::size_t until) {
     feedLessonInputs(sim);
 }
 
-std::string csvOf(const Simulation& sim) {
-    return stepsCsv(sim.history(), sim.encoder());
-}
-
 }  // namespace
 
 TEST(SavedRun, OpeningAndGoingOnGivesTheStepsOfNeverHavingSaved) {
@@ -83,14 +79,16 @@ TEST(SavedRun, OpeningAndGoingOnGivesTheStepsOfNeverHavingSaved) {
     ASSERT_TRUE(opened.ok()) << opened.errorText();
     Simulation& sim = **opened;
     EXPECT_EQ(sim.stepIndex(), 4321u);
-    EXPECT_EQ(csvOf(sim), csvOf(saving)) << "the history up to the save comes back";
+    EXPECT_EQ(testing::stepsCsvOf(sim), testing::stepsCsvOf(saving))
+        << "the history up to the save comes back";
     EXPECT_EQ(sim.history().episodes().size(), saving.history().episodes().size());
     EXPECT_EQ(sim.robotPose().positionM, saving.robotPose().positionM);
     EXPECT_EQ(sim.params(), saving.params());
     EXPECT_EQ(sim.journal().checkpoints.size(), saving.journal().checkpoints.size());
 
     runTo(sim, 9000);
-    EXPECT_TRUE(csvOf(sim) == csvOf(straight)) << "going on after opening is the straight run";
+    EXPECT_TRUE(testing::stepsCsvOf(sim) == testing::stepsCsvOf(straight))
+        << "going on after opening is the straight run";
     EXPECT_EQ(sim.qTable().values(), straight.qTable().values());
     EXPECT_EQ(sim.tau(), straight.tau());
 }
@@ -131,11 +129,11 @@ TEST(SavedRun, EpisodesBegunOneAfterAnotherAddNoInputAndReplayTheSame) {
     ASSERT_EQ(run.journal().inputs.size(), 4u);
     EXPECT_EQ(run.journal().inputs[0].kind, RunInput::Kind::RestartEpisode);
     EXPECT_EQ(run.journal().inputs[1].kind, RunInput::Kind::Params);
-    EXPECT_EQ(csvOf(run), csvOf(restarting));
+    EXPECT_EQ(testing::stepsCsvOf(run), testing::stepsCsvOf(restarting));
     ASSERT_EQ(run.journal().checkpoints.size(), restarting.journal().checkpoints.size());
     auto opened = recreateRun(maze, savedRunOf(run));
     ASSERT_TRUE(opened.ok()) << opened.errorText();
-    EXPECT_EQ(csvOf(**opened), csvOf(run));
+    EXPECT_EQ(testing::stepsCsvOf(**opened), testing::stepsCsvOf(run));
     EXPECT_EQ((*opened)->journal().inputs, run.journal().inputs);
     for (std::size_t k = 0; k < run.journal().checkpoints.size(); ++k)
         EXPECT_EQ((*opened)->journal().checkpoints[k].inputs, run.journal().checkpoints[k].inputs)
@@ -205,7 +203,7 @@ TEST(SavedRun, TheRecreatedHistoryIsPreparedBeforeItsFirstStep) {
     // (plus the episodes' records and the starting tables).
     EXPECT_GT(saving.history().memoryBytes(), 2 * kResidentBytes);
     EXPECT_LT((*opened)->history().memoryBytes(), kResidentBytes + (kResidentBytes / 2));
-    EXPECT_EQ(csvOf(**opened), csvOf(saving));
+    EXPECT_EQ(testing::stepsCsvOf(**opened), testing::stepsCsvOf(saving));
 }
 
 TEST(SavedRun, ARunLongerThanItsPreparedStoreLetsItsOldestStepsGoAndReadsThemExactly) {
@@ -228,7 +226,7 @@ TEST(SavedRun, ARunLongerThanItsPreparedStoreLetsItsOldestStepsGoAndReadsThemExa
     const History& history = (*opened)->history();
     EXPECT_FALSE(history.storeFull());
     EXPECT_GT(history.stepsLetGo(), 20'000u);
-    EXPECT_EQ(csvOf(**opened), csvOf(saving));
+    EXPECT_EQ(testing::stepsCsvOf(**opened), testing::stepsCsvOf(saving));
     // And it runs on as the saved run does.
     for (int i = 0; i < 300; ++i)
         ASSERT_EQ((*opened)->step().xM, saving.step().xM) << "step " << i;

@@ -2,9 +2,10 @@
 // the numbers logged before it. The CSV holds shortest round-trip numbers, so where the same
 // double arithmetic is repeated in the same order the comparison is exact.
 #include "core/formats/QTableFiles.h"
-#include "core/formats/StepsCsv.h"
 #include "core/maze/MazeJson.h"
 #include "core/runner/Simulation.h"
+
+#include "tests/support/StepsCsvText.h"
 
 #include <gtest/gtest.h>
 
@@ -95,7 +96,7 @@ class ReplayTest : public ::testing::Test {
         params_.maxSteps = 300;
         Simulation simulation(*maze.value, params_);
         simulation.runAll();
-        csv_ = stepsCsv(simulation.history(), simulation.encoder());
+        csv_ = testing::stepsCsvOf(simulation);
         std::istringstream in(csv_);
         std::string line;
         std::getline(in, line);

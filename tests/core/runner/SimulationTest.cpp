@@ -3,10 +3,10 @@
 #include "core/runner/QTableCursor.h"
 #include "core/runner/Simulation.h"
 
-#include "core/formats/StepsCsv.h"
 #include "core/maze/MazeJson.h"
 #include "core/maze/MazeValidator.h"
 
+#include "tests/support/StepsCsvText.h"
 #include "tests/support/TestMazes.h"
 
 #include <gtest/gtest.h>
@@ -364,10 +364,6 @@ TEST(Simulation, BaselinePoliciesDoNotLearn) {
     }
 }
 
-std::string csvOf(const Simulation& simulation) {
-    return stepsCsv(simulation.history(), simulation.encoder());
-}
-
 TEST(Simulation, SameSeedGivesIdenticalStepsCsv) {
     SimulationParams params;
     params.seed = 7;
@@ -375,24 +371,24 @@ TEST(Simulation, SameSeedGivesIdenticalStepsCsv) {
     Simulation a(spiral(), params), b(spiral(), params);
     a.runAll();
     b.runAll();
-    const std::string csv = csvOf(a);
-    EXPECT_EQ(csv, csvOf(b));
+    const std::string csv = testing::stepsCsvOf(a);
+    EXPECT_EQ(csv, testing::stepsCsvOf(b));
     EXPECT_GT(csv.size(), 300u * 100u);
 
     params.seed = 8;
     Simulation c(spiral(), params);
     c.runAll();
-    EXPECT_NE(csvOf(c), csv);
+    EXPECT_NE(testing::stepsCsvOf(c), csv);
 
     // Resetting replays the same run; so does drawing the rear sonars.
     a.resetLearning();
     a.runAll();
-    EXPECT_EQ(csvOf(a), csv);
+    EXPECT_EQ(testing::stepsCsvOf(a), csv);
     params.seed = 7;
     Simulation rear(spiral(), params);
     rear.setScanRear(true);
     rear.runAll();
-    EXPECT_EQ(csvOf(rear), csv);
+    EXPECT_EQ(testing::stepsCsvOf(rear), csv);
     EXPECT_TRUE(rear.currentScan().rearScanned);
 }
 
@@ -404,7 +400,7 @@ TEST(Simulation, SubstepCallbackDoesNotChangeTheRun) {
     long calls = 0;
     while (!watched.allEpisodesDone())
         watched.step([&](const Pose2&) { ++calls; });
-    EXPECT_EQ(csvOf(quiet), csvOf(watched));
+    EXPECT_EQ(testing::stepsCsvOf(quiet), testing::stepsCsvOf(watched));
     EXPECT_GT(calls, 100 * 5);
     EXPECT_GT(watched.physicsCounters().worldSteps, 0u);
     EXPECT_GT(watched.physicsCounters().rayCasts, 0u);
