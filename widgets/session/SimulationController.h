@@ -70,7 +70,6 @@ class SimulationController : public QObject {
     const SimulationParams& params() const { return params_; }
     /// The edited keys of `timing` that the run does not use yet (registry order).
     std::vector<const ParamSpec*> pendingKeys(ParamTiming timing) const;
-    bool resetPending() const { return !pendingKeys(ParamTiming::AfterReset).empty(); }
     Simulation& simulation() { return *simulation_; }
     const Simulation& simulation() const { return *simulation_; }
 

@@ -35,10 +35,10 @@ class ParameterEditingTest : public QObject {
         // The encoding acts only after a reset: it waits, and the reset clears it.
         qobject_cast<QComboBox*>(p.parameters.editorFor("encoding"))->setCurrentText("binned");
         QCOMPARE(p.controller.params().encoding, StateEncoding::Binned);
-        QVERIFY(p.controller.resetPending());
+        QVERIFY(!p.controller.pendingKeys(ParamTiming::AfterReset).empty());
         QVERIFY(p.parameters.pendingText().contains("State encoding: after Reset learning."));
         p.controller.resetLearning();
-        QVERIFY(!p.controller.resetPending());
+        QVERIFY(p.controller.pendingKeys(ParamTiming::AfterReset).empty());
         QVERIFY(p.parameters.pendingText().isEmpty());
         QCOMPARE(p.controller.simulation().params().encoding, StateEncoding::Binned);
     }

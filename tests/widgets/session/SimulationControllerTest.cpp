@@ -157,13 +157,13 @@ class SimulationControllerTest : public QObject {
         SimulationParams p = c.params();
         p.eta = 0.3;  // acts at once
         c.setParams(p);
-        QVERIFY(!c.resetPending());
+        QVERIFY(c.pendingKeys(ParamTiming::AfterReset).empty());
         QCOMPARE(c.simulation().params().eta, 0.3);
         p.seed = 99;  // needs a reset
         c.setParams(p);
-        QVERIFY(c.resetPending());
+        QVERIFY(!c.pendingKeys(ParamTiming::AfterReset).empty());
         c.resetLearning();
-        QVERIFY(!c.resetPending());
+        QVERIFY(c.pendingKeys(ParamTiming::AfterReset).empty());
         QCOMPARE(c.simulation().params().seed, std::uint64_t(99));
     }
 
