@@ -1,8 +1,8 @@
 // The two shortcuts past Box2D's world change nothing: a move that cannot touch
 // anything is integrated without a world step, and sonar rays ask the static shapes on a grid
 // instead of the world's tree. Each is run here beside the plain Box2D path on every bundled maze,
-// decision by decision, and must give the same poses, collisions and ranges to the bit (the issue
-// asks 1e-6 m and 1e-6 rad; the paths do not differ at all).
+// decision by decision, and must give the same poses, collisions and ranges to the bit (a move on
+// its own must land within 1e-6 m and 1e-6 rad; the paths do not differ at all).
 #include "core/physics/PhysicsWorld.h"
 
 #include "core/common/Rng.h"
@@ -80,7 +80,7 @@ Totals compare(const Maze& maze, std::uint64_t seed, int moves) {
 }
 
 /// With the default settings the shortcuts change no bit of a whole run on the bundled mazes
-/// (which is why steps.csv kept its bytes): a stronger check than the issue's.
+/// (which is why steps.csv kept its bytes): a stronger check than the move-by-move one below.
 TEST(FastPathEquivalence, EveryBundledMazeGivesTheSameMovesAndRanges) {
     int moves = 0, collisions = 0;
     std::uint64_t clearSubsteps = 0;
@@ -101,7 +101,8 @@ TEST(FastPathEquivalence, EveryBundledMazeGivesTheSameMovesAndRanges) {
 /// Move by move from the same pose (the plain world is put where the fast one is before each
 /// move): every move the fast path takes lands where Box2D's sub-steps land, and Box2D finds no
 /// contact on it. Whole runs may part in the last bits once a later move touches a wall, since
-/// Box2D's contact order depends on how its broad phase was updated; this is what the issue asks.
+/// Box2D's contact order depends on how its broad phase was updated; so a move on its own must
+/// land within 1e-6 m and 1e-6 rad.
 void compareMoveByMove(const Maze& maze, const PhysicsSettings& settings, std::uint64_t seed,
                        int moves, int& fastMoves) {
     PhysicsSettings plainSettings = settings;
