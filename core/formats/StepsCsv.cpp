@@ -7,8 +7,6 @@
 
 #include <algorithm>
 
-#include <sstream>
-
 namespace qnav {
 
 std::string stepsCsvHeader(const StateEncoder& encoder) {
