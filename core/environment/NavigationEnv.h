@@ -60,7 +60,6 @@ class NavigationEnv {
     NavigationEnv& operator=(const NavigationEnv&) = delete;
 
     const Maze& maze() const { return maze_; }
-    const EnvironmentSettings& settings() const { return settings_; }
     /// New settings; see EnvironmentSettings for when each part acts.
     void setSettings(const EnvironmentSettings& settings);
 

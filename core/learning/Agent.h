@@ -91,7 +91,6 @@ class Agent {
     AgentLearning learn(const AgentDecision& decision, const GroupedDistances& next,
                         bool terminated, Rng& rng);
 
-    const AgentSettings& settings() const { return settings_; }
     const StateEncoder& encoder() const { return encoder_; }
     const QTable& qTable() const { return q_; }
     /// Replaces the Q-table; it must have the encoding's state count (else std::invalid_argument).

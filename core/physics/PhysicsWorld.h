@@ -66,7 +66,6 @@ class PhysicsWorld final : public RayCaster {
     PhysicsWorld(const PhysicsWorld&) = delete;
     PhysicsWorld& operator=(const PhysicsWorld&) = delete;
 
-    const PhysicsSettings& settings() const { return settings_; }
     double stepSeconds() const { return 1.0 / settings_.stepHz; }
 
     /// The robot's pose now (Box2D keeps it in single precision).

@@ -145,7 +145,6 @@ class Simulation {
     /// The agent's distance rules for the current observation (the next decision's).
     ObservationZones currentZones() const { return agent_.zonesOf(env_.observation().distances); }
     Pose2 robotPose() const { return env_.robotPose(); }
-    double episodeTimeS() const { return env_.episodeTimeS(); }
     /// Box2D work done so far (world steps, ray casts), for benchmarks.
     PhysicsCounters physicsCounters() const { return env_.physicsCounters(); }
     /// Scan the rear units too (for drawing; does not change the random sequence).
