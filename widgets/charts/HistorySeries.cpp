@@ -22,7 +22,6 @@ void HistorySeries::clear() {
     episodes_.clear();
     episodesFolded_ = 0;
     wholeRun_.reset();
-    ++revision_;
 }
 
 HistorySeries::StepSeries HistorySeries::takeStepSeries() {
@@ -58,7 +57,6 @@ void HistorySeries::clearStepWindow() {
     if (wholeRun_) {
         putStepSeries(std::move(*wholeRun_));
         wholeRun_.reset();
-        ++revision_;
         return;
     }
     restartKeepingStates();
@@ -71,7 +69,6 @@ void HistorySeries::restartKeepingStates() {
     tau_ = MinMaxDownsampler(maxBuckets_);
     reward_ = MinMaxDownsampler(maxBuckets_);
     q_.assign(static_cast<std::size_t>(stateCount_) * 3, MinMaxDownsampler(maxBuckets_));
-    ++revision_;
 }
 
 std::size_t HistorySeries::windowLast() const {
@@ -95,7 +92,6 @@ void HistorySeries::consume(const History& history, int stateCount) {
             processed_ = cursor_->stepsWalked();
         }
     }
-    bool changed = false;
     while (!(windowed_ && processed_ >= windowLast_) && cursor_->advance()) {
         const StepRecord& step = cursor_->step();
         const std::vector<double>& table = cursor_->table().values();
@@ -105,7 +101,6 @@ void HistorySeries::consume(const History& history, int stateCount) {
             actions_.append(actionIndex(step.action));
             tau_.append(step.tau);
             reward_.append(step.reward);
-            changed = true;
         }
         ++processed_;
     }
@@ -119,10 +114,7 @@ void HistorySeries::consume(const History& history, int stateCount) {
          ++episodesFolded_) {
         const EpisodeRecord& e = episodes[episodesFolded_];
         episodes_.append({e.episode, static_cast<int>(e.stepCount), e.escaped});
-        changed = true;
     }
-    if (changed)
-        ++revision_;
 }
 
 }  // namespace qnav

@@ -47,8 +47,6 @@ class HistorySeries {
     const MinMaxDownsampler& reward() const { return reward_; }
     /// The finished episodes' outcomes (the learning curve), folded in as they finish.
     const EpisodeOutcomes& episodes() const { return episodes_; }
-    /// Increments on every change, so views can skip redrawing when nothing changed.
-    std::uint64_t revision() const { return revision_; }
 
   private:
     /// The step-indexed series and where the history was read to for them.
@@ -71,7 +69,6 @@ class HistorySeries {
     MinMaxDownsampler actions_, tau_, reward_;
     EpisodeOutcomes episodes_;
     std::size_t episodesFolded_ = 0;  ///< the history's episodes folded into episodes_
-    std::uint64_t revision_ = 0;
     bool windowed_ = false;
     std::size_t windowFirst_ = 0, windowLast_ = 0;
     std::optional<StepSeries> wholeRun_;  ///< the whole run's series, while zoomed
