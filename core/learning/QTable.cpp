@@ -33,8 +33,4 @@ double QTable::rowMax(int state) const {
     return rowMaximum(row(state));
 }
 
-void QTable::clear() {
-    std::fill(values_.begin(), values_.end(), 0.0);
-}
-
 }  // namespace qnav

@@ -40,7 +40,6 @@ class QTable {
     double rowMax(int state) const;
     /// All values, row-major, for writers and the GUI.
     const std::vector<double>& values() const { return values_; }
-    void clear();
     bool operator==(const QTable&) const = default;
 
   private:

@@ -76,8 +76,6 @@ TEST(TemporalDifference, QTableBasics) {
     EXPECT_EQ(table.values()[4 * 3 + 1], 2.5);
     EXPECT_EQ(table.row(4)[1], 2.5);
     EXPECT_EQ(table.rowMax(4), 2.5);
-    table.clear();
-    EXPECT_EQ(table, QTable(12));
 }
 
 TEST(TemporalDifference, LearnerNames) {
