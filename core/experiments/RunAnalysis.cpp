@@ -100,10 +100,6 @@ std::optional<std::size_t> qSettleStep(const std::vector<double>& trailingRange,
     return 0;
 }
 
-std::optional<std::size_t> qSettleStep(const History& history, const SettleCriterion& criterion) {
-    return qSettleStep(trailingQRange(history, criterion.windowSteps), criterion);
-}
-
 double BackwardMoveSplit::ratePer100Before() const {
     return stepsBefore ? 100.0 * before / static_cast<double>(stepsBefore) : 0.0;
 }
@@ -185,16 +181,6 @@ double turnAlternationFraction(const History& history, std::size_t fromStep, std
                 ++alternations;
         }
     return pairs ? static_cast<double>(alternations) / static_cast<double>(pairs) : 0.0;
-}
-
-double turnFraction(const History& history) {
-    const auto& steps = history.steps();
-    if (steps.empty())
-        return 0.0;
-    const auto turns = std::count_if(steps.begin(), steps.end(), [](const StepRecord& s) {
-        return s.action == Action::Left || s.action == Action::Right;
-    });
-    return static_cast<double>(turns) / static_cast<double>(steps.size());
 }
 
 EscapeSummary escapeSummary(const History& history) {

@@ -7,8 +7,6 @@
 
 #include <algorithm>
 
-#include <sstream>
-
 namespace qnav {
 
 std::string stepsCsvHeader(const StateEncoder& encoder) {
@@ -104,12 +102,6 @@ void runReleasingSteps(Simulation& simulation) {
             kStreamedStepsAtOnce)
             simulation.releaseStepsBefore(simulation.history().size());
     }
-}
-
-std::string stepsCsv(const History& history, const StateEncoder& encoder) {
-    std::ostringstream out;
-    writeStepsCsv(out, history, encoder);
-    return out.str();
 }
 
 }  // namespace qnav

@@ -18,4 +18,10 @@ if(QNAV_BUILD_GUI)
   qnav_widget_test(test_app_gui_command_line SOURCES gui/GuiCommandLineTest.cpp LINKS Qt6::Gui)
   target_compile_definitions(test_app_gui_command_line PRIVATE QNAV_GUI_PATH="$<TARGET_FILE:qnav>")
   add_dependencies(test_app_gui_command_line qnav)
+  # The window started as a user starts it, on an X server of its own (Xvfb) and driven with
+  # xdotool: autosave, a killed process, the restore at the next start, the last maze again.
+  qnav_widget_test(test_app_gui_interactive_start SOURCES gui/GuiInteractiveStartTest.cpp)
+  target_compile_definitions(test_app_gui_interactive_start
+                             PRIVATE QNAV_GUI_PATH="$<TARGET_FILE:qnav>")
+  add_dependencies(test_app_gui_interactive_start qnav)
 endif()
