@@ -463,8 +463,8 @@ void MainWindow::moveEvent(QMoveEvent* event) {
     // Only a window manager's placing: it frames the window (no frame, no window manager: the
     // position is the program's own). A user's later move is theirs to make, off the screen or not.
     const bool framed = frameGeometry() != geometry();
-    if (framed && placingClock_.isValid() && placingClock_.elapsed() < kPlacingMs &&
-        isVisible() && !isFullScreen() && !isMaximized())
+    if (framed && placingClock_.isValid() && placingClock_.elapsed() < kPlacingMs && isVisible() &&
+        !isFullScreen() && !isMaximized())
         fitToScreen();
 }
 

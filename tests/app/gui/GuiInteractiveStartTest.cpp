@@ -176,7 +176,8 @@ qint64 stepsSavedIn(const QString& sessionFolder) {
     QFile file(QDir(sessionFolder).filePath("experiment.json"));
     if (!file.open(QIODevice::ReadOnly))
         return -1;
-    const QJsonObject run = QJsonDocument::fromJson(file.readAll()).object().value("run").toObject();
+    const QJsonObject run =
+        QJsonDocument::fromJson(file.readAll()).object().value("run").toObject();
     return run.contains("steps") ? run.value("steps").toInteger() : -1;
 }
 
