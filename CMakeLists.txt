@@ -100,6 +100,9 @@ set(QNAV_PACKAGE_RELEASE 1 CACHE STRING "Debian revision of the package")
 set(QNAV_RELEASE_DATE "2026-12-16")
 set(QNAV_RELEASE_DATE_RFC2822 "Wed, 16 Dec 2026 12:00:00 +0000")
 
+# Its functions come first: the widget tests' folder makes a carrier of its own (QtTest's
+# definitions name the folder).
+include(cmake/QNavPrecompiledHeaders.cmake)
 
 add_subdirectory(core)
 if(QNAV_BUILD_GUI)
@@ -122,5 +125,4 @@ if(QNAV_BUILD_BENCHMARKS)
   add_subdirectory(bench)
 endif()
 
-include(cmake/QNavPrecompiledHeaders.cmake)
 qnav_use_precompiled_headers()

@@ -36,6 +36,18 @@ function(qnav_pch_carrier name)
 endfunction()
 
 # qnav_reuse_pch(CARRIER TARGET...): TARGETs parse CARRIER's precompiled header.
+# The widget tests' carrier: <QtTest> brings the whole of QtCore's and QtTest's headers into each
+# test's file (2.4 s of 4 here). Qt's test module defines QT_TESTCASE_SOURCEDIR and _BUILDDIR as
+# the target's own folders, and GCC takes a precompiled header only where they are the same: so
+# the carrier is made in the folder of the tests that use it (tests/widgets), by a call there.
+function(qnav_qttest_pch_carrier)
+  if(QNAV_PRECOMPILED_HEADERS AND QNAV_BUILD_GUI)
+    qnav_pch_carrier(qnav_pch_qttest HEADERS ${QNAV_PCH_CORE_HEADERS} ${QNAV_PCH_QT_HEADERS}
+                     <QtTest> <QSignalSpy> LINKS nlohmann_json::nlohmann_json Eigen3::Eigen
+                     Qt6::Widgets Qt6::Test)
+  endif()
+endfunction()
+
 function(qnav_reuse_pch carrier)
   foreach(target IN LISTS ARGN)
     target_precompile_headers(${target} REUSE_FROM ${carrier})
@@ -154,7 +166,17 @@ function(qnav_use_precompiled_headers)
     endif()
     # Qt's definitions and -fPIC reach a target's sources only through usage requirements: a
     # program Qt comes to only at the link (qnav-cli, test_app_cli) compiles as plain core code.
-    if(qt STREQUAL "usage")
+    set(qttest FALSE)
+    if(TARGET qnav_pch_qttest AND links MATCHES "Qt6::Test")
+      get_target_property(test_folder qnav_pch_qttest SOURCE_DIR)
+      get_target_property(target_folder ${target} SOURCE_DIR)
+      if(test_folder STREQUAL target_folder)
+        set(qttest TRUE)
+      endif()
+    endif()
+    if(qt STREQUAL "usage" AND qttest)
+      set(carrier qnav_pch_qttest)
+    elseif(qt STREQUAL "usage")
       set(carrier qnav_pch_qt)
     elseif(gtest)
       set(carrier qnav_pch_gtest)

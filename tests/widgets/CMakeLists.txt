@@ -1,3 +1,4 @@
+qnav_qttest_pch_carrier()
 # One test executable per source file, in the folder of the class it tests, linking the narrowest
 # target that has it.
 qnav_widget_test(test_widgets_text_value_text SOURCES text/ValueTextTest.cpp
