@@ -230,7 +230,8 @@ std::vector<ParamSpec> buildSpecs() {
          QNAV_TRANSLATABLE(
              "Parameters",
              "State: rank (the paper's [left right front] ranks, 6 states), rank_health (12: rank "
-             "and health), binned (27: three absolute levels per direction)."),
+             "and health), binned (60: near/mid/far per direction, and the ranks where levels "
+             "tie)."),
          T::AfterReset},
         {StateEncoding::Rank, StateEncoding::RankHealth, StateEncoding::Binned}, encodingName,
         &P::encoding));

@@ -94,7 +94,8 @@ std::vector<Preset> buildPresets() {
          {{"encoding", "rank_health"}}},
         {"binned",
          QNAV_TRANSLATABLE("Presets", "Binned distances"),
-         QNAV_TRANSLATABLE("Presets", "27 states: near/mid/far per direction."),
+         QNAV_TRANSLATABLE(
+             "Presets", "60 states: near/mid/far per direction, and the ranks where levels tie."),
          {{"encoding", "binned"}}},
     };
 }

@@ -29,7 +29,52 @@ int rankStateIndex(const GroupedDistances& d) {
     return first * 2 + second;
 }
 
+namespace {
+
+constexpr std::array<char, 3> kLevelLetters{'n', 'm', 'f'};
+
+/// The binned states in order: each (levels, rank state) pair whose ranks keep the levels' order
+/// (a direction on a lower level is nearer, so it has the smaller rank). A level triple is
+/// 9 * left + 3 * right + front.
+struct BinnedStates {
+    std::array<std::array<int, kRankStateCount>, 27> index{};  ///< -1 where none
+    std::array<int, kBinnedStateCount> levels{};
+    std::array<int, kBinnedStateCount> rank{};
+    constexpr BinnedStates() {
+        int count = 0;
+        for (int triple = 0; triple < 27; ++triple) {
+            const std::array<int, 3> level{triple / 9, (triple / 3) % 3, triple % 3};
+            for (int r = 0; r < kRankStateCount; ++r) {
+                const std::string_view digits = kRankStateLabels[static_cast<std::size_t>(r)];
+                bool keepsOrder = true;
+                for (std::size_t i = 0; i < 3; ++i)
+                    for (std::size_t j = 0; j < 3; ++j)
+                        if (level[i] < level[j] && digits[i] > digits[j])
+                            keepsOrder = false;
+                index[static_cast<std::size_t>(triple)][static_cast<std::size_t>(r)] =
+                    keepsOrder ? count : -1;
+                if (keepsOrder) {
+                    levels[static_cast<std::size_t>(count)] = triple;
+                    rank[static_cast<std::size_t>(count)] = r;
+                    ++count;
+                }
+            }
+        }
+    }
+};
+constexpr BinnedStates kBinnedStates{};
+static_assert(kBinnedStates.levels[kBinnedStateCount - 1] == 26 &&
+                  kBinnedStates.rank[kBinnedStateCount - 1] == kRankStateCount - 1,
+              "6 triples of distinct levels, 18 with one tie (2 orders each), 3 all tied (6 each)");
+
+}  // namespace
+
 std::string stateVectorText(std::string_view label) {
+    const bool binned =
+        label.size() == 6 && std::string_view("nmf").find(label[0]) != std::string_view::npos;
+    if (binned)
+        return std::string{label[0], ' ', label[1], ' ', label[2], ' '} +
+               stateVectorText(label.substr(3));
     const bool rankDigits =
         label.size() >= 3 &&
         std::all_of(label.begin(), label.begin() + 3, [](char c) { return c >= '1' && c <= '3'; });
@@ -75,7 +120,7 @@ int StateEncoder::stateCount() const {
         case StateEncoding::RankHealth:
             return 2 * kRankStateCount;
         case StateEncoding::Binned:
-            return 27;
+            return kBinnedStateCount;
     }
     return kRankStateCount;
 }
@@ -91,7 +136,9 @@ int StateEncoder::encode(const GroupedDistances& d) const {
         case StateEncoding::RankHealth:
             return rankStateIndex(d) + (d.minimumMm() < subHealthMm_ ? kRankStateCount : 0);
         case StateEncoding::Binned:
-            return 9 * level(d.leftMm) + 3 * level(d.rightMm) + level(d.frontMm);
+            return kBinnedStates.index[static_cast<std::size_t>(
+                9 * level(d.leftMm) + 3 * level(d.rightMm) + level(d.frontMm))]
+                                      [static_cast<std::size_t>(rankStateIndex(d))];
     }
     return 0;
 }
@@ -105,8 +152,13 @@ std::string StateEncoder::label(int index) const {
                        kRankStateLabels[static_cast<std::size_t>(index % kRankStateCount)]) +
                    (index >= kRankStateCount ? "s" : "h");
         case StateEncoding::Binned: {
-            constexpr char levels[3] = {'n', 'm', 'f'};
-            return {levels[index / 9], levels[(index / 3) % 3], levels[index % 3]};
+            const int triple = kBinnedStates.levels[static_cast<std::size_t>(index)];
+            const auto letter = [](int level) {
+                return kLevelLetters[static_cast<std::size_t>(level)];
+            };
+            return std::string{letter(triple / 9), letter((triple / 3) % 3), letter(triple % 3)} +
+                   std::string(kRankStateLabels[static_cast<std::size_t>(
+                       kBinnedStates.rank[static_cast<std::size_t>(index)])]);
         }
     }
     return {};

@@ -237,10 +237,6 @@
         <translation>Zustandskodierung</translation>
     </message>
     <message>
-        <source>State: rank (the paper&apos;s [left right front] ranks, 6 states), rank_health (12: rank and health), binned (27: three absolute levels per direction).</source>
-        <translation>Zustand: rank (die Ränge [links rechts vorne] aus dem Paper, 6 Zustände), rank_health (12: Rang und Gesundheit), binned (27: drei absolute Stufen je Richtung).</translation>
-    </message>
-    <message>
         <source>Far distance (binned)</source>
         <translation>Fernabstand (binned)</translation>
     </message>
@@ -376,6 +372,10 @@
         <source>steps</source>
         <translation>Schritte</translation>
     </message>
+    <message>
+        <source>State: rank (the paper&apos;s [left right front] ranks, 6 states), rank_health (12: rank and health), binned (60: near/mid/far per direction, and the ranks where levels tie).</source>
+        <translation>Zustand: rank (die Ränge [links rechts vorne] aus dem Paper, 6 Zustände), rank_health (12: Rang und Gesundheit), binned (60: nah/mittel/fern je Richtung und die Ränge, wo Stufen gleich sind).</translation>
+    </message>
 </context>
 <context>
     <name>Presets</name>
@@ -480,8 +480,8 @@
         <translation>Abstände in Stufen</translation>
     </message>
     <message>
-        <source>27 states: near/mid/far per direction.</source>
-        <translation>27 Zustände: nah/mittel/fern je Richtung.</translation>
+        <source>60 states: near/mid/far per direction, and the ranks where levels tie.</source>
+        <translation>60 Zustände: nah/mittel/fern je Richtung und die Ränge, wo Stufen gleich sind.</translation>
     </message>
 </context>
 <context>
@@ -703,10 +703,6 @@
         <translation>&lt;b&gt;Gruppiert&lt;/b&gt;: links = min(s0, s1) = %1, rechts = min(s4, s5) = %2, vorne = min(s2, s3) = %3&lt;br&gt;</translation>
     </message>
     <message>
-        <source>&lt;b&gt;State&lt;/b&gt; s = %1 &amp;nbsp;(ranks of left, right, front; 1 = smallest)&lt;br&gt;</source>
-        <translation>&lt;b&gt;Zustand&lt;/b&gt; s = %1 &amp;nbsp;(Ränge von links, rechts, vorne; 1 = kleinster)&lt;br&gt;</translation>
-    </message>
-    <message>
         <source>&lt;b&gt;Protection&lt;/b&gt;: %1 mm &amp;lt; %2 mm, so the robot backs up %3 mm (no choice, no update)&lt;br&gt;</source>
         <translation>&lt;b&gt;Schutz&lt;/b&gt;: %1 mm &amp;lt; %2 mm, daher setzt der Roboter %3 mm zurück (keine Wahl, keine Aktualisierung)&lt;br&gt;</translation>
     </message>
@@ -814,6 +810,10 @@
         <source>&lt;b&gt;Protection&lt;/b&gt;: off (closest %1 mm), the learner chooses&lt;br&gt;</source>
         <translation>&lt;b&gt;Schutz&lt;/b&gt;: aus (nächster Abstand %1 mm), die Lernregel wählt&lt;br&gt;</translation>
     </message>
+    <message>
+        <source>&lt;b&gt;State&lt;/b&gt; s = %1 &amp;nbsp;(%2)&lt;br&gt;</source>
+        <translation>&lt;b&gt;Zustand&lt;/b&gt; s = %1 &amp;nbsp;(%2)&lt;br&gt;</translation>
+    </message>
 </context>
 <context>
     <name>Scenarios</name>
@@ -872,6 +872,21 @@
     <message>
         <source>The sub-health table (Fig. 6) is edited so that F earns +5 in every state instead of a punishment. The robot learns to drive at the walls: F into sub-health, the protection move backs it off, F again. Watch the backward moves (code 3 in Fig. 9) pile up into the hundreds and the collisions multiply; only about one run in three gets out within 1000 steps. &quot;Restore the paper&apos;s values&quot; in the Reward tables dock undoes it.</source>
         <translation>Die Subgesund-Tabelle (Abb. 6) wird so bearbeitet, dass F in jedem Zustand +5 statt einer Bestrafung einbringt. Der Roboter lernt, auf die Wände zuzufahren: F in den subgesunden Bereich, die Schutzbewegung setzt ihn zurück, wieder F. Beobachten Sie, wie sich die Rückwärtsbewegungen (Code 3 in Abb. 9) zu Hunderten anhäufen und sich die Kollisionen vervielfachen; nur etwa jeder dritte Lauf findet innerhalb von 1000 Schritten hinaus. „Werte des Papers wiederherstellen“ im Dock Belohnungstabellen macht es rückgängig.</translation>
+    </message>
+</context>
+<context>
+    <name>StateLegend</name>
+    <message>
+        <source>ranks of left, right, front, 1 = smallest; sub: a distance below %1 mm, health: none</source>
+        <translation>Ränge von links, rechts, vorne, 1 = kleinster; sub: ein Abstand unter %1 mm, health: keiner</translation>
+    </message>
+    <message>
+        <source>levels of left, right, front: n(ear) below %1 mm, m(id) below %2 mm, f(ar) from %2 mm; then their ranks, 1 = smallest</source>
+        <translation>Stufen von links, rechts, vorne: n (nah) unter %1 mm, m (mittel) unter %2 mm, f (fern) ab %2 mm; dann ihre Ränge, 1 = kleinster</translation>
+    </message>
+    <message>
+        <source>ranks of left, right, front; 1 = smallest</source>
+        <translation>Ränge von links, rechts, vorne; 1 = kleinster</translation>
     </message>
 </context>
 <context>
@@ -951,16 +966,12 @@
         <translation>Wahrscheinlichkeit, %1 in Zustand %2 bei tau = %3 zu wählen</translation>
     </message>
     <message>
-        <source>State [left right front]: ranks of the three distances, 1 = smallest</source>
-        <translation>Zustand [links rechts vorne]: Ränge der drei Abstände, 1 = kleinster</translation>
+        <source>State %1: %2</source>
+        <translation>Zustand %1: %2</translation>
     </message>
 </context>
 <context>
     <name>qnav::ActionValueToggleGrid</name>
-    <message>
-        <source>%1 states: use the chart&apos;s\nlegend-free view</source>
-        <translation>%1 Zustände: Verwenden Sie die\nlegendenfreie Ansicht des Diagramms</translation>
-    </message>
     <message>
         <source>Show only the %1 lines</source>
         <translation>Nur die %1-Linien anzeigen</translation>
@@ -976,6 +987,12 @@
     <message>
         <source>all</source>
         <translation>alle</translation>
+    </message>
+    <message>
+        <source>%1 states: too many to pick here; the chart
+shows them all</source>
+        <translation>%1 Zustände: zu viele zum Auswählen; das Diagramm
+zeigt sie alle</translation>
     </message>
 </context>
 <context>

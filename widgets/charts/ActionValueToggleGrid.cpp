@@ -40,7 +40,9 @@ void ActionValueToggleGrid::rebuild(const StateEncoder& encoder) {
     const int states = chart_->stateCount();
     if (states <= 0 || states > 12) {
         grid_->addWidget(
-            new QLabel(tr("%1 states: use the chart's\\nlegend-free view").arg(states)), 0, 0);
+            new QLabel(
+                tr("%1 states: too many to pick here; the chart\nshows them all").arg(states)),
+            0, 0);
         return;
     }
     std::vector<std::vector<QCheckBox*>> boxes(static_cast<std::size_t>(states));

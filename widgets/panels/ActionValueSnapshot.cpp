@@ -1,5 +1,7 @@
 #include "widgets/panels/ActionValueSnapshot.h"
 
+#include "widgets/panels/StateLegend.h"
+
 namespace qnav {
 
 ActionValueSnapshot makeActionValueSnapshot(const QTable& q, const StateEncoder& encoder,
@@ -9,6 +11,7 @@ ActionValueSnapshot makeActionValueSnapshot(const QTable& q, const StateEncoder&
     snapshot.q = q;
     snapshot.tau = tau;
     snapshot.currentState = currentState;
+    snapshot.stateLegend = stateLegend(encoder.encoding(), params.subHealthMm, params.farMm);
     for (int s = 0; s < q.stateCount(); ++s) {
         snapshot.stateLabels << QString::fromStdString(stateVectorText(encoder.label(s)));
         const ActionProbabilities p =

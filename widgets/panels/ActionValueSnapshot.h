@@ -17,7 +17,8 @@ namespace qnav {
 /// Q(s, a) with what the panel shows beside it.
 struct ActionValueSnapshot {
     QTable q{6};
-    QStringList stateLabels;                         ///< "[1 3 2]" ...
+    QStringList stateLabels;  ///< "[1 3 2]" ...
+    QString stateLegend;      ///< what the labels' parts mean (widgets/panels/StateLegend.h)
     std::vector<ActionProbabilities> probabilities;  ///< per state
     int currentState = -1;                           ///< encoder index; -1 for none
     double tau = 0.0;                                ///< the temperature of the probabilities

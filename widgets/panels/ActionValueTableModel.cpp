@@ -118,7 +118,7 @@ QVariant ActionValueTableModel::headerData(int section, Qt::Orientation orientat
         section == snapshot_.currentState)
         return QBrush(QColor(255, 220, 120));
     if (role == Qt::ToolTipRole && orientation == Qt::Vertical)
-        return tr("State [left right front]: ranks of the three distances, 1 = smallest");
+        return tr("State %1: %2").arg(snapshot_.stateLabels.value(section), snapshot_.stateLegend);
     return {};
 }
 

@@ -10,6 +10,7 @@ add_library(qnav_panels STATIC
   ParametersPanel.h ParametersPanel.cpp
   ChartsPanel.h ChartsPanel.cpp
   DecisionText.h DecisionText.cpp
+  StateLegend.h StateLegend.cpp
   ScenarioPanel.h ScenarioPanel.cpp
   CoreText.h
 )

@@ -1,6 +1,7 @@
 #include "widgets/panels/DecisionText.h"
 
 #include "widgets/panels/ActionValueTableModel.h"
+#include "widgets/panels/StateLegend.h"
 #include "widgets/text/ValueText.h"
 
 #include <QLocale>
@@ -80,8 +81,9 @@ QString decisionHtml(const DecisionDetail& d, const SonarScan& scan, const State
                 .arg(r.readingsMm[0])
                 .arg(r.readingsMm[1])
                 .arg(r.readingsMm[2]);
-    html += QObject::tr("<b>State</b> s = %1 &nbsp;(ranks of left, right, front; 1 = smallest)<br>")
-                .arg(label(encoder, r.state));
+    html += QObject::tr("<b>State</b> s = %1 &nbsp;(%2)<br>")
+                .arg(label(encoder, r.state),
+                     stateLegend(encoder.encoding(), p.subHealthMm, p.farMm).toHtmlEscaped());
     const int minimum = std::min({r.readingsMm[0], r.readingsMm[1], r.readingsMm[2]});
     if (r.has(StepRecord::kProtection)) {
         html += QObject::tr(

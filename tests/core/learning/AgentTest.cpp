@@ -96,8 +96,8 @@ TEST(Agent, TheEncodingWaitsForAReset) {
     agent.setSettings(binned);
     EXPECT_EQ(agent.encoder().stateCount(), 6);
     agent.reset();
-    EXPECT_EQ(agent.encoder().stateCount(), 27);
-    EXPECT_EQ(agent.qTable().stateCount(), 27);
+    EXPECT_EQ(agent.encoder().stateCount(), 60);
+    EXPECT_EQ(agent.qTable().stateCount(), 60);
     EXPECT_THROW(agent.setQTable(QTable(6)), std::invalid_argument);
 }
 

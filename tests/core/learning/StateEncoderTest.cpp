@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <array>
 #include <set>
 #include <string>
 
@@ -120,21 +121,53 @@ TEST(StateEncoder, RankHealthEncoding) {
 
 TEST(StateEncoder, BinnedEncoding) {
     const StateEncoder encoder(StateEncoding::Binned, 300.0, 1000.0);
-    EXPECT_EQ(encoder.stateCount(), 27);
-    // near < 300 <= mid < 1000 <= far, labelled left, right, front.
-    EXPECT_EQ(encoder.label(encoder.encode({100, 500, 2000})), "nmf");
-    EXPECT_EQ(encoder.label(encoder.encode({299.9, 300, 999.9})), "nmm");
-    EXPECT_EQ(encoder.label(encoder.encode({1000, 4335, 100})), "ffn");
+    EXPECT_EQ(encoder.stateCount(), 60);
+    // near < 300 <= mid < 1000 <= far, labelled left, right, front, then the rank state.
+    EXPECT_EQ(encoder.label(encoder.encode({100, 500, 2000})), "nmf123");
+    EXPECT_EQ(encoder.label(encoder.encode({299.9, 300, 999.9})), "nmm123");
+    EXPECT_EQ(encoder.label(encoder.encode({1000, 4335, 100})), "ffn231");
+    // Tied levels keep the order of the distances: which mid side is the more open.
+    EXPECT_EQ(encoder.label(encoder.encode({450, 400, 800})), "mmm213");
+    EXPECT_EQ(encoder.label(encoder.encode({400, 450, 800})), "mmm123");
+    EXPECT_EQ(encoder.label(encoder.encode({700, 400, 500})), "mmm312");
     EXPECT_EQ(encoder.encode({100, 100, 100}), 0);
-    EXPECT_EQ(encoder.encode({2000, 2000, 2000}), 26);
-    EXPECT_EQ(encoder.encode({100, 500, 2000}), 0 * 9 + 1 * 3 + 2);
-    std::set<std::string> labels;
-    for (int i = 0; i < 27; ++i)
-        labels.insert(encoder.label(i));
-    EXPECT_EQ(labels.size(), 27u);
+    EXPECT_EQ(encoder.encode({2000, 2000, 2000}), 54);  // "fff123", the first of the last six
+    EXPECT_EQ(encoder.encode({3000, 2000, 1500}), 59);  // "fff321"
     // The thresholds follow the encoder's settings.
     const StateEncoder wide(StateEncoding::Binned, 500.0, 2000.0);
-    EXPECT_EQ(wide.label(wide.encode({400, 1500, 2500})), "nmf");
+    EXPECT_EQ(wide.label(wide.encode({400, 1500, 2500})), "nmf123");
+}
+
+TEST(StateEncoder, EveryBinnedStateRefinesTheRankStateItNames) {
+    const StateEncoder encoder(StateEncoding::Binned, 300.0, 1000.0);
+    const StateEncoder rank(StateEncoding::Rank, 300.0, 1000.0);
+    // One distance per level, a little apart so that every order within a level can be made.
+    const std::array<std::array<double, 3>, 3> perLevel{
+        {{100, 150, 200}, {400, 500, 600}, {1500, 2000, 2500}}};
+    std::set<int> reached;
+    for (int l = 0; l < 3; ++l)
+        for (int r = 0; r < 3; ++r)
+            for (int f = 0; f < 3; ++f)
+                for (int ol = 0; ol < 3; ++ol)
+                    for (int orr = 0; orr < 3; ++orr)
+                        for (int of = 0; of < 3; ++of) {
+                            const GroupedDistances d{perLevel[l][ol], perLevel[r][orr],
+                                                     perLevel[f][of]};
+                            const int state = encoder.encode(d);
+                            ASSERT_GE(state, 0);
+                            ASSERT_LT(state, 60);
+                            reached.insert(state);
+                            const std::string label = encoder.label(state);
+                            const std::string levels{"nmf"[l], "nmf"[r], "nmf"[f]};
+                            EXPECT_EQ(label.substr(0, 3), levels);
+                            EXPECT_EQ(label.substr(3), rank.label(rank.encode(d)));
+                        }
+    EXPECT_EQ(reached.size(), 60u);  // every state can be met, and no two labels are alike
+    std::set<std::string> labels;
+    for (int i = 0; i < 60; ++i)
+        labels.insert(encoder.label(i));
+    EXPECT_EQ(labels.size(), 60u);
+    EXPECT_EQ(stateVectorText("mmf213"), "m m f [2 1 3]");
 }
 
 TEST(StateEncoder, EncodingNames) {

@@ -125,8 +125,9 @@ class ActionValueTableModelTest : public QObject {
         ActionValueTableModel model;
         SimulationParams params;
         const StateEncoder binned(StateEncoding::Binned, 300, 1000);
-        model.setSnapshot(makeActionValueSnapshot(QTable(27), binned, params, 0.9, 0));
-        QCOMPARE(model.rowCount(), 27);
+        model.setSnapshot(
+            makeActionValueSnapshot(QTable(kBinnedStateCount), binned, params, 0.9, 0));
+        QCOMPARE(model.rowCount(), kBinnedStateCount);
     }
 };
 

@@ -56,7 +56,7 @@ class ChartsPanelTest : public QObject {
         // Another encoding: the pickers list its states once the charts have its lines.
         encoder = StateEncoder(StateEncoding::Binned, 300, 1000);
         panel.charts()->update(HistorySeries(), encoder);
-        QCOMPARE(boxes[0]->count(), 27);
+        QCOMPARE(boxes[0]->count(), kBinnedStateCount);
         QCOMPARE(boxes[1]->itemText(26),
                  QString::fromStdString(stateVectorText(encoder.label(26))));
         QCOMPARE(chosen.count(), 1);  // refilling chooses nothing
