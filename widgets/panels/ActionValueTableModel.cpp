@@ -17,6 +17,7 @@ ActionValueTableModel::ActionValueTableModel(QObject* parent) : QAbstractTableMo
 
 void ActionValueTableModel::setSnapshot(const ActionValueSnapshot& snapshot) {
     const bool reshaped = snapshot.q.stateCount() != snapshot_.q.stateCount();
+    const bool movedRow = reshaped || snapshot.currentState != snapshot_.currentState;
     if (reshaped)
         beginResetModel();
     snapshot_ = snapshot;
@@ -28,6 +29,8 @@ void ActionValueTableModel::setSnapshot(const ActionValueSnapshot& snapshot) {
     else
         emit dataChanged(index(0, 0), index(rowCount() - 1, ColumnCount - 1));
     emit headerDataChanged(Qt::Vertical, 0, rowCount() - 1);
+    if (movedRow && snapshot_.currentState >= 0)
+        emit currentRowChanged(snapshot_.currentState);
 }
 
 int ActionValueTableModel::rowCount(const QModelIndex& parent) const {

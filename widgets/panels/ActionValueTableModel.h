@@ -30,6 +30,11 @@ class ActionValueTableModel : public QAbstractTableModel {
     /// Column of the greedy action of `row` (ties: every tied column is greedy).
     bool isGreedy(int row, int column) const;
 
+  signals:
+    /// The current state's row is another one (or the table has new rows): a view of a long
+    /// table scrolls to it.
+    void currentRowChanged(int row);
+
   private:
     ActionValueSnapshot snapshot_;
     double scale_ = 1.0;

@@ -4,6 +4,7 @@
 #include <QEvent>
 #include <QHeaderView>
 #include <QPalette>
+#include <QStyle>
 #include <QStyleOptionHeader>
 #include <QTableView>
 
@@ -51,7 +52,7 @@ class WholeContentsKeeper : public QObject {
         view->installEventFilter(this);
     }
     void refit() const {
-        const QSize whole = wholeContentsSize(*view_);
+        const QSize whole = minimumContentsSize(*view_);
         if (view_->minimumSize() != whole)
             view_->setMinimumSize(whole);
     }
@@ -88,6 +89,20 @@ QSize wholeContentsSize(const QTableView& view) {
     const int sideWidth = side->isHidden() ? 0 : side->sizeHint().width();
     const int topHeight = top->isHidden() ? 0 : top->sizeHint().height();
     return {frame + sideWidth + widest * model->columnCount() + 2, frame + topHeight + rows + 2};
+}
+
+QSize minimumContentsSize(const QTableView& view) {
+    const QSize whole = wholeContentsSize(view);
+    const QAbstractItemModel* model = view.model();
+    if (!model || model->rowCount() <= kRowsShownWhole)
+        return whole;
+    const QAbstractItemView& items = view;
+    const QHeaderView* side = view.verticalHeader();
+    int hiddenRows = 0;
+    for (int r = kRowsShownWhole; r < model->rowCount(); ++r)
+        hiddenRows += std::max(items.sizeHintForRow(r), side->sectionSizeHint(r));
+    const int scrollBar = view.style()->pixelMetric(QStyle::PM_ScrollBarExtent, nullptr, &view);
+    return {whole.width() + scrollBar, whole.height() - hiddenRows};
 }
 
 QTableView* makeTableView(QAbstractItemModel* model) {

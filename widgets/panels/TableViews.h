@@ -20,13 +20,21 @@ namespace qnav {
 /// this brush as its button colour, through one palette made once.
 inline constexpr int kHeaderHighlightRole = Qt::UserRole + 40;
 
+/// Rows a table view's minimum height holds whole; a longer table (the binned encoding's 60
+/// states) scrolls, since its whole height would push the window past a 1024x768 screen.
+inline constexpr int kRowsShownWhole = 12;
+
 /// A view of `model` (not owned) whose columns share the width and whose rows fit their
-/// contents, one cell selected at a time, and whose minimum size holds every row and column
-/// whole (kept so as the contents and the font change). The caller owns the view (Qt parent).
+/// contents, one cell selected at a time, and whose minimum size holds every column and up to
+/// kRowsShownWhole rows whole (kept so as the contents and the font change). The caller owns
+/// the view (Qt parent).
 QTableView* makeTableView(QAbstractItemModel* model);
 
 /// The smallest size of `view` that shows all its rows and columns whole: the widest cell (or
 /// header) times the column count, since the columns share the width equally.
 QSize wholeContentsSize(const QTableView& view);
+/// The view's minimum size: wholeContentsSize(), or with more than kRowsShownWhole rows, the
+/// height of the header and that many rows and the width of a vertical scroll bar more.
+QSize minimumContentsSize(const QTableView& view);
 
 }  // namespace qnav

@@ -213,6 +213,8 @@ void MainWindow::buildDocks() {
     qView->setToolTip(
         tr("Q(s, a): heat map, \u2605 greedy action, \u25B6 current state; P(a|s) under the "
            "current tau"));
+    connect(actionValueModel_, &ActionValueTableModel::currentRowChanged, qView,
+            [qView](int row) { qView->scrollTo(qView->model()->index(row, 0)); });
     auto* qDock = dock(tr("Q-table"), "qTableDock", qView, Qt::RightDockWidgetArea);
 
     auto* rewards = new RewardTablesPanel;

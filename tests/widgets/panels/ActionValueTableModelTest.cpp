@@ -4,6 +4,8 @@
 #include "widgets/panels/TableViews.h"
 
 #include <QHeaderView>
+#include <QScrollBar>
+#include <QSignalSpy>
 #include <QTableView>
 #include <QtTest>
 
@@ -92,6 +94,42 @@ class ActionValueTableModelTest : public QObject {
         QVERIFY2(current.blue() + 40 < current.red(),
                  qPrintable("the current state's header is tinted: " + current.name()));
         QVERIFY2(std::abs(other.blue() - other.red()) < 20, "the other headers are not");
+    }
+
+    void aLongTableScrollsInsteadOfGrowingPastTheScreen() {
+        ActionValueTableModel model;
+        const StateEncoder rank(StateEncoding::Rank, 300, 1000);
+        model.setSnapshot(makeActionValueSnapshot(QTable(6), rank, SimulationParams{}, 0.5, 0));
+        std::unique_ptr<QTableView> view(makeTableView(&model));
+        QCOMPARE(view->minimumSize(), wholeContentsSize(*view));  // six rows: all of them whole
+        const int sixRows = view->minimumHeight();
+
+        const StateEncoder binned(StateEncoding::Binned, 300, 1000);
+        model.setSnapshot(
+            makeActionValueSnapshot(QTable(kBinnedStateCount), binned, SimulationParams{}, 0.5, 0));
+        const QSize whole = wholeContentsSize(*view);
+        QVERIFY2(view->minimumHeight() < whole.height() / 3,
+                 qPrintable(QString("60 rows: minimum %1 px of %2")
+                                .arg(view->minimumHeight())
+                                .arg(whole.height())));
+        // Twelve rows whole: twice the six rows' part, and room for the scroll bar beside them.
+        const int header = view->horizontalHeader()->sizeHint().height();
+        QVERIFY(std::abs((view->minimumHeight() - header) - 2 * (sixRows - header)) <= 4);
+        QVERIFY(view->minimumWidth() > whole.width());
+        view->resize(view->minimumSize());
+        view->show();
+        QVERIFY(QTest::qWaitForWindowExposed(view.get()));
+        QVERIFY(view->verticalScrollBar()->isVisible());
+        QVERIFY(view->verticalScrollBar()->maximum() > 0);
+
+        // The current state's row is told when it moves, and only then.
+        QSignalSpy moved(&model, &ActionValueTableModel::currentRowChanged);
+        model.setSnapshot(makeActionValueSnapshot(QTable(kBinnedStateCount), binned,
+                                                  SimulationParams{}, 0.5, 45));
+        model.setSnapshot(makeActionValueSnapshot(QTable(kBinnedStateCount), binned,
+                                                  SimulationParams{}, 0.5, 45));
+        QCOMPARE(moved.count(), 1);
+        QCOMPARE(moved.at(0).at(0).toInt(), 45);
     }
 
     void probabilitiesFollowEveryPolicy() {
