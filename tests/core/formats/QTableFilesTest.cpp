@@ -35,6 +35,18 @@ TEST(QTableFiles, CsvAndJsonRoundTripToTheBit) {
     EXPECT_EQ(*fromJson, table);
 }
 
+TEST(QTableFiles, ATableOfTheOld27StateBinnedEncodingIsRefusedWithItsPlace) {
+    // Before binned kept the rank order of tied levels, its rows were labelled by levels alone.
+    std::string old = "state,L,R,F\n";
+    for (const char* levels : {"nnn", "nnm", "nnf"})
+        old += std::string(levels) + ",0,0,0\n";
+    const StateEncoder binned(StateEncoding::Binned, 300.0, 1000.0);
+    const auto loaded = qTableFromCsv(old, binned);
+    ASSERT_FALSE(loaded.ok());
+    EXPECT_NE(loaded.errorText().find("nnn"), std::string::npos) << loaded.errorText();
+    EXPECT_NE(loaded.errorText().find("line 2"), std::string::npos) << loaded.errorText();
+}
+
 TEST(QTableFiles, ColumnNamesAndStatesJsonFollowTheEncoder) {
     EXPECT_EQ(qColumnName(kRank, 1, Action::Forward), "Q_132_F");
     const auto states = qTableStatesJson(sampleTable(), kRank);
