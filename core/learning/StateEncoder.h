@@ -53,6 +53,8 @@ class StateEncoder {
   public:
     StateEncoder(StateEncoding encoding, double subHealthMm, double farMm);
     StateEncoding encoding() const { return encoding_; }
+    double subHealthMm() const { return subHealthMm_; }  ///< rank_health, binned: near below it
+    double farMm() const { return farMm_; }              ///< binned: far from it
     int stateCount() const;
     int encode(const GroupedDistances& d) const;
     /// The label of state `index`: "132", "132h", "nmf123".

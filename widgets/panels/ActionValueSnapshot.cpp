@@ -11,7 +11,7 @@ ActionValueSnapshot makeActionValueSnapshot(const QTable& q, const StateEncoder&
     snapshot.q = q;
     snapshot.tau = tau;
     snapshot.currentState = currentState;
-    snapshot.stateLegend = stateLegend(encoder.encoding(), params.subHealthMm, params.farMm);
+    snapshot.stateLegend = stateLegend(encoder);
     for (int s = 0; s < q.stateCount(); ++s) {
         snapshot.stateLabels << QString::fromStdString(stateVectorText(encoder.label(s)));
         const ActionProbabilities p =

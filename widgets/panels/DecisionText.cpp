@@ -82,8 +82,7 @@ QString decisionHtml(const DecisionDetail& d, const SonarScan& scan, const State
                 .arg(r.readingsMm[1])
                 .arg(r.readingsMm[2]);
     html += QObject::tr("<b>State</b> s = %1 &nbsp;(%2)<br>")
-                .arg(label(encoder, r.state),
-                     stateLegend(encoder.encoding(), p.subHealthMm, p.farMm).toHtmlEscaped());
+                .arg(label(encoder, r.state), stateLegend(encoder).toHtmlEscaped());
     const int minimum = std::min({r.readingsMm[0], r.readingsMm[1], r.readingsMm[2]});
     if (r.has(StepRecord::kProtection)) {
         html += QObject::tr(

@@ -9,7 +9,8 @@
 
 namespace qnav {
 
-/// One line: what the parts of a state label of `encoding` mean, with the run's thresholds.
-QString stateLegend(StateEncoding encoding, double subHealthMm, double farMm);
+/// One line: what the parts of `encoder`'s state labels mean, with the thresholds it encodes by
+/// (the run's, which a pending parameter change does not move before the reset).
+QString stateLegend(const StateEncoder& encoder);
 
 }  // namespace qnav

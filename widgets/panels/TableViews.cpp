@@ -72,37 +72,38 @@ class WholeContentsKeeper : public QObject {
 
 }  // namespace
 
-QSize wholeContentsSize(const QTableView& view) {
+namespace {
+
+/// The size that shows every column and the first `rows` rows whole.
+QSize contentsSize(const QTableView& view, int rows) {
     const QAbstractItemModel* model = view.model();
-    if (!model)
-        return {0, 0};
     const QHeaderView* top = view.horizontalHeader();
     const QHeaderView* side = view.verticalHeader();
     const QAbstractItemView& items = view;  // the size hints are public there
     int widest = 0;
     for (int c = 0; c < model->columnCount(); ++c)
         widest = std::max({widest, items.sizeHintForColumn(c), top->sectionSizeHint(c)});
-    int rows = 0;
-    for (int r = 0; r < model->rowCount(); ++r)
-        rows += std::max(items.sizeHintForRow(r), side->sectionSizeHint(r));
+    int rowsHeight = 0;
+    for (int r = 0; r < rows; ++r)
+        rowsHeight += std::max(items.sizeHintForRow(r), side->sectionSizeHint(r));
     const int frame = 2 * view.frameWidth();
     const int sideWidth = side->isHidden() ? 0 : side->sizeHint().width();
     const int topHeight = top->isHidden() ? 0 : top->sizeHint().height();
-    return {frame + sideWidth + widest * model->columnCount() + 2, frame + topHeight + rows + 2};
+    return {frame + sideWidth + widest * model->columnCount() + 2,
+            frame + topHeight + rowsHeight + 2};
+}
+
+}  // namespace
+
+QSize wholeContentsSize(const QTableView& view) {
+    return view.model() ? contentsSize(view, view.model()->rowCount()) : QSize(0, 0);
 }
 
 QSize minimumContentsSize(const QTableView& view) {
-    const QSize whole = wholeContentsSize(view);
-    const QAbstractItemModel* model = view.model();
-    if (!model || model->rowCount() <= kRowsShownWhole)
-        return whole;
-    const QAbstractItemView& items = view;
-    const QHeaderView* side = view.verticalHeader();
-    int hiddenRows = 0;
-    for (int r = kRowsShownWhole; r < model->rowCount(); ++r)
-        hiddenRows += std::max(items.sizeHintForRow(r), side->sectionSizeHint(r));
+    if (!view.model() || view.model()->rowCount() <= kRowsShownWhole)
+        return wholeContentsSize(view);
     const int scrollBar = view.style()->pixelMetric(QStyle::PM_ScrollBarExtent, nullptr, &view);
-    return {whole.width() + scrollBar, whole.height() - hiddenRows};
+    return contentsSize(view, kRowsShownWhole) + QSize(scrollBar, 0);
 }
 
 QTableView* makeTableView(QAbstractItemModel* model) {
