@@ -49,13 +49,12 @@ bool writeStreamed(const QString& path, const std::function<void(std::ostream&)>
 }
 
 bool writeText(const QString& path, const std::string& text, QString* error) {
-    try {
-        writeFileAtomically(path.toStdString(), text);
-    } catch (const std::exception& e) {
-        *error = QString::fromUtf8(e.what());
-        return false;
-    }
-    return true;
+    return writeStreamed(
+        path,
+        [&text](std::ostream& out) {
+            out.write(text.data(), static_cast<std::streamsize>(text.size()));
+        },
+        error);
 }
 
 /// "FILE: PLACE: what" for the first error of a core reader's result.
