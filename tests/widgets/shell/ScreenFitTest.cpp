@@ -6,6 +6,7 @@
 // Q-table shows its six rows and no number of the Q-table or the reward tables is cut, wrapped or
 // elided; leaving presentation mode gives back the layout it found.
 #include "tests/widgets/support/TestSupport.h"
+#include "widgets/panels/TableViews.h"
 #include "widgets/session/SessionFiles.h"
 #include "widgets/session/SettingsKeys.h"
 #include "widgets/session/SimulationController.h"
@@ -30,8 +31,10 @@ QString screenName() {
 }
 
 /// Every visible dock lies inside `area` (window coordinates), and its content is not squeezed
-/// below what it needs; the tables show their rows and numbers whole.
-void expectEverythingReachable(MainWindow& window, const QRect& area, const QString& where) {
+/// below what it needs; the tables show their rows and numbers whole (a table longer than
+/// kRowsShownWhole scrolls: its current row is in sight). The Q-table has `states` rows.
+void expectEverythingReachable(MainWindow& window, const QRect& area, const QString& where,
+                               int states = 6) {
     for (QDockWidget* dock : window.findChildren<QDockWidget*>()) {
         if (!dock->isVisible() || dock->visibleRegion().isEmpty())
             continue;  // folded away (View menu) or a tab behind another
@@ -63,6 +66,8 @@ void expectEverythingReachable(MainWindow& window, const QRect& area, const QStr
                      qPrintable(QString("%1: %2 row %3 is shorter than its text (wrapped)")
                                     .arg(where, view->objectName())
                                     .arg(r)));
+        if (model->rowCount() > kRowsShownWhole)
+            continue;  // it scrolls (below, for the Q-table)
         const int last = model->rowCount() - 1;
         QVERIFY2(
             view->rowViewportPosition(last) + view->rowHeight(last) <= view->viewport()->height(),
@@ -71,7 +76,15 @@ void expectEverythingReachable(MainWindow& window, const QRect& area, const QStr
     auto* qTable = window.findChild<QTableView*>("qTableView");
     QVERIFY2(qTable && qTable->isVisible() && !qTable->visibleRegion().isEmpty(),
              qPrintable(where + ": the Q-table is not shown"));
-    QCOMPARE(qTable->model()->rowCount(), 6);
+    QCOMPARE(qTable->model()->rowCount(), states);
+    if (states > kRowsShownWhole) {
+        const int current = window.controller()->simulation().currentState();
+        const int top = qTable->rowViewportPosition(current);
+        QVERIFY2(
+            top >= 0 && top + qTable->rowHeight(current) <= qTable->viewport()->height(),
+            qPrintable(
+                QString("%1: the current state's row %2 is out of sight").arg(where).arg(current)));
+    }
 }
 
 /// Where each dock is and whether it shows: the layout as the user sees it (a dock behind
@@ -143,6 +156,32 @@ class ScreenFitTest : public QObject {
         expectEverythingReachable(window, window.rect(), where + " after presentation");
         window.files()->setAsksBeforeDiscardingRun(false);  // the run's question: UnsavedRunTest
         window.close();  // saves its geometry and layout, as a user's session does
+    }
+
+    void aLongQTableScrollsAndTheWindowStillFitsInEveryMode() {
+        // The binned encoding's 60 states: the table scrolls and follows the current state,
+        // and neither it nor the charts' note for that many states widens the window.
+        MainWindow window;
+        window.files()->setAsksBeforeDiscardingRun(false);
+        QVERIFY(window.files()->openMaze(QString(QNAV_MAZE_DIR) + "/spiral.json", nullptr,
+                                         OnFailure::Quiet));
+        SimulationParams params = window.controller()->params();
+        params.encoding = StateEncoding::Binned;
+        window.controller()->setParams(params);
+        window.controller()->resetLearning();
+        window.show();
+        QVERIFY(QTest::qWaitForWindowExposed(&window));
+        window.controller()->runSteps(60);
+        QCoreApplication::processEvents();
+        const QString where = screenName() + " binned";
+        expectEverythingReachable(window, window.rect(), where + " normal", kBinnedStateCount);
+        window.presentationMode()->setOn(true);
+        QCoreApplication::processEvents();
+        QCOMPARE(window.geometry().size(), QGuiApplication::primaryScreen()->geometry().size());
+        expectEverythingReachable(window, window.rect(), where + " presentation",
+                                  kBinnedStateCount);
+        window.presentationMode()->setOn(false);
+        QCoreApplication::processEvents();
     }
 
     void aGeometrySavedOnALargerScreenIsShrunkToFit() {
