@@ -989,10 +989,8 @@
         <translation>alle</translation>
     </message>
     <message>
-        <source>%1 states: too many to pick here; the chart
-shows them all</source>
-        <translation>%1 Zustände: zu viele zum Auswählen; das Diagramm
-zeigt sie alle</translation>
+        <source>%1 states: too many to pick here; the chart shows them all</source>
+        <translation>%1 Zustände: zu viele zum Auswählen; das Diagramm zeigt sie alle</translation>
     </message>
 </context>
 <context>

@@ -40,7 +40,7 @@ void ActionValueToggleGrid::rebuild(const StateEncoder& encoder) {
     const int states = chart_->stateCount();
     if (states <= 0 || states > 12) {
         auto* note = new QLabel(
-            tr("%1 states: too many to pick here; the chart\nshows them all").arg(states));
+            tr("%1 states: too many to pick here; the chart shows them all").arg(states));
         // Wrapped: one long line would widen the charts dock, and with it the window, past a
         // 1024x768 screen in presentation mode's large font.
         note->setWordWrap(true);

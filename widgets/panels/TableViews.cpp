@@ -45,16 +45,50 @@ class HighlightingHeader : public QHeaderView {
     mutable QPalette plainPalette_, highlighted_;
 };
 
-/// Keeps a view's minimum size at wholeContentsSize() when the font changes.
+/// The widest cell or header of any column: every column's width, since they share it equally.
+int widestColumn(const QTableView& view) {
+    const QAbstractItemView& items = view;  // the size hints are public there
+    int widest = 0;
+    for (int c = 0; c < view.model()->columnCount(); ++c)
+        widest = std::max(
+            {widest, items.sizeHintForColumn(c), view.horizontalHeader()->sectionSizeHint(c)});
+    return widest;
+}
+
+/// The size that shows the first `columns` columns and the first `rows` rows whole.
+QSize contentsSize(const QTableView& view, int rows, int columns) {
+    const QHeaderView* top = view.horizontalHeader();
+    const QHeaderView* side = view.verticalHeader();
+    const QAbstractItemView& items = view;
+    int rowsHeight = 0;
+    for (int r = 0; r < rows; ++r)
+        rowsHeight += std::max(items.sizeHintForRow(r), side->sectionSizeHint(r));
+    const int frame = 2 * view.frameWidth();
+    const int sideWidth = side->isHidden() ? 0 : side->sizeHint().width();
+    const int topHeight = top->isHidden() ? 0 : top->sizeHint().height();
+    return {frame + sideWidth + widestColumn(view) * columns + 2,
+            frame + topHeight + rowsHeight + 2};
+}
+
+/// Keeps a view's minimum size at minimumContentsSize() as the contents and the font change.
 class WholeContentsKeeper : public QObject {
   public:
-    explicit WholeContentsKeeper(QTableView* view) : QObject(view), view_(view) {
+    explicit WholeContentsKeeper(QTableView* view)
+        : QObject(view),
+          view_(view),
+          plainSectionMinimum_(view->horizontalHeader()->minimumSectionSize()) {
         view->installEventFilter(this);
     }
     void refit() const {
-        const QSize whole = minimumContentsSize(*view_);
-        if (view_->minimumSize() != whole)
-            view_->setMinimumSize(whole);
+        const QSize minimum = minimumContentsSize(*view_);
+        if (view_->minimumSize() != minimum)
+            view_->setMinimumSize(minimum);
+        // A long table narrower than all its columns scrolls sideways, no column narrower than
+        // its numbers (the columns share the width); a short one is always wide enough.
+        const bool longTable = view_->model() && view_->model()->rowCount() > kRowsShownWhole;
+        const int sectionMinimum = longTable ? widestColumn(*view_) : plainSectionMinimum_;
+        if (view_->horizontalHeader()->minimumSectionSize() != sectionMinimum)
+            view_->horizontalHeader()->setMinimumSectionSize(sectionMinimum);
     }
 
   protected:
@@ -68,42 +102,24 @@ class WholeContentsKeeper : public QObject {
 
   private:
     QTableView* view_;
+    int plainSectionMinimum_;  ///< the style's, for a table that is not long
 };
 
 }  // namespace
 
-namespace {
-
-/// The size that shows every column and the first `rows` rows whole.
-QSize contentsSize(const QTableView& view, int rows) {
-    const QAbstractItemModel* model = view.model();
-    const QHeaderView* top = view.horizontalHeader();
-    const QHeaderView* side = view.verticalHeader();
-    const QAbstractItemView& items = view;  // the size hints are public there
-    int widest = 0;
-    for (int c = 0; c < model->columnCount(); ++c)
-        widest = std::max({widest, items.sizeHintForColumn(c), top->sectionSizeHint(c)});
-    int rowsHeight = 0;
-    for (int r = 0; r < rows; ++r)
-        rowsHeight += std::max(items.sizeHintForRow(r), side->sectionSizeHint(r));
-    const int frame = 2 * view.frameWidth();
-    const int sideWidth = side->isHidden() ? 0 : side->sizeHint().width();
-    const int topHeight = top->isHidden() ? 0 : top->sizeHint().height();
-    return {frame + sideWidth + widest * model->columnCount() + 2,
-            frame + topHeight + rowsHeight + 2};
-}
-
-}  // namespace
-
 QSize wholeContentsSize(const QTableView& view) {
-    return view.model() ? contentsSize(view, view.model()->rowCount()) : QSize(0, 0);
+    const QAbstractItemModel* model = view.model();
+    return model ? contentsSize(view, model->rowCount(), model->columnCount()) : QSize(0, 0);
 }
 
 QSize minimumContentsSize(const QTableView& view) {
-    if (!view.model() || view.model()->rowCount() <= kRowsShownWhole)
+    const QAbstractItemModel* model = view.model();
+    if (!model || model->rowCount() <= kRowsShownWhole)
         return wholeContentsSize(view);
     const int scrollBar = view.style()->pixelMetric(QStyle::PM_ScrollBarExtent, nullptr, &view);
-    return contentsSize(view, kRowsShownWhole) + QSize(scrollBar, 0);
+    return contentsSize(view, kRowsShownWhole,
+                        std::min(model->columnCount(), kColumnsShownWholeInLongTables)) +
+           QSize(scrollBar, 0);
 }
 
 QTableView* makeTableView(QAbstractItemModel* model) {

@@ -23,18 +23,21 @@ inline constexpr int kHeaderHighlightRole = Qt::UserRole + 40;
 /// Rows a table view's minimum height holds whole; a longer table (the binned encoding's 60
 /// states) scrolls, since its whole height would push the window past a 1024x768 screen.
 inline constexpr int kRowsShownWhole = 12;
+/// Columns such a long table's minimum width holds whole (the Q-table's three values); the rest
+/// scroll into view when the window is narrow (presentation mode's large font at 1024x768).
+inline constexpr int kColumnsShownWholeInLongTables = 3;
 
 /// A view of `model` (not owned) whose columns share the width and whose rows fit their
 /// contents, one cell selected at a time, and whose minimum size holds every column and up to
-/// kRowsShownWhole rows whole (kept so as the contents and the font change). The caller owns
-/// the view (Qt parent).
+/// kRowsShownWhole rows whole (a longer table: see minimumContentsSize) (kept so as the contents
+/// and the font change). The caller owns the view (Qt parent).
 QTableView* makeTableView(QAbstractItemModel* model);
 
 /// The smallest size of `view` that shows all its rows and columns whole: the widest cell (or
 /// header) times the column count, since the columns share the width equally.
 QSize wholeContentsSize(const QTableView& view);
 /// The view's minimum size: wholeContentsSize(), or with more than kRowsShownWhole rows, the
-/// height of the header and that many rows and the width of a vertical scroll bar more.
+/// header and that many rows, kColumnsShownWholeInLongTables columns and the vertical scroll bar.
 QSize minimumContentsSize(const QTableView& view);
 
 }  // namespace qnav

@@ -115,12 +115,23 @@ class ActionValueTableModelTest : public QObject {
         // Twelve rows whole: twice the six rows' part, and room for the scroll bar beside them.
         const int header = view->horizontalHeader()->sizeHint().height();
         QVERIFY(std::abs((view->minimumHeight() - header) - 2 * (sixRows - header)) <= 4);
-        QVERIFY(view->minimumWidth() > whole.width());
+        // Its minimum width holds the three Q columns whole; at that width the P(a|s) columns
+        // scroll into view, none narrower than its numbers.
+        QVERIFY(view->minimumWidth() < whole.width());
         view->resize(view->minimumSize());
         view->show();
         QVERIFY(QTest::qWaitForWindowExposed(view.get()));
         QVERIFY(view->verticalScrollBar()->isVisible());
         QVERIFY(view->verticalScrollBar()->maximum() > 0);
+        QVERIFY(view->horizontalScrollBar()->maximum() > 0);
+        for (int column = 0; column < model.columnCount(); ++column)
+            QVERIFY2(
+                view->columnWidth(column) >=
+                    static_cast<QAbstractItemView*>(view.get())->sizeHintForColumn(column),
+                qPrintable(QString("column %1: %2 px").arg(column).arg(view->columnWidth(column))));
+        const int firstP = view->columnViewportPosition(ActionValueTableModel::PLeft);
+        QVERIFY(firstP + view->columnWidth(ActionValueTableModel::PLeft) >
+                view->viewport()->width());  // scrolled to, not squeezed in
 
         // The current state's row is told when it moves, and only then.
         QSignalSpy moved(&model, &ActionValueTableModel::currentRowChanged);
