@@ -99,7 +99,7 @@ History syntheticHistory(std::size_t count) {
         if (r.action != Action::Backward) {
             double& cell = q[r.state * 3u + static_cast<unsigned>(r.action)];
             cell = 0.5 * cell + 0.5 * r.reward;
-            r.qAfter = cell;
+            r.update = cell;
             r.flags = StepRecord::kLearned;
         }
         history.append(r);

@@ -59,7 +59,12 @@ void addSimulationOptions(CLI::App* command, RunOptions& o) {
 /// and commits the files: what `run` and `replay` both write.
 void finishRunOutputs(AtomicFileSet& files, const fs::path& dir, const Simulation& simulation,
                       const std::string& mazeFile, const char* command, bool wroteStepsCsv) {
-    files.stage(dir / "qtable.csv", qTableCsv(simulation.qTable(), simulation.encoder()));
+    // Linear Q has weights over features, not a table of states: weights.csv in its place.
+    const bool tabular = isTabular(simulation.agent().learner());
+    const std::string valuesFile = tabular ? "qtable.csv" : "weights.csv";
+    files.stage(dir / valuesFile, tabular ? qTableCsv(simulation.qTable(), simulation.encoder())
+                                          : linearWeightsCsv(simulation.qTable(),
+                                                             simulation.agent().linearFeatures()));
     files.stage(dir / "summary.json", runSummaryJson(simulation, mazeFile).dump(2) + "\n");
     files.commit();
     const auto outcomes = episodeOutcomes(simulation.history());
@@ -72,8 +77,8 @@ void finishRunOutputs(AtomicFileSet& files, const fs::path& dir, const Simulatio
         std::cout << "; episode 1: " << (outcomes[0].escaped ? "escaped" : "did not escape")
                   << " in " << outcomes[0].steps << " steps";
     std::cout << "; wrote "
-              << (wroteStepsCsv ? (dir / "steps.csv").string() + ", qtable.csv"
-                                : (dir / "qtable.csv").string())
+              << (wroteStepsCsv ? (dir / "steps.csv").string() + ", " + valuesFile
+                                : (dir / valuesFile).string())
               << ", summary.json\n";
 }
 

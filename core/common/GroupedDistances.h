@@ -1,5 +1,8 @@
 #pragma once
 #include <algorithm>
+#include <array>
+#include <cmath>
+#include <cstdint>
 
 namespace qnav {
 
@@ -10,6 +13,18 @@ struct GroupedDistances {
     double rightMm = 0.0;
     double frontMm = 0.0;
     double minimumMm() const { return std::min({leftMm, rightMm, frontMm}); }
+    /// Left, right, front rounded to whole millimetres as the history records them (the sonar
+    /// already reports whole millimetres; this only makes sure).
+    std::array<std::uint16_t, 3> wholeMillimetres() const {
+        const auto whole = [](double mm) {
+            return static_cast<std::uint16_t>(std::clamp(std::lround(mm), 0L, 65535L));
+        };
+        return {whole(leftMm), whole(rightMm), whole(frontMm)};
+    }
+    /// The distances of whole-millimetre readings (left, right, front).
+    static GroupedDistances ofWholeMillimetres(const std::array<std::uint16_t, 3>& mm) {
+        return {double(mm[0]), double(mm[1]), double(mm[2])};
+    }
     bool operator==(const GroupedDistances&) const = default;
 };
 

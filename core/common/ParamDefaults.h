@@ -18,6 +18,9 @@ inline constexpr double kTauDecay = 0.9;  ///< tau <- tau * decay after each lea
 inline constexpr double kTauMin = 0.8;    ///< temperature floor; 0 is the paper taken literally
 inline constexpr double kEpsilon = 0.1;   ///< epsilon-greedy exploration's epsilon
 inline constexpr double kFarMm = 1000.0;  ///< binned encoding: the mid/far boundary
+inline constexpr double kLambda = 0.8;    ///< trace learners: traces decay by beta * lambda
+inline constexpr int kRbfCentres = 6;     ///< linear Q: radial features per distance
+inline constexpr double kRbfMaxMm = 2000.0;  ///< linear Q: the last radial centre
 
 // States and rewards (Sections IV.B, IV.C).
 inline constexpr double kProtectMm = 170.0;    ///< protective backward move below (paper: 170)

@@ -213,10 +213,52 @@ std::vector<ParamSpec> buildSpecs() {
              "", 2, 0, true, 1, true, &P::epsilon));
     specs.push_back(choice<LearnerKind>(
         {"learner", QNAV_TRANSLATABLE("Parameters", "Update rule"), learning,
+         QNAV_TRANSLATABLE(
+             "Parameters",
+             "Update rule: q_learning (the paper), sarsa, expected_sarsa, q_lambda or "
+             "sarsa_lambda (eligibility traces over the table), or linear_q (weights over radial "
+             "features of the distances instead of a table)."),
+         T::AfterReset},
+        {LearnerKind::QLearning, LearnerKind::Sarsa, LearnerKind::ExpectedSarsa,
+         LearnerKind::QLambda, LearnerKind::SarsaLambda, LearnerKind::LinearQ},
+        learnerName, &P::learner));
+    specs.push_back(real(
+        {"lambda", QNAV_TRANSLATABLE("Parameters", "Trace decay \u03BB"), learning,
          QNAV_TRANSLATABLE("Parameters",
-                           "Update rule: q_learning (the paper), sarsa or expected_sarsa.")},
-        {LearnerKind::QLearning, LearnerKind::Sarsa, LearnerKind::ExpectedSarsa}, learnerName,
-        &P::learner));
+                           "q_lambda, sarsa_lambda: traces decay by beta * lambda per learning "
+                           "step, so a reward also moves the values of the steps before it; 0 "
+                           "is one-step learning (not in the paper)."),
+         T::NextEpisode},
+        "", 2, 0, true, 1, true, &P::lambda));
+    specs.push_back(choice<TraceKind>(
+        {"traces", QNAV_TRANSLATABLE("Parameters", "Trace kind"), learning,
+         QNAV_TRANSLATABLE("Parameters",
+                           "q_lambda, sarsa_lambda: a visit sets its trace to 1 (replacing) or "
+                           "adds 1 to it (accumulating)."),
+         T::AfterReset},
+        {TraceKind::Replacing, TraceKind::Accumulating}, traceKindName, &P::traces));
+    specs.push_back(integer<int>(
+        {"rbf_centres", QNAV_TRANSLATABLE("Parameters", "Radial features per distance"), learning,
+         QNAV_TRANSLATABLE("Parameters",
+                           "linear_q: Gaussian features on each of left, right and front, "
+                           "evenly spaced from 0 to rbf_max_mm."),
+         T::AfterReset},
+        "", 2, 16, &P::rbfCentres));
+    specs.push_back(
+        real({"rbf_max_mm", QNAV_TRANSLATABLE("Parameters", "Last radial centre"), learning,
+              QNAV_TRANSLATABLE("Parameters",
+                                "linear_q: the farthest feature centre; longer distances count as "
+                                "this far."),
+              T::AfterReset},
+             "mm", 0, 0, false, 1e5, true, &P::rbfMaxMm));
+    specs.push_back(boolean(
+        {"linear_rank_features", QNAV_TRANSLATABLE("Parameters", "Rank features"), learning,
+         QNAV_TRANSLATABLE("Parameters",
+                           "linear_q: 1 adds a feature per rank state (which distance is "
+                           "largest), which no sum of per-distance features can tell; 0 leaves "
+                           "the distances alone."),
+         T::AfterReset},
+        &P::linearRankFeatures));
     specs.push_back(choice<PolicyKind>(
         {"policy", QNAV_TRANSLATABLE("Parameters", "Policy"), learning,
          QNAV_TRANSLATABLE("Parameters",

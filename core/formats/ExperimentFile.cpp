@@ -22,7 +22,10 @@ std::string experimentToJson(const Experiment& experiment) {
                  {"version", experiment.run ? 2 : 1},
                  {"maze", mazeToJsonValue(experiment.maze)},
                  {"params", paramsToJson(experiment.params)}};
-    if (experiment.qTable) {
+    if (experiment.qTable && !isTabular(experiment.params.learner)) {
+        root["weights"] = linearWeightsJson(
+            *experiment.qTable, LinearFeatures(agentSettingsOf(experiment.params).linearFeatures));
+    } else if (experiment.qTable) {
         const StateEncoder encoder(experiment.params.encoding, experiment.params.subHealthMm,
                                    experiment.params.farMm);
         root["q_table"] = qTableToJson(*experiment.qTable, encoder);
@@ -69,6 +72,16 @@ Result<Experiment> experimentFromJson(std::string_view text) {
         if (!table.ok())
             return Result<Experiment>::nestedIn("/q_table", table);
         experiment.qTable = std::move(*table);
+    }
+    if (const auto w = root.find("weights"); w != root.end()) {
+        if (isTabular(experiment.params.learner))
+            return errorAt("/weights", "weights are linear_q's; the file's learner is " +
+                                           std::string(learnerName(experiment.params.learner)));
+        auto weights = linearWeightsFromJson(
+            *w, LinearFeatures(agentSettingsOf(experiment.params).linearFeatures));
+        if (!weights.ok())
+            return Result<Experiment>::nestedIn("/weights", weights);
+        experiment.qTable = std::move(*weights);
     }
     if (const auto run = root.find("run"); run != root.end()) {
         auto saved = savedRunFromJson(*run);

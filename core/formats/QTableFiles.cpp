@@ -22,13 +22,13 @@ std::optional<int> stateOfLabel(const StateEncoder& encoder, const std::string& 
             return s;
     return std::nullopt;
 }
-}  // namespace
-
-std::string qTableCsv(const QTable& table, const StateEncoder& encoder) {
-    std::string out = "state,L,R,F\n";
-    for (int s = 0; s < table.stateCount(); ++s) {
-        out += encoder.label(s);
-        for (double v : table.row(s)) {
+/// A header "FIRST,L,R,F" and a line per row of the table, named by `rowName`.
+template <typename RowName>
+std::string rowsCsv(const char* first, const QTable& table, RowName rowName) {
+    std::string out = std::string(first) + ",L,R,F\n";
+    for (int r = 0; r < table.stateCount(); ++r) {
+        out += rowName(r);
+        for (double v : table.row(r)) {
             out += ',';
             appendNumber(out, v);
         }
@@ -37,17 +37,65 @@ std::string qTableCsv(const QTable& table, const StateEncoder& encoder) {
     return out;
 }
 
+/// The rows as a JSON object of [L, R, F] arrays, named by `rowName`.
+template <typename RowName>
+json rowsJson(const QTable& table, RowName rowName) {
+    json rows = json::object();
+    for (int r = 0; r < table.stateCount(); ++r) {
+        const auto row = table.row(r);
+        rows[rowName(r)] = {row[0], row[1], row[2]};
+    }
+    return rows;
+}
+}  // namespace
+
+std::string qTableCsv(const QTable& table, const StateEncoder& encoder) {
+    return rowsCsv("state", table, [&](int s) { return encoder.label(s); });
+}
+
 std::string qColumnName(const StateEncoder& encoder, int state, Action action) {
     return "Q_" + encoder.label(state) + "_" + std::string(actionLetter(action));
 }
 
 json qTableStatesJson(const QTable& table, const StateEncoder& encoder) {
-    json states = json::object();
-    for (int s = 0; s < table.stateCount(); ++s) {
-        const auto row = table.row(s);
-        states[encoder.label(s)] = {row[0], row[1], row[2]};
+    return rowsJson(table, [&](int s) { return encoder.label(s); });
+}
+
+std::string linearWeightsCsv(const QTable& weights, const LinearFeatures& features) {
+    return rowsCsv("feature", weights, [&](int f) { return features.key(f); });
+}
+
+std::string weightColumnName(const LinearFeatures& features, int feature, Action action) {
+    return "w_" + features.key(feature) + "_" + std::string(actionLetter(action));
+}
+
+json linearWeightsJson(const QTable& weights, const LinearFeatures& features) {
+    return rowsJson(weights, [&](int f) { return features.key(f); });
+}
+
+Result<QTable> linearWeightsFromJson(const json& value, const LinearFeatures& features) {
+    if (!value.is_object())
+        return errorAt("", "expected an object of feature rows");
+    QTable weights(features.count());
+    for (int f = 0; f < features.count(); ++f) {
+        const std::string key = features.key(f);
+        const auto row = value.find(key);
+        if (row == value.end())
+            return errorAt("", "feature " + key + " is missing");
+        if (!row->is_array() || row->size() != 3)
+            return errorAt("/" + key, "expected [L, R, F]");
+        for (std::size_t a = 0; a < 3; ++a) {
+            const auto& cell = (*row)[a];
+            if (!cell.is_number() || !std::isfinite(cell.get<double>()))
+                return errorAt("/" + key + "/" + std::to_string(a), "expected a finite number");
+            weights.setValue(f, static_cast<Action>(a), cell.get<double>());
+        }
     }
-    return states;
+    if (value.size() != static_cast<std::size_t>(features.count()))
+        return errorAt("", "expected the " + std::to_string(features.count()) +
+                               " features of the run's linear_q settings, got " +
+                               std::to_string(value.size()));
+    return weights;
 }
 
 json qTableToJson(const QTable& table, const StateEncoder& encoder) {

@@ -7,6 +7,7 @@
 // Readers return the table or the first problem with its place.
 
 #include "core/common/Issues.h"
+#include "core/learning/LinearFeatures.h"
 #include "core/learning/QTable.h"
 #include "core/learning/StateEncoder.h"
 
@@ -34,6 +35,16 @@ Result<QTable> qTableFromJson(const nlohmann::json& value, const StateEncoder& e
 Result<QTable> qTableFromJsonText(std::string_view text, const StateEncoder& encoder);
 /// Reads qtable.csv text: header state,L,R,F and one row per state of the encoding, any order.
 Result<QTable> qTableFromCsv(const std::string& text, const StateEncoder& encoder);
+
+/// Linear Q's weights as CSV: feature,L,R,F with one row per feature in row order (weights.csv).
+std::string linearWeightsCsv(const QTable& weights, const LinearFeatures& features);
+/// The column of w(feature, action) in steps.csv: "w_left_400mm_L".
+std::string weightColumnName(const LinearFeatures& features, int feature, Action action);
+/// The rows as JSON, {"left_0mm": [L, R, F], ...}: the "weights" of summary.json and of an
+/// experiment file.
+nlohmann::json linearWeightsJson(const QTable& weights, const LinearFeatures& features);
+/// The weights back from that JSON: every feature once, by its key (errors placed by pointer).
+Result<QTable> linearWeightsFromJson(const nlohmann::json& value, const LinearFeatures& features);
 
 /// The largest Q-table file read: a table of 27 states is under 4 KB, so 1 MiB is no table.
 inline constexpr std::size_t kMaxQTableFileBytes = std::size_t{1} << 20;

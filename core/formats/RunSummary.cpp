@@ -17,7 +17,7 @@ json runSummaryJson(const Simulation& simulation, const std::string& mazeFile) {
         collisions.push_back(o.collisions);
         backward.push_back(o.backwardMoves);
     }
-    return {
+    json summary = {
         {"format", "qnav-run-summary"},
         {"version", 1},
         {"maze", {{"file", mazeFile}, {"name", simulation.maze().name}}},
@@ -31,8 +31,13 @@ json runSummaryJson(const Simulation& simulation, const std::string& mazeFile) {
         {"backward_moves", backward},
         {"total_steps", simulation.history().size()},
         {"final_tau", simulation.tau()},
-        {"q_table", qTableStatesJson(simulation.qTable(), simulation.encoder())},
     };
+    if (isTabular(simulation.agent().learner()))
+        summary["q_table"] = qTableStatesJson(simulation.qTable(), simulation.encoder());
+    else
+        summary["weights"] =
+            linearWeightsJson(simulation.qTable(), simulation.agent().linearFeatures());
+    return summary;
 }
 
 }  // namespace qnav

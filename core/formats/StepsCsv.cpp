@@ -9,12 +9,19 @@
 
 namespace qnav {
 
-std::string stepsCsvHeader(const StateEncoder& encoder) {
+std::string stepsCsvHeader(const StateEncoder& encoder, const ValueReplayRule& rule) {
     std::string header =
         "episode,step,t_episode,x_m,y_m,heading_deg,left_mm,right_mm,front_mm,state,action,"
         "collided,"
         "next_left_mm,next_right_mm,next_front_mm,next_state,sub_health,reward,tau,q_sa_before,"
         "q_sa_after,escaped";
+    if (!isTabular(rule.learner)) {
+        const LinearFeatures features(rule.features);
+        for (int f = 0; f < features.count(); ++f)
+            for (Action a : kLearnedActions)
+                header += "," + weightColumnName(features, f, a);
+        return header + "\n";
+    }
     for (int s = 0; s < encoder.stateCount(); ++s)
         for (Action a : kLearnedActions)
             header += "," + qColumnName(encoder, s, a);
@@ -28,7 +35,7 @@ void writeStepsCsv(std::ostream& out, const History& history, const StateEncoder
 StepsCsvWriter::StepsCsvWriter(std::ostream& out, const History& history,
                                const StateEncoder& encoder)
     : out_(out), encoder_(encoder), cursor_(history) {
-    out_ << stepsCsvHeader(encoder_);
+    out_ << stepsCsvHeader(encoder_, history.valueReplayRule());
     line_.reserve(1024);
 }
 
@@ -67,7 +74,7 @@ void StepsCsvWriter::writeNewSteps() {
         });
         field([&] {
             if (!protection)
-                appendNumber(line, step.qAfter);
+                appendNumber(line, cursor.qAfter());
         });
         line += step.has(StepRecord::kEscaped) ? '1' : '0';
         for (double v : cursor.table().values()) {

@@ -4,7 +4,8 @@
 //
 // steps.csv columns: episode,step,t_episode,x_m,y_m,heading_deg,left_mm,right_mm,front_mm,state,
 // action,collided,next_left_mm,next_right_mm,next_front_mm,next_state,sub_health,reward,tau,
-// q_sa_before,q_sa_after,escaped, then Q_<state>_<L|R|F> for every state in row order.
+// q_sa_before,q_sa_after,escaped, then Q_<state>_<L|R|F> for every state in row order (for
+// linear Q the weights instead, w_<feature>_<L|R|F> for every feature in row order).
 // On protection rows (action 3) q_sa_before and q_sa_after are empty: Q has no column for B.
 
 #include "core/learning/StateEncoder.h"
@@ -16,7 +17,8 @@
 
 namespace qnav {
 
-std::string stepsCsvHeader(const StateEncoder& encoder);
+/// The header of a run with this encoder and value rule (History::valueReplayRule).
+std::string stepsCsvHeader(const StateEncoder& encoder, const ValueReplayRule& rule);
 /// Streams the history to `out` in chunks (for large histories).
 void writeStepsCsv(std::ostream& out, const History& history, const StateEncoder& encoder);
 

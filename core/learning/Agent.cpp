@@ -10,7 +10,8 @@ Agent::Agent(const AgentSettings& settings)
     : settings_(settings),
       runSettings_(settings),
       encoder_(settings.encoding, settings.subHealthMm, settings.farMm),
-      q_(encoder_.stateCount()) {
+      q_(encoder_.stateCount()),
+      features_(settings.linearFeatures) {
     reset();
 }
 
@@ -21,10 +22,17 @@ void Agent::setSettings(const AgentSettings& settings) {
     encoder_ = StateEncoder(runSettings_.encoding, settings_.subHealthMm, runSettings_.farMm);
 }
 
+int Agent::valueRows() const {
+    return isTabular(runSettings_.learner) ? encoder_.stateCount() : features_.count();
+}
+
 void Agent::reset() {
     runSettings_ = settings_;
     encoder_ = StateEncoder(settings_.encoding, settings_.subHealthMm, settings_.farMm);
-    q_ = QTable(encoder_.stateCount());
+    features_ = LinearFeatures(settings_.linearFeatures);
+    phi_.assign(static_cast<std::size_t>(features_.count()), 0.0);
+    q_ = QTable(valueRows());
+    traces_ = EligibilityTraces(usesTraces(runSettings_.learner) ? q_.values().size() : 0);
     tau_ = settings_.tau0;
     hasPendingAction_ = false;
     lastWasProtection_ = false;
@@ -35,14 +43,21 @@ void Agent::startEpisode(const GroupedDistances& first) {
     hasPendingAction_ = false;
     observation_ = first;
     state_ = encoder_.encode(first);  // steps 2-3: group (done by the sonar) and encode
+    traces_.clear();
+    episodeTraceDecay_ = settings_.beta * settings_.lambda;
 }
 
 void Agent::setQTable(const QTable& table) {
-    if (table.stateCount() != encoder_.stateCount())
+    if (table.stateCount() != valueRows()) {
+        if (!isTabular(runSettings_.learner))
+            throw std::invalid_argument("the weights have " + std::to_string(table.stateCount()) +
+                                        " feature rows; linear Q's features are " +
+                                        std::to_string(valueRows()));
         throw std::invalid_argument("the Q-table has " + std::to_string(table.stateCount()) +
                                     " states; the " +
                                     std::string(encodingName(encoder_.encoding())) +
                                     " encoding has " + std::to_string(encoder_.stateCount()));
+    }
     q_ = table;
 }
 
@@ -60,8 +75,19 @@ bool Agent::shouldProtect(const ObservationZones& zones) const {
     return zones.protectionZone && !lastWasProtection_;
 }
 
+std::array<double, kLearnedActionCount> Agent::actionValues(int state,
+                                                            const GroupedDistances& d) const {
+    if (isTabular(runSettings_.learner)) {
+        const QRow row = q_.row(state);
+        return {row[0], row[1], row[2]};
+    }
+    features_.compute(GroupedDistances::ofWholeMillimetres(d.wholeMillimetres()), phi_);
+    return linearActionValues(q_.values(), phi_);
+}
+
 ActionProbabilities Agent::probabilities(int state, const GroupedDistances& d, double tau) const {
-    return policyProbabilities(settings_.policy, q_.row(state), tau, &d);
+    const auto values = actionValues(state, d);
+    return policyProbabilities(settings_.policy, QRow(values), tau, &d);
 }
 
 AgentDecision Agent::decide(Rng& rng) {
@@ -96,7 +122,8 @@ AgentLearning Agent::learn(const AgentDecision& decision, const GroupedDistances
     learning.reward =
         settings_.rewards.reward(decision.rankState, decision.action, learning.subHealth);  // 8
     const double nextTau = std::max(settings_.tauMin, tau_ * settings_.tauDecay);
-    learning.qBefore = q_.value(decision.state, decision.action);
+    learning.qBefore = actionValues(
+        decision.state, decision.distances)[static_cast<std::size_t>(actionIndex(decision.action))];
     learning.qAfter = learning.qBefore;
     if (settings_.policy.policy == PolicyKind::Learned)
         update(decision, next, terminated, nextTau, rng, learning);  // step 9
@@ -106,24 +133,63 @@ AgentLearning Agent::learn(const AgentDecision& decision, const GroupedDistances
 
 void Agent::update(const AgentDecision& decision, const GroupedDistances& next, bool terminated,
                    double nextTau, Rng& rng, AgentLearning& learning) {
+    const LearnerKind learner = runSettings_.learner;
     ActionProbabilities nextProbabilities{};
     Action nextAction = Action::Left;
-    if (settings_.learner != LearnerKind::QLearning && !terminated) {
+    if (!bootstrapsOnMaximum(learner) && !terminated) {
         nextProbabilities = probabilities(state_, next, nextTau);
-        if (settings_.learner == LearnerKind::Sarsa) {
+        if (bootstrapsOnNextAction(learner)) {
             nextAction = drawAction(nextProbabilities, rng);
             pendingAction_ = nextAction;
             hasPendingAction_ = true;
         }
     }
-    if (!terminated)
+    if (!terminated) {
+        const auto nextValues = actionValues(state_, next);
         learning.bootstrap =
-            bootstrapValue(settings_.learner, q_, state_, nextAction, nextProbabilities);
+            bootstrapValue(learner, QRow(nextValues), nextAction, nextProbabilities);
+    }
     learning.target =
         temporalDifferenceTarget(learning.reward, learning.bootstrap, terminated, settings_.beta);
-    learning.qAfter = movedTowardTarget(learning.qBefore, learning.target, settings_.eta);
-    q_.setValue(decision.state, decision.action, learning.qAfter);
+    moveValues(decision, learning);
     learning.learned = true;
+}
+
+void Agent::moveValues(const AgentDecision& decision, AgentLearning& learning) {
+    const int action = actionIndex(decision.action);
+    const std::size_t index = qTableIndex(decision.state, action);
+    std::vector<double>& values = q_.mutableValues();
+    switch (runSettings_.learner) {
+        case LearnerKind::QLearning:
+        case LearnerKind::Sarsa:
+        case LearnerKind::ExpectedSarsa:
+            learning.qAfter = movedTowardTarget(learning.qBefore, learning.target, settings_.eta);
+            values[index] = learning.qAfter;
+            return;
+        case LearnerKind::QLambda:
+        case LearnerKind::SarsaLambda: {
+            // Watkins' cut: after an exploratory action the earlier steps' traces no longer lead
+            // to the greedy policy Q(lambda) learns about.
+            const bool cut = runSettings_.learner == LearnerKind::QLambda &&
+                             !isGreedyAction(q_.row(decision.state), decision.action);
+            learning.traceDecay = cut ? 0.0 : episodeTraceDecay_;
+            traces_.decay(learning.traceDecay);
+            traces_.mark(index, runSettings_.traces);
+            learning.valueStep = settings_.eta * (learning.target - learning.qBefore);
+            traces_.addTo(values, learning.valueStep);
+            learning.qAfter = values[index];
+            return;
+        }
+        case LearnerKind::LinearQ: {
+            features_.compute(
+                GroupedDistances::ofWholeMillimetres(decision.distances.wholeMillimetres()), phi_);
+            learning.valueStep =
+                normalisedStepSize(settings_.eta, phi_) * (learning.target - learning.qBefore);
+            addLinearStep(values, phi_, action, learning.valueStep);
+            learning.qAfter = linearActionValues(values, phi_)[static_cast<std::size_t>(action)];
+            return;
+        }
+    }
 }
 
 }  // namespace qnav

@@ -9,6 +9,8 @@
 #include "core/common/ParamDefaults.h"
 #include "core/common/Rng.h"
 #include "core/learning/ActionPolicy.h"
+#include "core/learning/EligibilityTraces.h"
+#include "core/learning/LinearFeatures.h"
 #include "core/learning/QTable.h"
 #include "core/learning/RewardTables.h"
 #include "core/learning/StateEncoder.h"
@@ -16,14 +18,19 @@
 
 namespace qnav {
 
-/// Everything the agent is configured with. encoding, farMm and tau0 belong to a learning run:
-/// they act from the next reset() only (the state count, and tau's start, cannot change midway).
+/// Everything the agent is configured with. encoding, farMm, tau0, the learner, its trace kind and
+/// its features belong to a learning run: they act from the next reset() only (the state count,
+/// tau's start and what the values mean cannot change midway). lambda acts from the next episode
+/// (an episode's traces decay by the beta * lambda it began with).
 struct AgentSettings {
     StateEncoding encoding = StateEncoding::Rank;  ///< the paper's rank state
     double subHealthMm = defaults::kSubHealthMm;   ///< sub-health when any distance is below this
     double farMm = defaults::kFarMm;               ///< binned encoding: mid/far boundary
     PolicySettings policy;
     LearnerKind learner = LearnerKind::QLearning;  ///< the paper's
+    double lambda = defaults::kLambda;             ///< trace learners: traces decay by beta*lambda
+    TraceKind traces = TraceKind::Replacing;       ///< trace learners: how a visit marks its trace
+    LinearFeatureSettings linearFeatures;          ///< linear Q's features
     double eta = defaults::kEta;                   ///< learning rate
     double beta = defaults::kBeta;                 ///< discount factor
     double tau0 = defaults::kTau0;                 ///< initial Boltzmann temperature
@@ -65,11 +72,18 @@ struct AgentLearning {
     int nextState = 0;
     bool subHealth = false;  ///< any distance after the move below subHealthMm
     double reward = 0.0;     ///< 0 on protection
-    bool learned = false;    ///< the Q-table was updated (never on protection or for baselines)
+    bool learned = false;    ///< the values were updated (never on protection or for baselines)
     double qBefore = 0.0;    ///< Q(s, a) before (0 on protection)
     double qAfter = 0.0;     ///< Q(s, a) after (0 on protection)
     double bootstrap = 0.0;  ///< value of s' the target used (0 when terminated)
     double target = 0.0;     ///< r + beta * bootstrap
+    /// Trace learners: eta * (target - qBefore), added times its trace to every traced entry.
+    /// Linear Q: eta / |phi|^2 * (target - qBefore), added times phi_f to each w(f, a). What the
+    /// history replays the update from (StepRecord::update); 0 for the one-value learners.
+    double valueStep = 0.0;
+    /// Trace learners: what every trace was multiplied by before this step's was marked (the
+    /// episode's beta * lambda, or 0: Watkins' cut after an exploratory action).
+    double traceDecay = 0.0;
 };
 
 class Agent {
@@ -84,16 +98,33 @@ class Agent {
     void startEpisode(const GroupedDistances& first);
 
     /// Steps 2-5 for the current observation. Draws one random number unless protecting (or
-    /// SARSA already drew the action while bootstrapping).
+    /// SARSA or SARSA(lambda) already drew the action while bootstrapping).
     AgentDecision decide(Rng& rng);
     /// Steps 7-10: reward, update and temperature for `decision` given the observation after the
-    /// move. `terminated` (the exit reached) drops the bootstrap. SARSA draws its next action here.
+    /// move. `terminated` (the exit reached) drops the bootstrap. SARSA and SARSA(lambda) draw
+    /// their next action here.
     AgentLearning learn(const AgentDecision& decision, const GroupedDistances& next,
                         bool terminated, Rng& rng);
 
     const StateEncoder& encoder() const { return encoder_; }
+    /// The learner of the current learning run (the settings' waits for reset()).
+    LearnerKind learner() const { return runSettings_.learner; }
+    /// What the run learns: the Q-table (a row per state), or linear Q's weights (a row per
+    /// feature, LinearFeatures).
     const QTable& qTable() const { return q_; }
-    /// Replaces the Q-table; it must have the encoding's state count (else std::invalid_argument).
+    /// Rows of qTable(): the encoding's states, or linear Q's features.
+    int valueRows() const;
+    /// Linear Q's features (of the run's settings; unused by the tabular learners).
+    const LinearFeatures& linearFeatures() const { return features_; }
+    /// beta * lambda as the episode began: what its traces decay by (trace learners).
+    double episodeTraceDecay() const { return episodeTraceDecay_; }
+    /// The trace learners' traces now (empty for the others).
+    const EligibilityTraces& traces() const { return traces_; }
+    /// Q(o, a) of the three actions for the observation `d` in state `state`: the table's row,
+    /// or linear Q's w_a . phi(d).
+    std::array<double, kLearnedActionCount> actionValues(int state,
+                                                         const GroupedDistances& d) const;
+    /// Replaces the values; they must have valueRows() rows (else std::invalid_argument).
     void setQTable(const QTable& table);
     double tau() const { return tau_; }
     void setTau(double tau) { tau_ = tau; }
@@ -105,14 +136,21 @@ class Agent {
     /// Step 4: back up instead of choosing? Never twice in a row (see decide()).
     bool shouldProtect(const ObservationZones& zones) const;
     ActionProbabilities probabilities(int state, const GroupedDistances& d, double tau) const;
-    /// Step 9 for a learned policy; draws SARSA's next action.
+    /// Step 9 for a learned policy; draws SARSA's and SARSA(lambda)'s next action.
     void update(const AgentDecision& decision, const GroupedDistances& next, bool terminated,
                 double nextTau, Rng& rng, AgentLearning& learning);
+    /// Step 9's change of the values for the TD target, by the run's learner.
+    void moveValues(const AgentDecision& decision, AgentLearning& learning);
 
     AgentSettings settings_;
     AgentSettings runSettings_;  ///< what the current learning run was started with
     StateEncoder encoder_;
     QTable q_;
+    EligibilityTraces traces_;
+    LinearFeatures features_;
+    mutable std::vector<double>
+        phi_;                         ///< linear Q: a feature buffer, so deciding allocates nothing
+    double episodeTraceDecay_ = 0.0;  ///< beta * lambda as the episode began
     double tau_ = 0.0;
     GroupedDistances observation_;
     int state_ = 0;

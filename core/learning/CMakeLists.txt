@@ -6,6 +6,8 @@ add_library(qnav_learning STATIC
   QTable.h QTable.cpp
   ActionPolicy.h ActionPolicy.cpp
   TemporalDifference.h TemporalDifference.cpp
+  EligibilityTraces.h EligibilityTraces.cpp
+  LinearFeatures.h LinearFeatures.cpp
   Agent.h Agent.cpp
 )
 target_link_libraries(qnav_learning PUBLIC qnav_common PRIVATE qnav_warnings)

@@ -40,6 +40,8 @@ class QTable {
     double rowMax(int state) const;
     /// All values, row-major, for writers and the GUI.
     const std::vector<double>& values() const { return values_; }
+    /// All values to change at once (the trace and linear updates, and their replay).
+    std::vector<double>& mutableValues() { return values_; }
     bool operator==(const QTable&) const = default;
 
   private:

@@ -7,24 +7,29 @@ namespace qnav {
 namespace {
 constexpr auto kLearnerNames = makeNameTable<LearnerKind>(
     std::pair{LearnerKind::QLearning, "q_learning"}, std::pair{LearnerKind::Sarsa, "sarsa"},
-    std::pair{LearnerKind::ExpectedSarsa, "expected_sarsa"});
+    std::pair{LearnerKind::ExpectedSarsa, "expected_sarsa"},
+    std::pair{LearnerKind::QLambda, "q_lambda"},
+    std::pair{LearnerKind::SarsaLambda, "sarsa_lambda"},
+    std::pair{LearnerKind::LinearQ, "linear_q"});
 }  // namespace
 
 std::string_view learnerName(LearnerKind k) {
     return kLearnerNames.name(k);
 }
 
-double bootstrapValue(LearnerKind kind, const QTable& q, int nextState, Action nextAction,
+double bootstrapValue(LearnerKind kind, QRow next, Action nextAction,
                       const ActionProbabilities& nextProbabilities) {
     switch (kind) {
         case LearnerKind::QLearning:
-            return q.rowMax(nextState);
+        case LearnerKind::QLambda:
+        case LearnerKind::LinearQ:
+            return rowMaximum(next);
         case LearnerKind::Sarsa:
-            return q.value(nextState, nextAction);
+        case LearnerKind::SarsaLambda:
+            return next[static_cast<std::size_t>(actionIndex(nextAction))];
         case LearnerKind::ExpectedSarsa: {
-            const auto row = q.row(nextState);
-            return nextProbabilities[0] * row[0] + nextProbabilities[1] * row[1] +
-                   nextProbabilities[2] * row[2];
+            return nextProbabilities[0] * next[0] + nextProbabilities[1] * next[1] +
+                   nextProbabilities[2] * next[2];
         }
     }
     return 0.0;

@@ -13,12 +13,37 @@
 
 namespace qnav {
 
-enum class LearnerKind { QLearning, Sarsa, ExpectedSarsa };
+/// How the values are learned. The first three change one Q(s, a) per step; the trace learners
+/// change every entry with a trace (core/learning/EligibilityTraces.h); linear Q learns weights
+/// over features of the distances (core/learning/LinearFeatures.h) instead of a table.
+enum class LearnerKind { QLearning, Sarsa, ExpectedSarsa, QLambda, SarsaLambda, LinearQ };
 std::string_view learnerName(LearnerKind k);
 
-/// The value of the next state that the target bootstraps on.
-/// `nextAction` is used by SARSA, `nextProbabilities` by Expected SARSA.
-double bootstrapValue(LearnerKind kind, const QTable& q, int nextState, Action nextAction,
+/// Q(lambda) or SARSA(lambda): a table learned through eligibility traces.
+constexpr bool usesTraces(LearnerKind k) {
+    return k == LearnerKind::QLambda || k == LearnerKind::SarsaLambda;
+}
+/// A Q-table indexed by the encoding's states (every learner but linear Q).
+constexpr bool isTabular(LearnerKind k) {
+    return k != LearnerKind::LinearQ;
+}
+/// The update changes the one value Q(s, a) of the step and nothing else.
+constexpr bool changesOneValue(LearnerKind k) {
+    return isTabular(k) && !usesTraces(k);
+}
+/// The learner bootstraps on the action it draws next (and so draws it while learning).
+constexpr bool bootstrapsOnNextAction(LearnerKind k) {
+    return k == LearnerKind::Sarsa || k == LearnerKind::SarsaLambda;
+}
+/// The learner bootstraps on the greedy value of the next state (Q-learning's max).
+constexpr bool bootstrapsOnMaximum(LearnerKind k) {
+    return k == LearnerKind::QLearning || k == LearnerKind::QLambda || k == LearnerKind::LinearQ;
+}
+
+/// The value of the next state that the target bootstraps on, from its action values `next`
+/// (its Q-table row, or linear Q's values at the next observation). `nextAction` is used by
+/// SARSA and SARSA(lambda), `nextProbabilities` by Expected SARSA.
+double bootstrapValue(LearnerKind kind, QRow next, Action nextAction,
                       const ActionProbabilities& nextProbabilities);
 
 /// The target r + beta * bootstrap, with the bootstrap dropped when the step terminated.

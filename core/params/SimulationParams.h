@@ -21,6 +21,11 @@ struct SimulationParams {
     double epsilon = defaults::kEpsilon;    ///< for exploration = epsilon_greedy
     ExplorationKind exploration = defaultAgentSettings().policy.exploration;
     LearnerKind learner = defaultAgentSettings().learner;
+    double lambda = defaults::kLambda;  ///< trace learners: traces decay by beta * lambda
+    TraceKind traces = defaultAgentSettings().traces;  ///< trace learners: replacing/accumulating
+    int rbfCentres = defaults::kRbfCentres;            ///< linear Q: radial features per distance
+    double rbfMaxMm = defaults::kRbfMaxMm;             ///< linear Q: the last radial centre
+    bool linearRankFeatures = defaultAgentSettings().linearFeatures.rankFeatures;
     PolicyKind policy = defaultAgentSettings().policy.policy;
     StateEncoding encoding = defaultAgentSettings().encoding;
     double farMm = defaults::kFarMm;  ///< binned encoding: mid/far boundary

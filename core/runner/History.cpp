@@ -91,6 +91,7 @@ const std::vector<double>* History::startTableOf(std::size_t episodeIndex) const
 }
 
 void History::appendEpisodesOf(const History& other) {
+    valueReplayRule_ = other.valueReplayRule_;
     const std::size_t episodeOffset = episodes_.size();
     for (EpisodeRecord episode : other.episodes_) {
         const std::size_t first = episode.firstStep;

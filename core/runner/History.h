@@ -14,6 +14,9 @@
 
 #include "core/common/ChunkedLog.h"
 #include "core/common/Geometry.h"
+#include "core/learning/EligibilityTraces.h"
+#include "core/learning/LinearFeatures.h"
+#include "core/learning/TemporalDifference.h"
 #include "core/runner/StepRecord.h"
 
 #include <cstddef>
@@ -34,6 +37,8 @@ struct EpisodeRecord {
     std::size_t stepCount = 0;
     int collisions = 0;
     int backwardMoves = 0;
+    /// Trace learners: beta * lambda as the episode began, the factor its traces decay by.
+    double traceDecay = 0.0;
     /// The pose after its last step (kept as numbers: Eigen's vector is not plain bytes).
     double finalXM = 0.0, finalYM = 0.0, finalHeadingRad = 0.0;
     Pose2 finalPose() const { return {Vec2(finalXM, finalYM), finalHeadingRad}; }
@@ -42,6 +47,16 @@ struct EpisodeRecord {
         finalYM = pose.positionM.y();
         finalHeadingRad = pose.headingRad;
     }
+};
+
+/// What a run's values are and how a step changes them, for rebuilding them from the steps
+/// (QTableCursor): fixed for a learning run (its learner, trace kind and features act only
+/// after a reset), set by the Simulation when the run begins.
+struct ValueReplayRule {
+    LearnerKind learner = LearnerKind::QLearning;
+    TraceKind traces = TraceKind::Replacing;  ///< the trace learners'
+    LinearFeatureSettings features;           ///< linear Q's
+    bool operator==(const ValueReplayRule&) const = default;
 };
 
 /// The Q-table (row-major) an episode began with, kept for some episodes (see above).
@@ -69,6 +84,9 @@ class History {
     std::size_t size() const { return steps_.size(); }
 
     void clear();
+    /// How the steps change the values (kept by clear(): the run that begins sets its own).
+    const ValueReplayRule& valueReplayRule() const { return valueReplayRule_; }
+    void setValueReplayRule(const ValueReplayRule& rule) { valueReplayRule_ = rule; }
     /// Changes on every clear(), so that a reader following the history knows to start again.
     std::uint64_t generation() const { return generation_; }
     /// Begins an episode whose Q-table is `startTable`; `fed` when that table was put in since
@@ -92,7 +110,7 @@ class History {
     std::size_t startTableSpacingSteps() const { return startTableSpacingSteps_; }
 
     /// Puts `other`'s episodes and their steps after these, as they were (a run re-created in
-    /// pieces: core/formats/SavedRun.cpp).
+    /// pieces: core/formats/SavedRun.cpp), and takes its value replay rule (the pieces' run's).
     void appendEpisodesOf(const History& other);
 
     /// Frees the step records before `index` that a reader has streamed out (whole chunks only,
@@ -150,6 +168,7 @@ class History {
     ChunkedLog<StepRecord> steps_;
     EpisodeLog episodes_;
     StartTablePolicy policy_;
+    ValueReplayRule valueReplayRule_;
     std::vector<StartTable> startTables_;
     std::size_t startTableSpacingSteps_ = StartTablePolicy{}.spacingSteps;
     bool discardedFedTable_ = false;  ///< the episode dropped last had a fed table

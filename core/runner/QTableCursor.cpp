@@ -3,9 +3,14 @@
 namespace qnav {
 
 QTableCursor::QTableCursor(const History& history)
-    : history_(&history), generation_(history.generation()) {
+    : history_(&history),
+      generation_(history.generation()),
+      features_(history.valueReplayRule().features),
+      phi_(static_cast<std::size_t>(features_.count()), 0.0) {
     if (!history.episodes().empty())
         table_ = QTable(history.startTableAtOrBefore(0).values);
+    if (usesTraces(history.valueReplayRule().learner))
+        traces_ = EligibilityTraces(table_.values().size());
 }
 
 bool QTableCursor::advance() {
@@ -28,15 +33,47 @@ bool QTableCursor::advance() {
         ++episode_;
         takeKeptTable();
     }
-    const StepRecord& next = steps[walked_];
-    qBefore_ = next.qAfter;
-    if (next.action != Action::Backward) {
-        qBefore_ = table_.value(next.state, next.action);
-        if (next.has(StepRecord::kLearned))
-            table_.setValue(next.state, next.action, next.qAfter);
-    }
+    if (walked_ == episodes[episode_].firstStep)
+        traces_.clear();  // an episode's traces begin at zero
+    applyUpdate(steps[walked_]);
     ++walked_;
     return true;
+}
+
+void QTableCursor::applyUpdate(const StepRecord& step) {
+    qBefore_ = qAfter_ = step.update;
+    if (step.action == Action::Backward)
+        return;
+    const int action = actionIndex(step.action);
+    const std::size_t index = qTableIndex(step.state, action);
+    std::vector<double>& values = table_.mutableValues();
+    const ValueReplayRule& rule = history_->valueReplayRule();
+    const bool learned = step.has(StepRecord::kLearned);
+    if (!isTabular(rule.learner)) {
+        features_.compute(GroupedDistances::ofWholeMillimetres(step.readingsMm), phi_);
+        const auto column = static_cast<std::size_t>(action);
+        qBefore_ = qAfter_ = linearActionValues(values, phi_)[column];
+        if (learned) {
+            addLinearStep(values, phi_, action, step.update);
+            qAfter_ = linearActionValues(values, phi_)[column];
+        }
+        return;
+    }
+    qBefore_ = qAfter_ = values[index];
+    if (!learned)
+        return;
+    if (usesTraces(rule.learner)) {
+        // As the agent does (Agent::moveValues): the cut judged on the table the action was
+        // drawn from, the one before this step's update.
+        const bool cut = rule.learner == LearnerKind::QLambda &&
+                         !isGreedyAction(table_.row(step.state), step.action);
+        traces_.decay(cut ? 0.0 : episode().traceDecay);
+        traces_.mark(index, rule.traces);
+        traces_.addTo(values, step.update);
+    } else {
+        values[index] = step.update;
+    }
+    qAfter_ = values[index];
 }
 
 void QTableCursor::seek(std::size_t index) {
@@ -52,7 +89,8 @@ void QTableCursor::seek(std::size_t index) {
         walked_ = startStep;
         episode_ = start.episodeIndex;
         table_ = QTable(start.values);
-        qBefore_ = 0.0;
+        traces_.clear();
+        qBefore_ = qAfter_ = 0.0;
     }
     while (walked_ < index + 1 && advance()) {
     }

@@ -1,7 +1,10 @@
 #pragma once
-// The one way to know the Q-table after any recorded step. The history keeps only each step's
-// Q(s, a) after the update (q_after), not the whole table, so the table after step k is rebuilt
-// from the table its episode began with and the updates of the episode's steps up to k. Readers
+// The one way to know the Q-table (or linear Q's weights) after any recorded step. The history
+// keeps only what each step's update needs (StepRecord::update: Q(s, a) after it, or the step
+// the trace and linear learners took), not the whole table, so the table after step k is rebuilt
+// from the table its episode began with and the updates of the episode's steps up to k, by the
+// run's rule (History::valueReplayRule): the trace learners' traces and linear Q's features are
+// made again from the steps with the agent's own code. Readers
 // that walk the history (steps.csv, the figures' CSV files, the run analysis, the GUI's charts and
 // timeline) all walk it with this cursor:
 //
@@ -44,9 +47,13 @@ class QTableCursor {
     const EpisodeRecord& episode() const { return history_->episodes()[episode_]; }
     /// 0-based index of the last step walked within its episode.
     std::size_t stepInEpisode() const { return walked_ - 1 - episode().firstStep; }
-    /// Q(s, a) of the last step walked before its update (its q_after on protection steps, which
+    /// Q(s, a) of the last step walked before its update (its update on protection steps, which
     /// have no Q column).
     double qBefore() const { return qBefore_; }
+    /// Q(s, a) of the last step walked after its update (as qBefore() on protection steps).
+    double qAfter() const { return qAfter_; }
+    /// The trace learners' traces after the last step walked.
+    const EligibilityTraces& traces() const { return traces_; }
     /// The Q-table after the last step walked.
     const QTable& table() const { return table_; }
 
@@ -54,12 +61,19 @@ class QTableCursor {
     static QTable tableAfter(const History& history, std::size_t index);
 
   private:
+    /// The last step's update applied to table_ by the run's rule.
+    void applyUpdate(const StepRecord& step);
+
     const History* history_;
     std::uint64_t generation_ = 0;
     std::size_t walked_ = 0;
     std::size_t episode_ = 0;
     double qBefore_ = 0.0;
+    double qAfter_ = 0.0;
     QTable table_{0};
+    EligibilityTraces traces_;
+    LinearFeatures features_;
+    std::vector<double> phi_;
 };
 
 }  // namespace qnav

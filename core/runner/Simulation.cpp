@@ -6,18 +6,6 @@
 
 namespace qnav {
 
-namespace {
-
-std::uint16_t toReadingMm(double mm) {
-    return static_cast<std::uint16_t>(std::clamp(std::lround(mm), 0L, 65535L));
-}
-
-std::array<std::uint16_t, 3> readingsOf(const GroupedDistances& d) {
-    return {toReadingMm(d.leftMm), toReadingMm(d.rightMm), toReadingMm(d.frontMm)};
-}
-
-}  // namespace
-
 AgentSettings agentSettingsOf(const SimulationParams& p) {
     AgentSettings s;
     s.encoding = p.encoding;
@@ -25,6 +13,9 @@ AgentSettings agentSettingsOf(const SimulationParams& p) {
     s.farMm = p.farMm;
     s.policy = {p.policy, p.exploration, p.epsilon};
     s.learner = p.learner;
+    s.lambda = p.lambda;
+    s.traces = p.traces;
+    s.linearFeatures = {p.rbfCentres, p.rbfMaxMm, p.linearRankFeatures};
     s.eta = p.eta;
     s.beta = p.beta;
     s.tau0 = p.tau0;
@@ -34,6 +25,11 @@ AgentSettings agentSettingsOf(const SimulationParams& p) {
     s.protectMm = p.protectMm;
     s.rewards = p.rewards;
     return s;
+}
+
+ValueReplayRule valueReplayRuleOf(const SimulationParams& p) {
+    const AgentSettings s = agentSettingsOf(p);
+    return {.learner = s.learner, .traces = s.traces, .features = s.linearFeatures};
 }
 
 EnvironmentSettings environmentSettingsOf(const SimulationParams& p) {
@@ -130,6 +126,7 @@ void Simulation::resetLearning() {
     env_.setSettings(environmentSettingsOf(params_));
     rng_.reseed(params_.seed);
     history_.clear();
+    history_.setValueReplayRule(valueReplayRuleOf(learningRunParams_));
     recreator_->clear();
     env_.endRun();
     journal_ = RunJournal{};
@@ -222,6 +219,7 @@ void Simulation::beginEpisode() {
     tableFed_ = false;
     episodeRunning_ = true;
     agent_.startEpisode(env_.reset().distances);  // step 1: sense on a fresh world
+    history_.currentEpisode().traceDecay = agent_.episodeTraceDecay();
 }
 
 std::unique_ptr<Simulation> Simulation::restore(Maze maze, const RunJournal& journal,
@@ -241,6 +239,7 @@ std::unique_ptr<Simulation> Simulation::restore(Maze maze, const RunJournal& jou
         throw std::invalid_argument("the checkpoint's generator state is not one");
     sim->stepsBefore_ = at.step - before.size();
     sim->history_ = std::move(before);
+    sim->history_.setValueReplayRule(valueReplayRuleOf(journal.learningRun));
     sim->connectStepRefill();  // `before` came without one
     sim->tableFed_ = true;     // the checkpoint's table begins a stretch of its own
     sim->journal_.checkpoints.assign(
@@ -302,7 +301,7 @@ StepRecord Simulation::recordBefore(const AgentDecision& decision) const {
     record.yM = static_cast<float>(pose.positionM.y());
     record.headingDeg = static_cast<float>(wrappedHeadingDeg(pose.headingRad));
     record.tEpisodeS = static_cast<float>(env_.episodeTimeS());
-    record.readingsMm = readingsOf(decision.distances);
+    record.readingsMm = decision.distances.wholeMillimetres();
     record.state = static_cast<std::uint8_t>(decision.state);
     record.tau = decision.tau;
     if (decision.zones.subHealth)
@@ -317,9 +316,9 @@ void Simulation::recordAfter(const AgentDecision& decision, const EnvironmentSte
     EpisodeRecord& episode = history_.currentEpisode();
     record.action = decision.action;
     record.nextState = static_cast<std::uint8_t>(learning.nextState);
-    record.nextReadingsMm = readingsOf(outcome.observation.distances);
+    record.nextReadingsMm = outcome.observation.distances.wholeMillimetres();
     record.reward = learning.reward;
-    record.qAfter = learning.qAfter;
+    record.update = changesOneValue(agent_.learner()) ? learning.qAfter : learning.valueStep;
     if (decision.protection) {
         record.flags |= StepRecord::kProtection;
         ++episode.backwardMoves;
@@ -362,6 +361,9 @@ StepRecord Simulation::step(const std::function<void(const Pose2&)>& onSubstep,
         detail->record = record;
         detail->probabilities = decision.probabilities;
         detail->qBefore = learning.qBefore;
+        detail->qAfter = learning.qAfter;
+        detail->valueStep = learning.valueStep;
+        detail->traceDecay = learning.traceDecay;
         detail->bootstrap = learning.bootstrap;
         detail->target = learning.target;
         detail->rankState = decision.rankState;

@@ -32,6 +32,9 @@ struct DecisionDetail {
     StepRecord record;
     ActionProbabilities probabilities{};  ///< P(a | s) under the policy (zeros on protection)
     double qBefore = 0.0;
+    double qAfter = 0.0;      ///< Q(s, a) after the update
+    double valueStep = 0.0;   ///< AgentLearning::valueStep (trace learners and linear Q)
+    double traceDecay = 0.0;  ///< AgentLearning::traceDecay (trace learners)
     double bootstrap = 0.0;   ///< value of s' the target used (0 when terminated)
     double target = 0.0;      ///< r + beta * bootstrap
     int rankState = 0;        ///< rank part of the state (rewards are indexed by it)
@@ -42,6 +45,8 @@ struct DecisionDetail {
 /// The agent's and the environment's settings taken from the run's parameters.
 AgentSettings agentSettingsOf(const SimulationParams& params);
 EnvironmentSettings environmentSettingsOf(const SimulationParams& params);
+/// How the history of a run of these parameters rebuilds its values (History::valueReplayRule).
+ValueReplayRule valueReplayRuleOf(const SimulationParams& params);
 
 class Simulation {
   public:

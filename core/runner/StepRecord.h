@@ -1,7 +1,8 @@
 #pragma once
 // One decision step as the history keeps it: 56 bytes, so 10^6 steps take 56 MB. The whole
-// Q-table after each step is not stored: it is rebuilt by replaying q_after from the episode's
-// starting table (QTableCursor), which is what the CSV writer and the GUI timeline do.
+// Q-table (or linear Q's weights) after each step is not stored: it is rebuilt by replaying each
+// step's `update` from the episode's starting values (QTableCursor), which is what the CSV writer
+// and the GUI timeline do.
 
 #include "core/common/Action.h"
 
@@ -17,16 +18,20 @@ struct StepRecord {
         kEscaped = 1 << 2,     ///< the robot's centre reached the exit region on this step
         kProtection = 1 << 3,  ///< a protective backward move, not a choice
         kTruncated = 1 << 4,   ///< the episode's step limit ended it here
-        kLearned = 1 << 5,     ///< the Q-table was updated on this step
+        kLearned = 1 << 5,     ///< the values were updated on this step
         /// The observation decided on (`readingsMm`) was sub-health; kSubHealth is the one after.
         kSubHealthBefore = 1 << 6,
         /// Protection on and a distance decided on below the protection distance: a protective
         /// move (kProtection) unless the guard let the learner choose.
         kProtectionZone = 1 << 7,
     };
-    double tau = 0.0;      ///< temperature used for this step's choice
-    double reward = 0.0;   ///< 0 on protection rows
-    double qAfter = 0.0;   ///< Q(state, action) after the update (unchanged if not learned)
+    double tau = 0.0;     ///< temperature used for this step's choice
+    double reward = 0.0;  ///< 0 on protection rows
+    /// What the values' replay needs of the update (QTableCursor). For Q-learning, SARSA and
+    /// Expected SARSA, which change one value: Q(state, action) after it (unchanged if not
+    /// learned). For the trace learners and linear Q, which change many: the step they all took
+    /// per unit of trace or feature (AgentLearning::valueStep); the cursor gives Q after.
+    double update = 0.0;
     float xM = 0, yM = 0;  ///< pose when the decision was made
     float headingDeg = 0;  ///< in (-180, 180]
     float tEpisodeS = 0;   ///< simulated seconds since the episode began, at decision time

@@ -221,10 +221,6 @@
         <translation>Lernregel</translation>
     </message>
     <message>
-        <source>Update rule: q_learning (the paper), sarsa or expected_sarsa.</source>
-        <translation>Lernregel: q_learning (das Paper), sarsa oder expected_sarsa.</translation>
-    </message>
-    <message>
         <source>Policy</source>
         <translation>Strategie</translation>
     </message>
@@ -375,6 +371,50 @@
     <message>
         <source>State: rank (the paper&apos;s [left right front] ranks, 6 states), rank_health (12: rank and health), binned (60: near/mid/far per direction, and the ranks where levels tie).</source>
         <translation>Zustand: rank (die Ränge [links rechts vorne] aus dem Paper, 6 Zustände), rank_health (12: Rang und Gesundheit), binned (60: nah/mittel/fern je Richtung und die Ränge, wo Stufen gleich sind).</translation>
+    </message>
+    <message>
+        <source>Update rule: q_learning (the paper), sarsa, expected_sarsa, q_lambda or sarsa_lambda (eligibility traces over the table), or linear_q (weights over radial features of the distances instead of a table).</source>
+        <translation>Lernregel: q_learning (das Paper), sarsa, expected_sarsa, q_lambda oder sarsa_lambda (Eligibility Traces über der Tabelle) oder linear_q (Gewichte über radialen Merkmalen der Abstände statt einer Tabelle).</translation>
+    </message>
+    <message>
+        <source>Trace decay λ</source>
+        <translation>Spurabfall λ</translation>
+    </message>
+    <message>
+        <source>q_lambda, sarsa_lambda: traces decay by beta * lambda per learning step, so a reward also moves the values of the steps before it; 0 is one-step learning (not in the paper).</source>
+        <translation>q_lambda, sarsa_lambda: Spuren fallen je Lernschritt um beta * lambda ab, so bewegt eine Belohnung auch die Werte der Schritte davor; 0 ist Lernen in einem Schritt (nicht im Paper).</translation>
+    </message>
+    <message>
+        <source>Trace kind</source>
+        <translation>Art der Spur</translation>
+    </message>
+    <message>
+        <source>q_lambda, sarsa_lambda: a visit sets its trace to 1 (replacing) or adds 1 to it (accumulating).</source>
+        <translation>q_lambda, sarsa_lambda: ein Besuch setzt seine Spur auf 1 (replacing) oder zählt 1 dazu (accumulating).</translation>
+    </message>
+    <message>
+        <source>Radial features per distance</source>
+        <translation>Radiale Merkmale je Abstand</translation>
+    </message>
+    <message>
+        <source>linear_q: Gaussian features on each of left, right and front, evenly spaced from 0 to rbf_max_mm.</source>
+        <translation>linear_q: Gauß-Merkmale auf links, rechts und vorn, gleichmäßig verteilt von 0 bis rbf_max_mm.</translation>
+    </message>
+    <message>
+        <source>Last radial centre</source>
+        <translation>Letztes radiales Zentrum</translation>
+    </message>
+    <message>
+        <source>linear_q: the farthest feature centre; longer distances count as this far.</source>
+        <translation>linear_q: das fernste Merkmalszentrum; größere Abstände zählen als so weit.</translation>
+    </message>
+    <message>
+        <source>Rank features</source>
+        <translation>Rang-Merkmale</translation>
+    </message>
+    <message>
+        <source>linear_q: 1 adds a feature per rank state (which distance is largest), which no sum of per-distance features can tell; 0 leaves the distances alone.</source>
+        <translation>linear_q: 1 fügt ein Merkmal je Rangzustand hinzu (welcher Abstand am größten ist), was keine Summe von Merkmalen einzelner Abstände erkennt; 0 lässt die Abstände allein.</translation>
     </message>
 </context>
 <context>

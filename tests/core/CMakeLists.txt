@@ -13,13 +13,15 @@ qnav_core_test(test_core_physics physics/PhysicsWorldTest.cpp physics/FastPathEq
 target_link_libraries(test_core_physics PRIVATE qnav_physics)
 qnav_core_test(test_core_environment environment/NavigationEnvTest.cpp)
 qnav_core_test(test_core_learning learning/StateEncoderTest.cpp learning/RewardTablesTest.cpp
-               learning/ActionPolicyTest.cpp learning/TemporalDifferenceTest.cpp learning/AgentTest.cpp)
+               learning/ActionPolicyTest.cpp learning/TemporalDifferenceTest.cpp learning/AgentTest.cpp
+               learning/EligibilityTracesTest.cpp learning/LinearFeaturesTest.cpp)
 qnav_core_test(test_core_runner runner/SimulationTest.cpp runner/QTableCursorTest.cpp
-               runner/StepReplayTest.cpp)
+               runner/StepReplayTest.cpp runner/LearnersTest.cpp)
 qnav_core_test(test_core_config config/ParamRegistryTest.cpp config/ScenariosTest.cpp
                config/ParamTimingTest.cpp)
 qnav_core_test(test_core_formats formats/StepsCsvReplayTest.cpp formats/GoldenStepsCsvTest.cpp
-               formats/QTableFilesTest.cpp formats/ExperimentFileTest.cpp formats/SavedRunTest.cpp)
+               formats/QTableFilesTest.cpp formats/ExperimentFileTest.cpp formats/SavedRunTest.cpp
+               formats/LinearStepsCsvReplayTest.cpp)
 qnav_core_test(test_core_experiments experiments/StatisticsTest.cpp experiments/RunAnalysisTest.cpp
                experiments/PaperReportTest.cpp experiments/PaperVerdictsTest.cpp experiments/ComparisonTest.cpp experiments/BatchTest.cpp
                experiments/SweepTest.cpp)

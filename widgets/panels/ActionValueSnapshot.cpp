@@ -2,6 +2,8 @@
 
 #include "widgets/panels/StateLegend.h"
 
+#include <QCoreApplication>
+
 namespace qnav {
 
 ActionValueSnapshot makeActionValueSnapshot(const QTable& q, const StateEncoder& encoder,
@@ -19,6 +21,21 @@ ActionValueSnapshot makeActionValueSnapshot(const QTable& q, const StateEncoder&
                                 q.row(s), tau, nullptr);
         snapshot.probabilities.push_back(p);
     }
+    return snapshot;
+}
+
+ActionValueSnapshot makeWeightsSnapshot(const QTable& weights, const LinearFeatures& features,
+                                        double tau) {
+    ActionValueSnapshot snapshot;
+    snapshot.q = weights;
+    snapshot.tau = tau;
+    snapshot.featureRows = true;
+    snapshot.stateLegend = QCoreApplication::translate(
+        "ActionValueSnapshot",
+        "linear Q's weights: Q(o, a) is the sum over the features of w(f, a) times the "
+        "feature's value at the observation o (1 at its centre, falling off a spacing away)");
+    for (int f = 0; f < weights.stateCount(); ++f)
+        snapshot.stateLabels << QString::fromStdString(features.name(f));
     return snapshot;
 }
 

@@ -4,6 +4,7 @@
 // ActionValueTableModel shows it; a chart could take the same value.
 
 #include "core/learning/ActionPolicy.h"
+#include "core/learning/LinearFeatures.h"
 #include "core/learning/QTable.h"
 #include "core/learning/StateEncoder.h"
 #include "core/params/SimulationParams.h"
@@ -22,6 +23,9 @@ struct ActionValueSnapshot {
     std::vector<ActionProbabilities> probabilities;  ///< per state
     int currentState = -1;                           ///< encoder index; -1 for none
     double tau = 0.0;                                ///< the temperature of the probabilities
+    /// Linear Q: the rows are features and the values their weights w(f, a), with no
+    /// probabilities (a policy acts on observations, not on features).
+    bool featureRows = false;
 };
 
 /// The snapshot of `q` under the policy settings of `params` at temperature `tau`.
@@ -29,5 +33,9 @@ struct ActionValueSnapshot {
 ActionValueSnapshot makeActionValueSnapshot(const QTable& q, const StateEncoder& encoder,
                                             const SimulationParams& params, double tau,
                                             int currentState);
+
+/// Linear Q's weights as the panel shows them: a row per feature, named for a student.
+ActionValueSnapshot makeWeightsSnapshot(const QTable& weights, const LinearFeatures& features,
+                                        double tau);
 
 }  // namespace qnav

@@ -77,6 +77,8 @@ QVariant ActionValueTableModel::data(const QModelIndex& index, int role) const {
                 return valueText(v) +
                        (isGreedy(row, column) ? QStringLiteral(" \u2605") : QString());
             }
+            if (snapshot_.featureRows)
+                return {};
             return QLocale().toString(probability(), 'f', 3);
         case Qt::BackgroundRole:
             if (isQ)
@@ -93,6 +95,13 @@ QVariant ActionValueTableModel::data(const QModelIndex& index, int role) const {
         case Qt::TextAlignmentRole:
             return int(Qt::AlignRight | Qt::AlignVCenter);
         case Qt::ToolTipRole:
+            if (isQ && snapshot_.featureRows)
+                return tr("w(%1, %2) = %3")
+                    .arg(snapshot_.stateLabels.value(row), QString("LRF")[column])
+                    .arg(QLocale().toString(snapshot_.q.value(row, static_cast<Action>(column)),
+                                            'g', 10));
+            if (snapshot_.featureRows)
+                return {};
             if (isQ)
                 return tr("Q(%1, %2) = %3%4")
                     .arg(snapshot_.stateLabels.value(row), QString("LRF")[column])
@@ -121,7 +130,11 @@ QVariant ActionValueTableModel::headerData(int section, Qt::Orientation orientat
         section == snapshot_.currentState)
         return QBrush(QColor(255, 220, 120));
     if (role == Qt::ToolTipRole && orientation == Qt::Vertical)
-        return tr("State %1: %2").arg(snapshot_.stateLabels.value(section), snapshot_.stateLegend);
+        return snapshot_.featureRows
+                   ? tr("Feature %1: %2")
+                         .arg(snapshot_.stateLabels.value(section), snapshot_.stateLegend)
+                   : tr("State %1: %2")
+                         .arg(snapshot_.stateLabels.value(section), snapshot_.stateLegend);
     return {};
 }
 

@@ -56,7 +56,7 @@ QString updateFormula(const DecisionDetail& d, const StateEncoder& encoder,
                            .arg(valueText(r.reward, 2), setting(p.beta), valueText(d.bootstrap));
     return QStringLiteral("Q(%1, %2) \u2190 (1 \u2212 %3) \u00D7 %4 + %3 \u00D7 (%5) = %6")
         .arg(label(encoder, r.state), QString::fromUtf8(actionLetter(r.action).data()),
-             setting(p.eta), valueText(d.qBefore), target, valueText(r.qAfter));
+             setting(p.eta), valueText(d.qBefore), target, valueText(d.qAfter));
 }
 
 QString decisionHtml(const DecisionDetail& d, const SonarScan& scan, const StateEncoder& encoder,

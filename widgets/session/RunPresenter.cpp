@@ -265,20 +265,42 @@ void RunPresenter::updateTrail() {
 void RunPresenter::updateTables() {
     const auto* c = parts_.controller;
     const auto& sim = c->simulation();
+    const bool linear = !isTabular(sim.agent().learner());
     ActionValueSnapshot snapshot;
+    PolicyOverlayValues policy;
     if (replaying()) {
         const QTable q =
             QTableCursor::tableAfter(sim.history(), static_cast<std::size_t>(shownStep()));
         const auto& step = sim.history().steps()[static_cast<std::size_t>(shownStep())];
-        snapshot = makeActionValueSnapshot(q, sim.encoder(), c->params(), step.tau, step.state);
+        if (linear) {
+            // The values the robot decided with there: the weights before that step's update.
+            const QTable before =
+                shownStep() > 0 ? QTableCursor::tableAfter(
+                                      sim.history(), static_cast<std::size_t>(shownStep()) - 1)
+                                : QTable(sim.history().startTables().front().values);
+            std::vector<double> phi(static_cast<std::size_t>(sim.agent().linearFeatures().count()));
+            sim.agent().linearFeatures().compute(
+                GroupedDistances::ofWholeMillimetres(step.readingsMm), phi);
+            policy.q = linearActionValues(before.values(), phi);
+            policy.known = true;
+            snapshot = makeWeightsSnapshot(q, sim.agent().linearFeatures(), step.tau);
+        } else {
+            snapshot = makeActionValueSnapshot(q, sim.encoder(), c->params(), step.tau, step.state);
+        }
+    } else if (linear) {
+        policy.q =
+            sim.agent().actionValues(sim.currentState(), sim.environment().observation().distances);
+        policy.known = true;
+        snapshot = makeWeightsSnapshot(sim.qTable(), sim.agent().linearFeatures(), sim.tau());
     } else {
         const int current = sim.currentState();
         snapshot =
             makeActionValueSnapshot(sim.qTable(), sim.encoder(), c->params(), sim.tau(), current);
     }
     // The state's row on the robot, from the same snapshot as the Q-table: one moment.
-    PolicyOverlayValues policy;
-    if (snapshot.currentState >= 0 && snapshot.currentState < snapshot.stateLabels.size()) {
+    if (linear) {
+        policy.stateLabel = tr("this observation");
+    } else if (snapshot.currentState >= 0 && snapshot.currentState < snapshot.stateLabels.size()) {
         policy.known = true;
         policy.stateLabel = snapshot.stateLabels[snapshot.currentState];
         const auto row = snapshot.q.row(snapshot.currentState);

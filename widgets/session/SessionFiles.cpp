@@ -290,8 +290,13 @@ bool SessionFiles::exportStepsCsv(const QString& path, QString* error, OnFailure
 bool SessionFiles::exportQTable(const QString& path, QString* error, OnFailure onFailure) {
     const auto& sim = controller_->simulation();
     const bool json = QFileInfo(path).suffix().toLower() == "json";
-    const std::string text = json ? qTableToJson(sim.qTable(), sim.encoder()).dump(2) + "\n"
-                                  : qTableCsv(sim.qTable(), sim.encoder());
+    std::string text;
+    if (!isTabular(sim.agent().learner()))  // linear Q's weights, a row per feature
+        text = json ? linearWeightsJson(sim.qTable(), sim.agent().linearFeatures()).dump(2) + "\n"
+                    : linearWeightsCsv(sim.qTable(), sim.agent().linearFeatures());
+    else
+        text = json ? qTableToJson(sim.qTable(), sim.encoder()).dump(2) + "\n"
+                    : qTableCsv(sim.qTable(), sim.encoder());
     QString problem;
     if (!writeText(path, text, &problem))
         return fail(tr("Cannot export"), problem, error, onFailure);
@@ -301,6 +306,11 @@ bool SessionFiles::exportQTable(const QString& path, QString* error, OnFailure o
 
 bool SessionFiles::importQTable(const QString& path, QString* error, OnFailure onFailure) {
     auto& sim = controller_->simulation();
+    if (!isTabular(sim.agent().learner()))
+        return fail(tr("Cannot import the Q-table"),
+                    tr("This run learns with linear_q, whose weights are not a Q-table of "
+                       "states; choose a tabular learner and Reset learning to import one."),
+                    error, onFailure);
     const auto table = loadQTableFile(path.toStdString(), sim.encoder());
     if (!table.ok())
         return fail(tr("Cannot import the Q-table"), locatedError(path, table), error, onFailure);

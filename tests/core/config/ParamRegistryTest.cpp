@@ -70,9 +70,14 @@ TEST(ParamRegistry, SettingValues) {
 // A choice's name, as files and the GUI write it, reads back as the same value; another is refused.
 TEST(ParamRegistry, EveryChoiceIsReadBackByItsName) {
     SimulationParams p;
-    for (auto k : {LearnerKind::QLearning, LearnerKind::Sarsa, LearnerKind::ExpectedSarsa}) {
+    for (auto k : {LearnerKind::QLearning, LearnerKind::Sarsa, LearnerKind::ExpectedSarsa,
+                   LearnerKind::QLambda, LearnerKind::SarsaLambda, LearnerKind::LinearQ}) {
         EXPECT_EQ(testing::apply(p, setParameter(p, "learner", std::string(learnerName(k)))), "");
         EXPECT_EQ(p.learner, k);
+    }
+    for (auto k : {TraceKind::Replacing, TraceKind::Accumulating}) {
+        EXPECT_EQ(testing::apply(p, setParameter(p, "traces", std::string(traceKindName(k)))), "");
+        EXPECT_EQ(p.traces, k);
     }
     for (auto k : {PolicyKind::Learned, PolicyKind::Random, PolicyKind::LargestDistance}) {
         EXPECT_EQ(testing::apply(p, setParameter(p, "policy", std::string(policyName(k)))), "");
@@ -129,7 +134,8 @@ TEST(ParamRegistry, BoundsAreInclusiveWhereTheyShouldBe) {
     EXPECT_EQ(testing::apply(p, setParameter(p, "protect_mm", "0")), "");
     EXPECT_EQ(findParameter("eta")->boundsText(), "(0, 1]");
     EXPECT_EQ(findParameter("beta")->boundsText(), "[0, 1]");
-    EXPECT_EQ(findParameter("learner")->boundsText(), "{q_learning, sarsa, expected_sarsa}");
+    EXPECT_EQ(findParameter("learner")->boundsText(),
+              "{q_learning, sarsa, expected_sarsa, q_lambda, sarsa_lambda, linear_q}");
 }
 
 TEST(ParamRegistry, ParamsToJsonHasEveryKeyAndTheRewards) {

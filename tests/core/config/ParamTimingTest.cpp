@@ -37,6 +37,11 @@ const std::map<std::string, Probe>& probes() {
         {"exploration", {{}, "epsilon_greedy"}},
         {"epsilon", {{{"exploration", "epsilon_greedy"}}, "0.9"}},
         {"learner", {{{"tau_min", "3"}}, "sarsa"}},  // a hot policy: SARSA's bootstrap differs
+        {"lambda", {{{"learner", "q_lambda"}}, "0.1"}},
+        {"traces", {{{"learner", "sarsa_lambda"}, {"lambda", "1"}, {"beta", "1"}}, "accumulating"}},
+        {"rbf_centres", {{{"learner", "linear_q"}}, "3"}},
+        {"rbf_max_mm", {{{"learner", "linear_q"}}, "500"}},
+        {"linear_rank_features", {{{"learner", "linear_q"}}, "0"}},
         {"policy", {{}, "random"}},
         {"encoding", {{}, "binned"}},
         {"far_mm", {{{"encoding", "binned"}}, "400"}},
@@ -70,7 +75,7 @@ using StepTrace =
 StepTrace traceOf(const StepRecord& r, const Simulation& sim) {
     return {r.tau,
             r.reward,
-            r.qAfter,
+            r.update,
             r.xM,
             r.yM,
             r.headingDeg,

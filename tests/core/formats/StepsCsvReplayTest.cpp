@@ -5,6 +5,8 @@
 #include "core/maze/MazeJson.h"
 #include "core/runner/Simulation.h"
 
+#include "tests/support/CsvRows.h"
+#include "tests/support/RankByHand.h"
 #include "tests/support/StepsCsvText.h"
 
 #include <gtest/gtest.h>
@@ -19,58 +21,9 @@
 namespace qnav {
 namespace {
 
-/// One CSV row addressed by column name.
-class Row {
-  public:
-    Row(const std::vector<std::string>* header, std::vector<std::string> cells)
-        : header_(header), cells_(std::move(cells)) {}
-
-    const std::string& text(const std::string& column) const {
-        const auto it = std::find(header_->begin(), header_->end(), column);
-        if (it == header_->end())
-            throw std::runtime_error("no column " + column);
-        return cells_[static_cast<std::size_t>(it - header_->begin())];
-    }
-    double number(const std::string& column) const {
-        const std::string& t = text(column);
-        double value = 0.0;
-        const auto result = std::from_chars(t.data(), t.data() + t.size(), value);
-        if (result.ec != std::errc() || result.ptr != t.data() + t.size())
-            throw std::runtime_error(column + ": not a number: \"" + t + "\"");
-        return value;
-    }
-    int integer(const std::string& column) const { return static_cast<int>(number(column)); }
-    std::size_t size() const { return cells_.size(); }
-
-  private:
-    const std::vector<std::string>* header_;
-    std::vector<std::string> cells_;
-};
-
-std::vector<std::string> splitCsvLine(const std::string& line) {
-    std::vector<std::string> cells;
-    std::string cell;
-    std::istringstream in(line);
-    while (std::getline(in, cell, ','))
-        cells.push_back(cell);
-    if (!line.empty() && line.back() == ',')
-        cells.emplace_back();
-    return cells;
-}
-
-/// The paper's rank state, computed here from scratch: 1 = smallest, ties left, right, front.
-std::string rankLabel(double left, double right, double front) {
-    const double v[3] = {left, right, front};
-    std::string label;
-    for (int i = 0; i < 3; ++i) {
-        int rank = 1;
-        for (int j = 0; j < 3; ++j)
-            if (v[j] < v[i] || (v[j] == v[i] && j < i))
-                ++rank;
-        label += static_cast<char>('0' + rank);
-    }
-    return label;
-}
+using testing::rankLabel;
+using testing::Row;
+using testing::splitCsvLine;
 
 // The paper's Figs. 5 and 6, columns L R F.
 const std::map<std::string, std::array<double, 3>> kHealth{{"123", {0, 1, 5}}, {"321", {5, 1, 0}},

@@ -48,22 +48,22 @@ TEST(TemporalDifference, BootstrapValues) {
     table.setValue(3, Action::Forward, -2.0);
     const ActionProbabilities p{0.25, 0.5, 0.25};
     // Q-learning: the row maximum, whatever the next action.
-    EXPECT_EQ(bootstrapValue(LearnerKind::QLearning, table, 3, Action::Forward, p), 4.0);
+    EXPECT_EQ(bootstrapValue(LearnerKind::QLearning, table.row(3), Action::Forward, p), 4.0);
     // SARSA: the value of the action actually drawn next.
-    EXPECT_EQ(bootstrapValue(LearnerKind::Sarsa, table, 3, Action::Forward, p), -2.0);
-    EXPECT_EQ(bootstrapValue(LearnerKind::Sarsa, table, 3, Action::Left, p), 1.0);
+    EXPECT_EQ(bootstrapValue(LearnerKind::Sarsa, table.row(3), Action::Forward, p), -2.0);
+    EXPECT_EQ(bootstrapValue(LearnerKind::Sarsa, table.row(3), Action::Left, p), 1.0);
     // Expected SARSA: its expectation under the policy.
-    EXPECT_DOUBLE_EQ(bootstrapValue(LearnerKind::ExpectedSarsa, table, 3, Action::Left, p),
+    EXPECT_DOUBLE_EQ(bootstrapValue(LearnerKind::ExpectedSarsa, table.row(3), Action::Left, p),
                      0.25 * 1.0 + 0.5 * 4.0 + 0.25 * -2.0);
     const ActionProbabilities greedy{0.0, 1.0, 0.0};
-    EXPECT_EQ(bootstrapValue(LearnerKind::ExpectedSarsa, table, 3, Action::Left, greedy), 4.0);
+    EXPECT_EQ(bootstrapValue(LearnerKind::ExpectedSarsa, table.row(3), Action::Left, greedy), 4.0);
     // An untouched row is zero.
-    EXPECT_EQ(bootstrapValue(LearnerKind::QLearning, table, 0, Action::Left, p), 0.0);
+    EXPECT_EQ(bootstrapValue(LearnerKind::QLearning, table.row(0), Action::Left, p), 0.0);
     // A row of negatives: the maximum is negative, not zero.
     table.setValue(5, Action::Left, -1.0);
     table.setValue(5, Action::Right, -0.5);
     table.setValue(5, Action::Forward, -3.0);
-    EXPECT_EQ(bootstrapValue(LearnerKind::QLearning, table, 5, Action::Left, p), -0.5);
+    EXPECT_EQ(bootstrapValue(LearnerKind::QLearning, table.row(5), Action::Left, p), -0.5);
 }
 
 TEST(TemporalDifference, QTableBasics) {

@@ -151,11 +151,11 @@ TEST(QTableCursor, AHistoryOfAnyLengthKeepsFewTablesAndSeeksExactly) {
             StepRecord step;
             step.state = static_cast<std::uint8_t>(random() % 6);
             step.action = static_cast<Action>(random() % 3);
-            step.qAfter = static_cast<double>(random() % 1000);
+            step.update = static_cast<double>(random() % 1000);
             step.flags = random() % 4 == 0 ? 0 : StepRecord::kLearned;
             if (step.has(StepRecord::kLearned))
                 table[static_cast<std::size_t>(step.state) * 3 +
-                      static_cast<std::size_t>(actionIndex(step.action))] = step.qAfter;
+                      static_cast<std::size_t>(actionIndex(step.action))] = step.update;
             history.append(step);
             tables.push_back(table);
             ASSERT_TRUE(following.advance());

@@ -202,7 +202,7 @@ TEST(Simulation, TerminatedStepDoesNotBootstrap) {
     EXPECT_TRUE(r.has(StepRecord::kEscaped));
     EXPECT_EQ(detail.bootstrap, 0.0);
     EXPECT_EQ(detail.target, r.reward);
-    EXPECT_EQ(r.qAfter, (1.0 - 0.5) * 10.0 + 0.5 * r.reward);
+    EXPECT_EQ(r.update, (1.0 - 0.5) * 10.0 + 0.5 * r.reward);
     EXPECT_FALSE(simulation.episodeRunning());
     EXPECT_TRUE(simulation.allEpisodesDone());
     ASSERT_EQ(simulation.history().episodes().size(), 1u);
@@ -219,9 +219,9 @@ TEST(Simulation, NonTerminalStepBootstraps) {
     EXPECT_FALSE(detail.terminated);
     EXPECT_FALSE(r.has(StepRecord::kEscaped));
     EXPECT_EQ(detail.bootstrap, 10.0);  // max Q(s') before the update
-    EXPECT_EQ(r.qAfter,
+    EXPECT_EQ(r.update,
               movedTowardTarget(10.0, temporalDifferenceTarget(r.reward, 10.0, false, 0.2), 0.5));
-    EXPECT_EQ(r.qAfter, 0.5 * 10.0 + 0.5 * (r.reward + 0.2 * 10.0));
+    EXPECT_EQ(r.update, 0.5 * 10.0 + 0.5 * (r.reward + 0.2 * 10.0));
     EXPECT_TRUE(simulation.episodeRunning());
 }
 
@@ -240,7 +240,7 @@ TEST(Simulation, TruncatedStepStillBootstraps) {
     EXPECT_FALSE(r.has(StepRecord::kEscaped));
     EXPECT_EQ(detail.bootstrap, before.rowMax(r.nextState));
     EXPECT_NE(detail.bootstrap, 0.0);
-    EXPECT_EQ(r.qAfter, movedTowardTarget(
+    EXPECT_EQ(r.update, movedTowardTarget(
                             before.value(r.state, r.action),
                             temporalDifferenceTarget(r.reward, detail.bootstrap, false, 0.2), 0.5));
     EXPECT_FALSE(simulation.episodeRunning());
@@ -338,7 +338,7 @@ TEST(Simulation, TemperatureDecaysOnLearningStepsToItsFloor) {
     literal.maxSteps = 8000;
     Simulation paper(spiral(), literal);
     for (const auto& r : run(paper, 8000)) {
-        ASSERT_TRUE(std::isfinite(r.qAfter));
+        ASSERT_TRUE(std::isfinite(r.update));
         ASSERT_GE(r.tau, 0.0);
     }
 }
@@ -472,7 +472,7 @@ TEST(Simulation, StepRecordFitsTheMemoryBudget) {
         StepRecord r;
         r.state = static_cast<std::uint8_t>(i % 6);
         r.action = static_cast<Action>(i % 3);
-        r.qAfter = static_cast<double>(i);
+        r.update = static_cast<double>(i);
         r.flags = StepRecord::kLearned;
         history.append(r);
     }

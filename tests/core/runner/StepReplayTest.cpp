@@ -20,7 +20,7 @@ namespace qnav {
 namespace {
 
 bool sameRecord(const StepRecord& a, const StepRecord& b) {
-    return a.tau == b.tau && a.reward == b.reward && a.qAfter == b.qAfter && a.xM == b.xM &&
+    return a.tau == b.tau && a.reward == b.reward && a.update == b.update && a.xM == b.xM &&
            a.yM == b.yM && a.headingDeg == b.headingDeg && a.tEpisodeS == b.tEpisodeS &&
            a.readingsMm == b.readingsMm && a.nextReadingsMm == b.nextReadingsMm &&
            a.state == b.state && a.nextState == b.nextState && a.action == b.action &&

@@ -13,7 +13,7 @@ class DecisionTextTest : public QObject {
         d.record.state = 1;  // [1 3 2]
         d.record.action = Action::Right;
         d.record.reward = 5;
-        d.record.qAfter = 0.5 * 1.2 + 0.5 * (5 + 0.8 * 2.1);
+        d.qAfter = 0.5 * 1.2 + 0.5 * (5 + 0.8 * 2.1);
         d.record.flags = StepRecord::kLearned;
         d.qBefore = 1.2;
         d.bootstrap = 2.1;

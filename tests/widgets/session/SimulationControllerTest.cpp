@@ -75,7 +75,7 @@ class SimulationControllerTest : public QObject {
             const StepRecord r = reference.step();
             const StepRecord& g = c.simulation().history().steps()[i];
             QCOMPARE(g.xM, r.xM);
-            QCOMPARE(g.qAfter, r.qAfter);
+            QCOMPARE(g.update, r.update);
             QCOMPARE(int(g.action), int(r.action));
         }
     }
