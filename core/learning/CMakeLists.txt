@@ -8,6 +8,7 @@ add_library(qnav_learning STATIC
   TemporalDifference.h TemporalDifference.cpp
   EligibilityTraces.h EligibilityTraces.cpp
   LinearFeatures.h LinearFeatures.cpp
+  ValueRows.h ValueRows.cpp
   Agent.h Agent.cpp
 )
 target_link_libraries(qnav_learning PUBLIC qnav_common PRIVATE qnav_warnings)

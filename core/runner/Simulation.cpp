@@ -345,6 +345,10 @@ StepRecord Simulation::step(const std::function<void(const Pose2&)>& onSubstep,
     unrecordedBegin_ = false;  // a step begins an episode as beginNextEpisode() did
     const AgentDecision decision = agent_.decide(rng_);  // steps 2-5
     StepRecord record = recordBefore(decision);
+    // What a many-value update changed is worked out for "This step" only, from a copy before.
+    const bool listChanges = detail && !changesOneValue(agent_.learner());
+    const std::vector<double> valuesBefore =
+        listChanges ? agent_.qTable().values() : std::vector<double>{};
     const EnvironmentStep outcome = env_.step(decision.action, onSubstep);  // steps 6-7
     const AgentLearning learning =                                          // steps 7-10
         agent_.learn(decision, outcome.observation.distances, outcome.terminated, rng_);
@@ -369,8 +373,39 @@ StepRecord Simulation::step(const std::function<void(const Pose2&)>& onSubstep,
         detail->rankState = decision.rankState;
         detail->terminated = outcome.terminated;
         detail->truncated = outcome.truncated;
+        detail->learner = agent_.learner();
+        detail->changes.clear();
+        if (listChanges && learning.learned)
+            detail->changes = changedValues(decision, valuesBefore);
     }
     return record;
+}
+
+std::vector<ValueChange> Simulation::changedValues(const AgentDecision& decision,
+                                                   const std::vector<double>& before) const {
+    const std::vector<double>& after = agent_.qTable().values();
+    std::vector<ValueChange> changes;
+    const auto add = [&](std::size_t index, double weight) {
+        if (after[index] == before[index])
+            return;
+        changes.push_back({.row = static_cast<int>(index / kLearnedActionCount),
+                           .action = static_cast<Action>(index % kLearnedActionCount),
+                           .weight = weight,
+                           .before = before[index],
+                           .after = after[index]});
+    };
+    if (usesTraces(agent_.learner())) {
+        for (std::size_t index : agent_.traces().active())
+            add(index, agent_.traces().trace(index));
+        return changes;
+    }
+    const LinearFeatures& features = agent_.linearFeatures();
+    std::vector<double> phi(static_cast<std::size_t>(features.count()));
+    features.compute(GroupedDistances::ofWholeMillimetres(decision.distances.wholeMillimetres()),
+                     phi);
+    for (int f = 0; f < features.count(); ++f)
+        add(qTableIndex(f, actionIndex(decision.action)), phi[static_cast<std::size_t>(f)]);
+    return changes;
 }
 
 const EpisodeRecord& Simulation::runEpisode() {

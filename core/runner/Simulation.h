@@ -27,6 +27,15 @@
 
 namespace qnav {
 
+/// One value a many-value update changed (trace learners, linear Q), for "This step".
+struct ValueChange {
+    int row = 0;  ///< the state (trace learners) or the feature (linear Q)
+    Action action = Action::Left;
+    double weight = 0.0;  ///< its trace e, or the feature's value phi_f at the observation
+    double before = 0.0;
+    double after = 0.0;
+};
+
 /// Everything about the last decision, for the GUI's "This step" panel and for tests.
 struct DecisionDetail {
     StepRecord record;
@@ -35,6 +44,10 @@ struct DecisionDetail {
     double qAfter = 0.0;      ///< Q(s, a) after the update
     double valueStep = 0.0;   ///< AgentLearning::valueStep (trace learners and linear Q)
     double traceDecay = 0.0;  ///< AgentLearning::traceDecay (trace learners)
+    LearnerKind learner = LearnerKind::QLearning;  ///< the run's
+    /// Trace learners and linear Q: every value the update changed, in the order it moved them
+    /// (traces in the order marked; features in row order).
+    std::vector<ValueChange> changes;
     double bootstrap = 0.0;   ///< value of s' the target used (0 when terminated)
     double target = 0.0;      ///< r + beta * bootstrap
     int rankState = 0;        ///< rank part of the state (rewards are indexed by it)
@@ -175,6 +188,9 @@ class Simulation {
     StepRecord recordBefore(const AgentDecision& decision) const;
     void recordAfter(const AgentDecision& decision, const EnvironmentStep& outcome,
                      const AgentLearning& learning, StepRecord& record);
+    /// The values the last update changed from `before` (DecisionDetail::changes).
+    std::vector<ValueChange> changedValues(const AgentDecision& decision,
+                                           const std::vector<double>& before) const;
 
     SimulationParams params_;
     SimulationParams learningRunParams_;  ///< what the current learning run was started with

@@ -9,6 +9,13 @@
     </message>
 </context>
 <context>
+    <name>ActionValueSnapshot</name>
+    <message>
+        <source>linear Q&apos;s weights: Q(o, a) is the sum over the features of w(f, a) times the feature&apos;s value at the observation o (1 at its centre, falling off a spacing away)</source>
+        <translation>die Gewichte von linear Q: Q(o, a) ist die Summe über die Merkmale von w(f, a) mal dem Wert des Merkmals bei der Beobachtung o (1 in seinem Zentrum, abfallend über einen Abstand)</translation>
+    </message>
+</context>
+<context>
     <name>MazeEdits</name>
     <message>
         <source>Delete %1</source>
@@ -854,6 +861,49 @@
         <source>&lt;b&gt;State&lt;/b&gt; s = %1 &amp;nbsp;(%2)&lt;br&gt;</source>
         <translation>&lt;b&gt;Zustand&lt;/b&gt; s = %1 &amp;nbsp;(%2)&lt;br&gt;</translation>
     </message>
+    <message>
+        <source>δ = r%1 − %2 = %3%4 − %5 = %6</source>
+        <translation>δ = r%1 − %2 = %3%4 − %5 = %6</translation>
+    </message>
+    <message>
+        <source> + β × next value</source>
+        <translation> + β × nächster Wert</translation>
+    </message>
+    <message>
+        <source>Traces cut (Watkins): the action was not the greedy one; </source>
+        <translation>Spuren gekappt (Watkins): die Aktion war nicht die gierige; </translation>
+    </message>
+    <message>
+        <source>Traces decayed by β × λ = %1; </source>
+        <translation>Spuren abgefallen um β × λ = %1; </translation>
+    </message>
+    <message>
+        <source>every traced value moves by η × δ × e = %1 × e:</source>
+        <translation>jeder Wert mit Spur bewegt sich um η × δ × e = %1 × e:</translation>
+    </message>
+    <message>
+        <source>Q(%1, %2): %3 → %4 (e = %5)</source>
+        <translation>Q(%1, %2): %3 → %4 (e = %5)</translation>
+    </message>
+    <message numerus="yes">
+        <source>and %n more</source>
+        <translation>
+            <numerusform>und %n weiterer</numerusform>
+            <numerusform>und %n weitere</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>w(%1, %2): %3 → %4 (φ = %5)</source>
+        <translation>w(%1, %2): %3 → %4 (φ = %5)</translation>
+    </message>
+    <message>
+        <source>Q(o, %1): %2 → %3</source>
+        <translation>Q(o, %1): %2 → %3</translation>
+    </message>
+    <message>
+        <source>Step η / |φ|² × δ = %1 / %2 × δ = %3; each w(f, %4) moves by it times φ(f), the most active:</source>
+        <translation>Schritt η / |φ|² × δ = %1 / %2 × δ = %3; jedes w(f, %4) bewegt sich um ihn mal φ(f), die aktivsten:</translation>
+    </message>
 </context>
 <context>
     <name>Scenarios</name>
@@ -1009,6 +1059,14 @@
         <source>State %1: %2</source>
         <translation>Zustand %1: %2</translation>
     </message>
+    <message>
+        <source>w(%1, %2) = %3</source>
+        <translation>w(%1, %2) = %3</translation>
+    </message>
+    <message>
+        <source>Feature %1: %2</source>
+        <translation>Merkmal %1: %2</translation>
+    </message>
 </context>
 <context>
     <name>qnav::ActionValueToggleGrid</name>
@@ -1032,6 +1090,10 @@
         <source>%1 states: too many to pick here; the chart shows them all</source>
         <translation>%1 Zustände: zu viele zum Auswählen; das Diagramm zeigt sie alle</translation>
     </message>
+    <message>
+        <source>Linear Q has no states: the chart shows the weights of its %1 features, w(f, L), w(f, R), w(f, F) for each</source>
+        <translation>Linear Q hat keine Zustände: das Diagramm zeigt die Gewichte seiner %1 Merkmale, je w(f, L), w(f, R), w(f, F)</translation>
+    </message>
 </context>
 <context>
     <name>qnav::AllActionValuesChart</name>
@@ -1042,6 +1104,10 @@
     <message>
         <source>All Q-values over steps (paper Fig. 10)</source>
         <translation>Alle Q-Werte über die Schritte (Paper Abb. 10)</translation>
+    </message>
+    <message>
+        <source>Linear Q&apos;s weights over steps (Fig. 10 has a line per state; linear Q has features)</source>
+        <translation>Gewichte von linear Q über die Schritte (Abb. 10 hat eine Linie je Zustand; linear Q hat Merkmale)</translation>
     </message>
 </context>
 <context>
@@ -1150,6 +1216,10 @@ Die Kopie bleibt in %2: QNav bietet sie beim nächsten Start wieder an, und der 
     <message>
         <source>Zoomed: steps %1 to %2 · whole run</source>
         <translation>Vergrößert: Schritte %1 bis %2 · ganzer Lauf</translation>
+    </message>
+    <message>
+        <source>Features:</source>
+        <translation>Merkmale:</translation>
     </message>
 </context>
 <context>
@@ -1566,6 +1636,10 @@ Die Kopie bleibt in %2: QNav bietet sie beim nächsten Start wieder an, und der 
     <message>
         <source>Ctrl+Q</source>
         <translation>Ctrl+Q</translation>
+    </message>
+    <message>
+        <source>Weights (linear Q)</source>
+        <translation>Gewichte (linear Q)</translation>
     </message>
 </context>
 <context>
@@ -2172,6 +2246,10 @@ Die Kopie bleibt in %2: QNav bietet sie beim nächsten Start wieder an, und der 
         <source>&lt;p style=&quot;background:#ffe0b0&quot;&gt;&lt;b&gt;Replaying&lt;/b&gt; step %1 of the run&lt;/p&gt;</source>
         <translation>&lt;p style=&quot;background:#ffe0b0&quot;&gt;&lt;b&gt;Wiedergabe&lt;/b&gt; von Schritt %1 des Laufs&lt;/p&gt;</translation>
     </message>
+    <message>
+        <source>this observation</source>
+        <translation>diese Beobachtung</translation>
+    </message>
 </context>
 <context>
     <name>qnav::RunTimeline</name>
@@ -2370,6 +2448,10 @@ Die Kopie bleibt in %2: QNav bietet sie beim nächsten Start wieder an, und der 
     <message>
         <source>Opened experiment %1 at step %2</source>
         <translation>Experiment %1 bei Schritt %2 geöffnet</translation>
+    </message>
+    <message>
+        <source>This run learns with linear_q, whose weights are not a Q-table of states; choose a tabular learner and Reset learning to import one.</source>
+        <translation>Dieser Lauf lernt mit linear_q, dessen Gewichte keine Q-Tabelle von Zuständen sind; wählen Sie einen tabellarischen Lerner und Lernen zurücksetzen, um eine zu importieren.</translation>
     </message>
 </context>
 <context>

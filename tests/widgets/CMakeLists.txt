@@ -50,6 +50,7 @@ qnav_widget_test(test_widgets_editor_hooks SOURCES editor/MazeEditorHooksTest.cp
 qnav_widget_test(test_widgets_editor_document_undo SOURCES editor/MazeDocumentUndoTest.cpp
                  LINKS qnav_editor)
 qnav_widget_test(test_widgets_shell_main_window SOURCES shell/MainWindowTest.cpp LINKS qnav_shell)
+qnav_widget_test(test_widgets_shell_learner_views SOURCES shell/LearnerViewsTest.cpp LINKS qnav_shell)
 qnav_widget_test(test_widgets_shell_classroom_menus SOURCES shell/ClassroomMenusTest.cpp
                  LINKS qnav_shell)
 qnav_widget_test(test_widgets_shell_parameter_sweep SOURCES shell/ParameterSweepDialogTest.cpp

@@ -59,7 +59,7 @@ QString ActionHistoryChart::figureTitle() {
     return tr("Action switching history (paper Fig. 9)");
 }
 
-void ActionHistoryChart::update(const HistorySeries& series, const StateEncoder&) {
+void ActionHistoryChart::update(const HistorySeries& series, const ValueRows&) {
     refill(*layer_, {&series.actions()}, drawn_, steppedPoints, stepAxis(series), nullptr, 0, 0);
 }
 

@@ -17,7 +17,7 @@ class ActionHistoryChart : public HistoryChart {
     /// The chart's title.
     static QString figureTitle();
 
-    void update(const HistorySeries& series, const StateEncoder& encoder) override;
+    void update(const HistorySeries& series, const ValueRows& rows) override;
     int fullRedrawCount() const override;
 
   private:

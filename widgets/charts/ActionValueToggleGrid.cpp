@@ -1,6 +1,6 @@
 #include "widgets/charts/ActionValueToggleGrid.h"
 
-#include "core/learning/StateEncoder.h"
+#include "core/learning/ValueRows.h"
 #include "widgets/charts/AllActionValuesChart.h"
 
 #include <QCheckBox>
@@ -32,7 +32,7 @@ ActionValueToggleGrid::ActionValueToggleGrid(AllActionValuesChart* chart, QWidge
     grid_->setVerticalSpacing(0);
 }
 
-void ActionValueToggleGrid::rebuild(const StateEncoder& encoder) {
+void ActionValueToggleGrid::rebuild(const ValueRows& rows) {
     while (QLayoutItem* item = grid_->takeAt(0)) {
         delete item->widget();
         delete item;
@@ -40,7 +40,11 @@ void ActionValueToggleGrid::rebuild(const StateEncoder& encoder) {
     const int states = chart_->stateCount();
     if (states <= 0 || states > 12) {
         auto* note = new QLabel(
-            tr("%1 states: too many to pick here; the chart shows them all").arg(states));
+            rows.areStates()
+                ? tr("%1 states: too many to pick here; the chart shows them all").arg(states)
+                : tr("Linear Q has no states: the chart shows the weights of its %1 features, "
+                     "w(f, L), w(f, R), w(f, F) for each")
+                      .arg(states));
         // Wrapped: one long line would widen the charts dock, and with it the window, past a
         // 1024x768 screen in presentation mode's large font.
         note->setWordWrap(true);
@@ -62,16 +66,15 @@ void ActionValueToggleGrid::rebuild(const StateEncoder& encoder) {
     }
     for (int s = 0; s < states; ++s) {
         auto* header = new QToolButton;
-        header->setText(QString::fromStdString(stateVectorText(encoder.label(s))));
+        header->setText(QString::fromStdString(rows.label(s)));
         header->setToolTip(tr("Show only this state's lines (click again on another to switch)"));
         header->setAutoRaise(true);
         grid_->addWidget(header, s + 1, 0);
         for (int a = 0; a < 3; ++a) {
             auto* box = new QCheckBox;
             box->setIcon(lineIcon(AllActionValuesChart::lineColor(s, a, states)));
-            box->setToolTip(tr("Q(%1, %2)")
-                                .arg(QString::fromStdString(stateVectorText(encoder.label(s))),
-                                     QString("LRF")[a]));
+            box->setToolTip(
+                tr("Q(%1, %2)").arg(QString::fromStdString(rows.label(s)), QString("LRF")[a]));
             QLineSeries* series = chart_->series(s, a);
             box->setChecked(series && series->isVisible());
             connect(box, &QCheckBox::toggled, this, [series](bool on) {

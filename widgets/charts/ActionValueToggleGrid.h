@@ -10,15 +10,15 @@ class QGridLayout;
 namespace qnav {
 
 class AllActionValuesChart;
-class StateEncoder;
+class ValueRows;
 
 class ActionValueToggleGrid : public QWidget {
     Q_OBJECT
   public:
     /// The toggles of `chart`'s lines (the chart must outlive the grid).
     explicit ActionValueToggleGrid(AllActionValuesChart* chart, QWidget* parent = nullptr);
-    /// Rebuilds the grid for the chart's current lines, labelled by `encoder`.
-    void rebuild(const StateEncoder& encoder);
+    /// Rebuilds the grid for the chart's current lines, labelled by `rows`.
+    void rebuild(const ValueRows& rows);
 
   private:
     AllActionValuesChart* chart_;

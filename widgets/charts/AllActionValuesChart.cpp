@@ -1,6 +1,6 @@
 #include "widgets/charts/AllActionValuesChart.h"
 
-#include "core/learning/StateEncoder.h"
+#include "core/learning/ValueRows.h"
 #include "widgets/charts/HistorySeries.h"
 #include "widgets/charts/PlotLineLayer.h"
 
@@ -48,13 +48,18 @@ void AllActionValuesChart::setPresentationScale(double scale) {
     builtStateCount_ = -1;  // pens are rebuilt with the new width
 }
 
-void AllActionValuesChart::buildLines(const HistorySeries& series, const StateEncoder& encoder) {
-    const int stateCount = series.stateCount() > 0 ? series.stateCount() : encoder.stateCount();
-    if (stateCount != builtStateCount_)
-        rebuild(encoder, stateCount);
+void AllActionValuesChart::buildLines(const HistorySeries& series, const ValueRows& rows) {
+    const int stateCount = series.stateCount() > 0 ? series.stateCount() : rows.count();
+    if (stateCount != builtStateCount_ || rows.areStates() != builtForStates_) {
+        chart()->setTitle(rows.areStates() ? figureTitle()
+                                           : tr("Linear Q's weights over steps (Fig. 10 has "
+                                                "a line per state; linear Q has features)"));
+        builtForStates_ = rows.areStates();
+        rebuild(rows, stateCount);
+    }
 }
 
-void AllActionValuesChart::rebuild(const StateEncoder& encoder, int stateCount) {
+void AllActionValuesChart::rebuild(const ValueRows& rows, int stateCount) {
     QChart* c = chart();
     for (QLineSeries* s : lines_) {
         c->removeSeries(s);
@@ -64,8 +69,8 @@ void AllActionValuesChart::rebuild(const StateEncoder& encoder, int stateCount) 
     for (int s = 0; s < stateCount; ++s)
         for (int a = 0; a < 3; ++a) {
             auto* line = new QLineSeries;
-            line->setName(QStringLiteral("%1 %2").arg(
-                QString::fromStdString(stateVectorText(encoder.label(s))), QString("LRF")[a]));
+            line->setName(QStringLiteral("%1 %2").arg(QString::fromStdString(rows.label(s)),
+                                                      QString("LRF")[a]));
             QPen pen(lineColor(s, a, stateCount), presentationScale() > 1.0 ? 2.0 : 1.0);
             line->setPen(pen);
             attach(c, line, valueAxis(Qt::Horizontal), valueAxis(Qt::Vertical));
@@ -79,8 +84,8 @@ void AllActionValuesChart::rebuild(const StateEncoder& encoder, int stateCount) 
     emit linesRebuilt();
 }
 
-void AllActionValuesChart::update(const HistorySeries& series, const StateEncoder& encoder) {
-    buildLines(series, encoder);
+void AllActionValuesChart::update(const HistorySeries& series, const ValueRows& rows) {
+    buildLines(series, rows);
     double lo = 0, hi = 0;
     std::vector<std::pair<int, int>> cells;
     for (int s = 0; s < builtStateCount_; ++s)

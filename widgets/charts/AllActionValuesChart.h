@@ -22,10 +22,10 @@ class AllActionValuesChart : public HistoryChart {
     /// The chart's title.
     static QString figureTitle();
 
-    /// Builds the lines for the series' state count (the encoder's before any step), named from
-    /// `encoder`, when it changed; update() calls it. Announced by linesRebuilt().
-    void buildLines(const HistorySeries& series, const StateEncoder& encoder);
-    void update(const HistorySeries& series, const StateEncoder& encoder) override;
+    /// Builds the lines for the series' state count (the rows' before any step), named from
+    /// `rows`, when it changed; update() calls it. Announced by linesRebuilt().
+    void buildLines(const HistorySeries& series, const ValueRows& rows);
+    void update(const HistorySeries& series, const ValueRows& rows) override;
     void setPresentationScale(double scale) override;
     int fullRedrawCount() const override;
 
@@ -50,12 +50,13 @@ class AllActionValuesChart : public HistoryChart {
     void linesRebuilt();
 
   private:
-    void rebuild(const StateEncoder& encoder, int stateCount);
+    void rebuild(const ValueRows& rows, int stateCount);
 
     PlotLineLayer* layer_ = nullptr;  ///< owned by the chart
     std::vector<QLineSeries*> lines_;
     std::vector<std::uint64_t> drawn_;  ///< source revisions each line last drew
     int builtStateCount_ = -1;
+    bool builtForStates_ = true;  ///< the lines were built for states (not features)
     bool legendVisible_ = false;
 };
 

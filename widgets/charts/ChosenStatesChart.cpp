@@ -1,6 +1,6 @@
 #include "widgets/charts/ChosenStatesChart.h"
 
-#include "core/learning/StateEncoder.h"
+#include "core/learning/ValueRows.h"
 #include "widgets/charts/HistorySeries.h"
 #include "widgets/charts/PlotLineLayer.h"
 
@@ -33,19 +33,19 @@ void ChosenStatesChart::setPresentationScale(double scale) {
     builtStateCount_ = -1;  // pens are rebuilt with the new width
 }
 
-void ChosenStatesChart::buildLines(const HistorySeries& series, const StateEncoder& encoder) {
-    const int stateCount = series.stateCount() > 0 ? series.stateCount() : encoder.stateCount();
+void ChosenStatesChart::buildLines(const HistorySeries& series, const ValueRows& rows) {
+    const int stateCount = series.stateCount() > 0 ? series.stateCount() : rows.count();
     std::vector<int> valid;
     for (int s : chosen_)
         if (s >= 0 && s < stateCount)
             valid.push_back(s);
     chosen_ = valid;
     if (stateCount != builtStateCount_ || builtChosen_ != chosen_)
-        rebuild(encoder);
+        rebuild(rows);
     builtStateCount_ = stateCount;
 }
 
-void ChosenStatesChart::rebuild(const StateEncoder& encoder) {
+void ChosenStatesChart::rebuild(const ValueRows& rows) {
     QChart* c = chart();
     for (QLineSeries* s : lines_) {
         c->removeSeries(s);
@@ -55,8 +55,8 @@ void ChosenStatesChart::rebuild(const StateEncoder& encoder) {
     for (int state : chosen_)
         for (int a = 0; a < 3; ++a) {
             auto* line = new QLineSeries;
-            line->setName(QStringLiteral("%1 %2").arg(
-                QString::fromStdString(stateVectorText(encoder.label(state))), QString("LRF")[a]));
+            line->setName(QStringLiteral("%1 %2").arg(QString::fromStdString(rows.label(state)),
+                                                      QString("LRF")[a]));
             static const QColor actionColors[] = {QColor(31, 119, 180), QColor(214, 39, 40),
                                                   QColor(44, 160, 44)};
             // The second state in darker shades (not dashes: see
@@ -73,8 +73,8 @@ void ChosenStatesChart::rebuild(const StateEncoder& encoder) {
     builtChosen_ = chosen_;
 }
 
-void ChosenStatesChart::update(const HistorySeries& series, const StateEncoder& encoder) {
-    buildLines(series, encoder);
+void ChosenStatesChart::update(const HistorySeries& series, const ValueRows& rows) {
+    buildLines(series, rows);
     double lo = 0, hi = 0;
     std::vector<std::pair<int, int>> cells;
     for (std::size_t i = 0; i < lines_.size(); ++i)

@@ -19,22 +19,22 @@ class ChosenStatesChart : public HistoryChart {
     /// The chart's title.
     static QString figureTitle();
 
-    /// Which states to show (encoder state indices); the next update shows them.
+    /// Which states to show (row indices); the next update shows them.
     void setChosenStates(std::vector<int> states);
     /// The states shown, or to be shown by the next update; those beyond the state count drop
     /// out there.
     const std::vector<int>& chosenStates() const { return chosen_; }
 
-    /// Drops the chosen states the series' state count (the encoder's before any step) does not
-    /// have, and builds the lines, named from `encoder`, when the states or their count changed;
+    /// Drops the chosen states the series' state count (the rows' before any step) does not
+    /// have, and builds the lines, named from `rows`, when the states or their count changed;
     /// update() calls it.
-    void buildLines(const HistorySeries& series, const StateEncoder& encoder);
-    void update(const HistorySeries& series, const StateEncoder& encoder) override;
+    void buildLines(const HistorySeries& series, const ValueRows& rows);
+    void update(const HistorySeries& series, const ValueRows& rows) override;
     void setPresentationScale(double scale) override;
     int fullRedrawCount() const override;
 
   private:
-    void rebuild(const StateEncoder& encoder);
+    void rebuild(const ValueRows& rows);
 
     PlotLineLayer* layer_ = nullptr;  ///< owned by the chart
     std::vector<QLineSeries*> lines_;

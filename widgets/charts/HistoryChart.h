@@ -31,7 +31,7 @@ namespace qnav {
 class HistorySeries;
 class MinMaxDownsampler;
 class PlotLineLayer;
-class StateEncoder;
+class ValueRows;
 
 class HistoryChart : public QObject {
     Q_OBJECT
@@ -42,8 +42,8 @@ class HistoryChart : public QObject {
     /// until one does, this object owns it.
     QChart* chart() const { return chart_; }
     /// Re-reads `series` into the chart: at most two points per bucket per line, and only the
-    /// lines whose source changed. `encoder` names the states of the Q-value figures.
-    virtual void update(const HistorySeries& series, const StateEncoder& encoder) = 0;
+    /// lines whose source changed. `rows` names the states of the Q-value figures.
+    virtual void update(const HistorySeries& series, const ValueRows& rows) = 0;
     /// Fonts (and for the Q-value figures, lines) `scale` times the GUI's, for presentation mode
     /// and printed figures; 1 gives the chart's own fonts and lines back exactly.
     virtual void setPresentationScale(double scale);

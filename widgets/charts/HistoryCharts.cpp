@@ -56,13 +56,12 @@ QString HistoryCharts::figureFileName(Figure figure) {
     return {};
 }
 
-void HistoryCharts::update(const HistorySeries& series, const StateEncoder& encoder,
-                           unsigned figures) {
-    allActionValues_->buildLines(series, encoder);
-    chosenStates_->buildLines(series, encoder);
+void HistoryCharts::update(const HistorySeries& series, const ValueRows& rows, unsigned figures) {
+    allActionValues_->buildLines(series, rows);
+    chosenStates_->buildLines(series, rows);
     for (int f = 0; f < kFigureCount; ++f)
         if ((figures & figureBit(static_cast<Figure>(f))) != 0)
-            figures_[static_cast<std::size_t>(f)]->update(series, encoder);
+            figures_[static_cast<std::size_t>(f)]->update(series, rows);
     for (HistoryChart* f : figures_)
         f->placeCursor();  // the axes may have moved
 }

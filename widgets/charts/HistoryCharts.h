@@ -21,7 +21,7 @@ class ChosenStatesChart;
 class HistoryChart;
 class HistorySeries;
 class LearningCurveChart;
-class StateEncoder;
+class ValueRows;
 class TauRewardChart;
 
 class HistoryCharts : public QObject {
@@ -57,8 +57,7 @@ class HistoryCharts : public QObject {
     /// The replayed step's cursor line on every chart (step number 1-based, its episode), or
     /// none when live.
     void setCursor(std::optional<std::pair<double, int>> stepAndEpisode);
-    void update(const HistorySeries& series, const StateEncoder& encoder,
-                unsigned figures = kAllFigures);
+    void update(const HistorySeries& series, const ValueRows& rows, unsigned figures = kAllFigures);
     /// Larger fonts and lines for presentation mode (see HistoryChart::setPresentationScale).
     void setPresentationScale(double scale);
     /// How often the figure's lines were redrawn from scratch on screen (benchmark, tests).

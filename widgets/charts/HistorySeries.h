@@ -4,7 +4,7 @@
 // (learning curve). Each series is a MinMaxDownsampler, so 10^6 steps cost the same to draw as
 // 10^3.
 
-#include "core/learning/StateEncoder.h"
+#include "core/learning/ValueRows.h"
 #include "core/runner/History.h"
 #include "core/runner/QTableCursor.h"
 #include "widgets/charts/EpisodeOutcomes.h"

@@ -43,7 +43,7 @@ QString LearningCurveChart::figureTitle() {
     return tr("Learning curve: steps per episode");
 }
 
-void LearningCurveChart::update(const HistorySeries& series, const StateEncoder&) {
+void LearningCurveChart::update(const HistorySeries& series, const ValueRows&) {
     // Every episode while they are few; then each bucket's shortest and longest (EpisodeOutcomes).
     QList<QPointF> all, escaped, failed;
     for (const EpisodePoint& e : series.episodes().points()) {

@@ -18,7 +18,7 @@ class LearningCurveChart : public HistoryChart {
     static QString figureTitle();
 
     /// Redraws every episode (a run has few enough that a QLineSeries holds them).
-    void update(const HistorySeries& series, const StateEncoder& encoder) override;
+    void update(const HistorySeries& series, const ValueRows& rows) override;
     double cursorX(double stepNumber, int episode) const override;
 
   private:

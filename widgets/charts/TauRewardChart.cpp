@@ -40,7 +40,7 @@ QString TauRewardChart::figureTitle() {
     return tr("Temperature tau and reward over steps");
 }
 
-void TauRewardChart::update(const HistorySeries& series, const StateEncoder&) {
+void TauRewardChart::update(const HistorySeries& series, const ValueRows&) {
     refill(*tauLayer_, {&series.tau()}, tauDrawn_, plainPoints, stepAxis(series),
            valueAxis(Qt::Vertical, 0), 0, std::max(1e-3, series.tau().maximum()));
     StepAxis sameAxis = stepAxis(series);

@@ -16,7 +16,7 @@ class TauRewardChart : public HistoryChart {
     /// The chart's title.
     static QString figureTitle();
 
-    void update(const HistorySeries& series, const StateEncoder& encoder) override;
+    void update(const HistorySeries& series, const ValueRows& rows) override;
     /// Of both lines.
     int fullRedrawCount() const override;
 

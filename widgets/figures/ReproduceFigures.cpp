@@ -1,5 +1,7 @@
 #include "widgets/figures/ReproduceFigures.h"
 
+#include "core/learning/ValueRows.h"
+
 #include "core/common/AtomicFileSet.h"
 #include "core/learning/StateEncoder.h"
 #include "widgets/charts/ActionHistoryChart.h"
@@ -116,13 +118,14 @@ bool writePaperFigures(const Simulation& simulation, const QString& dir,
     }
 
     HistorySeries series(kExportBuckets);
-    series.consume(history, encoder.stateCount());
+    const ValueRows rows(encoder);
+    series.consume(history, rows.count());
     const std::array<HistoryChart*, 3> charts{&actions, &allValues, &chosenStates};
     for (HistoryChart* chart : charts)
         chart->setPresentationScale(1.25);  // print-sized titles, labels and lines
     allValues.setLegendVisible(true);
     for (HistoryChart* chart : charts)
-        chart->update(series, encoder);
+        chart->update(series, rows);
     const double steps = static_cast<double>(history.size());
     for (HistoryChart* chart : charts)
         fitStepAxis(chart->chart(), steps);

@@ -121,7 +121,8 @@ QVariant ActionValueTableModel::headerData(int section, Qt::Orientation orientat
     if (role == Qt::DisplayRole) {
         if (orientation == Qt::Horizontal) {
             static const char* names[] = {"Q L", "Q R", "Q F", "P(L)", "P(R)", "P(F)"};
-            return QString::fromLatin1(names[section]);
+            static const char* weightNames[] = {"w L", "w R", "w F", "", "", ""};
+            return QString::fromLatin1((snapshot_.featureRows ? weightNames : names)[section]);
         }
         const QString label = snapshot_.stateLabels.value(section);
         return section == snapshot_.currentState ? QStringLiteral("\u25B6 ") + label : label;

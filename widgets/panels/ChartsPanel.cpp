@@ -1,6 +1,6 @@
 #include "widgets/panels/ChartsPanel.h"
 
-#include "core/learning/StateEncoder.h"
+#include "core/learning/ValueRows.h"
 #include "widgets/charts/ActionValueToggleGrid.h"
 #include "widgets/charts/AllActionValuesChart.h"
 #include "widgets/charts/ChosenStatesChart.h"
@@ -15,8 +15,8 @@
 
 namespace qnav {
 
-ChartsPanel::ChartsPanel(EncoderSource encoder, QWidget* parent)
-    : QTabWidget(parent), encoder_(std::move(encoder)), charts_(new HistoryCharts(this)) {
+ChartsPanel::ChartsPanel(RowsSource rows, QWidget* parent)
+    : QTabWidget(parent), rows_(std::move(rows)), charts_(new HistoryCharts(this)) {
     setObjectName("chartTabs");
     const std::array<QString, 5> tabNames{tr("All Q-values"), tr("Chosen states"), tr("Actions"),
                                           tr("Learning curve"), tr("tau and reward")};
@@ -76,7 +76,7 @@ QWidget* ChartsPanel::allActionValuesPage(QChartView* view) {
     row->addWidget(view, 1);
     row->addWidget(toggles);
     connect(charts_->allActionValuesChart(), &AllActionValuesChart::linesRebuilt, toggles,
-            [this, toggles] { toggles->rebuild(encoder_()); });
+            [this, toggles] { toggles->rebuild(rows_()); });
     return page;
 }
 
@@ -86,7 +86,8 @@ QWidget* ChartsPanel::chosenStatesPage(QChartView* view) {
     auto* column = new QVBoxLayout(page);
     column->setContentsMargins(0, 0, 0, 0);
     auto* pickers = new QHBoxLayout;
-    pickers->addWidget(new QLabel(tr("States:")));
+    auto* pickersLabel = new QLabel(tr("States:"));
+    pickers->addWidget(pickersLabel);
     std::array<QComboBox*, 2> boxes{new QComboBox, new QComboBox};
     for (QComboBox* box : boxes) {
         box->setObjectName("chosenStateBox");
@@ -96,14 +97,15 @@ QWidget* ChartsPanel::chosenStatesPage(QChartView* view) {
     column->addLayout(pickers);
     column->addWidget(view, 1);
     ChosenStatesChart* chart = charts_->chosenStatesChart();
-    auto fill = [this, boxes, chart] {
-        const StateEncoder& encoder = encoder_();
+    auto fill = [this, boxes, chart, pickersLabel] {
+        const ValueRows rows = rows_();
+        pickersLabel->setText(rows.areStates() ? tr("States:") : tr("Features:"));
         const auto chosen = chart->chosenStates();
         for (std::size_t k = 0; k < boxes.size(); ++k) {
             const QSignalBlocker block(boxes[k]);
             boxes[k]->clear();
-            for (int s = 0; s < encoder.stateCount(); ++s)
-                boxes[k]->addItem(QString::fromStdString(stateVectorText(encoder.label(s))), s);
+            for (int s = 0; s < rows.count(); ++s)
+                boxes[k]->addItem(QString::fromStdString(rows.label(s)), s);
             if (k < chosen.size())
                 boxes[k]->setCurrentIndex(chosen[k]);
         }

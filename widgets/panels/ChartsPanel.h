@@ -16,17 +16,17 @@ class QToolButton;
 
 namespace qnav {
 
-class StateEncoder;
+class ValueRows;
 
 class ChartsPanel : public QTabWidget {
     Q_OBJECT
   public:
-    /// The run's state encoder as it is now (it changes with the encoding): it labels the
-    /// Fig. 10 toggles and the Fig. 11 state pickers.
-    using EncoderSource = std::function<const StateEncoder&()>;
+    /// The rows of the run's values as they are now (they change with the encoding and the
+    /// learner): they label the Fig. 10 toggles and the Fig. 11 pickers.
+    using RowsSource = std::function<ValueRows()>;
 
     /// The tabs of a new HistoryCharts (owned by the panel; each view owns its chart).
-    explicit ChartsPanel(EncoderSource encoder, QWidget* parent = nullptr);
+    explicit ChartsPanel(RowsSource rows, QWidget* parent = nullptr);
 
     HistoryCharts* charts() const { return charts_; }
     /// The view that shows `figure` (owned by the panel).
@@ -57,7 +57,7 @@ class ChartsPanel : public QTabWidget {
     /// Fig. 11 and its state pickers.
     QWidget* chosenStatesPage(QChartView* view);
 
-    EncoderSource encoder_;
+    RowsSource rows_;
     HistoryCharts* charts_;
     std::array<QChartView*, HistoryCharts::kFigureCount> views_{};
     QToolButton* zoomButton_ = nullptr;

@@ -6,6 +6,9 @@
 
 #include <QLocale>
 
+#include <algorithm>
+#include <cmath>
+
 namespace qnav {
 
 namespace {
@@ -43,13 +46,94 @@ QString label(const StateEncoder& encoder, int state) {
 }
 }  // namespace
 
+namespace {
+/// How many changed values "This step" lists before it says how many more there are.
+constexpr std::size_t kChangesListed = 6;
+
+QString letter(Action a) {
+    return QString::fromUtf8(actionLetter(a).data());
+}
+
+/// The TD error line of the many-value learners: delta = target - Q(s, a) with its numbers.
+QString tdErrorText(const DecisionDetail& d, const SimulationParams& p, const QString& value) {
+    const double delta = d.target - d.qBefore;
+    const QString bootstrap =
+        d.terminated
+            ? QString()
+            : QStringLiteral(" + %1 \u00D7 %2").arg(setting(p.beta), valueText(d.bootstrap));
+    return QObject::tr("\u03B4 = r%1 \u2212 %2 = %3%4 \u2212 %5 = %6")
+        .arg(d.terminated ? QString() : QObject::tr(" + \u03B2 \u00D7 next value"), value,
+             valueText(d.record.reward, 2), bootstrap, valueText(d.qBefore), valueText(delta));
+}
+
+/// Q(lambda) and SARSA(lambda): the TD error, what the traces did, and every value they moved.
+QString traceUpdateText(const DecisionDetail& d, const StateEncoder& encoder,
+                        const SimulationParams& p) {
+    const auto& r = d.record;
+    const QString value =
+        QStringLiteral("Q(%1, %2)").arg(label(encoder, r.state), letter(r.action));
+    QString text = tdErrorText(d, p, value) + "\n";
+    text += d.traceDecay == 0.0 && d.learner == LearnerKind::QLambda
+                ? QObject::tr("Traces cut (Watkins): the action was not the greedy one; ")
+                : QObject::tr("Traces decayed by \u03B2 \u00D7 \u03BB = %1; ")
+                      .arg(setting(d.traceDecay));
+    text += QObject::tr("every traced value moves by \u03B7 \u00D7 \u03B4 \u00D7 e = %1 \u00D7 e:")
+                .arg(valueText(d.valueStep));
+    for (std::size_t i = 0; i < d.changes.size() && i < kChangesListed; ++i) {
+        const ValueChange& c = d.changes[i];
+        text += "\n  " + QObject::tr("Q(%1, %2): %3 \u2192 %4 (e = %5)")
+                             .arg(label(encoder, c.row), letter(c.action), valueText(c.before),
+                                  valueText(c.after), valueText(c.weight, 3));
+    }
+    if (d.changes.size() > kChangesListed)
+        text += "\n  " + QObject::tr("and %n more", nullptr,
+                                     static_cast<int>(d.changes.size() - kChangesListed));
+    return text;
+}
+
+/// Linear Q: the TD error, the normalised step, and the features that moved most.
+QString linearUpdateText(const DecisionDetail& d, const LinearFeatures& features,
+                         const SimulationParams& p) {
+    const auto& r = d.record;
+    QString text = tdErrorText(d, p, QStringLiteral("Q(o, %1)").arg(letter(r.action))) + "\n";
+    double squaredNorm = 0.0;
+    for (const ValueChange& c : d.changes)
+        squaredNorm += c.weight * c.weight;
+    text +=
+        QObject::tr(
+            "Step \u03B7 / |\u03C6|\u00B2 \u00D7 \u03B4 = %1 / %2 \u00D7 \u03B4 = %3; each "
+            "w(f, %4) moves by it times \u03C6(f), the most active:")
+            .arg(setting(p.eta), valueText(squaredNorm), valueText(d.valueStep), letter(r.action));
+    std::vector<ValueChange> active = d.changes;
+    std::stable_sort(active.begin(), active.end(), [](const ValueChange& a, const ValueChange& b) {
+        return std::abs(a.weight) > std::abs(b.weight);
+    });
+    for (std::size_t i = 0; i < active.size() && i < kChangesListed; ++i) {
+        const ValueChange& c = active[i];
+        text += "\n  " + QObject::tr("w(%1, %2): %3 \u2192 %4 (\u03C6 = %5)")
+                             .arg(QString::fromStdString(features.name(c.row)), letter(c.action),
+                                  valueText(c.before), valueText(c.after), valueText(c.weight, 3));
+    }
+    if (active.size() > kChangesListed)
+        text += "\n  " + QObject::tr("and %n more", nullptr,
+                                     static_cast<int>(active.size() - kChangesListed));
+    text += "\n" + QObject::tr("Q(o, %1): %2 \u2192 %3")
+                       .arg(letter(r.action), valueText(d.qBefore), valueText(d.qAfter));
+    return text;
+}
+}  // namespace
+
 QString updateFormula(const DecisionDetail& d, const StateEncoder& encoder,
-                      const SimulationParams& p) {
+                      const LinearFeatures& features, const SimulationParams& p) {
     const auto& r = d.record;
     if (r.has(StepRecord::kProtection))
         return QObject::tr("No update on a protection move.");
     if (!r.has(StepRecord::kLearned))
         return QObject::tr("No update: the %1 policy does not learn.").arg(policyText(p.policy));
+    if (usesTraces(d.learner))
+        return traceUpdateText(d, encoder, p);
+    if (!isTabular(d.learner))
+        return linearUpdateText(d, features, p);
     const QString target =
         d.terminated ? valueText(r.reward, 2)
                      : QStringLiteral("%1 + %2 \u00D7 %3")
@@ -60,7 +144,8 @@ QString updateFormula(const DecisionDetail& d, const StateEncoder& encoder,
 }
 
 QString decisionHtml(const DecisionDetail& d, const SonarScan& scan, const StateEncoder& encoder,
-                     const SimulationParams& p, int episode, int stepInEpisode) {
+                     const LinearFeatures& features, const SimulationParams& p, int episode,
+                     int stepInEpisode) {
     const auto& r = d.record;
     QString html;
     html += QObject::tr("<b>Step %1</b> of episode %2 &nbsp; t = %3 s<br>")
@@ -147,7 +232,11 @@ QString decisionHtml(const DecisionDetail& d, const SonarScan& scan, const State
                          QString::fromStdString(stateVectorText(
                              std::string(kRankStateLabels[static_cast<std::size_t>(d.rankState)]))),
                          QString::fromUtf8(actionLetter(r.action).data()), setting(r.reward));
-    html += QObject::tr("<b>Update</b>: %1").arg(updateFormula(d, encoder, p).toHtmlEscaped());
+    html += QObject::tr("<b>Update</b>: %1")
+                .arg(updateFormula(d, encoder, features, p)
+                         .toHtmlEscaped()
+                         .replace("\n  ", "<br>&nbsp;&nbsp;")
+                         .replace("\n", "<br>"));
     if (d.terminated)
         html += QObject::tr(
             "<br><span style='color:#080'><b>Reached the exit</b> (no bootstrap)</span>");

@@ -1,5 +1,6 @@
 #include "widgets/session/RunPresenter.h"
 
+#include "core/learning/ValueRows.h"
 #include "core/runner/QTableCursor.h"
 #include "widgets/panels/ActionValueTableModel.h"
 #include "widgets/panels/DecisionText.h"
@@ -163,9 +164,9 @@ void RunPresenter::showLiveDecision() {
         return;
     }
     const auto& episode = sim.history().episodes().back();
-    parts_.decisionText->setHtml(decisionHtml(c->lastDecision(), c->lastDecisionScan(),
-                                              sim.encoder(), c->params(), episode.episode,
-                                              static_cast<int>(episode.stepCount)));
+    parts_.decisionText->setHtml(decisionHtml(
+        c->lastDecision(), c->lastDecisionScan(), sim.encoder(), sim.agent().linearFeatures(),
+        c->params(), episode.episode, static_cast<int>(episode.stepCount)));
 }
 
 void RunPresenter::onFrame() {
@@ -361,10 +362,11 @@ void RunPresenter::refreshCharts(bool force) {
     if (!force && chartClock_.elapsed() < kChartRefreshMs)
         return;
     const auto& sim = parts_.controller->simulation();
-    series_.consume(sim.history(), sim.encoder().stateCount());
+    const ValueRows rows = ValueRows::of(sim.agent());
+    series_.consume(sim.history(), rows.count());
     const unsigned figures =
         parts_.visibleFigures ? parts_.visibleFigures() : HistoryCharts::kAllFigures;
-    parts_.charts->update(series_, sim.encoder(), figures);
+    parts_.charts->update(series_, rows, figures);
     chartClock_.restart();
     emit chartsRefreshed();
     // Whatever the readers brought back into memory of the old steps and episodes goes out
@@ -410,8 +412,9 @@ void RunPresenter::showReplayedDecision() {
         tr("<p style=\"background:#ffe0b0\"><b>Replaying</b> step %1 of the run</p>")
             .arg(shownStep() + 1) +
         decisionHtml(replayed->detail, replayed->scanBefore,
-                     parts_.controller->simulation().encoder(), replayed->params, replayed->episode,
-                     static_cast<int>(replayed->stepInEpisode)));
+                     parts_.controller->simulation().encoder(),
+                     parts_.controller->simulation().agent().linearFeatures(), replayed->params,
+                     replayed->episode, static_cast<int>(replayed->stepInEpisode)));
 }
 
 }  // namespace qnav

@@ -1,5 +1,7 @@
 #include "widgets/shell/MainWindow.h"
 
+#include "core/learning/ValueRows.h"
+
 #include "core/maze/MazeImporters.h"
 #include "widgets/editor/MazeEditor.h"
 #include "widgets/panels/ActionValueTableModel.h"
@@ -229,8 +231,8 @@ void MainWindow::buildDocks() {
     splitDockWidget(qDock, rewardsDock, Qt::Vertical);
     splitDockWidget(rewardsDock, decisionDock, Qt::Vertical);
 
-    chartsPanel_ = new ChartsPanel(
-        [this]() -> const StateEncoder& { return controller_->simulation().encoder(); });
+    chartsPanel_ =
+        new ChartsPanel([this] { return ValueRows::of(controller_->simulation().agent()); });
     auto* chartsDock = dock(tr("Charts"), "chartsDock", chartsPanel_, Qt::BottomDockWidgetArea);
     chartsDock->setMinimumHeight(220);
     // The charts span the window's width under the view and the left dock.
@@ -253,6 +255,15 @@ void MainWindow::buildDocks() {
     connect(scenarioPanel_, &ScenarioPanel::chartRequested, chartsPanel_, &ChartsPanel::showFigure);
     paramsDock_ = paramsDock;
     qDock_ = qDock;
+    // Linear Q learns weights over features, not a Q-table: the dock says which it shows.
+    const auto nameValuesDock = [this] {
+        qDock_->setWindowTitle(isTabular(controller_->simulation().agent().learner())
+                                   ? tr("Q-table")
+                                   : tr("Weights (linear Q)"));
+    };
+    nameValuesDock();
+    for (auto signal : {&SimulationController::learningReset, &SimulationController::mazeChanged})
+        connect(controller_, signal, this, nameValuesDock);
     rewardsDock_ = rewardsDock;
     decisionDock_ = decisionDock;
     chartsDock_ = chartsDock;
@@ -529,7 +540,7 @@ void MainWindow::prepareForScreenshot() {
             d->show();
     presenter_->refreshAll();
     chartsPanel_->charts()->update(presenter_->series(),
-                                   controller_->simulation().encoder());  // every tab
+                                   ValueRows::of(controller_->simulation().agent()));  // every tab
     view_->fitToMaze();
 }
 

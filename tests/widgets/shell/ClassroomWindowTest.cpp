@@ -130,8 +130,8 @@ class ClassroomWindowTest : public QObject {
         window.timeline()->showStep(62);
         QVERIFY(window.timeline()->replaying());
         const QString explained = window.findChild<QTextBrowser*>("decisionText")->toPlainText();
-        const QString expected =
-            plainText(decisionHtml(detail63, scan63, twin.encoder(), twin.params(), 1, 63));
+        const QString expected = plainText(decisionHtml(
+            detail63, scan63, twin.encoder(), twin.agent().linearFeatures(), twin.params(), 1, 63));
         QVERIFY2(explained.contains(expected), qPrintable(explained));
         QCOMPARE(window.actionValueModel()->snapshot().currentState,
                  static_cast<int>(detail63.record.state));
