@@ -59,12 +59,23 @@ void addSimulationOptions(CLI::App* command, RunOptions& o) {
 /// and commits the files: what `run` and `replay` both write.
 void finishRunOutputs(AtomicFileSet& files, const fs::path& dir, const Simulation& simulation,
                       const std::string& mazeFile, const char* command, bool wroteStepsCsv) {
-    // Linear Q has weights over features, not a table of states: weights.csv in its place.
-    const bool tabular = isTabular(simulation.agent().learner());
-    const std::string valuesFile = tabular ? "qtable.csv" : "weights.csv";
-    files.stage(dir / valuesFile, tabular ? qTableCsv(simulation.qTable(), simulation.encoder())
-                                          : linearWeightsCsv(simulation.qTable(),
-                                                             simulation.agent().linearFeatures()));
+    // Linear Q has weights over features, not a table of states: weights.csv in its place;
+    // DQN's network has neither (summary.json counts its parameters).
+    const LearnerKind learner = simulation.agent().learner();
+    std::vector<std::string> written;
+    if (wroteStepsCsv)
+        written.push_back((dir / "steps.csv").string());
+    if (isTabular(learner)) {
+        files.stage(dir / "qtable.csv", qTableCsv(simulation.qTable(), simulation.encoder()));
+        written.push_back("qtable.csv");
+    } else if (learnsLinearWeights(learner)) {
+        files.stage(dir / "weights.csv",
+                    linearWeightsCsv(simulation.qTable(), simulation.agent().linearFeatures()));
+        written.push_back("weights.csv");
+    }
+    written.push_back("summary.json");
+    if (!wroteStepsCsv)
+        written.front() = (dir / written.front()).string();
     files.stage(dir / "summary.json", runSummaryJson(simulation, mazeFile).dump(2) + "\n");
     files.commit();
     const auto outcomes = episodeOutcomes(simulation.history());
@@ -76,10 +87,10 @@ void finishRunOutputs(AtomicFileSet& files, const fs::path& dir, const Simulatio
     if (!outcomes.empty())
         std::cout << "; episode 1: " << (outcomes[0].escaped ? "escaped" : "did not escape")
                   << " in " << outcomes[0].steps << " steps";
-    std::cout << "; wrote "
-              << (wroteStepsCsv ? (dir / "steps.csv").string() + ", " + valuesFile
-                                : (dir / valuesFile).string())
-              << ", summary.json\n";
+    std::cout << "; wrote ";
+    for (std::size_t i = 0; i < written.size(); ++i)
+        std::cout << (i ? ", " : "") << written[i];
+    std::cout << "\n";
 }
 
 int commandRun(const RunOptions& o) {

@@ -216,11 +216,12 @@ std::vector<ParamSpec> buildSpecs() {
          QNAV_TRANSLATABLE(
              "Parameters",
              "Update rule: q_learning (the paper), sarsa, expected_sarsa, q_lambda or "
-             "sarsa_lambda (eligibility traces over the table), or linear_q (weights over radial "
-             "features of the distances instead of a table)."),
+             "sarsa_lambda (eligibility traces over the table), linear_q (weights over radial "
+             "features of the distances instead of a table) or dqn (a small neural network with "
+             "experience replay and a target network)."),
          T::AfterReset},
         {LearnerKind::QLearning, LearnerKind::Sarsa, LearnerKind::ExpectedSarsa,
-         LearnerKind::QLambda, LearnerKind::SarsaLambda, LearnerKind::LinearQ},
+         LearnerKind::QLambda, LearnerKind::SarsaLambda, LearnerKind::LinearQ, LearnerKind::Dqn},
         learnerName, &P::learner));
     specs.push_back(real(
         {"lambda", QNAV_TRANSLATABLE("Parameters", "Trace decay \u03BB"), learning,
@@ -259,6 +260,39 @@ std::vector<ParamSpec> buildSpecs() {
                            "the distances alone."),
          T::AfterReset},
         &P::linearRankFeatures));
+    specs.push_back(integer<int>(
+        {"dqn_hidden", QNAV_TRANSLATABLE("Parameters", "Network width"), learning,
+         QNAV_TRANSLATABLE("Parameters", "dqn: units in each hidden layer (ReLU)."), T::AfterReset},
+        "", 2, 512, &P::dqnHidden));
+    specs.push_back(integer<int>(
+        {"dqn_layers", QNAV_TRANSLATABLE("Parameters", "Hidden layers"), learning,
+         QNAV_TRANSLATABLE("Parameters", "dqn: hidden layers between the inputs and Q."),
+         T::AfterReset},
+        "", 1, 6, &P::dqnLayers));
+    specs.push_back(real(
+        {"dqn_learning_rate", QNAV_TRANSLATABLE("Parameters", "Network learning rate"), learning,
+         QNAV_TRANSLATABLE("Parameters",
+                           "dqn: Adam's step size on the Huber loss of the TD error (eta is the "
+                           "table's).")},
+        "", 4, 0, false, 1, true, &P::dqnLearningRate));
+    specs.push_back(integer<int>(
+        {"dqn_batch", QNAV_TRANSLATABLE("Parameters", "Minibatch"), learning,
+         QNAV_TRANSLATABLE("Parameters",
+                           "dqn: transitions drawn from the replay ring for each training step.")},
+        "", 1, 1024, &P::dqnBatch));
+    specs.push_back(integer<int>(
+        {"dqn_replay", QNAV_TRANSLATABLE("Parameters", "Replay capacity"), learning,
+         QNAV_TRANSLATABLE("Parameters",
+                           "dqn: the last transitions kept for replay (the run's checkpoints keep "
+                           "them too)."),
+         T::AfterReset},
+        "", 1, 100000, &P::dqnReplay));
+    specs.push_back(integer<int>(
+        {"dqn_target_steps", QNAV_TRANSLATABLE("Parameters", "Target network sync"), learning,
+         QNAV_TRANSLATABLE("Parameters",
+                           "dqn: training steps between two copies of the network to the target "
+                           "network its TD targets come from.")},
+        "steps", 1, 1e6, &P::dqnTargetSteps));
     specs.push_back(choice<PolicyKind>(
         {"policy", QNAV_TRANSLATABLE("Parameters", "Policy"), learning,
          QNAV_TRANSLATABLE("Parameters",

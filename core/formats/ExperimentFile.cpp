@@ -22,7 +22,9 @@ std::string experimentToJson(const Experiment& experiment) {
                  {"version", experiment.run ? 2 : 1},
                  {"maze", mazeToJsonValue(experiment.maze)},
                  {"params", paramsToJson(experiment.params)}};
-    if (experiment.qTable && !isTabular(experiment.params.learner)) {
+    if (experiment.qTable && learnsNetwork(experiment.params.learner)) {
+        // The network is in the saved run's checkpoints; it has no table to write.
+    } else if (experiment.qTable && learnsLinearWeights(experiment.params.learner)) {
         root["weights"] = linearWeightsJson(
             *experiment.qTable, LinearFeatures(agentSettingsOf(experiment.params).linearFeatures));
     } else if (experiment.qTable) {
@@ -74,7 +76,7 @@ Result<Experiment> experimentFromJson(std::string_view text) {
         experiment.qTable = std::move(*table);
     }
     if (const auto w = root.find("weights"); w != root.end()) {
-        if (isTabular(experiment.params.learner))
+        if (!learnsLinearWeights(experiment.params.learner))
             return errorAt("/weights", "weights are linear_q's; the file's learner is " +
                                            std::string(learnerName(experiment.params.learner)));
         auto weights = linearWeightsFromJson(

@@ -34,6 +34,9 @@ json runSummaryJson(const Simulation& simulation, const std::string& mazeFile) {
     };
     if (isTabular(simulation.agent().learner()))
         summary["q_table"] = qTableStatesJson(simulation.qTable(), simulation.encoder());
+    else if (learnsNetwork(simulation.agent().learner()))
+        summary["network"] = {{"parameters", simulation.agent().network().parameterCount()},
+                              {"replay", simulation.agent().network().replaySize()}};
     else
         summary["weights"] =
             linearWeightsJson(simulation.qTable(), simulation.agent().linearFeatures());

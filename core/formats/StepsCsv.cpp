@@ -15,7 +15,9 @@ std::string stepsCsvHeader(const StateEncoder& encoder, const ValueReplayRule& r
         "collided,"
         "next_left_mm,next_right_mm,next_front_mm,next_state,sub_health,reward,tau,q_sa_before,"
         "q_sa_after,escaped";
-    if (!isTabular(rule.learner)) {
+    if (learnsNetwork(rule.learner))
+        return header + "\n";  // a network: no table of values to write per step
+    if (learnsLinearWeights(rule.learner)) {
         const LinearFeatures features(rule.features);
         for (int f = 0; f < features.count(); ++f)
             for (Action a : kLearnedActions)
@@ -43,6 +45,7 @@ void StepsCsvWriter::writeNewSteps() {
     const StateEncoder& encoder = encoder_;
     QTableCursor& cursor = cursor_;
     std::string& line = line_;
+    const bool network = learnsNetwork(cursor.history().valueReplayRule().learner);
     while (cursor.advance()) {
         const StepRecord& step = cursor.step();
         line.clear();
@@ -69,7 +72,7 @@ void StepsCsvWriter::writeNewSteps() {
         field([&] { appendNumber(line, step.tau); });
         const bool protection = step.action == Action::Backward;
         field([&] {
-            if (!protection)
+            if (!protection && !network)  // DQN's history keeps Q(o, a) after the step only
                 appendNumber(line, cursor.qBefore());
         });
         field([&] {

@@ -5,7 +5,8 @@
 // steps.csv columns: episode,step,t_episode,x_m,y_m,heading_deg,left_mm,right_mm,front_mm,state,
 // action,collided,next_left_mm,next_right_mm,next_front_mm,next_state,sub_health,reward,tau,
 // q_sa_before,q_sa_after,escaped, then Q_<state>_<L|R|F> for every state in row order (for
-// linear Q the weights instead, w_<feature>_<L|R|F> for every feature in row order).
+// linear Q the weights instead, w_<feature>_<L|R|F> for every feature in row order; for DQN
+// nothing, and its q_sa_before is empty: its history keeps Q(o, a) after each step only).
 // On protection rows (action 3) q_sa_before and q_sa_after are empty: Q has no column for B.
 
 #include "core/learning/StateEncoder.h"

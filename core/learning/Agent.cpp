@@ -11,25 +11,43 @@ Agent::Agent(const AgentSettings& settings)
       runSettings_(settings),
       encoder_(settings.encoding, settings.subHealthMm, settings.farMm),
       q_(encoder_.stateCount()),
-      features_(settings.linearFeatures) {
+      features_(settings.linearFeatures),
+      network_(settings.network) {
     reset();
 }
 
 void Agent::setSettings(const AgentSettings& settings) {
     settings_ = settings;
+    network_.setRuntimeSettings(settings_.network);
     // The encoder keeps the run's encoding but follows the distance thresholds, which do not
     // change the state count.
     encoder_ = StateEncoder(runSettings_.encoding, settings_.subHealthMm, runSettings_.farMm);
 }
 
 int Agent::valueRows() const {
+    if (learnsNetwork(runSettings_.learner))
+        return 0;
     return isTabular(runSettings_.learner) ? encoder_.stateCount() : features_.count();
+}
+
+std::vector<double> Agent::learnedState() const {
+    return learnsNetwork(runSettings_.learner) ? network_.state() : q_.values();
+}
+
+bool Agent::setLearnedState(const std::vector<double>& state) {
+    if (learnsNetwork(runSettings_.learner))
+        return network_.setState(state);
+    if (state.size() != q_.values().size())
+        return false;
+    q_ = QTable(state.empty() ? std::vector<double>{} : state);
+    return true;
 }
 
 void Agent::reset() {
     runSettings_ = settings_;
     encoder_ = StateEncoder(settings_.encoding, settings_.subHealthMm, settings_.farMm);
     features_ = LinearFeatures(settings_.linearFeatures);
+    network_ = NeuralQ(settings_.network);
     phi_.assign(static_cast<std::size_t>(features_.count()), 0.0);
     q_ = QTable(valueRows());
     traces_ = EligibilityTraces(usesTraces(runSettings_.learner) ? q_.values().size() : 0);
@@ -48,8 +66,10 @@ void Agent::startEpisode(const GroupedDistances& first) {
 }
 
 void Agent::setQTable(const QTable& table) {
+    if (learnsNetwork(runSettings_.learner))
+        throw std::invalid_argument("DQN learns a network, not a table of values");
     if (table.stateCount() != valueRows()) {
-        if (!isTabular(runSettings_.learner))
+        if (learnsLinearWeights(runSettings_.learner))
             throw std::invalid_argument("the weights have " + std::to_string(table.stateCount()) +
                                         " feature rows; linear Q's features are " +
                                         std::to_string(valueRows()));
@@ -81,6 +101,8 @@ std::array<double, kLearnedActionCount> Agent::actionValues(int state,
         const QRow row = q_.row(state);
         return {row[0], row[1], row[2]};
     }
+    if (learnsNetwork(runSettings_.learner))
+        return network_.values(GroupedDistances::ofWholeMillimetres(d.wholeMillimetres()));
     features_.compute(GroupedDistances::ofWholeMillimetres(d.wholeMillimetres()), phi_);
     return linearActionValues(q_.values(), phi_);
 }
@@ -91,6 +113,9 @@ ActionProbabilities Agent::probabilities(int state, const GroupedDistances& d, d
 }
 
 AgentDecision Agent::decide(Rng& rng) {
+    // DQN's weights are drawn from the run's generator when the network is first used.
+    if (learnsNetwork(runSettings_.learner) && !network_.initialised())
+        network_.initialise(rng);
     AgentDecision decision;
     decision.distances = observation_;
     decision.state = state_;
@@ -134,6 +159,10 @@ AgentLearning Agent::learn(const AgentDecision& decision, const GroupedDistances
 void Agent::update(const AgentDecision& decision, const GroupedDistances& next, bool terminated,
                    double nextTau, Rng& rng, AgentLearning& learning) {
     const LearnerKind learner = runSettings_.learner;
+    if (learnsNetwork(learner)) {
+        trainNetwork(decision, next, terminated, rng, learning);
+        return;
+    }
     ActionProbabilities nextProbabilities{};
     Action nextAction = Action::Left;
     if (!bootstrapsOnMaximum(learner) && !terminated) {
@@ -180,6 +209,8 @@ void Agent::moveValues(const AgentDecision& decision, AgentLearning& learning) {
             learning.qAfter = values[index];
             return;
         }
+        case LearnerKind::Dqn:
+            return;  // trainNetwork() learns instead
         case LearnerKind::LinearQ: {
             features_.compute(
                 GroupedDistances::ofWholeMillimetres(decision.distances.wholeMillimetres()), phi_);
@@ -190,6 +221,24 @@ void Agent::moveValues(const AgentDecision& decision, AgentLearning& learning) {
             return;
         }
     }
+}
+
+void Agent::trainNetwork(const AgentDecision& decision, const GroupedDistances& next,
+                         bool terminated, Rng& rng, AgentLearning& learning) {
+    const auto whole = [](const GroupedDistances& d) {
+        return GroupedDistances::ofWholeMillimetres(d.wholeMillimetres());
+    };
+    const int action = actionIndex(decision.action);
+    const NeuralQ::TrainResult trained = network_.learn(
+        {whole(decision.distances), action, learning.reward, whole(next), terminated},
+        settings_.beta, rng);
+    learning.bootstrap = trained.bootstrap;
+    learning.target =
+        temporalDifferenceTarget(learning.reward, learning.bootstrap, terminated, settings_.beta);
+    learning.trainedBatch = trained.trained;
+    learning.batchLoss = trained.loss;
+    learning.qAfter = network_.values(whole(decision.distances))[static_cast<std::size_t>(action)];
+    learning.learned = true;
 }
 
 }  // namespace qnav

@@ -11,6 +11,7 @@
 #include "core/learning/ActionPolicy.h"
 #include "core/learning/EligibilityTraces.h"
 #include "core/learning/LinearFeatures.h"
+#include "core/learning/NeuralQ.h"
 #include "core/learning/QTable.h"
 #include "core/learning/RewardTables.h"
 #include "core/learning/StateEncoder.h"
@@ -31,6 +32,7 @@ struct AgentSettings {
     double lambda = defaults::kLambda;             ///< trace learners: traces decay by beta*lambda
     TraceKind traces = TraceKind::Replacing;       ///< trace learners: how a visit marks its trace
     LinearFeatureSettings linearFeatures;          ///< linear Q's features
+    NeuralQSettings network;                       ///< DQN's network, replay and Adam
     double eta = defaults::kEta;                   ///< learning rate
     double beta = defaults::kBeta;                 ///< discount factor
     double tau0 = defaults::kTau0;                 ///< initial Boltzmann temperature
@@ -84,6 +86,9 @@ struct AgentLearning {
     /// Trace learners: what every trace was multiplied by before this step's was marked (the
     /// episode's beta * lambda, or 0: Watkins' cut after an exploratory action).
     double traceDecay = 0.0;
+    /// DQN: a minibatch was trained on (the replay ring held a batch), and its mean Huber loss.
+    bool trainedBatch = false;
+    double batchLoss = 0.0;
 };
 
 class Agent {
@@ -110,10 +115,17 @@ class Agent {
     /// The learner of the current learning run (the settings' waits for reset()).
     LearnerKind learner() const { return runSettings_.learner; }
     /// What the run learns: the Q-table (a row per state), or linear Q's weights (a row per
-    /// feature, LinearFeatures).
+    /// feature, LinearFeatures); empty for DQN, whose values are a network (network()).
     const QTable& qTable() const { return q_; }
-    /// Rows of qTable(): the encoding's states, or linear Q's features.
+    /// Rows of qTable(): the encoding's states, linear Q's features, or none (DQN).
     int valueRows() const;
+    /// DQN's network (unused by the other learners).
+    const NeuralQ& network() const { return network_; }
+    /// Everything the agent has learned, as numbers: the table or the weights, or DQN's whole
+    /// state (both networks, Adam's moments, the replay ring). The run's checkpoints keep it.
+    std::vector<double> learnedState() const;
+    /// Puts back what learnedState() gave; false (nothing changed) when it does not fit.
+    bool setLearnedState(const std::vector<double>& state);
     /// Linear Q's features (of the run's settings; unused by the tabular learners).
     const LinearFeatures& linearFeatures() const { return features_; }
     /// beta * lambda as the episode began: what its traces decay by (trace learners).
@@ -141,6 +153,9 @@ class Agent {
                 double nextTau, Rng& rng, AgentLearning& learning);
     /// Step 9's change of the values for the TD target, by the run's learner.
     void moveValues(const AgentDecision& decision, AgentLearning& learning);
+    /// Step 9 for DQN: the transition into the replay ring, one minibatch trained.
+    void trainNetwork(const AgentDecision& decision, const GroupedDistances& next, bool terminated,
+                      Rng& rng, AgentLearning& learning);
 
     AgentSettings settings_;
     AgentSettings runSettings_;  ///< what the current learning run was started with
@@ -148,6 +163,7 @@ class Agent {
     QTable q_;
     EligibilityTraces traces_;
     LinearFeatures features_;
+    NeuralQ network_;
     mutable std::vector<double>
         phi_;                         ///< linear Q: a feature buffer, so deciding allocates nothing
     double episodeTraceDecay_ = 0.0;  ///< beta * lambda as the episode began

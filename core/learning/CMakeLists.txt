@@ -9,6 +9,7 @@ add_library(qnav_learning STATIC
   EligibilityTraces.h EligibilityTraces.cpp
   LinearFeatures.h LinearFeatures.cpp
   ValueRows.h ValueRows.cpp
+  NeuralQ.h NeuralQ.cpp
   Agent.h Agent.cpp
 )
 target_link_libraries(qnav_learning PUBLIC qnav_common PRIVATE qnav_warnings)

@@ -10,7 +10,7 @@ constexpr auto kLearnerNames = makeNameTable<LearnerKind>(
     std::pair{LearnerKind::ExpectedSarsa, "expected_sarsa"},
     std::pair{LearnerKind::QLambda, "q_lambda"},
     std::pair{LearnerKind::SarsaLambda, "sarsa_lambda"},
-    std::pair{LearnerKind::LinearQ, "linear_q"});
+    std::pair{LearnerKind::LinearQ, "linear_q"}, std::pair{LearnerKind::Dqn, "dqn"});
 }  // namespace
 
 std::string_view learnerName(LearnerKind k) {
@@ -23,6 +23,7 @@ double bootstrapValue(LearnerKind kind, QRow next, Action nextAction,
         case LearnerKind::QLearning:
         case LearnerKind::QLambda:
         case LearnerKind::LinearQ:
+        case LearnerKind::Dqn:
             return rowMaximum(next);
         case LearnerKind::Sarsa:
         case LearnerKind::SarsaLambda:

@@ -15,17 +15,26 @@ namespace qnav {
 
 /// How the values are learned. The first three change one Q(s, a) per step; the trace learners
 /// change every entry with a trace (core/learning/EligibilityTraces.h); linear Q learns weights
-/// over features of the distances (core/learning/LinearFeatures.h) instead of a table.
-enum class LearnerKind { QLearning, Sarsa, ExpectedSarsa, QLambda, SarsaLambda, LinearQ };
+/// over features of the distances (core/learning/LinearFeatures.h) instead of a table; DQN a
+/// small neural network with replay and a target network (core/learning/NeuralQ.h).
+enum class LearnerKind { QLearning, Sarsa, ExpectedSarsa, QLambda, SarsaLambda, LinearQ, Dqn };
 std::string_view learnerName(LearnerKind k);
 
 /// Q(lambda) or SARSA(lambda): a table learned through eligibility traces.
 constexpr bool usesTraces(LearnerKind k) {
     return k == LearnerKind::QLambda || k == LearnerKind::SarsaLambda;
 }
-/// A Q-table indexed by the encoding's states (every learner but linear Q).
+/// Linear Q: weights over features, kept as a table of feature rows.
+constexpr bool learnsLinearWeights(LearnerKind k) {
+    return k == LearnerKind::LinearQ;
+}
+/// DQN: a neural network, no table of values at all.
+constexpr bool learnsNetwork(LearnerKind k) {
+    return k == LearnerKind::Dqn;
+}
+/// A Q-table indexed by the encoding's states (every learner but linear Q and DQN).
 constexpr bool isTabular(LearnerKind k) {
-    return k != LearnerKind::LinearQ;
+    return !learnsLinearWeights(k) && !learnsNetwork(k);
 }
 /// The update changes the one value Q(s, a) of the step and nothing else.
 constexpr bool changesOneValue(LearnerKind k) {
@@ -37,7 +46,8 @@ constexpr bool bootstrapsOnNextAction(LearnerKind k) {
 }
 /// The learner bootstraps on the greedy value of the next state (Q-learning's max).
 constexpr bool bootstrapsOnMaximum(LearnerKind k) {
-    return k == LearnerKind::QLearning || k == LearnerKind::QLambda || k == LearnerKind::LinearQ;
+    return k == LearnerKind::QLearning || k == LearnerKind::QLambda || k == LearnerKind::LinearQ ||
+           k == LearnerKind::Dqn;
 }
 
 /// The value of the next state that the target bootstraps on, from its action values `next`

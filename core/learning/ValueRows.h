@@ -20,17 +20,21 @@ class ValueRows {
     ValueRows(const StateEncoder& encoder)
         : rows_(encoder) {}  // NOLINT(google-explicit-constructor)
     explicit ValueRows(const LinearFeatures& features) : rows_(features) {}
+    /// No rows: DQN's values are a network's outputs, not a table.
+    ValueRows() = default;
     /// The rows of `agent`'s current learning run.
     static ValueRows of(const Agent& agent);
 
     /// Rows are the encoding's states (else linear Q's features).
     bool areStates() const { return std::holds_alternative<StateEncoder>(rows_); }
+    /// Rows are linear Q's features.
+    bool areFeatures() const { return std::holds_alternative<LinearFeatures>(rows_); }
     int count() const;
     /// Row `row` for a student: "[1 3 2]", "m m f [2 1 3]", "left near 400 mm".
     std::string label(int row) const;
 
   private:
-    std::variant<StateEncoder, LinearFeatures> rows_;
+    std::variant<std::monostate, StateEncoder, LinearFeatures> rows_;
 };
 
 }  // namespace qnav

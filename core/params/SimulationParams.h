@@ -26,6 +26,12 @@ struct SimulationParams {
     int rbfCentres = defaults::kRbfCentres;            ///< linear Q: radial features per distance
     double rbfMaxMm = defaults::kRbfMaxMm;             ///< linear Q: the last radial centre
     bool linearRankFeatures = defaultAgentSettings().linearFeatures.rankFeatures;
+    int dqnHidden = defaultAgentSettings().network.hiddenWidth;   ///< DQN: units per hidden layer
+    int dqnLayers = defaultAgentSettings().network.hiddenLayers;  ///< DQN: hidden layers
+    double dqnLearningRate = defaultAgentSettings().network.learningRate;  ///< DQN: Adam's step
+    int dqnBatch = defaultAgentSettings().network.batchSize;               ///< DQN: minibatch size
+    int dqnReplay = defaultAgentSettings().network.replayCapacity;        ///< DQN: replay ring size
+    int dqnTargetSteps = defaultAgentSettings().network.targetSyncSteps;  ///< DQN: target sync
     PolicyKind policy = defaultAgentSettings().policy.policy;
     StateEncoding encoding = defaultAgentSettings().encoding;
     double farMm = defaults::kFarMm;  ///< binned encoding: mid/far boundary

@@ -42,14 +42,16 @@ bool QTableCursor::advance() {
 
 void QTableCursor::applyUpdate(const StepRecord& step) {
     qBefore_ = qAfter_ = step.update;
-    if (step.action == Action::Backward)
+    // DQN keeps no values to rebuild: its network is re-created by replaying the run
+    // (core/runner/StepReplay.h); the history has Q(o, a) after each step.
+    if (step.action == Action::Backward || learnsNetwork(history_->valueReplayRule().learner))
         return;
     const int action = actionIndex(step.action);
     const std::size_t index = qTableIndex(step.state, action);
     std::vector<double>& values = table_.mutableValues();
     const ValueReplayRule& rule = history_->valueReplayRule();
     const bool learned = step.has(StepRecord::kLearned);
-    if (!isTabular(rule.learner)) {
+    if (learnsLinearWeights(rule.learner)) {
         features_.compute(GroupedDistances::ofWholeMillimetres(step.readingsMm), phi_);
         const auto column = static_cast<std::size_t>(action);
         qBefore_ = qAfter_ = linearActionValues(values, phi_)[column];

@@ -39,12 +39,14 @@ struct RunInput {
 
 /// The run's state where an episode began, before its first sensing.
 struct RunCheckpoint {
-    std::size_t step = 0;        ///< the run's step count (the episode's first step, 0-based)
-    int episode = 1;             ///< the episode that begins here (1-based)
-    std::size_t inputs = 0;      ///< how many of the journal's inputs came before it
-    SimulationParams params;     ///< in effect (the last updateParams)
-    Pose2 pose;                  ///< the robot's pose: the maze's start pose
-    std::vector<double> qTable;  ///< row-major
+    std::size_t step = 0;     ///< the run's step count (the episode's first step, 0-based)
+    int episode = 1;          ///< the episode that begins here (1-based)
+    std::size_t inputs = 0;   ///< how many of the journal's inputs came before it
+    SimulationParams params;  ///< in effect (the last updateParams)
+    Pose2 pose;               ///< the robot's pose: the maze's start pose
+    /// What the agent had learned (Agent::learnedState): the Q-table or linear Q's weights
+    /// row-major, or DQN's whole state (its networks, Adam's moments and the replay ring).
+    std::vector<double> qTable;
     double tau = 0.0;
     Rng::State rng;  ///< the generator before the episode's first sensing
     bool operator==(const RunCheckpoint& other) const {

@@ -16,6 +16,12 @@ AgentSettings agentSettingsOf(const SimulationParams& p) {
     s.lambda = p.lambda;
     s.traces = p.traces;
     s.linearFeatures = {p.rbfCentres, p.rbfMaxMm, p.linearRankFeatures};
+    s.network = {.hiddenWidth = p.dqnHidden,
+                 .hiddenLayers = p.dqnLayers,
+                 .learningRate = p.dqnLearningRate,
+                 .batchSize = p.dqnBatch,
+                 .replayCapacity = p.dqnReplay,
+                 .targetSyncSteps = p.dqnTargetSteps};
     s.eta = p.eta;
     s.beta = p.beta;
     s.tau0 = p.tau0;
@@ -206,7 +212,7 @@ void Simulation::checkpointIfDue() {
                             .inputs = journal_.inputs.size(),
                             .params = params_,
                             .pose = env_.maze().start.pose(),
-                            .qTable = agent_.qTable().values(),
+                            .qTable = agent_.learnedState(),
                             .tau = agent_.tau(),
                             .rng = rng_.state()});
 }
@@ -231,9 +237,8 @@ std::unique_ptr<Simulation> Simulation::restore(Maze maze, const RunJournal& jou
         throw std::invalid_argument("the checkpoint does not fit its run");
     std::unique_ptr<Simulation> sim(new Simulation(std::move(maze), journal.learningRun, {}));
     sim->applyParams(at.params);
-    if (at.qTable.size() != sim->agent_.qTable().values().size())
-        throw std::invalid_argument("the checkpoint's Q-table does not fit the encoding");
-    sim->agent_.setQTable(QTable(at.qTable));
+    if (!sim->agent_.setLearnedState(at.qTable))
+        throw std::invalid_argument("the checkpoint's learned values do not fit its learner");
     sim->agent_.setTau(at.tau);
     if (!sim->rng_.setState(at.rng))
         throw std::invalid_argument("the checkpoint's generator state is not one");
@@ -318,7 +323,9 @@ void Simulation::recordAfter(const AgentDecision& decision, const EnvironmentSte
     record.nextState = static_cast<std::uint8_t>(learning.nextState);
     record.nextReadingsMm = outcome.observation.distances.wholeMillimetres();
     record.reward = learning.reward;
-    record.update = changesOneValue(agent_.learner()) ? learning.qAfter : learning.valueStep;
+    const LearnerKind learner = agent_.learner();
+    record.update =
+        changesOneValue(learner) || learnsNetwork(learner) ? learning.qAfter : learning.valueStep;
     if (decision.protection) {
         record.flags |= StepRecord::kProtection;
         ++episode.backwardMoves;
@@ -346,7 +353,8 @@ StepRecord Simulation::step(const std::function<void(const Pose2&)>& onSubstep,
     const AgentDecision decision = agent_.decide(rng_);  // steps 2-5
     StepRecord record = recordBefore(decision);
     // What a many-value update changed is worked out for "This step" only, from a copy before.
-    const bool listChanges = detail && !changesOneValue(agent_.learner());
+    const bool listChanges =
+        detail && (usesTraces(agent_.learner()) || learnsLinearWeights(agent_.learner()));
     const std::vector<double> valuesBefore =
         listChanges ? agent_.qTable().values() : std::vector<double>{};
     const EnvironmentStep outcome = env_.step(decision.action, onSubstep);  // steps 6-7
@@ -374,6 +382,8 @@ StepRecord Simulation::step(const std::function<void(const Pose2&)>& onSubstep,
         detail->terminated = outcome.terminated;
         detail->truncated = outcome.truncated;
         detail->learner = agent_.learner();
+        detail->trainedBatch = learning.trainedBatch;
+        detail->batchLoss = learning.batchLoss;
         detail->changes.clear();
         if (listChanges && learning.learned)
             detail->changes = changedValues(decision, valuesBefore);

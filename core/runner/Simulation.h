@@ -45,6 +45,8 @@ struct DecisionDetail {
     double valueStep = 0.0;   ///< AgentLearning::valueStep (trace learners and linear Q)
     double traceDecay = 0.0;  ///< AgentLearning::traceDecay (trace learners)
     LearnerKind learner = LearnerKind::QLearning;  ///< the run's
+    bool trainedBatch = false;                     ///< DQN: a minibatch was trained on
+    double batchLoss = 0.0;                        ///< DQN: its mean Huber loss before the step
     /// Trace learners and linear Q: every value the update changed, in the order it moved them
     /// (traces in the order marked; features in row order).
     std::vector<ValueChange> changes;

@@ -380,10 +380,6 @@
         <translation>Zustand: rank (die Ränge [links rechts vorne] aus dem Paper, 6 Zustände), rank_health (12: Rang und Gesundheit), binned (60: nah/mittel/fern je Richtung und die Ränge, wo Stufen gleich sind).</translation>
     </message>
     <message>
-        <source>Update rule: q_learning (the paper), sarsa, expected_sarsa, q_lambda or sarsa_lambda (eligibility traces over the table), or linear_q (weights over radial features of the distances instead of a table).</source>
-        <translation>Lernregel: q_learning (das Paper), sarsa, expected_sarsa, q_lambda oder sarsa_lambda (Eligibility Traces über der Tabelle) oder linear_q (Gewichte über radialen Merkmalen der Abstände statt einer Tabelle).</translation>
-    </message>
-    <message>
         <source>Trace decay λ</source>
         <translation>Spurabfall λ</translation>
     </message>
@@ -422,6 +418,58 @@
     <message>
         <source>linear_q: 1 adds a feature per rank state (which distance is largest), which no sum of per-distance features can tell; 0 leaves the distances alone.</source>
         <translation>linear_q: 1 fügt ein Merkmal je Rangzustand hinzu (welcher Abstand am größten ist), was keine Summe von Merkmalen einzelner Abstände erkennt; 0 lässt die Abstände allein.</translation>
+    </message>
+    <message>
+        <source>Update rule: q_learning (the paper), sarsa, expected_sarsa, q_lambda or sarsa_lambda (eligibility traces over the table), linear_q (weights over radial features of the distances instead of a table) or dqn (a small neural network with experience replay and a target network).</source>
+        <translation>Lernregel: q_learning (das Paper), sarsa, expected_sarsa, q_lambda oder sarsa_lambda (Eligibility Traces über der Tabelle), linear_q (Gewichte über radialen Merkmalen der Abstände statt einer Tabelle) oder dqn (ein kleines neuronales Netz mit Experience Replay und Zielnetz).</translation>
+    </message>
+    <message>
+        <source>Network width</source>
+        <translation>Netzbreite</translation>
+    </message>
+    <message>
+        <source>dqn: units in each hidden layer (ReLU).</source>
+        <translation>dqn: Einheiten je verborgener Schicht (ReLU).</translation>
+    </message>
+    <message>
+        <source>Hidden layers</source>
+        <translation>Verborgene Schichten</translation>
+    </message>
+    <message>
+        <source>dqn: hidden layers between the inputs and Q.</source>
+        <translation>dqn: verborgene Schichten zwischen den Eingaben und Q.</translation>
+    </message>
+    <message>
+        <source>Network learning rate</source>
+        <translation>Lernrate des Netzes</translation>
+    </message>
+    <message>
+        <source>dqn: Adam&apos;s step size on the Huber loss of the TD error (eta is the table&apos;s).</source>
+        <translation>dqn: Schrittweite von Adam auf dem Huber-Verlust des TD-Fehlers (eta ist die der Tabelle).</translation>
+    </message>
+    <message>
+        <source>Minibatch</source>
+        <translation>Minibatch</translation>
+    </message>
+    <message>
+        <source>dqn: transitions drawn from the replay ring for each training step.</source>
+        <translation>dqn: Übergänge, die für jeden Trainingsschritt aus dem Replay-Ring gezogen werden.</translation>
+    </message>
+    <message>
+        <source>Replay capacity</source>
+        <translation>Replay-Kapazität</translation>
+    </message>
+    <message>
+        <source>dqn: the last transitions kept for replay (the run&apos;s checkpoints keep them too).</source>
+        <translation>dqn: die letzten Übergänge, die für Replay behalten werden (die Kontrollpunkte des Laufs behalten sie auch).</translation>
+    </message>
+    <message>
+        <source>Target network sync</source>
+        <translation>Abgleich des Zielnetzes</translation>
+    </message>
+    <message>
+        <source>dqn: training steps between two copies of the network to the target network its TD targets come from.</source>
+        <translation>dqn: Trainingsschritte zwischen zwei Kopien des Netzes in das Zielnetz, aus dem seine TD-Ziele kommen.</translation>
     </message>
 </context>
 <context>
@@ -904,6 +952,18 @@
         <source>Step η / |φ|² × δ = %1 / %2 × δ = %3; each w(f, %4) moves by it times φ(f), the most active:</source>
         <translation>Schritt η / |φ|² × δ = %1 / %2 × δ = %3; jedes w(f, %4) bewegt sich um ihn mal φ(f), die aktivsten:</translation>
     </message>
+    <message>
+        <source>Target r%1 = %2 (the target network&apos;s best next value)</source>
+        <translation>Ziel r%1 = %2 (der beste nächste Wert des Zielnetzes)</translation>
+    </message>
+    <message>
+        <source>Adam step (rate %1) on a minibatch of %2 transitions drawn from the replay ring: mean Huber loss %3</source>
+        <translation>Adam-Schritt (Rate %1) auf einem Minibatch von %2 Übergängen aus dem Replay-Ring: mittlerer Huber-Verlust %3</translation>
+    </message>
+    <message>
+        <source>Stored for replay; training begins when the ring holds %1 transitions</source>
+        <translation>Für Replay gespeichert; das Training beginnt, wenn der Ring %1 Übergänge hält</translation>
+    </message>
 </context>
 <context>
     <name>Scenarios</name>
@@ -1094,6 +1154,10 @@
         <source>Linear Q has no states: the chart shows the weights of its %1 features, w(f, L), w(f, R), w(f, F) for each</source>
         <translation>Linear Q hat keine Zustände: das Diagramm zeigt die Gewichte seiner %1 Merkmale, je w(f, L), w(f, R), w(f, F)</translation>
     </message>
+    <message>
+        <source>DQN has no table of values to draw here: its Q-values are the network&apos;s outputs at each observation (This step writes them).</source>
+        <translation>DQN hat keine Wertetabelle, die hier gezeichnet werden kann: seine Q-Werte sind die Ausgaben des Netzes bei jeder Beobachtung (Dieser Schritt schreibt sie).</translation>
+    </message>
 </context>
 <context>
     <name>qnav::AllActionValuesChart</name>
@@ -1108,6 +1172,10 @@
     <message>
         <source>Linear Q&apos;s weights over steps (Fig. 10 has a line per state; linear Q has features)</source>
         <translation>Gewichte von linear Q über die Schritte (Abb. 10 hat eine Linie je Zustand; linear Q hat Merkmale)</translation>
+    </message>
+    <message>
+        <source>No table of Q-values (DQN learns a network)</source>
+        <translation>Keine Tabelle von Q-Werten (DQN lernt ein Netz)</translation>
     </message>
 </context>
 <context>
@@ -1640,6 +1708,10 @@ Die Kopie bleibt in %2: QNav bietet sie beim nächsten Start wieder an, und der 
     <message>
         <source>Weights (linear Q)</source>
         <translation>Gewichte (linear Q)</translation>
+    </message>
+    <message>
+        <source>Network Q (DQN)</source>
+        <translation>Netz-Q (DQN)</translation>
     </message>
 </context>
 <context>
@@ -2250,6 +2322,14 @@ Die Kopie bleibt in %2: QNav bietet sie beim nächsten Start wieder an, und der 
         <source>this observation</source>
         <translation>diese Beobachtung</translation>
     </message>
+    <message>
+        <source>that observation, by the network now</source>
+        <translation>jene Beobachtung, nach dem Netz von jetzt</translation>
+    </message>
+    <message>
+        <source>DQN has no table: Q(o, a) is the network&apos;s output for the observation o the robot sees</source>
+        <translation>DQN hat keine Tabelle: Q(o, a) ist die Ausgabe des Netzes für die Beobachtung o, die der Roboter sieht</translation>
+    </message>
 </context>
 <context>
     <name>qnav::RunTimeline</name>
@@ -2450,8 +2530,12 @@ Die Kopie bleibt in %2: QNav bietet sie beim nächsten Start wieder an, und der 
         <translation>Experiment %1 bei Schritt %2 geöffnet</translation>
     </message>
     <message>
-        <source>This run learns with linear_q, whose weights are not a Q-table of states; choose a tabular learner and Reset learning to import one.</source>
-        <translation>Dieser Lauf lernt mit linear_q, dessen Gewichte keine Q-Tabelle von Zuständen sind; wählen Sie einen tabellarischen Lerner und Lernen zurücksetzen, um eine zu importieren.</translation>
+        <source>This run learns with dqn, a neural network with no table of values; save the experiment to keep the network.</source>
+        <translation>Dieser Lauf lernt mit dqn, einem neuronalen Netz ohne Wertetabelle; speichern Sie das Experiment, um das Netz zu behalten.</translation>
+    </message>
+    <message>
+        <source>This run learns with %1, whose values are not a Q-table of states; choose a tabular learner and Reset learning to import one.</source>
+        <translation>Dieser Lauf lernt mit %1, dessen Werte keine Q-Tabelle von Zuständen sind; wählen Sie einen tabellarischen Lerner und Lernen zurücksetzen, um eine zu importieren.</translation>
     </message>
 </context>
 <context>

@@ -14,7 +14,8 @@ target_link_libraries(test_core_physics PRIVATE qnav_physics)
 qnav_core_test(test_core_environment environment/NavigationEnvTest.cpp)
 qnav_core_test(test_core_learning learning/StateEncoderTest.cpp learning/RewardTablesTest.cpp
                learning/ActionPolicyTest.cpp learning/TemporalDifferenceTest.cpp learning/AgentTest.cpp
-               learning/EligibilityTracesTest.cpp learning/LinearFeaturesTest.cpp)
+               learning/EligibilityTracesTest.cpp learning/LinearFeaturesTest.cpp
+               learning/NeuralQTest.cpp)
 qnav_core_test(test_core_runner runner/SimulationTest.cpp runner/QTableCursorTest.cpp
                runner/StepReplayTest.cpp runner/LearnersTest.cpp)
 qnav_core_test(test_core_config config/ParamRegistryTest.cpp config/ScenariosTest.cpp

@@ -42,9 +42,12 @@ void ActionValueToggleGrid::rebuild(const ValueRows& rows) {
         auto* note = new QLabel(
             rows.areStates()
                 ? tr("%1 states: too many to pick here; the chart shows them all").arg(states)
-                : tr("Linear Q has no states: the chart shows the weights of its %1 features, "
+            : rows.areFeatures()
+                ? tr("Linear Q has no states: the chart shows the weights of its %1 features, "
                      "w(f, L), w(f, R), w(f, F) for each")
-                      .arg(states));
+                      .arg(states)
+                : tr("DQN has no table of values to draw here: its Q-values are the network's "
+                     "outputs at each observation (This step writes them)."));
         // Wrapped: one long line would widen the charts dock, and with it the window, past a
         // 1024x768 screen in presentation mode's large font.
         note->setWordWrap(true);

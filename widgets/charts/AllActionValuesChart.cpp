@@ -52,8 +52,10 @@ void AllActionValuesChart::buildLines(const HistorySeries& series, const ValueRo
     const int stateCount = series.stateCount() > 0 ? series.stateCount() : rows.count();
     if (stateCount != builtStateCount_ || rows.areStates() != builtForStates_) {
         chart()->setTitle(rows.areStates() ? figureTitle()
-                                           : tr("Linear Q's weights over steps (Fig. 10 has "
-                                                "a line per state; linear Q has features)"));
+                          : rows.areFeatures()
+                              ? tr("Linear Q's weights over steps (Fig. 10 has a line per "
+                                   "state; linear Q has features)")
+                              : tr("No table of Q-values (DQN learns a network)"));
         builtForStates_ = rows.areStates();
         rebuild(rows, stateCount);
     }

@@ -121,6 +121,29 @@ QString linearUpdateText(const DecisionDetail& d, const LinearFeatures& features
                        .arg(letter(r.action), valueText(d.qBefore), valueText(d.qAfter));
     return text;
 }
+/// DQN: the new transition's TD target, and the minibatch step on the network.
+QString networkUpdateText(const DecisionDetail& d, const SimulationParams& p) {
+    const auto& r = d.record;
+    QString text = QObject::tr("Target r%1 = %2 (the target network's best next value)")
+                       .arg(d.terminated ? QString()
+                                         : QStringLiteral(" + %1 \u00D7 %2")
+                                               .arg(setting(p.beta), valueText(d.bootstrap)),
+                            valueText(d.target)) +
+                   "\n";
+    if (d.trainedBatch)
+        text += QObject::tr(
+                    "Adam step (rate %1) on a minibatch of %2 transitions drawn from the replay "
+                    "ring: mean Huber loss %3")
+                    .arg(setting(p.dqnLearningRate))
+                    .arg(p.dqnBatch)
+                    .arg(valueText(d.batchLoss, 4));
+    else
+        text += QObject::tr("Stored for replay; training begins when the ring holds %1 transitions")
+                    .arg(p.dqnBatch);
+    text += "\n" + QObject::tr("Q(o, %1): %2 \u2192 %3")
+                       .arg(letter(r.action), valueText(d.qBefore), valueText(d.qAfter));
+    return text;
+}
 }  // namespace
 
 QString updateFormula(const DecisionDetail& d, const StateEncoder& encoder,
@@ -132,8 +155,10 @@ QString updateFormula(const DecisionDetail& d, const StateEncoder& encoder,
         return QObject::tr("No update: the %1 policy does not learn.").arg(policyText(p.policy));
     if (usesTraces(d.learner))
         return traceUpdateText(d, encoder, p);
-    if (!isTabular(d.learner))
+    if (learnsLinearWeights(d.learner))
         return linearUpdateText(d, features, p);
+    if (learnsNetwork(d.learner))
+        return networkUpdateText(d, p);
     const QString target =
         d.terminated ? valueText(r.reward, 2)
                      : QStringLiteral("%1 + %2 \u00D7 %3")

@@ -266,10 +266,31 @@ void RunPresenter::updateTrail() {
 void RunPresenter::updateTables() {
     const auto* c = parts_.controller;
     const auto& sim = c->simulation();
-    const bool linear = !isTabular(sim.agent().learner());
+    const bool linear = learnsLinearWeights(sim.agent().learner());
+    const bool network = learnsNetwork(sim.agent().learner());
     ActionValueSnapshot snapshot;
     PolicyOverlayValues policy;
-    if (replaying()) {
+    if (network) {
+        // A network has no table: its values at the observation shown, now or replayed (the
+        // timeline's replay re-creates the network of that step).
+        const bool past = replaying();
+        const GroupedDistances seen =
+            past ? GroupedDistances::ofWholeMillimetres(
+                       sim.history().steps()[static_cast<std::size_t>(shownStep())].readingsMm)
+                 : sim.environment().observation().distances;
+        const auto values = sim.agent().actionValues(sim.currentState(), seen);
+        QTable row(1);
+        for (int a = 0; a < kLearnedActionCount; ++a)
+            row.setValue(0, static_cast<Action>(a), values[static_cast<std::size_t>(a)]);
+        snapshot = makeActionValueSnapshot(row, sim.encoder(), c->params(), sim.tau(), 0);
+        snapshot.stateLabels =
+            QStringList{past ? tr("that observation, by the network now") : tr("this observation")};
+        snapshot.stateLegend =
+            tr("DQN has no table: Q(o, a) is the network's output for the "
+               "observation o the robot sees");
+        policy.q = values;
+        policy.known = true;
+    } else if (replaying()) {
         const QTable q =
             QTableCursor::tableAfter(sim.history(), static_cast<std::size_t>(shownStep()));
         const auto& step = sim.history().steps()[static_cast<std::size_t>(shownStep())];
@@ -299,7 +320,7 @@ void RunPresenter::updateTables() {
             makeActionValueSnapshot(sim.qTable(), sim.encoder(), c->params(), sim.tau(), current);
     }
     // The state's row on the robot, from the same snapshot as the Q-table: one moment.
-    if (linear) {
+    if (linear || network) {
         policy.stateLabel = tr("this observation");
     } else if (snapshot.currentState >= 0 && snapshot.currentState < snapshot.stateLabels.size()) {
         policy.known = true;

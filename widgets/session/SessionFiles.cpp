@@ -291,7 +291,12 @@ bool SessionFiles::exportQTable(const QString& path, QString* error, OnFailure o
     const auto& sim = controller_->simulation();
     const bool json = QFileInfo(path).suffix().toLower() == "json";
     std::string text;
-    if (!isTabular(sim.agent().learner()))  // linear Q's weights, a row per feature
+    if (learnsNetwork(sim.agent().learner()))
+        return fail(tr("Cannot export"),
+                    tr("This run learns with dqn, a neural network with no table of values; "
+                       "save the experiment to keep the network."),
+                    error, onFailure);
+    if (learnsLinearWeights(sim.agent().learner()))  // linear Q's weights, a row per feature
         text = json ? linearWeightsJson(sim.qTable(), sim.agent().linearFeatures()).dump(2) + "\n"
                     : linearWeightsCsv(sim.qTable(), sim.agent().linearFeatures());
     else
@@ -308,8 +313,9 @@ bool SessionFiles::importQTable(const QString& path, QString* error, OnFailure o
     auto& sim = controller_->simulation();
     if (!isTabular(sim.agent().learner()))
         return fail(tr("Cannot import the Q-table"),
-                    tr("This run learns with linear_q, whose weights are not a Q-table of "
-                       "states; choose a tabular learner and Reset learning to import one."),
+                    tr("This run learns with %1, whose values are not a Q-table of states; "
+                       "choose a tabular learner and Reset learning to import one.")
+                        .arg(QString::fromUtf8(learnerName(sim.agent().learner()).data())),
                     error, onFailure);
     const auto table = loadQTableFile(path.toStdString(), sim.encoder());
     if (!table.ok())

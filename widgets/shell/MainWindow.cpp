@@ -257,9 +257,10 @@ void MainWindow::buildDocks() {
     qDock_ = qDock;
     // Linear Q learns weights over features, not a Q-table: the dock says which it shows.
     const auto nameValuesDock = [this] {
-        qDock_->setWindowTitle(isTabular(controller_->simulation().agent().learner())
-                                   ? tr("Q-table")
-                                   : tr("Weights (linear Q)"));
+        const LearnerKind learner = controller_->simulation().agent().learner();
+        qDock_->setWindowTitle(isTabular(learner)             ? tr("Q-table")
+                               : learnsLinearWeights(learner) ? tr("Weights (linear Q)")
+                                                              : tr("Network Q (DQN)"));
     };
     nameValuesDock();
     for (auto signal : {&SimulationController::learningReset, &SimulationController::mazeChanged})

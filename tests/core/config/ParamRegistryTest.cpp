@@ -70,8 +70,9 @@ TEST(ParamRegistry, SettingValues) {
 // A choice's name, as files and the GUI write it, reads back as the same value; another is refused.
 TEST(ParamRegistry, EveryChoiceIsReadBackByItsName) {
     SimulationParams p;
-    for (auto k : {LearnerKind::QLearning, LearnerKind::Sarsa, LearnerKind::ExpectedSarsa,
-                   LearnerKind::QLambda, LearnerKind::SarsaLambda, LearnerKind::LinearQ}) {
+    for (auto k :
+         {LearnerKind::QLearning, LearnerKind::Sarsa, LearnerKind::ExpectedSarsa,
+          LearnerKind::QLambda, LearnerKind::SarsaLambda, LearnerKind::LinearQ, LearnerKind::Dqn}) {
         EXPECT_EQ(testing::apply(p, setParameter(p, "learner", std::string(learnerName(k)))), "");
         EXPECT_EQ(p.learner, k);
     }
@@ -135,7 +136,7 @@ TEST(ParamRegistry, BoundsAreInclusiveWhereTheyShouldBe) {
     EXPECT_EQ(findParameter("eta")->boundsText(), "(0, 1]");
     EXPECT_EQ(findParameter("beta")->boundsText(), "[0, 1]");
     EXPECT_EQ(findParameter("learner")->boundsText(),
-              "{q_learning, sarsa, expected_sarsa, q_lambda, sarsa_lambda, linear_q}");
+              "{q_learning, sarsa, expected_sarsa, q_lambda, sarsa_lambda, linear_q, dqn}");
 }
 
 TEST(ParamRegistry, ParamsToJsonHasEveryKeyAndTheRewards) {

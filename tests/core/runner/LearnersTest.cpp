@@ -36,7 +36,8 @@ std::vector<LearnerCase> learnerCases() {
             {"sarsa_lambda_binned", {{"learner", "sarsa_lambda"}, {"encoding", "binned"}}},
             {"linear_q", {{"learner", "linear_q"}}},
             {"linear_q_distances_only",
-             {{"learner", "linear_q"}, {"linear_rank_features", "0"}, {"rbf_centres", "4"}}}};
+             {{"learner", "linear_q"}, {"linear_rank_features", "0"}, {"rbf_centres", "4"}}},
+            {"dqn", {{"learner", "dqn"}, {"dqn_hidden", "16"}}}};
 }
 
 SimulationParams paramsOf(const LearnerCase& c, std::uint64_t seed = 5) {
@@ -56,6 +57,21 @@ class Learners : public ::testing::TestWithParam<LearnerCase> {};
 
 TEST_P(Learners, TheHistoryRebuildsTheAgentsValuesAfterEveryStep) {
     Simulation sim(testing::bundledMaze(), paramsOf(GetParam()));
+    if (learnsNetwork(sim.agent().learner())) {
+        // No table to rebuild: the history keeps Q(o, a) after each step, the network's own.
+        while (!sim.allEpisodesDone()) {
+            const StepRecord r = sim.step();
+            if (r.action == Action::Backward)
+                continue;
+            const auto q =
+                sim.agent().network().values(GroupedDistances::ofWholeMillimetres(r.readingsMm));
+            ASSERT_EQ(r.update, q[static_cast<std::size_t>(actionIndex(r.action))]);
+        }
+        QTableCursor cursor(sim.history());
+        ASSERT_TRUE(cursor.advance());
+        EXPECT_TRUE(cursor.table().values().empty());
+        return;
+    }
     std::vector<std::vector<double>> agentValues;
     while (!sim.allEpisodesDone()) {
         sim.step();
@@ -108,8 +124,33 @@ TEST_P(Learners, ABatchGivesTheSameRunsOnOneThreadAsOnTwo) {
     }
 }
 
+// A run restored at any of its checkpoints goes on exactly as it went: the checkpoint keeps
+// DQN's networks, Adam's moments and the replay ring, which a table learner has none of.
+TEST(Dqn, ARunRestoredAtACheckpointGoesOnExactly) {
+    SimulationParams p = paramsOf({"dqn", {{"learner", "dqn"}, {"dqn_hidden", "8"}}}, 3);
+    p.episodes = 60;
+    p.maxSteps = 500;
+    Simulation sim(testing::bundledMaze(), p);
+    sim.runAll();
+    const RunJournal& journal = sim.journal();
+    ASSERT_GE(journal.checkpoints.size(), 3u);
+    for (std::size_t k = 1; k < journal.checkpoints.size(); ++k) {
+        auto restored = Simulation::restore(testing::bundledMaze(), journal, k);
+        const std::size_t from = journal.checkpoints[k].step;
+        const std::size_t until = std::min(from + 600, sim.history().size());
+        ASSERT_TRUE(restored->replayInputs(journal, until));
+        for (std::size_t i = 0; i < until - from; ++i) {
+            const StepRecord& a = sim.history().steps()[from + i];
+            const StepRecord& b = restored->history().steps()[i];
+            ASSERT_EQ(a.update, b.update) << "checkpoint " << k << ", step " << from + i;
+            ASSERT_EQ(a.action, b.action);
+            ASSERT_EQ(a.xM, b.xM);
+        }
+    }
+}
+
 INSTANTIATE_TEST_SUITE_P(EveryNewLearner, Learners, ::testing::ValuesIn(learnerCases()),
-                         [](const auto& info) { return info.param.name; });
+                         [](const auto& test) { return test.param.name; });
 
 // Q(lambda) on hand-fed distances: each learned step moves every traced entry by eta * delta
 // times its trace, the traces decaying by beta * lambda, and cut to nothing after an action that

@@ -124,6 +124,40 @@ class LearnerViewsTest : public QObject {
         QCOMPARE(model->rowCount(), kBinnedStateCount);
     }
 
+    void dqnShowsTheNetworksValuesAndItsTrainingStep() {
+        MainWindow window;
+        window.resize(1200, 800);
+        openWithLearner(window, "dqn", "rank");
+        window.show();
+        window.controller()->runSteps(60);  // past the first minibatch (32 transitions)
+        QCOMPARE(window.findChild<QDockWidget*>("qTableDock")->windowTitle(),
+                 QString("Network Q (DQN)"));
+        const auto* model = window.findChild<QTableView*>("qTableView")->model();
+        QCOMPARE(model->rowCount(), 1);
+        QCOMPARE(model->headerData(0, Qt::Vertical).toString(),
+                 QString::fromUtf8("\u25B6 this observation"));
+        const auto& sim = window.controller()->simulation();
+        const auto q =
+            sim.agent().actionValues(sim.currentState(), sim.environment().observation().distances);
+        QCOMPARE(model->data(model->index(0, 0), Qt::ToolTipRole)
+                     .toString()
+                     .section(" = ", 1, 1)
+                     .section(" ", 0, 0),
+                 QLocale().toString(q[0], 'g', 10));
+        const QString text = decisionText(window);
+        QVERIFY2(text.contains("minibatch of 32 transitions"), qPrintable(text));
+        QVERIFY2(text.contains("mean Huber loss"), qPrintable(text));
+        window.prepareForScreenshot();
+        QVERIFY(window.chartsPanel()->charts()->allActionValuesChart()->chart()->title().startsWith(
+            "No table of Q-values"));
+        // The Q-table menu items refuse, saying why, and change nothing.
+        QTemporaryDir dir;
+        QString error;
+        QVERIFY(!window.files()->exportQTable(dir.filePath("q.csv"), &error, OnFailure::Quiet));
+        QVERIFY2(error.contains("neural network"), qPrintable(error));
+        QVERIFY(!window.files()->importQTable(dir.filePath("q.csv"), &error, OnFailure::Quiet));
+    }
+
     void linearQRefusesAQTableImportAndKeepsItsWeights() {
         QTemporaryDir dir;
         MainWindow window;
