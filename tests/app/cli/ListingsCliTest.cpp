@@ -194,6 +194,20 @@ std::vector<ListedPreset> parsePresetListing(const std::string& text) {
     return listed;
 }
 
+// docs/parameters.md holds the table `params --markdown` prints, line for line: a key added to
+// the registry and not to the page fails here.
+TEST_F(ListingsCliTest, TheParametersPageHoldsTheListedTable) {
+    const auto markdown = cli("params --markdown");
+    ASSERT_EQ(markdown.status, 0) << markdown.err;
+    const std::string page =
+        readFile(fs::path(QNAV_MAZE_DIR).parent_path() / "docs" / "parameters.md");
+    std::vector<std::string> pageTable;
+    for (const std::string& line : linesOf(page))
+        if (startsWith(line, "|"))
+            pageTable.push_back(line);
+    EXPECT_EQ(pageTable, linesOf(markdown.out));
+}
+
 TEST_F(ListingsCliTest, PresetsListsEveryPresetWithWhatItSets) {
     const auto r = cli("presets");
     ASSERT_EQ(r.status, 0) << r.err;
