@@ -52,6 +52,8 @@ class ReachabilityGrid {
     /// The cell is connected to the start (the start's own cell counts even when blocked by
     /// rounding: the validator has checked the real footprint there).
     bool reached(int column, int row) const;
+    /// The centre of a cell, in the maze's coordinates (metres).
+    Vec2 centreOf(int column, int row) const { return cellCentre(column, row); }
     /// True when the cell holding `pointM` or one of its eight neighbours was reached (a cell's
     /// centre may be blocked by rounding while the point itself is clear).
     bool reachedNear(const Vec2& pointM) const;

@@ -9,5 +9,6 @@ add_library(qnav_runner STATIC
   Simulation.h Simulation.cpp
   StepReplay.h StepReplay.cpp
   StepRecreator.h StepRecreator.cpp
+  PlaceMap.h PlaceMap.cpp
 )
 target_link_libraries(qnav_runner PUBLIC qnav_environment qnav_params PRIVATE qnav_warnings)

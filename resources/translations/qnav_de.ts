@@ -1713,6 +1713,42 @@ Die Kopie bleibt in %2: QNav bietet sie beim nächsten Start wieder an, und der 
         <source>Network Q (DQN)</source>
         <translation>Netz-Q (DQN)</translation>
     </message>
+    <message>
+        <source>&amp;Map of places</source>
+        <translation>&amp;Ortskarte</translation>
+    </message>
+    <message>
+        <source>&amp;Off</source>
+        <translation>&amp;Aus</translation>
+    </message>
+    <message>
+        <source>What the robot can &amp;tell apart (its state at each place)</source>
+        <translation>Was der Roboter &amp;unterscheiden kann (sein Zustand an jedem Ort)</translation>
+    </message>
+    <message>
+        <source>&amp;Greedy action and its value at each place</source>
+        <translation>&amp;Gierige Aktion und ihr Wert an jedem Ort</translation>
+    </message>
+    <message>
+        <source>At the robot&apos;s &amp;heading</source>
+        <translation>In &amp;Fahrtrichtung des Roboters</translation>
+    </message>
+    <message>
+        <source>Facing &amp;east (0°)</source>
+        <translation>Nach &amp;Osten (0°)</translation>
+    </message>
+    <message>
+        <source>Facing &amp;north (90°)</source>
+        <translation>Nach &amp;Norden (90°)</translation>
+    </message>
+    <message>
+        <source>Facing &amp;west (180°)</source>
+        <translation>Nach &amp;Westen (180°)</translation>
+    </message>
+    <message>
+        <source>Facing &amp;south (270°)</source>
+        <translation>Nach &amp;Süden (270°)</translation>
+    </message>
 </context>
 <context>
     <name>qnav::MazeEditor</name>
@@ -2329,6 +2365,10 @@ Die Kopie bleibt in %2: QNav bietet sie beim nächsten Start wieder an, und der 
     <message>
         <source>DQN has no table: Q(o, a) is the network&apos;s output for the observation o the robot sees</source>
         <translation>DQN hat keine Tabelle: Q(o, a) ist die Ausgabe des Netzes für die Beobachtung o, die der Roboter sieht</translation>
+    </message>
+    <message>
+        <source>State %1 here; Q(L) %2, Q(R) %3, Q(F) %4: greedy %5</source>
+        <translation>Hier Zustand %1; Q(L) %2, Q(R) %3, Q(F) %4: gierig %5</translation>
     </message>
 </context>
 <context>

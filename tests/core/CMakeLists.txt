@@ -17,7 +17,7 @@ qnav_core_test(test_core_learning learning/StateEncoderTest.cpp learning/RewardT
                learning/EligibilityTracesTest.cpp learning/LinearFeaturesTest.cpp
                learning/NeuralQTest.cpp)
 qnav_core_test(test_core_runner runner/SimulationTest.cpp runner/QTableCursorTest.cpp
-               runner/StepReplayTest.cpp runner/LearnersTest.cpp)
+               runner/StepReplayTest.cpp runner/LearnersTest.cpp runner/PlaceMapTest.cpp)
 qnav_core_test(test_core_config config/ParamRegistryTest.cpp config/ScenariosTest.cpp
                config/ParamTimingTest.cpp)
 qnav_core_test(test_core_formats formats/StepsCsvReplayTest.cpp formats/GoldenStepsCsvTest.cpp

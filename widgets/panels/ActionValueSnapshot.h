@@ -9,6 +9,7 @@
 #include "core/learning/StateEncoder.h"
 #include "core/params/SimulationParams.h"
 
+#include <QColor>
 #include <QStringList>
 
 #include <vector>
@@ -20,6 +21,9 @@ struct ActionValueSnapshot {
     QTable q{6};
     QStringList stateLabels;  ///< "[1 3 2]" ...
     QString stateLegend;      ///< what the labels' parts mean (widgets/panels/StateLegend.h)
+    /// A colour per row, shown beside its label: the states' colours of the map of places when
+    /// it is on (empty otherwise).
+    std::vector<QColor> rowSwatches;
     std::vector<ActionProbabilities> probabilities;  ///< per state
     int currentState = -1;                           ///< encoder index; -1 for none
     double tau = 0.0;                                ///< the temperature of the probabilities

@@ -7,6 +7,7 @@
 #include <QColor>
 #include <QFont>
 #include <QLocale>
+#include <QPixmap>
 
 #include <algorithm>
 #include <cmath>
@@ -126,6 +127,13 @@ QVariant ActionValueTableModel::headerData(int section, Qt::Orientation orientat
         }
         const QString label = snapshot_.stateLabels.value(section);
         return section == snapshot_.currentState ? QStringLiteral("\u25B6 ") + label : label;
+    }
+    if (role == Qt::DecorationRole && orientation == Qt::Vertical &&
+        static_cast<std::size_t>(section) < snapshot_.rowSwatches.size()) {
+        // A header shows an icon or a pixmap, not a colour: a small square of it.
+        QPixmap swatch(12, 12);
+        swatch.fill(snapshot_.rowSwatches[static_cast<std::size_t>(section)]);
+        return swatch;
     }
     if (role == kHeaderHighlightRole && orientation == Qt::Vertical &&
         section == snapshot_.currentState)

@@ -5,6 +5,7 @@ add_library(qnav_scene STATIC
   RobotItem.h RobotItem.cpp
   PolicyOverlay.h PolicyOverlay.cpp
   TrailItem.h TrailItem.cpp
+  PlaceMapItem.h PlaceMapItem.cpp
   MazeScene.h MazeScene.cpp
   MazeView.h MazeView.cpp
   SceneDrawing.h

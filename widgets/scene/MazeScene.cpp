@@ -12,6 +12,8 @@
 namespace qnav {
 
 MazeScene::MazeScene(QObject* parent) : QGraphicsScene(parent) {
+    placeMap_ = new PlaceMapItem;
+    addItem(placeMap_);
     trail_ = new TrailItem;
     addItem(trail_);
     robot_ = new RobotItem;

@@ -4,6 +4,7 @@
 // value whenever it changes; the scene never owns the maze.
 
 #include "core/maze/Maze.h"
+#include "widgets/scene/PlaceMapItem.h"
 #include "widgets/scene/PolicyOverlay.h"
 #include "widgets/scene/RobotItem.h"
 #include "widgets/scene/TrailItem.h"
@@ -22,6 +23,8 @@ class MazeScene : public QGraphicsScene {
     QRectF mazeRect() const { return mazeRect_; }
     RobotItem* robot() { return robot_; }
     TrailItem* trail() { return trail_; }
+    /// The map of places over the maze (hidden until the View menu asks for one).
+    PlaceMapItem* placeMap() { return placeMap_; }
     void setLineScale(double scale);
 
     /// The greedy action's arrows on the robot and the card with the state's Q-row (off at
@@ -41,6 +44,7 @@ class MazeScene : public QGraphicsScene {
     std::vector<QGraphicsItem*> mazeItems_;
     RobotItem* robot_ = nullptr;
     TrailItem* trail_ = nullptr;
+    PlaceMapItem* placeMap_ = nullptr;
     GreedyActionArrows* greedyArrows_ = nullptr;
     ActionValueCard* actionValueCard_ = nullptr;
     QRectF mazeRect_;

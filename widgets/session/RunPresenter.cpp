@@ -1,12 +1,14 @@
 #include "widgets/session/RunPresenter.h"
 
 #include "core/learning/ValueRows.h"
+#include "core/runner/PlaceMap.h"
 #include "core/runner/QTableCursor.h"
 #include "widgets/panels/ActionValueTableModel.h"
 #include "widgets/panels/DecisionText.h"
 #include "widgets/scene/MazeScene.h"
 #include "widgets/session/RunTimeline.h"
 #include "widgets/session/SimulationController.h"
+#include "widgets/text/ValueText.h"
 
 #include <QLabel>
 #include <QTextBrowser>
@@ -329,7 +331,52 @@ void RunPresenter::updateTables() {
         std::copy(row.begin(), row.end(), policy.q.begin());
     }
     parts_.scene->setPolicy(policy);
+    // With the map of states on, each state's row wears its colour on the map.
+    if (placeMap_.on && placeMap_.colouring == PlaceMapItem::Colouring::States &&
+        !snapshot.featureRows && isTabular(sim.agent().learner()))
+        for (int s = 0; s < snapshot.q.stateCount(); ++s)
+            snapshot.rowSwatches.push_back(PlaceMapItem::stateColour(s, snapshot.q.stateCount()));
     parts_.actionValueModel->setSnapshot(std::move(snapshot));
+    updatePlaceMap(false);
+}
+
+void RunPresenter::setPlaceMap(const PlaceMapSettings& settings) {
+    placeMap_ = settings;
+    parts_.scene->placeMap()->setVisible(settings.on);
+    placeMapClock_.invalidate();  // made again at once, running or not
+    updateTables();               // the rows' colours, and the map
+}
+
+void RunPresenter::updatePlaceMap(bool force) {
+    if (!placeMap_.on)
+        return;
+    const auto* c = parts_.controller;
+    if (!force && c->isRunning() && placeMapClock_.isValid() &&
+        placeMapClock_.elapsed() < kPlaceMapRefreshMs)
+        return;
+    placeMapClock_.restart();
+    const auto& sim = c->simulation();
+    double headingRad = degToRad(placeMap_.headingDeg);
+    std::optional<QTable> past;
+    if (replaying()) {
+        const auto index = static_cast<std::size_t>(shownStep());
+        if (placeMap_.robotHeading)
+            headingRad = degToRad(sim.history().steps()[index].headingDeg);
+        if (!learnsNetwork(sim.agent().learner()))
+            past = QTableCursor::tableAfter(sim.history(), index);
+    } else if (placeMap_.robotHeading) {
+        headingRad = c->displayPose().headingRad;
+    }
+    PlaceMap map = placeMapOf(sim, headingRad, kPlaceMapCellM, past ? &*past : nullptr);
+    const StateEncoder encoder = sim.encoder();
+    const auto describe = [encoder](const PlaceSample& place) {
+        const QString state = QString::fromStdString(stateVectorText(encoder.label(place.state)));
+        return tr("State %1 here; Q(L) %2, Q(R) %3, Q(F) %4: greedy %5")
+            .arg(state, valueText(place.q[0]), valueText(place.q[1]), valueText(place.q[2]),
+                 QString("LRF")[place.greedyAction]);
+    };
+    parts_.scene->placeMap()->setMap(std::move(map), placeMap_.colouring, encoder.stateCount(),
+                                     describe);
 }
 
 void RunPresenter::updateStatus() {

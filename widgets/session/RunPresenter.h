@@ -6,6 +6,7 @@
 
 #include "widgets/charts/HistoryCharts.h"
 #include "widgets/charts/HistorySeries.h"
+#include "widgets/scene/PlaceMapItem.h"
 
 #include <QElapsedTimer>
 
@@ -54,6 +55,21 @@ class RunPresenter : public QObject {
     QString messageText() const;
     const HistorySeries& series() const { return series_; }
     void setShowTrail(bool on);
+    /// The map of places over the maze (View menu): off, or coloured by state or by the greedy
+    /// value, at the robot's heading of the moment shown or at a fixed one.
+    struct PlaceMapSettings {
+        bool on = false;
+        PlaceMapItem::Colouring colouring = PlaceMapItem::Colouring::States;
+        bool robotHeading = true;
+        double headingDeg = 90.0;  ///< when not the robot's
+        bool operator==(const PlaceMapSettings&) const = default;
+    };
+    void setPlaceMap(const PlaceMapSettings& settings);
+    const PlaceMapSettings& placeMapSettings() const { return placeMap_; }
+    /// Grid spacing of the map of places.
+    static constexpr double kPlaceMapCellM = 0.1;
+    /// The map is made again at most this often while the run goes on (it costs a scan a place).
+    static constexpr int kPlaceMapRefreshMs = 300;
     /// Redraws everything now (charts included), e.g. before a screenshot.
     void refreshAll();
     /// Refreshes the charts now (e.g. when another chart tab comes into view).
@@ -91,6 +107,9 @@ class RunPresenter : public QObject {
     void updateStatus();
     void refreshCharts(bool force);
     void updateRunIndicator();
+    /// The map of places for the moment shown (now, or when `force` is false and the run is
+    /// going on, at most every kPlaceMapRefreshMs).
+    void updatePlaceMap(bool force);
     /// "This step" for the replayed step, re-created whole from the run's journal.
     void showReplayedDecision();
     /// "This step" for the live run: its last decision, or "no decision yet" after a reset.
@@ -104,6 +123,8 @@ class RunPresenter : public QObject {
     std::size_t trailEpisode_ = static_cast<std::size_t>(-1);
     std::size_t trailSteps_ = 0;
     bool showTrail_ = true;
+    PlaceMapSettings placeMap_;
+    QElapsedTimer placeMapClock_;
 };
 
 }  // namespace qnav

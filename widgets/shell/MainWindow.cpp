@@ -25,6 +25,7 @@
 #include "widgets/shell/PresentationMode.h"
 
 #include <QAction>
+#include <QActionGroup>
 #include <QApplication>
 #include <QCloseEvent>
 #include <QDockWidget>
@@ -373,6 +374,7 @@ void MainWindow::buildActions() {
                              [this](bool on) { scene_->setShowPolicy(on); });
     policy->setObjectName("showPolicyOnRobot");
     policy->setShortcut(QKeySequence(tr("G")));
+    addPlaceMapMenu(viewMenu);
     viewMenu->addSeparator();
     QAction* presentation =
         viewMenu->addAction(tr("&Presentation mode"), QKeySequence(Qt::Key_F11));
@@ -532,6 +534,46 @@ void MainWindow::dropEvent(QDropEvent* event) {
                 files_->openMazeAfterConfirm(path);
         },
         Qt::QueuedConnection);
+}
+
+void MainWindow::addPlaceMapMenu(QMenu* viewMenu) {
+    // Every place of the maze coloured by what the learner makes of it: the states the encoding
+    // tells apart (perceptual aliasing made visible), or the greedy action and its value.
+    QMenu* mapMenu = viewMenu->addMenu(tr("&Map of places"));
+    mapMenu->setObjectName("placeMapMenu");
+    auto* kinds = new QActionGroup(mapMenu);
+    auto* headings = new QActionGroup(mapMenu);
+    const auto apply = [this, kinds, headings] {
+        RunPresenter::PlaceMapSettings settings;
+        const QString kind = kinds->checkedAction()->objectName();
+        settings.on = kind != "placeMapOff";
+        settings.colouring = kind == "placeMapValues" ? PlaceMapItem::Colouring::Values
+                                                      : PlaceMapItem::Colouring::States;
+        const QVariant heading = headings->checkedAction()->data();
+        settings.robotHeading = !heading.isValid();
+        settings.headingDeg = heading.isValid() ? heading.toDouble() : 90.0;
+        presenter_->setPlaceMap(settings);
+    };
+    const auto add = [&](QActionGroup* group, const QString& text, const QString& name,
+                         const QVariant& heading, bool checked) {
+        QAction* a = mapMenu->addAction(text);
+        a->setObjectName(name);
+        a->setData(heading);
+        a->setCheckable(true);
+        a->setChecked(checked);
+        group->addAction(a);
+        connect(a, &QAction::triggered, this, apply);
+    };
+    add(kinds, tr("&Off"), "placeMapOff", {}, true);
+    add(kinds, tr("What the robot can &tell apart (its state at each place)"), "placeMapStates", {},
+        false);
+    add(kinds, tr("&Greedy action and its value at each place"), "placeMapValues", {}, false);
+    mapMenu->addSeparator();
+    add(headings, tr("At the robot's &heading"), "placeMapRobotHeading", {}, true);
+    add(headings, tr("Facing &east (0\u00B0)"), "placeMapEast", 0.0, false);
+    add(headings, tr("Facing &north (90\u00B0)"), "placeMapNorth", 90.0, false);
+    add(headings, tr("Facing &west (180\u00B0)"), "placeMapWest", 180.0, false);
+    add(headings, tr("Facing &south (270\u00B0)"), "placeMapSouth", 270.0, false);
 }
 
 void MainWindow::prepareForScreenshot() {

@@ -91,6 +91,8 @@ class MainWindow : public QMainWindow {
     void dropEvent(QDropEvent* event) override;
 
   private:
+    /// View > Map of places: what to colour the places by, and at which heading.
+    void addPlaceMapMenu(QMenu* viewMenu);
     /// How long after start-up the frame's moves are still the window manager's placing.
     static constexpr int kPlacingMs = 2000;
     void buildCentral();

@@ -8,6 +8,7 @@
 #include "widgets/charts/HistoryCharts.h"
 #include "widgets/panels/ActionValueTableModel.h"
 #include "widgets/panels/ChartsPanel.h"
+#include "widgets/scene/MazeScene.h"
 #include "widgets/session/RunTimeline.h"
 #include "widgets/session/SessionFiles.h"
 #include "widgets/session/SimulationController.h"
@@ -156,6 +157,38 @@ class LearnerViewsTest : public QObject {
         QVERIFY(!window.files()->exportQTable(dir.filePath("q.csv"), &error, OnFailure::Quiet));
         QVERIFY2(error.contains("neural network"), qPrintable(error));
         QVERIFY(!window.files()->importQTable(dir.filePath("q.csv"), &error, OnFailure::Quiet));
+    }
+
+    // View > Map of places: the states the robot tells apart, each state's row wearing its
+    // colour, then the greedy action's field; off again hides it.
+    void theMapOfPlacesShowsStatesThenTheGreedyField() {
+        MainWindow window;
+        window.resize(1200, 800);
+        openWithLearner(window, "q_learning", "rank");
+        window.show();
+        window.controller()->runSteps(100);
+        auto* scene = window.findChild<MazeScene*>();
+        QVERIFY(scene);
+        QVERIFY(!scene->placeMap()->isVisible());
+        window.findChild<QAction*>("placeMapStates")->trigger();
+        QVERIFY(scene->placeMap()->isVisible());
+        QVERIFY(scene->placeMap()->map().places.size() > 500);
+        QCOMPARE(scene->placeMap()->colouring(), PlaceMapItem::Colouring::States);
+        const auto* model = window.findChild<QTableView*>("qTableView")->model();
+        QVERIFY(model->headerData(2, Qt::Vertical, Qt::DecorationRole).canConvert<QPixmap>());
+        // At the robot's heading by default; a fixed heading on request.
+        const double robotHeading = window.controller()->displayPose().headingRad;
+        QCOMPARE(scene->placeMap()->map().headingRad, robotHeading);
+        window.findChild<QAction*>("placeMapEast")->trigger();
+        QCOMPARE(scene->placeMap()->map().headingRad, 0.0);
+        window.findChild<QAction*>("placeMapValues")->trigger();
+        QCOMPARE(scene->placeMap()->colouring(), PlaceMapItem::Colouring::Values);
+        const auto& place = scene->placeMap()->map().places.front();
+        const QRow row = window.controller()->simulation().qTable().row(place.state);
+        QCOMPARE(place.greedyAction, firstGreedyActionIndex(row));
+        window.findChild<QAction*>("placeMapOff")->trigger();
+        QVERIFY(!scene->placeMap()->isVisible());
+        QVERIFY(!model->headerData(2, Qt::Vertical, Qt::DecorationRole).isValid());
     }
 
     void linearQRefusesAQTableImportAndKeepsItsWeights() {
