@@ -29,6 +29,8 @@ class ValueRows {
     bool areStates() const { return std::holds_alternative<StateEncoder>(rows_); }
     /// Rows are linear Q's features.
     bool areFeatures() const { return std::holds_alternative<LinearFeatures>(rows_); }
+    /// Linear Q's features, or nullptr when the rows are not features.
+    const LinearFeatures* features() const { return std::get_if<LinearFeatures>(&rows_); }
     int count() const;
     /// Row `row` for a student: "[1 3 2]", "m m f [2 1 3]", "left near 400 mm".
     std::string label(int row) const;

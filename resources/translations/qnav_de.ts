@@ -1071,6 +1071,33 @@
     </message>
 </context>
 <context>
+    <name>ValueRowText</name>
+    <message>
+        <source>left</source>
+        <translation>links</translation>
+    </message>
+    <message>
+        <source>right</source>
+        <translation>rechts</translation>
+    </message>
+    <message>
+        <source>front</source>
+        <translation>vorne</translation>
+    </message>
+    <message>
+        <source>%1 near %2 mm</source>
+        <translation>%1 bei %2 mm</translation>
+    </message>
+    <message>
+        <source>bias</source>
+        <translation>Bias</translation>
+    </message>
+    <message>
+        <source>rank %1</source>
+        <translation>Rang %1</translation>
+    </message>
+</context>
+<context>
     <name>qnav::ActionHistoryChart</name>
     <message>
         <source>step</source>
@@ -2369,6 +2396,10 @@ Die Kopie bleibt in %2: QNav bietet sie beim nächsten Start wieder an, und der 
     <message>
         <source>State %1 here; Q(L) %2, Q(R) %3, Q(F) %4: greedy %5</source>
         <translation>Hier Zustand %1; Q(L) %2, Q(R) %3, Q(F) %4: gierig %5</translation>
+    </message>
+    <message>
+        <source>Q at this observation</source>
+        <translation>Q bei dieser Beobachtung</translation>
     </message>
 </context>
 <context>

@@ -1,5 +1,7 @@
 #include "widgets/charts/ActionValueToggleGrid.h"
 
+#include "widgets/text/ValueRowText.h"
+
 #include "core/learning/ValueRows.h"
 #include "widgets/charts/AllActionValuesChart.h"
 
@@ -69,15 +71,14 @@ void ActionValueToggleGrid::rebuild(const ValueRows& rows) {
     }
     for (int s = 0; s < states; ++s) {
         auto* header = new QToolButton;
-        header->setText(QString::fromStdString(rows.label(s)));
+        header->setText(valueRowLabel(rows, s));
         header->setToolTip(tr("Show only this state's lines (click again on another to switch)"));
         header->setAutoRaise(true);
         grid_->addWidget(header, s + 1, 0);
         for (int a = 0; a < 3; ++a) {
             auto* box = new QCheckBox;
             box->setIcon(lineIcon(AllActionValuesChart::lineColor(s, a, states)));
-            box->setToolTip(
-                tr("Q(%1, %2)").arg(QString::fromStdString(rows.label(s)), QString("LRF")[a]));
+            box->setToolTip(tr("Q(%1, %2)").arg(valueRowLabel(rows, s), QString("LRF")[a]));
             QLineSeries* series = chart_->series(s, a);
             box->setChecked(series && series->isVisible());
             connect(box, &QCheckBox::toggled, this, [series](bool on) {

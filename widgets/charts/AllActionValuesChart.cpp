@@ -1,5 +1,7 @@
 #include "widgets/charts/AllActionValuesChart.h"
 
+#include "widgets/text/ValueRowText.h"
+
 #include "core/learning/ValueRows.h"
 #include "widgets/charts/HistorySeries.h"
 #include "widgets/charts/PlotLineLayer.h"
@@ -71,8 +73,7 @@ void AllActionValuesChart::rebuild(const ValueRows& rows, int stateCount) {
     for (int s = 0; s < stateCount; ++s)
         for (int a = 0; a < 3; ++a) {
             auto* line = new QLineSeries;
-            line->setName(QStringLiteral("%1 %2").arg(QString::fromStdString(rows.label(s)),
-                                                      QString("LRF")[a]));
+            line->setName(QStringLiteral("%1 %2").arg(valueRowLabel(rows, s), QString("LRF")[a]));
             QPen pen(lineColor(s, a, stateCount), presentationScale() > 1.0 ? 2.0 : 1.0);
             line->setPen(pen);
             attach(c, line, valueAxis(Qt::Horizontal), valueAxis(Qt::Vertical));

@@ -1,5 +1,7 @@
 #include "widgets/charts/ChosenStatesChart.h"
 
+#include "widgets/text/ValueRowText.h"
+
 #include "core/learning/ValueRows.h"
 #include "widgets/charts/HistorySeries.h"
 #include "widgets/charts/PlotLineLayer.h"
@@ -55,8 +57,8 @@ void ChosenStatesChart::rebuild(const ValueRows& rows) {
     for (int state : chosen_)
         for (int a = 0; a < 3; ++a) {
             auto* line = new QLineSeries;
-            line->setName(QStringLiteral("%1 %2").arg(QString::fromStdString(rows.label(state)),
-                                                      QString("LRF")[a]));
+            line->setName(
+                QStringLiteral("%1 %2").arg(valueRowLabel(rows, state), QString("LRF")[a]));
             static const QColor actionColors[] = {QColor(31, 119, 180), QColor(214, 39, 40),
                                                   QColor(44, 160, 44)};
             // The second state in darker shades (not dashes: see

@@ -1,6 +1,7 @@
 #include "widgets/panels/ActionValueSnapshot.h"
 
 #include "widgets/panels/StateLegend.h"
+#include "widgets/text/ValueRowText.h"
 
 #include <QCoreApplication>
 
@@ -35,7 +36,7 @@ ActionValueSnapshot makeWeightsSnapshot(const QTable& weights, const LinearFeatu
         "linear Q's weights: Q(o, a) is the sum over the features of w(f, a) times the "
         "feature's value at the observation o (1 at its centre, falling off a spacing away)");
     for (int f = 0; f < weights.stateCount(); ++f)
-        snapshot.stateLabels << QString::fromStdString(features.name(f));
+        snapshot.stateLabels << featureLabel(features, f);
     return snapshot;
 }
 

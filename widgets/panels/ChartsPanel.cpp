@@ -1,5 +1,7 @@
 #include "widgets/panels/ChartsPanel.h"
 
+#include "widgets/text/ValueRowText.h"
+
 #include "core/learning/ValueRows.h"
 #include "widgets/charts/ActionValueToggleGrid.h"
 #include "widgets/charts/AllActionValuesChart.h"
@@ -105,7 +107,7 @@ QWidget* ChartsPanel::chosenStatesPage(QChartView* view) {
             const QSignalBlocker block(boxes[k]);
             boxes[k]->clear();
             for (int s = 0; s < rows.count(); ++s)
-                boxes[k]->addItem(QString::fromStdString(rows.label(s)), s);
+                boxes[k]->addItem(valueRowLabel(rows, s), s);
             if (k < chosen.size())
                 boxes[k]->setCurrentIndex(chosen[k]);
         }

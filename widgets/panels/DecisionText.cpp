@@ -2,6 +2,7 @@
 
 #include "widgets/panels/ActionValueTableModel.h"
 #include "widgets/panels/StateLegend.h"
+#include "widgets/text/ValueRowText.h"
 #include "widgets/text/ValueText.h"
 
 #include <QLocale>
@@ -111,7 +112,7 @@ QString linearUpdateText(const DecisionDetail& d, const LinearFeatures& features
     for (std::size_t i = 0; i < active.size() && i < kChangesListed; ++i) {
         const ValueChange& c = active[i];
         text += "\n  " + QObject::tr("w(%1, %2): %3 \u2192 %4 (\u03C6 = %5)")
-                             .arg(QString::fromStdString(features.name(c.row)), letter(c.action),
+                             .arg(featureLabel(features, c.row), letter(c.action),
                                   valueText(c.before), valueText(c.after), valueText(c.weight, 3));
     }
     if (active.size() > kChangesListed)

@@ -112,7 +112,8 @@ ActionValueCard::ActionValueCard() {
 QStringList ActionValueCard::lines() const {
     if (!values_.known)
         return {};
-    QStringList out{tr("State %1").arg(values_.stateLabel)};
+    QStringList out{values_.titleIsOwn ? values_.stateLabel
+                                       : tr("State %1").arg(values_.stateLabel)};
     for (const Action a : kLearnedActions) {
         const double q = values_.q[static_cast<std::size_t>(actionIndex(a))];
         out << QString("%1  %2%3")

@@ -27,8 +27,10 @@ class RobotItem;
 
 /// What the overlay shows: the state the robot is in and its row of the Q-table.
 struct PolicyOverlayValues {
-    bool known = false;                           ///< false: no state (nothing drawn)
-    QString stateLabel;                           ///< "[1 3 2]"
+    bool known = false;  ///< false: no state (nothing drawn)
+    QString stateLabel;  ///< "[1 3 2]"
+    /// stateLabel is the card's whole title ("this observation": a learner without states).
+    bool titleIsOwn = false;
     std::array<double, kLearnedActionCount> q{};  ///< Q(s, L), Q(s, R), Q(s, F)
 
     /// Whether `action` has the largest Q-value of the row (ties: every one of them).

@@ -323,7 +323,8 @@ void RunPresenter::updateTables() {
     }
     // The state's row on the robot, from the same snapshot as the Q-table: one moment.
     if (linear || network) {
-        policy.stateLabel = tr("this observation");
+        policy.stateLabel = tr("Q at this observation");
+        policy.titleIsOwn = true;
     } else if (snapshot.currentState >= 0 && snapshot.currentState < snapshot.stateLabels.size()) {
         policy.known = true;
         policy.stateLabel = snapshot.stateLabels[snapshot.currentState];
