@@ -49,6 +49,10 @@ int runReproduceCommand(const ReproduceOptions& o) {
         throw BadInput("--settle-window: expected at least 1 step");
     if (!(o.settleThresholdQ > 0.0))
         throw BadInput("--settle-threshold: expected a positive number");
+    if (!isTabular(params.learner))
+        throw BadInput("learner: the paper's Figs. 10 and 11 follow a Q-table of states; " +
+                       std::string(learnerName(params.learner)) +
+                       " has none (use run or compare for it)");
 
     PaperFigureOptions figures;
     PaperReportOptions& report = figures.report;

@@ -109,6 +109,36 @@ std::vector<Scenario> buildScenarios() {
              "cones. With the paper's numbers nearly every run gets out, the median run in about "
              "220 steps, with only a few backward moves."),
          WatchedChart::LearningCurve},
+        {"traces-reach-back",
+         QNAV_TRANSLATABLE("Scenarios", "Eligibility traces pass the reward back"),
+         "spiral.json",
+         "default",
+         {{"learner", "sarsa_lambda"}},
+         {},
+         QNAV_TRANSLATABLE(
+             "Scenarios",
+             "SARSA(lambda): every state and action of the episode keeps a trace, 1 when it is "
+             "taken and beta x lambda = 0.16 of it less for each learning step since, and each "
+             "step's TD error moves every traced value by eta x delta times its trace. Watch This "
+             "step list the values a step moved: about three at once on average, against exactly "
+             "one for the paper's Q-learning, and in Fig. 10 several lines move together. The "
+             "robot still gets out of nearly every run."),
+         WatchedChart::AllQValues},
+        {"table-against-network",
+         QNAV_TRANSLATABLE("Scenarios", "A table against a neural network"),
+         "spiral.json",
+         "default",
+         {{"learner", "dqn"}, {"episodes", "5"}},
+         {},
+         QNAV_TRANSLATABLE(
+             "Scenarios",
+             "The same robot and rewards, but Q comes from a small neural network (DQN) trained on "
+             "minibatches of replayed transitions instead of a table of six states. It starts "
+             "slower: its first episode takes about half again as many steps as the table's on "
+             "the same seeds, since its values begin as random weights and it trains only once "
+             "its replay ring holds a minibatch. By episode 5 both get out of nearly every run in "
+             "about the same number of steps. Watch the learning curve, and This step's loss."),
+         WatchedChart::LearningCurve},
         {"wrong-habit",
          QNAV_TRANSLATABLE("Scenarios", "Teaching a wrong habit: F rewarded in sub-health"),
          "spiral.json",

@@ -1,5 +1,7 @@
 #include "core/experiments/PaperFigureCsv.h"
 
+#include <stdexcept>
+
 #include "core/common/NumberFormat.h"
 #include "core/formats/QTableFiles.h"
 #include "core/runner/QTableCursor.h"
@@ -31,6 +33,10 @@ void forEachTable(const History& history,
                                            const StepRecord*)>& row) {
     if (history.episodes().empty())
         return;
+    if (!isTabular(history.valueReplayRule().learner))
+        throw std::invalid_argument("the Q-value figures follow a Q-table of states; " +
+                                    std::string(learnerName(history.valueReplayRule().learner)) +
+                                    " has none");
     row(0, history.episodes().front().episode, QTable(history.startTables().front().values),
         nullptr);
     for (QTableCursor cursor(history); cursor.advance();)

@@ -964,6 +964,10 @@
         <source>Stored for replay; training begins when the ring holds %1 transitions</source>
         <translation>Für Replay gespeichert; das Training beginnt, wenn der Ring %1 Übergänge hält</translation>
     </message>
+    <message>
+        <source>The paper&apos;s Figs. 10 and 11 follow a Q-table of states; this run learns with %1, which has none. Choose a tabular update rule in Parameters and Reset learning to export them.</source>
+        <translation>Die Abb. 10 und 11 des Papers folgen einer Q-Tabelle von Zuständen; dieser Lauf lernt mit %1, das keine hat. Wählen Sie in Parameter eine tabellarische Lernregel und Lernen zurücksetzen, um sie zu exportieren.</translation>
+    </message>
 </context>
 <context>
     <name>Scenarios</name>
@@ -1022,6 +1026,22 @@
     <message>
         <source>The sub-health table (Fig. 6) is edited so that F earns +5 in every state instead of a punishment. The robot learns to drive at the walls: F into sub-health, the protection move backs it off, F again. Watch the backward moves (code 3 in Fig. 9) pile up into the hundreds and the collisions multiply; only about one run in three gets out within 1000 steps. &quot;Restore the paper&apos;s values&quot; in the Reward tables dock undoes it.</source>
         <translation>Die Subgesund-Tabelle (Abb. 6) wird so bearbeitet, dass F in jedem Zustand +5 statt einer Bestrafung einbringt. Der Roboter lernt, auf die Wände zuzufahren: F in den subgesunden Bereich, die Schutzbewegung setzt ihn zurück, wieder F. Beobachten Sie, wie sich die Rückwärtsbewegungen (Code 3 in Abb. 9) zu Hunderten anhäufen und sich die Kollisionen vervielfachen; nur etwa jeder dritte Lauf findet innerhalb von 1000 Schritten hinaus. „Werte des Papers wiederherstellen“ im Dock Belohnungstabellen macht es rückgängig.</translation>
+    </message>
+    <message>
+        <source>Eligibility traces pass the reward back</source>
+        <translation>Eligibility Traces geben die Belohnung zurück</translation>
+    </message>
+    <message>
+        <source>SARSA(lambda): every state and action of the episode keeps a trace, 1 when it is taken and beta x lambda = 0.16 of it less for each learning step since, and each step&apos;s TD error moves every traced value by eta x delta times its trace. Watch This step list the values a step moved: about three at once on average, against exactly one for the paper&apos;s Q-learning, and in Fig. 10 several lines move together. The robot still gets out of nearly every run.</source>
+        <translation>SARSA(lambda): jeder Zustand und jede Aktion der Episode behält eine Spur, 1, wenn sie gewählt wird, und für jeden Lernschritt seither um den Faktor beta x lambda = 0,16 kleiner, und der TD-Fehler jedes Schritts bewegt jeden Wert mit Spur um eta x delta mal seine Spur. Sehen Sie, wie Dieser Schritt die Werte auflistet, die ein Schritt bewegt hat: im Mittel etwa drei auf einmal, gegen genau einen beim Q-Learning des Papers, und in Abb. 10 bewegen sich mehrere Linien gemeinsam. Der Roboter kommt trotzdem in fast jedem Lauf hinaus.</translation>
+    </message>
+    <message>
+        <source>A table against a neural network</source>
+        <translation>Eine Tabelle gegen ein neuronales Netz</translation>
+    </message>
+    <message>
+        <source>The same robot and rewards, but Q comes from a small neural network (DQN) trained on minibatches of replayed transitions instead of a table of six states. It starts slower: its first episode takes about half again as many steps as the table&apos;s on the same seeds, since its values begin as random weights and it trains only once its replay ring holds a minibatch. By episode 5 both get out of nearly every run in about the same number of steps. Watch the learning curve, and This step&apos;s loss.</source>
+        <translation>Derselbe Roboter und dieselben Belohnungen, aber Q kommt aus einem kleinen neuronalen Netz (DQN), trainiert auf Minibatches wiedergespielter Übergänge statt aus einer Tabelle von sechs Zuständen. Es beginnt langsamer: seine erste Episode braucht bei denselben Seeds etwa anderthalbmal so viele Schritte wie die der Tabelle, denn seine Werte beginnen als zufällige Gewichte, und es trainiert erst, wenn sein Replay-Ring einen Minibatch hält. Bis Episode 5 kommen beide in fast jedem Lauf in etwa gleich vielen Schritten hinaus. Achten Sie auf die Lernkurve und den Verlust in Dieser Schritt.</translation>
     </message>
 </context>
 <context>

@@ -74,6 +74,15 @@ bool writePaperFigures(const Simulation& simulation, const QString& dir,
             *error = QObject::tr("%1: cannot create the directory").arg(dir);
         return false;
     }
+    if (!isTabular(simulation.agent().learner())) {
+        if (error)
+            *error = QObject::tr(
+                         "The paper's Figs. 10 and 11 follow a Q-table of states; this run learns "
+                         "with %1, which has none. Choose a tabular update rule in Parameters and "
+                         "Reset learning to export them.")
+                         .arg(QString::fromUtf8(learnerName(simulation.agent().learner()).data()));
+        return false;
+    }
     const History& history = simulation.history();
     const StateEncoder& encoder = simulation.encoder();
     const PaperFindings findings = analysePaperRun(simulation, options.report);

@@ -41,6 +41,20 @@ const std::string kSpiral = std::string(QNAV_MAZE_DIR) + "/spiral.json";
 #define SKIP_WITHOUT_FIGURES() GTEST_SKIP() << "qnav-cli was built without Qt (QNAV_BUILD_GUI=OFF)"
 #endif
 
+// Figs. 10 and 11 follow a Q-table: a learner without one is refused up front, nothing written.
+TEST_F(ClassroomCli, ReproduceRefusesALearnerWithoutATable) {
+    SKIP_WITHOUT_FIGURES();
+    for (const char* learner : {"linear_q", "dqn"}) {
+        const fs::path dir = fresh(std::string("reproduce-") + learner);
+        const Result r =
+            cli("reproduce --preset table-against-network --set learner=" + std::string(learner) +
+                " --context-seeds none --out '" + dir.string() + "'");
+        EXPECT_EQ(r.status, 2) << r.err;
+        EXPECT_NE(r.err.find("has none"), std::string::npos) << r.err;
+        EXPECT_FALSE(fs::exists(dir / "fig10_q_history.csv"));
+    }
+}
+
 TEST_F(ClassroomCli, ReproduceWritesTheFourFiguresAndAReportTheCsvFilesConfirm) {
     SKIP_WITHOUT_FIGURES();
     const fs::path dir = fresh("reproduce");

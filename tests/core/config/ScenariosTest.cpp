@@ -302,3 +302,77 @@ TEST(Scenarios, WrongHabitRamsTheWalls) {
 
 }  // namespace
 }  // namespace qnav
+
+namespace qnav {
+namespace {
+
+/// A scenario's parameters on the spiral.
+SimulationParams scenarioParams(const std::string& name) {
+    SimulationParams params;
+    EXPECT_EQ(testing::apply(params, applyScenario(params, *findScenario(name))), "");
+    return params;
+}
+
+TEST(Scenarios, TracesMoveAboutThreeValuesAStepAndStillGetOut) {
+    // Measured over seeds 1..60, episode 1: SARSA(lambda) 3.13 values a learned step and 60/60
+    // out (median 231.5 steps); Q-learning 0.99 (a value can stay as it was) and 60/60.
+    const auto valuesMoved = [](const SimulationParams& base, int& escaped) {
+        double moved = 0, learned = 0;
+        escaped = 0;
+        for (std::uint64_t seed = kFirstSeed; seed <= kLastSeed; ++seed) {
+            SimulationParams p = base;
+            p.seed = seed;
+            p.maxSteps = 1000;
+            p.episodes = 1;
+            Simulation sim(bundledMaze(), p);
+            while (!sim.allEpisodesDone()) {
+                const std::vector<double> before = sim.qTable().values();
+                if (!sim.step().has(StepRecord::kLearned))
+                    continue;
+                for (std::size_t i = 0; i < before.size(); ++i)
+                    moved += sim.qTable().values()[i] != before[i] ? 1 : 0;
+                ++learned;
+            }
+            escaped += sim.history().episodes().front().escaped ? 1 : 0;
+        }
+        return moved / learned;
+    };
+    int tracesOut = 0, tableOut = 0;
+    EXPECT_GE(valuesMoved(scenarioParams("traces-reach-back"), tracesOut), 2.5);
+    EXPECT_LE(valuesMoved(SimulationParams{}, tableOut), 1.0);
+    EXPECT_GE(tracesOut, 54);  // nearly every run: 90% of 60
+}
+
+TEST(Scenarios, TheNetworkStartsSlowerAndCatchesUpByEpisodeFive) {
+    // Measured over seeds 1..60: DQN episode 1 58/60 out, median 345.5 steps; episode 5 60/60,
+    // median 177. The table: episode 1 median 231 (60/60); episode 5 median 178.5.
+    const auto episodes = [](const SimulationParams& base) {
+        std::vector<double> first, fifth;
+        int fifthOut = 0;
+        for (std::uint64_t seed = kFirstSeed; seed <= kLastSeed; ++seed) {
+            SimulationParams p = base;
+            p.seed = seed;
+            p.maxSteps = 1000;
+            p.episodes = 5;
+            Simulation sim(bundledMaze(), p);
+            sim.runAll();
+            const auto& e = sim.history().episodes();
+            first.push_back(static_cast<double>(e[0].stepCount));
+            fifth.push_back(static_cast<double>(e[4].stepCount));
+            fifthOut += e[4].escaped ? 1 : 0;
+        }
+        return std::tuple{quartiles(first).median, quartiles(fifth).median, fifthOut};
+    };
+    const auto [networkFirst, networkFifth, networkOut] =
+        episodes(scenarioParams("table-against-network"));
+    const auto [tableFirst, tableFifth, tableOut] = episodes(SimulationParams{});
+    EXPECT_GE(networkFirst, 1.3 * tableFirst);  // "about half again as many"
+    EXPECT_LE(networkFirst, 1.7 * tableFirst);
+    EXPECT_GE(networkOut, 54);
+    EXPECT_GE(tableOut, 54);
+    EXPECT_LE(networkFifth, 1.15 * tableFifth);  // "about the same"
+    EXPECT_GE(networkFifth, 0.85 * tableFifth);
+}
+
+}  // namespace
+}  // namespace qnav

@@ -12,6 +12,7 @@
 #include "widgets/session/RunTimeline.h"
 #include "widgets/session/SessionFiles.h"
 #include "widgets/session/SimulationController.h"
+#include "widgets/shell/ClassroomMenus.h"
 #include "widgets/shell/MainWindow.h"
 
 #include <QChart>
@@ -157,6 +158,10 @@ class LearnerViewsTest : public QObject {
         QVERIFY(!window.files()->exportQTable(dir.filePath("q.csv"), &error, OnFailure::Quiet));
         QVERIFY2(error.contains("neural network"), qPrintable(error));
         QVERIFY(!window.files()->importQTable(dir.filePath("q.csv"), &error, OnFailure::Quiet));
+        // The paper's figures follow a Q-table: refused with a reason, nothing written.
+        QVERIFY(!window.classroomMenus()->exportPaperFigures(dir.filePath("figures"), &error));
+        QVERIFY2(error.contains("dqn"), qPrintable(error));
+        QVERIFY(!QFile::exists(dir.filePath("figures/fig10_q_history.csv")));
     }
 
     // View > Map of places: the states the robot tells apart, each state's row wearing its
