@@ -196,6 +196,30 @@ class LearnerViewsTest : public QObject {
         QVERIFY(!model->headerData(2, Qt::Vertical, Qt::DecorationRole).isValid());
     }
 
+    // A DQN session saved and opened again goes on exactly: the checkpoints keep the network,
+    // Adam's moments and the replay ring; the run after the reopening is the run that went on.
+    void aDqnSessionSavedAndOpenedGoesOnExactly() {
+        QTemporaryDir dir;
+        const QString file = dir.filePath("dqn.qnav.json");
+        QString error;
+        MainWindow straight;
+        openWithLearner(straight, "dqn", "rank");
+        straight.controller()->runSteps(5000);  // past a checkpoint mid-run
+        QVERIFY2(straight.files()->saveExperiment(file, &error, OnFailure::Quiet),
+                 qPrintable(error));
+        MainWindow opened;
+        QVERIFY2(opened.files()->openExperiment(file, &error, OnFailure::Quiet), qPrintable(error));
+        const Simulation& a = straight.controller()->simulation();
+        const Simulation& b = opened.controller()->simulation();
+        QCOMPARE(b.history().size(), a.history().size());
+        QCOMPARE(b.agent().learnedState(), a.agent().learnedState());
+        straight.controller()->runSteps(300);
+        opened.controller()->runSteps(300);
+        QCOMPARE(b.history().steps()[b.history().size() - 1].update,
+                 a.history().steps()[a.history().size() - 1].update);
+        QCOMPARE(b.agent().learnedState(), a.agent().learnedState());
+    }
+
     void linearQRefusesAQTableImportAndKeepsItsWeights() {
         QTemporaryDir dir;
         MainWindow window;
