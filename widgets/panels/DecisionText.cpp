@@ -80,8 +80,13 @@ QString traceUpdateText(const DecisionDetail& d, const StateEncoder& encoder,
                       .arg(setting(d.traceDecay));
     text += QObject::tr("every traced value moves by \u03B7 \u00D7 \u03B4 \u00D7 e = %1 \u00D7 e:")
                 .arg(valueText(d.valueStep));
-    for (std::size_t i = 0; i < d.changes.size() && i < kChangesListed; ++i) {
-        const ValueChange& c = d.changes[i];
+    // The largest traces first: this step's own value, then the steps just before it.
+    std::vector<ValueChange> traced = d.changes;
+    std::stable_sort(traced.begin(), traced.end(), [](const ValueChange& a, const ValueChange& b) {
+        return a.weight > b.weight;
+    });
+    for (std::size_t i = 0; i < traced.size() && i < kChangesListed; ++i) {
+        const ValueChange& c = traced[i];
         text += "\n  " + QObject::tr("Q(%1, %2): %3 \u2192 %4 (e = %5)")
                              .arg(label(encoder, c.row), letter(c.action), valueText(c.before),
                                   valueText(c.after), valueText(c.weight, 3));

@@ -77,10 +77,14 @@ class LearnerViewsTest : public QObject {
         QVERIFY2(text.contains(QString::fromUtf8("\u03B7 \u00D7 \u03B4 \u00D7 e")),
                  qPrintable(text));
         // Every value the step moved is listed with its trace (up to six, then a count).
+        // The step's own value (trace 1) comes first.
         const auto& changes = window.controller()->lastDecision().changes;
-        const QString first = QString::fromUtf8("%1 \u2192 %2")
-                                  .arg(QLocale().toString(changes[0].before, 'f', 2),
-                                       QLocale().toString(changes[0].after, 'f', 2));
+        const auto own =
+            std::max_element(changes.begin(), changes.end(),
+                             [](const auto& x, const auto& y) { return x.weight < y.weight; });
+        const QString first = QString::fromUtf8("%1 \u2192 %2 (e = 1.000)")
+                                  .arg(QLocale().toString(own->before, 'f', 2),
+                                       QLocale().toString(own->after, 'f', 2));
         QVERIFY2(text.contains(first), qPrintable(text));
         // A replayed step shows its own update, not the live one's.
         const int live = static_cast<int>(window.controller()->simulation().history().size());
