@@ -1224,6 +1224,10 @@
         <source>No table of Q-values (DQN learns a network)</source>
         <translation>Keine Tabelle von Q-Werten (DQN lernt ein Netz)</translation>
     </message>
+    <message>
+        <source>weight</source>
+        <translation>Gewicht</translation>
+    </message>
 </context>
 <context>
     <name>qnav::Autosave</name>

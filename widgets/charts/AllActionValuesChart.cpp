@@ -59,6 +59,7 @@ void AllActionValuesChart::buildLines(const HistorySeries& series, const ValueRo
                                    "state; linear Q has features)")
                               : tr("No table of Q-values (DQN learns a network)"));
         builtForStates_ = rows.areStates();
+        valueAxis(Qt::Vertical)->setTitleText(rows.areFeatures() ? tr("weight") : tr("Q value"));
         rebuild(rows, stateCount);
     }
 }
