@@ -21,6 +21,9 @@ struct GroupedDistances {
         };
         return {whole(leftMm), whole(rightMm), whole(frontMm)};
     }
+    /// These distances rounded to whole millimetres: what the history records and what linear Q
+    /// and DQN see, so that a replay from the record sees the same.
+    GroupedDistances inWholeMillimetres() const { return ofWholeMillimetres(wholeMillimetres()); }
     /// The distances of whole-millimetre readings (left, right, front).
     static GroupedDistances ofWholeMillimetres(const std::array<std::uint16_t, 3>& mm) {
         return {double(mm[0]), double(mm[1]), double(mm[2])};

@@ -39,7 +39,7 @@ bool Agent::setLearnedState(const std::vector<double>& state) {
         return network_.setState(state);
     if (state.size() != q_.values().size())
         return false;
-    q_ = QTable(state.empty() ? std::vector<double>{} : state);
+    q_ = QTable(state);
     return true;
 }
 
@@ -102,8 +102,8 @@ std::array<double, kLearnedActionCount> Agent::actionValues(int state,
         return {row[0], row[1], row[2]};
     }
     if (learnsNetwork(runSettings_.learner))
-        return network_.values(GroupedDistances::ofWholeMillimetres(d.wholeMillimetres()));
-    features_.compute(GroupedDistances::ofWholeMillimetres(d.wholeMillimetres()), phi_);
+        return network_.values(d.inWholeMillimetres());
+    features_.compute(d.inWholeMillimetres(), phi_);
     return linearActionValues(q_.values(), phi_);
 }
 
@@ -212,8 +212,7 @@ void Agent::moveValues(const AgentDecision& decision, AgentLearning& learning) {
         case LearnerKind::Dqn:
             return;  // trainNetwork() learns instead
         case LearnerKind::LinearQ: {
-            features_.compute(
-                GroupedDistances::ofWholeMillimetres(decision.distances.wholeMillimetres()), phi_);
+            features_.compute(decision.distances.inWholeMillimetres(), phi_);
             learning.valueStep =
                 normalisedStepSize(settings_.eta, phi_) * (learning.target - learning.qBefore);
             addLinearStep(values, phi_, action, learning.valueStep);
@@ -225,19 +224,17 @@ void Agent::moveValues(const AgentDecision& decision, AgentLearning& learning) {
 
 void Agent::trainNetwork(const AgentDecision& decision, const GroupedDistances& next,
                          bool terminated, Rng& rng, AgentLearning& learning) {
-    const auto whole = [](const GroupedDistances& d) {
-        return GroupedDistances::ofWholeMillimetres(d.wholeMillimetres());
-    };
     const int action = actionIndex(decision.action);
-    const NeuralQ::TrainResult trained = network_.learn(
-        {whole(decision.distances), action, learning.reward, whole(next), terminated},
-        settings_.beta, rng);
+    const GroupedDistances seen = decision.distances.inWholeMillimetres();
+    const NeuralQ::TrainResult trained =
+        network_.learn({seen, action, learning.reward, next.inWholeMillimetres(), terminated},
+                       settings_.beta, rng);
     learning.bootstrap = trained.bootstrap;
     learning.target =
         temporalDifferenceTarget(learning.reward, learning.bootstrap, terminated, settings_.beta);
     learning.trainedBatch = trained.trained;
     learning.batchLoss = trained.loss;
-    learning.qAfter = network_.values(whole(decision.distances))[static_cast<std::size_t>(action)];
+    learning.qAfter = network_.values(seen)[static_cast<std::size_t>(action)];
     learning.learned = true;
 }
 

@@ -10,8 +10,7 @@ namespace qnav {
 namespace {
 constexpr double kAdamBeta1 = 0.9, kAdamBeta2 = 0.999, kAdamEpsilon = 1e-8;
 constexpr double kHuberDelta = 1.0;
-constexpr std::size_t kStateHeader =
-    5;  // initialised, Adam's steps, training steps, ring next, ring size
+constexpr std::size_t kStateHeader = 4;  // initialised, training steps, ring next, ring size
 constexpr std::size_t kTransitionNumbers = 9;
 
 double huber(double d) {
@@ -180,8 +179,8 @@ NeuralQ::TrainResult NeuralQ::learn(const Transition& t, double beta, Rng& rng) 
     result.loss = lossAndGradient(batch, targets, &gradient);
     adamStep(gradient);
     result.trained = true;
-    trainSteps_ += 1.0;
-    if (std::fmod(trainSteps_, static_cast<double>(std::max(settings_.targetSyncSteps, 1))) == 0.0)
+    // adamSteps_ counts the training steps (one Adam step each).
+    if (std::fmod(adamSteps_, static_cast<double>(std::max(settings_.targetSyncSteps, 1))) == 0.0)
         target_ = online_;
     return result;
 }
@@ -225,8 +224,8 @@ std::vector<double> NeuralQ::batchGradient(const std::vector<Transition>& batch,
 }
 
 std::vector<double> NeuralQ::state() const {
-    std::vector<double> out{initialised_ ? 1.0 : 0.0, adamSteps_, trainSteps_,
-                            static_cast<double>(replayNext_), static_cast<double>(replay_.size())};
+    std::vector<double> out{initialised_ ? 1.0 : 0.0, adamSteps_, static_cast<double>(replayNext_),
+                            static_cast<double>(replay_.size())};
     for (const Network* net : {&online_, &target_, &firstMoment_, &secondMoment_})
         forEachParameter(*net, [&](const double& v) { out.push_back(v); });
     for (const Transition& t : replay_)
@@ -240,17 +239,16 @@ bool NeuralQ::setState(const std::vector<double>& state) {
     const std::size_t parameters = 4 * parameterCount();
     if (state.size() < kStateHeader + parameters)
         return false;
-    const double ring = state[4];
+    const double ring = state[3];
     const auto capacity = static_cast<double>(std::max(settings_.replayCapacity, 1));
     if (!(ring >= 0 && ring <= capacity && ring == std::floor(ring)) ||
         state.size() !=
             kStateHeader + parameters + static_cast<std::size_t>(ring) * kTransitionNumbers ||
-        !(state[3] >= 0 && state[3] < capacity && state[3] == std::floor(state[3])))
+        !(state[2] >= 0 && state[2] < capacity && state[2] == std::floor(state[2])))
         return false;
     initialised_ = state[0] != 0.0;
     adamSteps_ = state[1];
-    trainSteps_ = state[2];
-    replayNext_ = static_cast<std::size_t>(state[3]);
+    replayNext_ = static_cast<std::size_t>(state[2]);
     std::size_t i = kStateHeader;
     for (Network* net : {&online_, &target_, &firstMoment_, &secondMoment_})
         forEachParameter(*net, [&](double& v) { v = state[i++]; });

@@ -107,8 +107,7 @@ class NeuralQ {
     NeuralQSettings settings_;
     bool initialised_ = false;
     Network online_, target_, firstMoment_, secondMoment_;
-    double adamSteps_ = 0.0;
-    double trainSteps_ = 0.0;
+    double adamSteps_ = 0.0;  ///< Adam's steps so far: one a training step
     std::vector<Transition> replay_;
     std::size_t replayNext_ = 0;
 };

@@ -35,8 +35,7 @@ PlaceMap placeMapOf(const Simulation& sim, double headingRad, double cellM, cons
                 const QRow q = values->row(place.state);
                 place.q = {q[0], q[1], q[2]};
             } else if (values && learnsLinearWeights(learner)) {
-                agent.linearFeatures().compute(
-                    GroupedDistances::ofWholeMillimetres(seen.wholeMillimetres()), phi);
+                agent.linearFeatures().compute(seen.inWholeMillimetres(), phi);
                 place.q = linearActionValues(values->values(), phi);
             } else {
                 place.q = agent.actionValues(place.state, seen);

@@ -411,8 +411,7 @@ std::vector<ValueChange> Simulation::changedValues(const AgentDecision& decision
     }
     const LinearFeatures& features = agent_.linearFeatures();
     std::vector<double> phi(static_cast<std::size_t>(features.count()));
-    features.compute(GroupedDistances::ofWholeMillimetres(decision.distances.wholeMillimetres()),
-                     phi);
+    features.compute(decision.distances.inWholeMillimetres(), phi);
     for (int f = 0; f < features.count(); ++f)
         add(qTableIndex(f, actionIndex(decision.action)), phi[static_cast<std::size_t>(f)]);
     return changes;

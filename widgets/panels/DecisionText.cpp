@@ -9,6 +9,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <functional>
 
 namespace qnav {
 
@@ -67,6 +68,24 @@ QString tdErrorText(const DecisionDetail& d, const SimulationParams& p, const QS
              valueText(d.record.reward, 2), bootstrap, valueText(d.qBefore), valueText(delta));
 }
 
+/// The values a step moved, the largest trace or feature first (for the traces: this step's own
+/// value, then the steps just before it), kChangesListed of them and how many more, each written
+/// by `line`.
+QString movedValuesText(std::vector<ValueChange> changes,
+                        const std::function<QString(const ValueChange&)>& line) {
+    std::stable_sort(changes.begin(), changes.end(),
+                     [](const ValueChange& a, const ValueChange& b) {
+                         return std::abs(a.weight) > std::abs(b.weight);
+                     });
+    QString text;
+    for (std::size_t i = 0; i < changes.size() && i < kChangesListed; ++i)
+        text += "\n  " + line(changes[i]);
+    if (changes.size() > kChangesListed)
+        text += "\n  " + QObject::tr("and %n more", nullptr,
+                                     static_cast<int>(changes.size() - kChangesListed));
+    return text;
+}
+
 /// Q(lambda) and SARSA(lambda): the TD error, what the traces did, and every value they moved.
 QString traceUpdateText(const DecisionDetail& d, const StateEncoder& encoder,
                         const SimulationParams& p) {
@@ -80,21 +99,11 @@ QString traceUpdateText(const DecisionDetail& d, const StateEncoder& encoder,
                       .arg(setting(d.traceDecay));
     text += QObject::tr("every traced value moves by \u03B7 \u00D7 \u03B4 \u00D7 e = %1 \u00D7 e:")
                 .arg(valueText(d.valueStep));
-    // The largest traces first: this step's own value, then the steps just before it.
-    std::vector<ValueChange> traced = d.changes;
-    std::stable_sort(traced.begin(), traced.end(), [](const ValueChange& a, const ValueChange& b) {
-        return a.weight > b.weight;
-    });
-    for (std::size_t i = 0; i < traced.size() && i < kChangesListed; ++i) {
-        const ValueChange& c = traced[i];
-        text += "\n  " + QObject::tr("Q(%1, %2): %3 \u2192 %4 (e = %5)")
-                             .arg(label(encoder, c.row), letter(c.action), valueText(c.before),
-                                  valueText(c.after), valueText(c.weight, 3));
-    }
-    if (d.changes.size() > kChangesListed)
-        text += "\n  " + QObject::tr("and %n more", nullptr,
-                                     static_cast<int>(d.changes.size() - kChangesListed));
-    return text;
+    return text + movedValuesText(d.changes, [&](const ValueChange& c) {
+               return QObject::tr("Q(%1, %2): %3 \u2192 %4 (e = %5)")
+                   .arg(label(encoder, c.row), letter(c.action), valueText(c.before),
+                        valueText(c.after), valueText(c.weight, 3));
+           });
 }
 
 /// Linear Q: the TD error, the normalised step, and the features that moved most.
@@ -110,19 +119,11 @@ QString linearUpdateText(const DecisionDetail& d, const LinearFeatures& features
             "Step \u03B7 / |\u03C6|\u00B2 \u00D7 \u03B4 = %1 / %2 \u00D7 \u03B4 = %3; each "
             "w(f, %4) moves by it times \u03C6(f), the most active:")
             .arg(setting(p.eta), valueText(squaredNorm), valueText(d.valueStep), letter(r.action));
-    std::vector<ValueChange> active = d.changes;
-    std::stable_sort(active.begin(), active.end(), [](const ValueChange& a, const ValueChange& b) {
-        return std::abs(a.weight) > std::abs(b.weight);
+    text += movedValuesText(d.changes, [&](const ValueChange& c) {
+        return QObject::tr("w(%1, %2): %3 \u2192 %4 (\u03C6 = %5)")
+            .arg(featureLabel(features, c.row), letter(c.action), valueText(c.before),
+                 valueText(c.after), valueText(c.weight, 3));
     });
-    for (std::size_t i = 0; i < active.size() && i < kChangesListed; ++i) {
-        const ValueChange& c = active[i];
-        text += "\n  " + QObject::tr("w(%1, %2): %3 \u2192 %4 (\u03C6 = %5)")
-                             .arg(featureLabel(features, c.row), letter(c.action),
-                                  valueText(c.before), valueText(c.after), valueText(c.weight, 3));
-    }
-    if (active.size() > kChangesListed)
-        text += "\n  " + QObject::tr("and %n more", nullptr,
-                                     static_cast<int>(active.size() - kChangesListed));
     text += "\n" + QObject::tr("Q(o, %1): %2 \u2192 %3")
                        .arg(letter(r.action), valueText(d.qBefore), valueText(d.qAfter));
     return text;

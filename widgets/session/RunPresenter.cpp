@@ -272,9 +272,10 @@ void RunPresenter::updateTables() {
     const bool network = learnsNetwork(sim.agent().learner());
     ActionValueSnapshot snapshot;
     PolicyOverlayValues policy;
+    std::optional<QTable> replayedValues;  ///< the table or weights after the replayed step
     if (network) {
-        // A network has no table: its values at the observation shown, now or replayed (the
-        // timeline's replay re-creates the network of that step).
+        // A network has no table: its values at the observation shown, by the network as it is
+        // now (a replayed step's network is not kept).
         const bool past = replaying();
         const GroupedDistances seen =
             past ? GroupedDistances::ofWholeMillimetres(
@@ -293,15 +294,18 @@ void RunPresenter::updateTables() {
         policy.q = values;
         policy.known = true;
     } else if (replaying()) {
-        const QTable q =
-            QTableCursor::tableAfter(sim.history(), static_cast<std::size_t>(shownStep()));
-        const auto& step = sim.history().steps()[static_cast<std::size_t>(shownStep())];
+        // One walk of the history: the values before the replayed step, then after it.
+        const auto index = static_cast<std::size_t>(shownStep());
+        QTableCursor cursor(sim.history());
+        if (index > 0)
+            cursor.seek(index - 1);
+        const QTable before = cursor.table();
+        cursor.advance();
+        replayedValues = cursor.table();
+        const QTable& q = *replayedValues;
+        const auto& step = sim.history().steps()[index];
         if (linear) {
             // The values the robot decided with there: the weights before that step's update.
-            const QTable before =
-                shownStep() > 0 ? QTableCursor::tableAfter(
-                                      sim.history(), static_cast<std::size_t>(shownStep()) - 1)
-                                : QTable(sim.history().startTables().front().values);
             std::vector<double> phi(static_cast<std::size_t>(sim.agent().linearFeatures().count()));
             sim.agent().linearFeatures().compute(
                 GroupedDistances::ofWholeMillimetres(step.readingsMm), phi);
@@ -338,7 +342,7 @@ void RunPresenter::updateTables() {
         for (int s = 0; s < snapshot.q.stateCount(); ++s)
             snapshot.rowSwatches.push_back(PlaceMapItem::stateColour(s, snapshot.q.stateCount()));
     parts_.actionValueModel->setSnapshot(std::move(snapshot));
-    updatePlaceMap(false);
+    updatePlaceMap(replayedValues ? &*replayedValues : nullptr);
 }
 
 void RunPresenter::setPlaceMap(const PlaceMapSettings& settings) {
@@ -348,27 +352,21 @@ void RunPresenter::setPlaceMap(const PlaceMapSettings& settings) {
     updateTables();               // the rows' colours, and the map
 }
 
-void RunPresenter::updatePlaceMap(bool force) {
+void RunPresenter::updatePlaceMap(const QTable* replayedValues) {
     if (!placeMap_.on)
         return;
     const auto* c = parts_.controller;
-    if (!force && c->isRunning() && placeMapClock_.isValid() &&
-        placeMapClock_.elapsed() < kPlaceMapRefreshMs)
+    if (c->isRunning() && placeMapClock_.isValid() && placeMapClock_.elapsed() < kPlaceMapRefreshMs)
         return;
     placeMapClock_.restart();
     const auto& sim = c->simulation();
     double headingRad = degToRad(placeMap_.headingDeg);
-    std::optional<QTable> past;
-    if (replaying()) {
-        const auto index = static_cast<std::size_t>(shownStep());
-        if (placeMap_.robotHeading)
-            headingRad = degToRad(sim.history().steps()[index].headingDeg);
-        if (!learnsNetwork(sim.agent().learner()))
-            past = QTableCursor::tableAfter(sim.history(), index);
-    } else if (placeMap_.robotHeading) {
-        headingRad = c->displayPose().headingRad;
-    }
-    PlaceMap map = placeMapOf(sim, headingRad, kPlaceMapCellM, past ? &*past : nullptr);
+    if (placeMap_.robotHeading)
+        headingRad =
+            replaying()
+                ? degToRad(sim.history().steps()[static_cast<std::size_t>(shownStep())].headingDeg)
+                : c->displayPose().headingRad;
+    PlaceMap map = placeMapOf(sim, headingRad, kPlaceMapCellM, replayedValues);
     const StateEncoder encoder = sim.encoder();
     const auto describe = [encoder](const PlaceSample& place) {
         const QString state = QString::fromStdString(stateVectorText(encoder.label(place.state)));

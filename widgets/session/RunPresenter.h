@@ -107,9 +107,10 @@ class RunPresenter : public QObject {
     void updateStatus();
     void refreshCharts(bool force);
     void updateRunIndicator();
-    /// The map of places for the moment shown (now, or when `force` is false and the run is
-    /// going on, at most every kPlaceMapRefreshMs).
-    void updatePlaceMap(bool force);
+    /// The map of places for the moment shown, with `replayedValues` (the values after a
+    /// replayed step; null live or for a network); while the run goes on at most every
+    /// kPlaceMapRefreshMs.
+    void updatePlaceMap(const QTable* replayedValues);
     /// "This step" for the replayed step, re-created whole from the run's journal.
     void showReplayedDecision();
     /// "This step" for the live run: its last decision, or "no decision yet" after a reset.

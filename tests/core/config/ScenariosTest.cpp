@@ -65,11 +65,16 @@ double turnFraction(const History& history) {
     return static_cast<double>(turns) / static_cast<double>(steps.size());
 }
 
-RunNumbers runNumbers(const Maze& maze, SimulationParams params, std::uint64_t seed) {
+/// `params` for one seed's run as the descriptions count it: `episodes` of up to 1000 steps.
+SimulationParams seededRun(SimulationParams params, std::uint64_t seed, int episodes = 1) {
     params.seed = seed;
     params.maxSteps = 1000;
-    params.episodes = 1;
-    Simulation simulation(maze, params);
+    params.episodes = episodes;
+    return params;
+}
+
+RunNumbers runNumbers(const Maze& maze, SimulationParams params, std::uint64_t seed) {
+    Simulation simulation(maze, seededRun(params, seed));
     simulation.runAll();
     const History& h = simulation.history();
     const EpisodeRecord& e = h.episodes().front();
@@ -320,11 +325,7 @@ TEST(Scenarios, TracesMoveAboutThreeValuesAStepAndStillGetOut) {
         double moved = 0, learned = 0;
         escaped = 0;
         for (std::uint64_t seed = kFirstSeed; seed <= kLastSeed; ++seed) {
-            SimulationParams p = base;
-            p.seed = seed;
-            p.maxSteps = 1000;
-            p.episodes = 1;
-            Simulation sim(bundledMaze(), p);
+            Simulation sim(bundledMaze(), seededRun(base, seed));
             while (!sim.allEpisodesDone()) {
                 const std::vector<double> before = sim.qTable().values();
                 if (!sim.step().has(StepRecord::kLearned))
@@ -350,11 +351,7 @@ TEST(Scenarios, TheNetworkStartsSlowerAndCatchesUpByEpisodeFive) {
         std::vector<double> first, fifth;
         int fifthOut = 0;
         for (std::uint64_t seed = kFirstSeed; seed <= kLastSeed; ++seed) {
-            SimulationParams p = base;
-            p.seed = seed;
-            p.maxSteps = 1000;
-            p.episodes = 5;
-            Simulation sim(bundledMaze(), p);
+            Simulation sim(bundledMaze(), seededRun(base, seed, 5));
             sim.runAll();
             const auto& e = sim.history().episodes();
             first.push_back(static_cast<double>(e[0].stepCount));
