@@ -2406,14 +2406,6 @@ Die Kopie bleibt in %2: QNav bietet sie beim nächsten Start wieder an, und der 
         <translation>&lt;p style=&quot;background:#ffe0b0&quot;&gt;&lt;b&gt;Wiedergabe&lt;/b&gt; von Schritt %1 des Laufs&lt;/p&gt;</translation>
     </message>
     <message>
-        <source>this observation</source>
-        <translation>diese Beobachtung</translation>
-    </message>
-    <message>
-        <source>that observation, by the network now</source>
-        <translation>jene Beobachtung, nach dem Netz von jetzt</translation>
-    </message>
-    <message>
         <source>DQN has no table: Q(o, a) is the network&apos;s output for the observation o the robot sees</source>
         <translation>DQN hat keine Tabelle: Q(o, a) ist die Ausgabe des Netzes für die Beobachtung o, die der Roboter sieht</translation>
     </message>
@@ -2424,6 +2416,10 @@ Die Kopie bleibt in %2: QNav bietet sie beim nächsten Start wieder an, und der 
     <message>
         <source>Q at this observation</source>
         <translation>Q bei dieser Beobachtung</translation>
+    </message>
+    <message>
+        <source>DQN has no table: Q(o, a) is the network&apos;s output, as it is now, for the observation o of the replayed step</source>
+        <translation>DQN hat keine Tabelle: Q(o, a) ist die Ausgabe des Netzes, wie es jetzt ist, für die Beobachtung o des wiedergegebenen Schritts</translation>
     </message>
 </context>
 <context>

@@ -286,11 +286,14 @@ void RunPresenter::updateTables() {
         for (int a = 0; a < kLearnedActionCount; ++a)
             row.setValue(0, static_cast<Action>(a), values[static_cast<std::size_t>(a)]);
         snapshot = makeActionValueSnapshot(row, sim.encoder(), c->params(), sim.tau(), 0);
-        snapshot.stateLabels =
-            QStringList{past ? tr("that observation, by the network now") : tr("this observation")};
+        // One short label: a long one widened the dock, and the window past a 1024x768 screen in
+        // presentation mode (German); the legend says the rest.
+        snapshot.stateLabels = QStringList{QStringLiteral("o")};
         snapshot.stateLegend =
-            tr("DQN has no table: Q(o, a) is the network's output for the "
-               "observation o the robot sees");
+            past ? tr("DQN has no table: Q(o, a) is the network's output, as it is now, for the "
+                      "observation o of the replayed step")
+                 : tr("DQN has no table: Q(o, a) is the network's output for the "
+                      "observation o the robot sees");
         policy.q = values;
         policy.known = true;
     } else if (replaying()) {

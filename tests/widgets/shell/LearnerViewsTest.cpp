@@ -140,8 +140,7 @@ class LearnerViewsTest : public QObject {
                  QString("Network Q (DQN)"));
         const auto* model = window.findChild<QTableView*>("qTableView")->model();
         QCOMPARE(model->rowCount(), 1);
-        QCOMPARE(model->headerData(0, Qt::Vertical).toString(),
-                 QString::fromUtf8("\u25B6 this observation"));
+        QCOMPARE(model->headerData(0, Qt::Vertical).toString(), QString::fromUtf8("\u25B6 o"));
         const auto& sim = window.controller()->simulation();
         const auto q =
             sim.agent().actionValues(sim.currentState(), sim.environment().observation().distances);
